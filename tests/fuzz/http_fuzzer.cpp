@@ -11,6 +11,7 @@
 // A crash, a sanitizer report or a hang in the server is libFuzzer's to report.
 
 #include <arpa/inet.h>
+#include <errno.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -101,6 +102,7 @@ bool exchange(int port, std::string_view bytes, std::string& reply) {
   std::size_t sent = 0;
   while (sent < bytes.size()) {
     const ssize_t n = ::send(fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;  // the server closed early (a refusal): what it sent is still checked
     sent += static_cast<std::size_t>(n);
   }
@@ -112,8 +114,14 @@ bool exchange(int port, std::string_view bytes, std::string& reply) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) break;
     pollfd p{fd, POLLIN, 0};
-    if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) break;
+    // libFuzzer's SIGALRM (its -timeout watchdog, every few seconds) interrupts poll and recv:
+    // EINTR is not a timeout. Treating it as one made every mutating run report a "stall" after
+    // 4,000-15,000 inputs (strace, 2026-12-16: poll returned EINTR 0.6 ms into its 5 s).
+    const int ready = ::poll(&p, 1, static_cast<int>(left.count()));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) break;
     const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       closed = true;
     } else {
