@@ -5,6 +5,9 @@ file(GLOB_RECURSE AERORESP_EMBEDDED CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_
      ${PROJECT_SOURCE_DIR}/api/examples/*.json
      ${PROJECT_SOURCE_DIR}/dashboard/*
      ${PROJECT_SOURCE_DIR}/api/openapi.yaml)
+# dashboard/package*.json and node_modules/ are npm's (scripts/vendor-dashboard); the page uses the
+# committed copy in dashboard/vendor/, so a checkout without npm embeds the same files.
+list(FILTER AERORESP_EMBEDDED EXCLUDE REGEX "^dashboard/(node_modules/|package(-lock)?\\.json$)")
 set(AERORESP_EMBEDDED_ABS "")
 foreach(f ${AERORESP_EMBEDDED})
   list(APPEND AERORESP_EMBEDDED_ABS ${PROJECT_SOURCE_DIR}/${f})

@@ -47,6 +47,10 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME openapi_bundle_is_current
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bundle-openapi --check)
+  # The committed uPlot in dashboard/vendor/ is the version dashboard/package(-lock).json pin, and
+  # byte for byte npm's when dashboard/node_modules is installed (scripts/vendor-dashboard).
+  add_test(NAME dashboard_vendored_uplot_is_current
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/vendor-dashboard --check)
 endif()
 # The server-side tests again against PostgreSQL (issue 17): AERORESP_TEST_STORE=postgresql makes
 # their fixtures open a fresh schema of the cluster at AERORESP_TEST_PG_URL (scripts/test starts
