@@ -280,6 +280,15 @@ paths:
       responses:
         '200': {description: The file}
         '404': {$ref: '#/components/responses/Problem'}
+  /dashboard/vendor/uplot/{file}:
+    parameters: [{name: file, in: path, required: true, schema: {type: string, enum: [uPlot.iife.min.js, uPlot.min.css, LICENSE]}}]
+    get:
+      summary: uPlot (MIT), the plotting library of the dashboard's interactive charts, vendored from npm and served by the server itself
+      operationId: dashboardVendorFile
+      security: []
+      responses:
+        '200': {description: 'The file (text/javascript, text/css or text/plain)'}
+        '404': {$ref: '#/components/responses/Problem'}
 components:
   securitySchemes:
     bearer: {type: http, scheme: bearer, description: 'Set with --token or AERORESP_TOKEN.'}

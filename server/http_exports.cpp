@@ -96,6 +96,7 @@ std::string content_type_for(std::string_view file) {
   if (ends(".css")) return "text/css; charset=utf-8";
   if (ends(".json")) return "application/json";
   if (ends(".svg")) return "image/svg+xml";
+  if (ends("/LICENSE") || ends(".txt")) return "text/plain; charset=utf-8";
   return "application/octet-stream";
 }
 
@@ -214,7 +215,9 @@ void install_export_routes(httplib::Server& server, JobStore& store) {
   auto results = std::make_shared<ParsedResults>(store);
 
   server.Get("/", guarded([](const Request&, Response& res) { serve_dashboard_file("index.html", res); }));
-  server.Get(R"(/dashboard/([A-Za-z0-9_-][A-Za-z0-9_.-]*))", guarded([](const Request& req, Response& res) {
+  // One optional level of vendor/<library>/ (dashboard/vendor/uplot/: issue 19 item 5); no dots
+  // in directory names, so no path can climb out of dashboard/.
+  server.Get(R"(/dashboard/((?:vendor/[a-z0-9-]+/)?[A-Za-z0-9_-][A-Za-z0-9_.-]*))", guarded([](const Request& req, Response& res) {
                serve_dashboard_file(req.matches[1].str(), res);
              }));
 

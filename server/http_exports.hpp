@@ -3,7 +3,9 @@
 //
 //   GET /                                  the dashboard (dashboard/index.html)
 //   GET /dashboard/{file}                  its static files; /dashboard/examples.json lists the
-//                                          embedded example jobs (api/examples/*.json)
+//                                          embedded example jobs (api/examples/*.json);
+//                                          /dashboard/vendor/uplot/* the vendored uPlot (its
+//                                          uPlot.iife.min.js, uPlot.min.css and LICENSE)
 //   GET /v1/jobs/{id}/plots                the figures and CSV tables of a result, with hrefs
 //   GET /v1/jobs/{id}/plots/{name}.svg     one figure (image/svg+xml)
 //   GET /v1/jobs/{id}/result.csv?table=T   one table (text/csv); no table = the first listed

@@ -63,6 +63,24 @@ TEST_F(HttpExportsTest, DashboardPageAssetsAndExamplesAreServed) {
 
   expect_problem(client_->Get("/dashboard/nothing.js"), 404, "not-found");
   expect_problem(client_->Get("/dashboard/..%2Fapi%2Fopenapi.yaml"), 404);
+
+  // The vendored uPlot (issue 19 item 5) comes from the server itself, with its licence; npm's
+  // own files in dashboard/ are not embedded.
+  const httplib::Result uplot = client_->Get("/dashboard/vendor/uplot/uPlot.iife.min.js");
+  ASSERT_TRUE(uplot);
+  EXPECT_EQ(uplot->status, 200);
+  EXPECT_EQ(uplot->get_header_value("Content-Type"), "text/javascript; charset=utf-8");
+  EXPECT_EQ(uplot->body.rfind("/*! https://github.com/leeoniya/uPlot (v", 0), 0u) << uplot->body.substr(0, 80);
+  const httplib::Result uplot_css = client_->Get("/dashboard/vendor/uplot/uPlot.min.css");
+  ASSERT_TRUE(uplot_css);
+  EXPECT_EQ(uplot_css->get_header_value("Content-Type"), "text/css; charset=utf-8");
+  const httplib::Result licence = client_->Get("/dashboard/vendor/uplot/LICENSE");
+  ASSERT_TRUE(licence);
+  EXPECT_EQ(licence->get_header_value("Content-Type"), "text/plain; charset=utf-8");
+  EXPECT_NE(licence->body.find("MIT License"), std::string::npos);
+  expect_problem(client_->Get("/dashboard/package.json"), 404, "not-found");
+  expect_problem(client_->Get("/dashboard/vendor/uplot/..%2F..%2Fapp.js"), 404);
+  expect_problem(client_->Get("/dashboard/vendor/../app.js"), 404);
 }
 
 TEST_F(HttpExportsTest, PlotsAreListedWithHrefsAndEachIsWellFormedSvg) {

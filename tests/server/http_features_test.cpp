@@ -306,6 +306,7 @@ const Route kRoutes[] = {
     {"get", "/v1/jobs/{id}/result.csv", "/v1/jobs/x/result.csv"},
     {"get", "/", "/"},
     {"get", "/dashboard/{file}", "/dashboard/app.js"},
+    {"get", "/dashboard/vendor/uplot/{file}", "/dashboard/vendor/uplot/uPlot.iife.min.js"},
     {"get", "/v1/schemas/{name}", "/v1/schemas/x.json"},
     {"get", "/v1/cache", "/v1/cache"},
     {"delete", "/v1/cache", "/v1/cache"},
