@@ -1,4 +1,5 @@
-// aeroresp dashboard: plain JavaScript against the service's own routes (no framework, no CDN).
+// aeroresp dashboard: plain JavaScript against the service's own routes (no framework, no CDN;
+// the interactive charts are charts.js with the vendored uPlot).
 // Every request goes through api() so that the token from the token field is sent as
 // "Authorization: Bearer ..."; images and downloads are fetched the same way and shown from
 // blob: URLs, since <img src> and EventSource cannot send that header.
@@ -14,6 +15,14 @@ const state = {
   noStream: false,        // the server has no event stream: poll
   plotRequest: 0,         // counts showPlot calls; only the latest shows
   resultGeneration: 0,    // counts openResult calls; only the latest fills the panel
+  charts: new Map(),      // figure name -> interactive chart spec of the open result (charts.js)
+  chart: null,            // the uPlot instance shown, if any
+};
+
+// For people debugging the page and for the browser tests: the chart shown and its figure name.
+window.aeroresp = {
+  get chart() { return state.chart; },
+  get chartName() { return state.chart ? $('chart').dataset.plot : null; },
 };
 
 const $ = (id) => document.getElementById(id);
@@ -328,6 +337,8 @@ async function openResult(id) {
   $('table-list').replaceChildren();
   $('ratios').replaceChildren();
   $('plot-view').hidden = true;
+  state.charts = new Map();
+  showChart(null);
 
   const job = state.jobs.get(id);
   if (job && job.status === 'failed') {
@@ -341,6 +352,7 @@ async function openResult(id) {
     const [result, listing] = await Promise.all([apiJson(`/v1/jobs/${id}/result`), apiJson(`/v1/jobs/${id}/plots`)]);
     if (generation !== state.resultGeneration) return;
     $('result-summary').textContent = summarize(result);
+    state.charts = chartSpecs(result);
     renderPlotList(listing.plots);
     renderTableList(id, listing.tables);
     renderRatios(result);
@@ -373,9 +385,29 @@ function renderPlotList(plots) {
   $('plot-list').replaceChildren(...items);
 }
 
+// The interactive chart of `plot` above its SVG, when the page can redraw that figure; none else.
+function showChart(plot) {
+  if (state.chart) state.chart.destroy();
+  state.chart = null;
+  const spec = plot && state.charts.get(plot.name);
+  $('chart-view').hidden = !spec;
+  if (!spec) {
+    $('chart').replaceChildren();
+    delete $('chart').dataset.plot;
+    return;
+  }
+  try {
+    state.chart = drawChart($('chart'), spec, plot.title);
+    $('chart').dataset.plot = plot.name;
+  } catch (e) {
+    $('chart').replaceChildren(el('p', { class: 'bad', text: `chart unavailable: ${e.message}` }));
+  }
+}
+
 async function showPlot(plot) {
   const img = $('plot-image');
   const request = ++state.plotRequest;  // a slower earlier request must not win
+  showChart(plot);
   try {
     const url = await blobUrl(plot.href);
     if (request !== state.plotRequest) return;
@@ -499,4 +531,7 @@ window.addEventListener('DOMContentLoaded', () => {
   refreshJobs();
   setInterval(refreshHealth, 10000);
   setInterval(refreshJobs, 15000);
+  window.addEventListener('resize', () => {
+    if (state.chart) state.chart.setSize({ width: Math.max(320, Math.min($('chart').clientWidth, 800)), height: 380 });
+  });
 });

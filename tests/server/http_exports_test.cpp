@@ -78,6 +78,7 @@ TEST_F(HttpExportsTest, DashboardPageAssetsAndExamplesAreServed) {
   ASSERT_TRUE(licence);
   EXPECT_EQ(licence->get_header_value("Content-Type"), "text/plain; charset=utf-8");
   EXPECT_NE(licence->body.find("MIT License"), std::string::npos);
+  EXPECT_NE(page->body.find("/dashboard/vendor/uplot/uPlot.iife.min.js"), std::string::npos);
   expect_problem(client_->Get("/dashboard/package.json"), 404, "not-found");
   expect_problem(client_->Get("/dashboard/vendor/uplot/..%2F..%2Fapp.js"), 404);
   expect_problem(client_->Get("/dashboard/vendor/../app.js"), 404);

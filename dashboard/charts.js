@@ -1,0 +1,168 @@
+// Interactive charts of a result (issue 19 item 5), drawn with the vendored uPlot
+// (/dashboard/vendor/uplot/, MIT) from the result JSON the page already has. Each chart carries the
+// name of the server figure it redraws (the same naming as api/jobs/*/..._plots.cpp), so picking
+// a figure in the list shows both: this chart to explore (hover read-out in the legend, drag to
+// zoom on x, double-click to reset, click a legend entry to hide its line) and the server's SVG
+// below it, the figure to save.
+'use strict';
+
+const REPRESENTATION_COLORS = { PWLG: '#0072b2', PP: '#009e73', II: '#d55e00' };
+const PALETTE = ['#0072b2', '#d55e00', '#009e73', '#cc79a7', '#e69f00', '#56b4e9', '#000000'];
+
+// The PWLG, PP, II order the server's figures use, then any other code.
+function representationOrder(perRepresentation) {
+  const codes = Object.keys(perRepresentation || {});
+  return [...['PWLG', 'PP', 'II'].filter((c) => codes.includes(c)), ...codes.filter((c) => !['PWLG', 'PP', 'II'].includes(c))];
+}
+
+function representationStyle(code, index) {
+  return { color: REPRESENTATION_COLORS[code] || PALETTE[(index + 3) % PALETTE.length], dash: code === 'PP' ? [8, 5] : undefined };
+}
+
+// The %g tag the server puts in band figure names: 70 -> "70s".
+const flightTimeTag = (t) => `${Number(Number(t).toPrecision(6))}s`;
+
+function coordinateUnit(units, c) {
+  if (!units) return '';
+  if (c === 'y0') return units.y0 || '';
+  if (['phi', 'beta_c', 'beta_e'].includes(c)) return units.angles || '';
+  if (/^eta\d+$/.test(c)) return units.eta || '';
+  if (/^xi\d+$/.test(c)) return units.xi || '';
+  return '';
+}
+
+const axisLabel = (name, unit) => (unit ? `${name} [${unit}]` : name);
+
+// name -> {x: axis label, y: axis label, series: [{label, x[], y[], color, dash, points, line}]}
+// for the figures this page can redraw; other figures show their SVG alone.
+function chartSpecs(result) {
+  const specs = new Map();
+  const units = result.units || {};
+  const add = (name, spec) => { if (spec.series.length) specs.set(name, spec); };
+
+  if (result.kind === 'growth_functions' && result.series) {
+    const forces = [['normal_force', 'N', 'normal force N'], ['moment', 'M', 'moment M']];
+    const modes = (result.steady_state && Array.isArray(result.steady_state.Q)) ? result.steady_state.Q.length : 0;
+    for (let m = 1; m <= modes; m++) forces.push([`modal_force_${m}`, 'Q', `generalized force Q${m}`, m - 1]);
+    for (const [name, key, words, mode] of forces) {
+      const series = [];
+      representationOrder(result.series).forEach((code, i) => {
+        const values = result.series[code][key];  // an impulse's II is a delta: no history
+        const y = mode === undefined ? values : values && values[mode];
+        if (Array.isArray(y)) series.push({ label: code, x: result.time_s, y, ...representationStyle(code, i) });
+      });
+      add(name, { x: axisLabel('time after the nose meets the gust', 's'), y: axisLabel(words, units[key]), series });
+    }
+  }
+
+  if (result.kind === 'impulse_response' && result.responses) {
+    const codes = representationOrder(result.responses);
+    for (const c of codes.length ? Object.keys(result.responses[codes[0]]) : []) {
+      const series = codes.filter((code) => Array.isArray(result.responses[code][c]))
+        .map((code, i) => ({ label: code, x: result.time_s, y: result.responses[code][c], ...representationStyle(code, i) }));
+      add(`response_${c}`, { x: axisLabel('time after the nose meets the gust', units.time_s || 's'), y: axisLabel(c, coordinateUnit(units, c)), series });
+    }
+  }
+
+  if (result.kind === 'wind_response') {
+    for (const band of result.bands || []) {
+      const codes = representationOrder(band.responses);
+      const coordinates = [...new Set(codes.flatMap((code) => Object.keys(band.responses[code])))];
+      for (const c of coordinates) {
+        const series = codes.filter((code) => Array.isArray(band.responses[code][c]))
+          .map((code, i) => ({ label: code, x: band.altitude_m, y: band.responses[code][c], ...representationStyle(code, i) }));
+        add(`wind_${flightTimeTag(band.flight_time_s)}_${c}`, { x: axisLabel('altitude', 'm'), y: axisLabel(c, coordinateUnit(units, c)), series });
+      }
+    }
+  }
+
+  if (result.kind === 'flutter' && Array.isArray(result.branches) && result.branches.length) {
+    const machs = new Set(result.branches.map((b) => b.mach));
+    for (const [name, field, words, unit] of [['v_g', 'damping', 'structural damping required g', units.damping],
+      ['v_f', 'frequency', 'frequency', units.frequency || 'Hz']]) {
+      const series = result.branches.map((b, i) => ({
+        label: `mode ${b.mode ?? i + 1}${b.dominant_coordinate ? ` (${b.dominant_coordinate})` : ''}${machs.size > 1 ? `, M ${b.mach}` : ''}`,
+        x: b.points.map((p) => p.speed), y: b.points.map((p) => p[field]), color: PALETTE[i % PALETTE.length],
+      }));
+      if ((result.flutter || []).length) {
+        series.push({ label: 'g = 0 crossings', x: result.flutter.map((f) => f.speed),
+          y: result.flutter.map((f) => (field === 'damping' ? 0 : f.frequency)), color: '#000000', line: false, points: true });
+      }
+      add(name, { x: axisLabel('speed', units.speed || 'm/s'), y: axisLabel(words, unit), series });
+    }
+  }
+
+  if (result.kind === 'wind_ensemble') {
+    // Empirical distributions of the per-profile ratios: sorted ratio against m/(n+1).
+    const kinds = [['average_ratio', 'average'], ['observed_max_ratio', 'observed max'], ['expected_max_ratio', 'expected max']];
+    for (const band of result.bands || []) {
+      for (const [c, perRep] of Object.entries(band.coordinates || {})) {
+        const series = [];
+        representationOrder(perRep).forEach((code, i) => {
+          if (!perRep[code].ratios) return;
+          kinds.forEach(([field, words], k) => {
+            const v = (perRep[code][field] || []).filter((r) => typeof r === 'number' && Number.isFinite(r)).sort((a, b) => a - b);
+            if (!v.length) return;
+            series.push({ label: `${code} ${words} (n = ${v.length})`, x: v, y: v.map((_, m) => (m + 1) / (v.length + 1)),
+              color: representationStyle(code, i).color, dash: k === 0 ? [8, 5] : k === 2 ? [2, 3] : undefined, points: true });
+          });
+        });
+        add(`ratios_${flightTimeTag(band.flight_time_s)}_${c}`, {
+          x: axisLabel(`ratio to ${result.reference || 'reference'}`, ''), y: 'cumulative probability m/(n+1)', yRange: [0, 1], series });
+      }
+    }
+  }
+  return specs;
+}
+
+// uPlot wants one ascending x array shared by every series: series on the same x array are
+// taken as they are, others are sorted and joined (a series has no value, and its line spans,
+// where only another has a point).
+function alignedData(series) {
+  if (series.every((s) => s.x === series[0].x)) return [series[0].x, ...series.map((s) => s.y)];
+  const tables = series.map((s) => {
+    const pairs = s.x.map((x, i) => [x, s.y[i]]).filter(([x]) => typeof x === 'number' && Number.isFinite(x)).sort((a, b) => a[0] - b[0]);
+    const xs = [], ys = [];
+    for (const [x, y] of pairs) {
+      if (xs.length && xs[xs.length - 1] === x) continue;  // join needs distinct x within a table
+      xs.push(x);
+      ys.push(y);
+    }
+    return [xs, ys];
+  });
+  return uPlot.join(tables);
+}
+
+const legendValue = (u, v) => (v === null || v === undefined ? '–' : fmtNumber(v, 5));
+// Tick labels as short as the step allows: 0.5, 1500, 1e-4, -2.5e-5.
+const tickValue = (t) => {
+  const a = Math.abs(t);
+  return a !== 0 && (a < 1e-3 || a >= 1e6) ? Number(t.toPrecision(4)).toExponential() : String(Number(t.toPrecision(6)));
+};
+
+// Draws `spec` into `box` (replacing what was there); the uPlot instance.
+function drawChart(box, spec, title) {
+  box.replaceChildren();
+  const width = Math.max(320, Math.min(box.clientWidth || 800, 800));
+  const options = {
+    title,
+    width,
+    height: 380,
+    scales: { x: { time: false }, y: spec.yRange ? { range: spec.yRange } : {} },
+    cursor: { drag: { x: true, y: false, setScale: true } },  // drag zooms x; uPlot's double-click resets
+    legend: { live: true },
+    axes: [{ label: spec.x, size: 48, values: (u, ticks) => ticks.map(tickValue) },
+      { label: spec.y, size: 72, values: (u, ticks) => ticks.map(tickValue) }],
+    series: [
+      { label: spec.x.replace(/ \[.*\]$/, ''), value: legendValue },
+      ...spec.series.map((s) => {
+        const o = { label: s.label, stroke: s.color, width: 1.5, spanGaps: true, value: legendValue };
+        if (s.dash) o.dash = s.dash;
+        if (s.points) o.points = { show: true, size: 5, fill: s.color };
+        if (s.line === false) o.paths = () => null;  // markers only
+        return o;
+      }),
+    ],
+  };
+  return new uPlot(options, alignedData(spec.series), box);
+}
