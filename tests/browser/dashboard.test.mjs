@@ -218,3 +218,151 @@ test('with a token: the page loads, asks for the token and then works', { skip: 
   const svgs = await checkAllSvgs(page, id);
   assert.deepEqual(svgs.problems, []);
 });
+
+// ---- interactive charts (issue 19 item 5: uPlot, vendored, drawn from the result JSON) -------
+
+// Picks the figure `plot` in the list and waits until its interactive chart is drawn.
+async function openChart(page, plot) {
+  await page.getByTestId(`plot-${plot}`).click();
+  await page.waitForFunction((p) => window.aeroresp?.chartName === p && window.aeroresp.chart.status === 1, plot);
+  return page.locator('#chart .u-over');
+}
+
+// The chart's state as the page has it: x scale, shown flags, legend texts and entry classes.
+const chartState = (page) => page.evaluate(() => {
+  const u = window.aeroresp.chart;
+  const entries = [...u.root.querySelectorAll('.u-legend .u-series')];
+  return {
+    min: u.scales.x.min,
+    max: u.scales.x.max,
+    dataMin: u.data[0][0],
+    dataMax: u.data[0][u.data[0].length - 1],
+    show: u.series.map((s) => s.show),
+    labels: u.series.map((s) => s.label),
+    values: entries.map((e) => e.querySelector('.u-value')?.textContent ?? ''),
+    off: entries.map((e) => e.classList.contains('u-off')),
+    idx: u.cursor.idx,
+  };
+});
+
+// Pixels of the chart's canvas that are drawn on (neither transparent nor white).
+const inkedPixels = (page) => page.evaluate(() => {
+  const canvas = window.aeroresp.chart.ctx.canvas;
+  const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+  let n = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    if (data[i + 3] > 0 && (data[i] < 240 || data[i + 1] < 240 || data[i + 2] < 240)) n++;
+  }
+  return n;
+});
+
+// Renders, hover read-out, drag-zoom on x, double-click reset, legend toggle of series 1.
+async function exerciseChart(page, plot, seriesLabels) {
+  const over = await openChart(page, plot);
+  // The server's SVG of the same figure stays below, with its download link.
+  await page.waitForFunction((p) => document.querySelector('[data-testid=plot-image]')?.dataset.plot === p
+    && document.querySelector('[data-testid=plot-image]').complete, plot);
+  assert.equal(await page.locator('#plot-caption a[download]').getAttribute('download'), `${plot}.svg`);
+  const before = await chartState(page);
+  assert.deepEqual(before.labels.slice(1, 1 + seriesLabels.length), seriesLabels, `${plot}: series`);
+  assert.ok(await inkedPixels(page) > 2000, `${plot}: the canvas has lines drawn`);
+  assert.equal(before.min, before.dataMin);
+  assert.equal(before.max, before.dataMax);
+
+  // Hover: the legend reads out the values under the cursor, and they follow it.
+  const box = await over.boundingBox();
+  const at = (f) => [box.x + f * box.width, box.y + box.height / 2];
+  await page.mouse.move(...at(0.3), { steps: 4 });
+  const hover1 = await chartState(page);
+  await page.mouse.move(...at(0.7), { steps: 4 });
+  const hover2 = await chartState(page);
+  assert.notEqual(hover1.idx, null, `${plot}: the cursor has a data point`);
+  assert.match(hover1.values[0], /^-?[0-9.e+-]+$/, `${plot}: x read-out ${hover1.values[0]}`);
+  assert.notEqual(hover1.values[0], hover2.values[0], `${plot}: the x read-out moves with the cursor`);
+  assert.notDeepEqual(hover1.values.slice(1), hover2.values.slice(1), `${plot}: the series read-outs move`);
+  await shot(page, `chart-${plot}-hover`);
+
+  // Drag from 30 % to 60 % of the width: the x scale becomes about that part of the range.
+  await page.mouse.move(...at(0.3));
+  await page.mouse.down();
+  await page.mouse.move(...at(0.45), { steps: 3 });
+  await page.mouse.move(...at(0.6), { steps: 3 });
+  await page.mouse.up();
+  await page.waitForFunction((m) => window.aeroresp.chart.scales.x.min !== m, before.min);
+  const zoomed = await chartState(page);
+  const span = before.max - before.min;
+  assert.ok(Math.abs(zoomed.min - (before.min + 0.3 * span)) < 0.02 * span, `${plot}: zoom min ${zoomed.min}`);
+  assert.ok(Math.abs(zoomed.max - (before.min + 0.6 * span)) < 0.02 * span, `${plot}: zoom max ${zoomed.max}`);
+  await shot(page, `chart-${plot}-zoomed`);
+
+  // Double-click: back to the whole range.
+  await page.mouse.dblclick(...at(0.5));
+  await page.waitForFunction((m) => window.aeroresp.chart.scales.x.min === m, before.min);
+  const reset = await chartState(page);
+  assert.equal(reset.max, before.max, `${plot}: reset max`);
+
+  // Clicking a legend entry hides its series (uPlot's u-off class), clicking again shows it.
+  const entry = page.locator('#chart .u-legend .u-series').nth(1);
+  await entry.click();
+  const hidden = await chartState(page);
+  assert.equal(hidden.show[1], false, `${plot}: series 1 hidden`);
+  assert.equal(hidden.off[1], true, `${plot}: its legend entry is off`);
+  assert.deepEqual(hidden.show.slice(2), before.show.slice(2), `${plot}: the others stay`);
+  await shot(page, `chart-${plot}-toggled`);
+  await entry.click();
+  const shown = await chartState(page);
+  assert.equal(shown.show[1], true);
+  assert.equal(shown.off[1], false);
+}
+
+test('interactive charts: an impulse-response history and the V-g diagram zoom, reset, read out and toggle', async (t) => {
+  const { page, errors } = await openPage(t, BASE);
+  const impulse = await submitExample(page, 'impulse_response');
+  await page.getByTestId(`open-${impulse}`).click();
+  await exerciseChart(page, 'response_eta1', ['PWLG', 'PP', 'II']);
+
+  const flutter = await submitExample(page, 'flutter');
+  await page.getByTestId(`open-${flutter}`).click();
+  await exerciseChart(page, 'v_g', ['mode 1 (h)', 'mode 2 (alpha)', 'g = 0 crossings']);
+  // The V-f diagram is drawn from the same branches.
+  await openChart(page, 'v_f');
+  assert.ok(await inkedPixels(page) > 2000, 'v_f drawn');
+  // uPlot came from this server: no request left it.
+  const foreign = await page.evaluate((base) => performance.getEntriesByType('resource').map((e) => e.name)
+    .filter((n) => !n.startsWith(base) && !n.startsWith('blob:')), BASE);
+  assert.deepEqual(foreign, []);
+  assert.deepEqual(errors, []);
+});
+
+test('interactive charts: a wind-response history, growth functions and ensemble ratio distributions', async (t) => {
+  const { page, errors } = await openPage(t, BASE);
+  const wind = await submitExample(page, 'wind_response');
+  await page.getByTestId(`open-${wind}`).click();
+  await exerciseChart(page, 'wind_70s_eta1', ['PWLG', 'PP', 'II']);
+
+  const growth = await submitExample(page, 'growth_functions');
+  await page.getByTestId(`open-${growth}`).click();
+  await openChart(page, 'normal_force');
+  assert.deepEqual((await chartState(page)).labels.slice(1), ['PWLG', 'PP', 'II']);
+  assert.ok(await inkedPixels(page) > 2000, 'growth function drawn');
+
+  const ensemble = await submitExample(page, 'wind_ensemble');
+  await page.getByTestId(`open-${ensemble}`).click();
+  await openChart(page, 'ratios_70s_eta1');
+  const ratios = await chartState(page);
+  assert.ok(ratios.labels.includes('PP average (n = 40)'), ratios.labels.join(', '));
+  assert.ok(await inkedPixels(page) > 2000, 'ratio distributions drawn');
+  // The empirical distribution function rises from 1/(n+1) to n/(n+1) over the sorted ratios.
+  const ecdf = await page.evaluate(() => {
+    const u = window.aeroresp.chart;
+    const i = u.series.findIndex((s) => s.label === 'PP average (n = 40)');
+    const ys = u.data[i].filter((v) => v !== undefined && v !== null);
+    return { first: ys[0], last: ys[ys.length - 1], rising: ys.every((v, k) => k === 0 || v > ys[k - 1]) };
+  });
+  assert.ok(Math.abs(ecdf.first - 1 / 41) < 1e-12 && Math.abs(ecdf.last - 40 / 41) < 1e-12 && ecdf.rising, JSON.stringify(ecdf));
+  await shot(page, 'chart-ratios_70s_eta1');
+  // A figure the page does not redraw (the excursion probability plot) shows its SVG alone.
+  await page.getByTestId('plot-exceedance_70s_eta1').click();
+  await page.waitForFunction(() => document.querySelector('[data-testid=chart-view]').hidden && window.aeroresp.chart === null);
+  assert.deepEqual(errors, []);
+});
