@@ -6,7 +6,10 @@ NASA CR-326 (Blackburn & St. John, 1965) as eight frozen-coefficient flight-time
 bands (30, 40, ..., 100 s, each valid +/- 5 s).
 
 Everything is computed here from the figures listed in the tables below; the
-model and every source are described in docs/catalog/saturn-c5-like.md.
+model and every source are described in docs/catalog/saturn-c5-like.md.  Each
+bending mode also carries its bending-moment distribution M_i = EI Y_i'' (force
+method from the inertia loads, per metre of gimbal deflection), and the vehicle
+names the stations where loads are read (section 8b; docs section 13).
 CR-326's timing (M = 1.345 at 70 s), its Table II altitudes, Table I step
 schedule and its control structure win over the AS-506 public data sheet
 (shared/data/saturn-v-public-data.md), which supplies mass, thrust, pitch
@@ -21,6 +24,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -620,6 +624,200 @@ def output_stations():
 
 
 # ----------------------------------------------------------------------------
+# 8b. Bending moments of the modes (mode-displacement method) and load stations
+#     M(x, t) = sum_i M_i(x) eta_i(t),  M_i = EI Y_i''  (Y_i(gimbal) = 1, eta_i the
+#     modal deflection at the gimbal).  What is written is M_i by the force method:
+#     the inertia loads w_i^2 m Y_i of the free vibration integrated twice from the
+#     free nose (shear, then moment; point masses as jumps in shear), which equals
+#     EI Y_i'' for the exact mode and is one to two orders more accurate than the FE
+#     curvature EI Y_h'' (piecewise linear, jumping at nodes, blind to the EI jumps
+#     inside elements; kept as the independent check); docs §13.
+# ----------------------------------------------------------------------------
+# (name, x from the tip (m), description, source tag).  Layout stations (x = (4240 - STA)
+# 0.0254 m, tip at STA 4240 [EST]) are the data sheet's [CP] values used in §5 above.
+LOAD_STATIONS = [
+    ("flow_sensor", FLOW_SENSOR_STATION,
+     "Q-ball flow-angle sensor on the escape-tower nose (the bands' control.flow_sensor_station_m)",
+     "EST"),
+    ("instrument_unit", sta(3240.56),
+     "instrument unit, mid-height of the IU ring (STA 3222.56-3258.56) between the S-IVB "
+     "forward skirt and the SLA: the flown vehicle's guidance platform", "CP"),
+    ("sii_sivb_interstage", sta(2746.5),
+     "S-IVB aft skirt / S-II-S-IVB interstage joint (STA 2746.5, S-IVB separation plane), top of "
+     "the 6.6-to-10.1-m flare", "CP"),
+    ("sic_sii_interstage", sta(1760.0),
+     "S-II aft skirt / S-IC-S-II interstage joint (STA 1760, second separation plane), near the "
+     "peak of the first mode's moment", "CP"),
+    ("sic_lox_tank_aft", X_SIC_LOX_CYL_BOT,
+     "S-IC LOX tank aft end / intertank forward joint (STA 912), just aft of the peak of the "
+     "second mode's moment", "CP"),
+    ("sic_intertank", 0.5 * (X_SIC_LOX_CYL_BOT + X_SIC_RP1_CYL_TOP),
+     "S-IC intertank, mid-height (STA 757; intertank STA 602-912) between the LOX and RP-1 tanks",
+     "CP"),
+    ("sic_thrust_structure", X_SIC_RP1_CYL_BOT,
+     "S-IC thrust structure / RP-1 tank aft skirt joint (STA 365), top of the thrust structure",
+     "CP"),
+]
+
+
+def load_stations_json():
+    return [{"name": n, "station_m": round(x, 4), "description": d, "source": s}
+            for (n, x, d, s) in LOAD_STATIONS]
+
+
+def moment_stations(out_x):
+    """Stations of the bending-moment tables: the shape's output stations plus the named
+    load stations (so that the value there is tabulated, not interpolated)."""
+    xs = set(round(x, 4) for x in out_x) | set(round(x, 4) for (_, x, _, _) in LOAD_STATIONS)
+    return sorted(xs)
+
+
+def _elements(nodes, xs, side):
+    """Element of each x; side 'left' takes the element ending at a node, 'right' the one
+    starting there."""
+    e = np.searchsorted(nodes, xs, side=side) - 1
+    return np.clip(e, 0, len(nodes) - 2)
+
+
+def _hermite_many(beam, vec, xs, elems, deriv):
+    xa = beam.nodes[elems]
+    le = beam.nodes[elems + 1] - xa
+    s = (xs - xa) / le
+    if deriv == 0:
+        n = [1 - 3 * s ** 2 + 2 * s ** 3, le * (s - 2 * s ** 2 + s ** 3),
+             3 * s ** 2 - 2 * s ** 3, le * (-s ** 2 + s ** 3)]
+    else:
+        n = [(-6 + 12 * s) / le ** 2, (-4 + 6 * s) / le, (6 - 12 * s) / le ** 2, (-2 + 6 * s) / le]
+    d = [vec[2 * elems + k] for k in range(4)]
+    return sum(nk * dk for nk, dk in zip(n, d))
+
+
+def beam_deflections(beam, vec, xs):
+    xs = np.asarray(xs, float)
+    return _hermite_many(beam, vec, xs, _elements(beam.nodes, xs, "right"), 0)
+
+
+def ei_values(pieces, xs, side):
+    """EI of the contiguous pieces of ei_pieces() at xs (side: which limit at a piece end)."""
+    assert all(abs(p[1] - q[0]) < 1e-9 for p, q in zip(pieces[:-1], pieces[1:]))
+    starts = np.array([p[0] for p in pieces])
+    vals = np.array([p[2] for p in pieces])
+    i = np.clip(np.searchsorted(starts, xs, side=side) - 1, 0, len(pieces) - 1)
+    return vals[i]
+
+
+def curvature_moment(beam, vec, xs, pieces):
+    """EI Y_h'' of the FE mode: the FE curvature is linear in each element and jumps at
+    nodes, EI jumps at its piece ends (not all of them nodes); the two one-sided limits
+    are averaged (one-sided at the ends of the beam)."""
+    xs = np.asarray(xs, float)
+    left = ei_values(pieces, xs, "left") * _hermite_many(beam, vec, xs, _elements(beam.nodes, xs, "left"), 2)
+    right = ei_values(pieces, xs, "right") * _hermite_many(beam, vec, xs, _elements(beam.nodes, xs, "right"), 2)
+    out = 0.5 * (left + right)
+    out[xs <= beam.nodes[0]] = right[xs <= beam.nodes[0]]
+    out[xs >= beam.nodes[-1]] = left[xs >= beam.nodes[-1]]
+    return out
+
+
+def line_density(segs, xs):
+    xs = np.asarray(xs, float)
+    out = np.zeros_like(xs)
+    for (a, b, d0, d1) in segs:
+        inside = (xs >= a) & (xs < b)
+        out += np.where(inside, d0 + (d1 - d0) * (xs - a) / (b - a), 0.0)
+    return out
+
+
+def force_method_moment(beam, vec, omega2, segs, pts, xs):
+    """Bending moment of the free vibration of the FE mode by the force method.
+
+    M'' = w^2 m Y (the inertia load of the vibrating beam), M(0) = M'(0) = 0 at the free
+    nose, a point mass m_p adding w^2 m_p Y(x_p) to the shear M' as it is passed.  The
+    integration runs over intervals between every FE node, mass-segment end, point mass
+    and requested station; in each the load is a polynomial of degree 4 (linear density
+    times Hermite cubic), so 5-point Gauss gives shear and moment exactly.  Returns
+    (M at xs, shear aft of the tail, moment at the tail): the last two vanish when the
+    mode is orthogonal to rigid translation and rotation.
+    """
+    xs = np.asarray(xs, float)
+    length = beam.nodes[-1]
+    bps = set(beam.nodes.tolist()) | set(xs.tolist())
+    for (a, b, _, _) in segs:
+        bps |= {a, b}
+    for (_, x) in pts:
+        bps.add(x)
+    bps = np.array(sorted(x for x in bps if 0.0 <= x <= length))
+    a, b = bps[:-1], bps[1:]
+    h = b - a
+    gx = 0.5 * (a + b)[:, None] + 0.5 * h[:, None] * GAUSS_X[None, :]
+    gw = 0.5 * h[:, None] * GAUSS_W[None, :]
+    q = omega2 * line_density(segs, gx.ravel()) * beam_deflections(beam, vec, gx.ravel())
+    q = q.reshape(gx.shape)
+    iq = np.sum(gw * q, axis=1)                        # int_a^b q
+    iq1 = np.sum(gw * (b[:, None] - gx) * q, axis=1)   # int_a^b (b - xi) q
+    jumps = np.zeros(len(bps))
+    for (mp, x) in pts:
+        k = int(np.searchsorted(bps, x))
+        jumps[k] += omega2 * mp * float(beam_deflections(beam, vec, [x])[0])
+    # shear just aft of breakpoint k, and the moment at every breakpoint
+    v_plus = np.cumsum(jumps) + np.concatenate([[0.0], np.cumsum(iq)])
+    m_bp = np.concatenate([[0.0], np.cumsum(v_plus[:-1] * h + iq1)])
+    idx = np.searchsorted(bps, xs)
+    return m_bp[idx], float(v_plus[-1]), float(m_bp[-1])
+
+
+def moment_energy(beam, vec, omega2, segs, pts, pieces):
+    """(int M_f^2/EI dx, int EI (Y_h'')^2 dx) by 7-point Gauss on intervals between FE
+    nodes, EI piece ends, mass-segment ends and point masses (both exact there)."""
+    bx = set(beam.nodes.tolist()) | {p[0] for p in pieces} | {p[1] for p in pieces}
+    for (a, b, _, _) in segs:
+        bx |= {a, b}
+    for (_, x) in pts:
+        bx.add(x)
+    bx = np.array(sorted(x for x in bx if 0.0 <= x <= beam.nodes[-1]))
+    a, b = bx[:-1], bx[1:]
+    g7, w7 = np.polynomial.legendre.leggauss(7)
+    gx = (0.5 * (a + b)[:, None] + 0.5 * (b - a)[:, None] * g7[None, :]).ravel()
+    gw = (0.5 * (b - a)[:, None] * w7[None, :]).ravel()
+    ei = ei_values(pieces, gx, "right")
+    mf, _, _ = force_method_moment(beam, vec, omega2, segs, pts, gx)
+    curv = _hermite_many(beam, vec, gx, _elements(beam.nodes, gx, "right"), 2)
+    return float(np.sum(gw * mf ** 2 / ei)), float(np.sum(gw * ei * curv ** 2))
+
+
+def moment_table(m_values):
+    """6 significant digits; values below 1e-9 of the peak (the rounding residue at the
+    free ends) are written as 0 so the bytes do not depend on the last bits of LAPACK."""
+    peak = float(np.max(np.abs(m_values)))
+    return [0.0 if abs(v) < 1e-9 * peak else sig(float(v)) for v in m_values]
+
+
+def refined_nodes(nodes, split):
+    """The mesh with every element split in `split` equal parts (for convergence checks)."""
+    out = [nodes[0]]
+    for a, b in zip(nodes[:-1], nodes[1:]):
+        out.extend(a + (b - a) * k / split for k in range(1, split + 1))
+    out[-1] = nodes[-1]
+    return np.array(out)
+
+
+def modes_on_mesh(nodes, segs, pts, count, mx):
+    """The `count` lowest elastic modes of one band's mass model on another mesh, normalized to
+    1 at the gimbal, with their force-method and FE-curvature moments at the stations mx."""
+    beam = Beam(nodes)
+    beam.assemble(segs, pts, ei_pieces())
+    w2, vecs = beam.elastic_modes()
+    gim_dof = 2 * int(np.argmin(np.abs(beam.nodes - GIMBAL_STATION)))
+    out = []
+    for j in range(count):
+        v = vecs[:, j] / vecs[gim_dof, j]
+        mf, _, _ = force_method_moment(beam, v, float(w2[j]), segs, pts, mx)
+        out.append({"omega2": float(w2[j]), "vec": v, "mx": mx, "m_force": mf,
+                    "m_curv": curvature_moment(beam, v, mx, ei_pieces())})
+    return out
+
+
+# ----------------------------------------------------------------------------
 # 9. Control law (lead's decision 6)
 # ----------------------------------------------------------------------------
 A0_GAIN = 0.9        # rad/rad [NS ?]
@@ -735,14 +933,19 @@ def build_band(t, traj, beam, out_x):
     gim_dof = 2 * int(np.argmin(np.abs(beam.nodes - GIMBAL_STATION)))
     assert abs(beam.nodes[gim_dof // 2] - GIMBAL_STATION) < 1e-9
     modes = []
+    mx = moment_stations(out_x)
+    pieces = ei_pieces()
     for j in (0, 1):           # the two lowest elastic modes (rigid modes deflated)
         v = vecs[:, j] / vecs[gim_dof, j]
         gm = float(v @ beam.m @ v)
         ys = [beam.deflection(v, x) for x in out_x]
+        m_force, v_end, m_end = force_method_moment(beam, v, float(w2[j]), segs, pts, mx)
         modes.append({
             "omega2": float(w2[j]), "vec": v, "gm": gm, "ys": ys,
             "orth_t": float(tvec @ beam.m @ v) / math.sqrt(m_dist * gm),
             "orth_r": float(rvec @ beam.m @ v) / math.sqrt(i_dist * gm),
+            "mx": mx, "m_force": m_force, "m_curv": curvature_moment(beam, v, mx, pieces),
+            "v_end": v_end, "m_end": m_end,
         })
     rigid_res = beam.rigid_residual()
     mass_matrix = beam.m.copy()
@@ -760,7 +963,8 @@ def build_band(t, traj, beam, out_x):
              "damping_ratio": BENDING_DAMPING,
              "generalized_mass_kg": sig(md["gm"]),
              "shape": {"stations_m": [round(x, 4) for x in out_x],
-                       "deflections": [round(y, 6) + 0.0 for y in md["ys"]]}}
+                       "deflections": [round(y, 6) + 0.0 for y in md["ys"]]},
+             "bending_moment": {"stations_m": md["mx"], "moment_nm": moment_table(md["m_force"])}}
             for md in modes],
         "slosh_modes": [
             {"mass_kg": sig(tk["mass_kg"]), "station_m": sig(tk["station_m"]),
@@ -858,6 +1062,7 @@ def build(quiet=False):
         "description": DESCRIPTION,
         "sources": SOURCES,
         "body": {"stations_m": BODY_STATIONS, "radii_m": BODY_RADII},
+        "stations": load_stations_json(),
         "bands": bands,
     }
     return doc, traj, beam, out_x, diags
@@ -1012,6 +1217,97 @@ def self_check(doc, traj, beam, out_x, diags, quiet=False):
               * (1 + s / W_FILT + s * s / W_FILT ** 2))
     poly = sum(c * s ** k for k, c in enumerate(ab))
     chk(ab[0] == 1.0 and abs(poly / direct - 1) < 1e-5, "abar expansion (abar0 = 1) matches the factored form")
+    # ---- bending moments (mode-displacement method) and load stations (docs §13) ----
+    sts = doc["stations"]
+    names = [s_["name"] for s_ in sts]
+    chk(4 <= len(sts) <= 8 and len(set(names)) == len(names)
+        and all(re.fullmatch(r"[a-z][a-z0-9]*(_[a-z0-9]+)*", n_) for n_ in names)
+        and all(0.0 <= s_["station_m"] <= BODY_LENGTH and s_["source"] and s_["description"] for s_ in sts)
+        and all(np.diff([s_["station_m"] for s_ in sts]) > 0),
+        "%d load stations, unique snake_case names, on the body, nose to tail: %s"
+        % (len(sts), ", ".join("%s %.2f m" % (s_["name"], s_["station_m"]) for s_ in sts)))
+    ok_tab = True
+    for b in bands:
+        for mode in b["bending_modes"]:
+            t_ = mode["bending_moment"]
+            xs_m = t_["stations_m"]
+            ok_tab &= (len(xs_m) == len(t_["moment_nm"]) and xs_m[0] == 0.0 and xs_m[-1] == BODY_LENGTH
+                       and all(np.diff(xs_m) > 0) and all(s_["station_m"] in xs_m for s_ in sts))
+    chk(ok_tab, "bending-moment tables: increasing stations 0-%.4f m (%d), every load station in them"
+        % (BODY_LENGTH, len(bands[0]["bending_modes"][0]["bending_moment"]["stations_m"])))
+    pieces = ei_pieces()
+    worst_a = worst_rms = worst_end = worst_shear = worst_e = worst_k = worst_json = 0.0
+    worst_curv_end = 0.0
+    where_a = None
+    for b, d in zip(bands, diags):
+        for k, (mode, md) in enumerate(zip(b["bending_modes"], d["modes"])):
+            mf, mc = md["m_force"], md["m_curv"]
+            peak = float(np.max(np.abs(mf)))
+            diff = np.abs(mc - mf) / peak
+            if diff.max() > worst_a:
+                worst_a = float(diff.max())
+                where_a = (b["flight_time_s"], k + 1, md["mx"][int(np.argmax(diff))])
+            worst_rms = max(worst_rms, float(np.sqrt(np.mean(diff ** 2))))
+            worst_end = max(worst_end, abs(mf[0]) / peak, abs(md["m_end"]) / peak)
+            worst_shear = max(worst_shear, abs(md["v_end"]) * BODY_LENGTH / peak)
+            worst_curv_end = max(worst_curv_end, abs(mc[0]) / peak, abs(mc[-1]) / peak)
+            ef, ek = moment_energy(beam, md["vec"], md["omega2"], d["segs"], d["pts"], pieces)
+            w2t = md["omega2"] * md["gm"]
+            worst_e = max(worst_e, abs(ef / w2t - 1))
+            worst_k = max(worst_k, abs(ek / w2t - 1))
+            # the same from the written numbers (6 digits): (2 pi f)^2 T against int M^2/EI
+            # of the written table (trapezoid on the 0.5-m stations)
+            xs_m = np.array(mode["bending_moment"]["stations_m"])
+            mm_ = np.array(mode["bending_moment"]["moment_nm"])
+            xm = 0.5 * (xs_m[1:] + xs_m[:-1])
+            integ = 0.5 * (mm_[1:] ** 2 + mm_[:-1] ** 2) / ei_values(pieces, xm, "right")
+            ej = float(np.sum(integ * np.diff(xs_m)))
+            w2t_j = (2 * math.pi * mode["frequency_hz"]) ** 2 * mode["generalized_mass_kg"]
+            worst_json = max(worst_json, abs(ej / w2t_j - 1))
+    chk(worst_a < 0.05,
+        "(a) force method (inertia loads w^2 m Y integrated twice from the nose, point masses as "
+        "shear jumps) vs EI Y_h'': max difference %.2f %% of the mode's peak moment (%g s mode %d at "
+        "%.2f m), RMS over the stations <= %.2f %%" % (100 * worst_a, where_a[0], where_a[1], where_a[2],
+                                                       100 * worst_rms))
+    chk(worst_end < 1e-9 and worst_shear < 1e-9,
+        "(b) free ends: |M(0)|, |M(L)| <= %.1e and |V(L)| L <= %.1e of the peak (force method; "
+        "EI Y_h'' leaves %.2f %% at an end)" % (worst_end, worst_shear, 100 * worst_curv_end))
+    # (the FE identity int EI Y_h''^2 = v'Kv = w^2 T holds to the eigensolver's accuracy: eigh
+    # resolves w^2 to eps |K|/|M| absolutely, about 1e-6 of the lowest w^2 here)
+    chk(worst_e < 1e-3 and worst_k < 1e-5,
+        "(c) strain = kinetic energy, int M^2/EI dx = w^2 T: force method to %.1e, FE curvature "
+        "(= v'Kv) to %.1e" % (worst_e, worst_k))
+    chk(worst_json < 0.01, "(c) the written tables (trapezoid on their stations) and frequencies: "
+        "int M^2/EI = (2 pi f)^2 T within %.2f %%" % (100 * worst_json))
+    # mesh refinement at 70 s: the same mass model with every element split in two
+    d70 = diags[4]
+    base = d70["modes"]
+    fine = modes_on_mesh(refined_nodes(beam.nodes, 2), d70["segs"], d70["pts"], 2, base[0]["mx"])
+    conv = []
+    for k in (0, 1):
+        mf2 = fine[k]["m_force"]
+        peak = float(np.max(np.abs(mf2)))
+        conv.append((float(np.max(np.abs(base[k]["m_force"] - mf2))) / peak,
+                     float(np.max(np.abs(base[k]["m_curv"] - mf2))) / peak,
+                     float(np.max(np.abs(fine[k]["m_curv"] - mf2))) / peak,
+                     abs(math.sqrt(base[k]["omega2"] / fine[k]["omega2"]) - 1)))
+    chk(all(c[0] < 1e-3 and c[0] < 0.1 * c[1] for c in conv),
+        "mesh split in two (70 s): the written force-method moment changes by %s of the peak; "
+        "EI Y_h'' differs from it by %s (mesh x1 / x2); frequencies change %s" % (
+            ", ".join("%.1e" % c[0] for c in conv),
+            ", ".join("%.2f / %.2f %%" % (100 * c[1], 100 * c[2]) for c in conv),
+            ", ".join("%.1e" % c[3] for c in conv)))
+    b70 = by_t[70.0]
+    info = []
+    for k, mode in enumerate(b70["bending_modes"]):
+        mm_ = np.abs(mode["bending_moment"]["moment_nm"])
+        info.append("mode %d %.4g N m/m at %.2f m" % (k + 1, mm_.max(),
+                                                     mode["bending_moment"]["stations_m"][int(np.argmax(mm_))]))
+    m3 = modes_on_mesh(beam.nodes, d70["segs"], d70["pts"], 3, base[0]["mx"])[2]
+    info.append("(mode 3, not in the catalog: %.3f Hz, %.4g N m/m at %.2f m)"
+                % (math.sqrt(m3["omega2"]) / (2 * math.pi), np.max(np.abs(m3["m_force"])),
+                   m3["mx"][int(np.argmax(np.abs(m3["m_force"])))]))
+    print("  [info] 70 s peak |M_i| per metre of eta_i: " + "; ".join(info))
     print("self-check: %s" % ("all passed" if chk.failed == 0 else "%d FAILED" % chk.failed))
     return chk.failed
 
@@ -1191,6 +1487,37 @@ def markdown_tables(doc, diags, traj):
             else:
                 out.append("(%.4g, %.3f)" % (abs(z), -z.real / abs(z)))
         print("  %g s: %s" % (b["flight_time_s"], "; ".join(out)))
+    print()
+    print("Bending moment per metre of modal deflection at the gimbal (force method): peak |M_i| (N m/m) "
+          "and its station (m)")
+    print()
+    print("| t (s) | mode 1 peak | at (m) | mode 2 peak | at (m) |")
+    print("|---|---|---|---|---|")
+    for b in bands:
+        row = []
+        for mode in b["bending_modes"]:
+            mm_ = np.abs(mode["bending_moment"]["moment_nm"])
+            row.append("%.4g | %.2f" % (mm_.max(), mode["bending_moment"]["stations_m"][int(np.argmax(mm_))]))
+        print("| %g | %s |" % (b["flight_time_s"], " | ".join(row)))
+    print()
+    b70 = bands[4]
+    print("| station | x (m) | source | Y1 | M1 (N m/m) | Y2 | M2 (N m/m) |  (70 s)")
+    print("|---|---|---|---|---|---|---|")
+    for st in doc["stations"]:
+        cells = []
+        for mode in b70["bending_modes"]:
+            y = float(np.interp(st["station_m"], mode["shape"]["stations_m"], mode["shape"]["deflections"]))
+            k = mode["bending_moment"]["stations_m"].index(st["station_m"])
+            cells.append("%.4f | %.4g" % (y, mode["bending_moment"]["moment_nm"][k]))
+        print("| `%s` | %.4f | %s | %s |" % (st["name"], st["station_m"], st["source"], " | ".join(cells)))
+    d70 = diags[4]
+    m3 = modes_on_mesh(Beam(mesh_nodes()).nodes, d70["segs"], d70["pts"], 3, d70["modes"][0]["mx"])
+    for k, md in enumerate(m3):
+        mm_ = np.abs(md["m_force"])
+        print("70 s mode %d (%s): f %.4f Hz, peak |M| %.4g N m/m at %.2f m, M(x) at the stations: %s" % (
+            k + 1, "catalog" if k < 2 else "not in the catalog", math.sqrt(md["omega2"]) / (2 * math.pi),
+            mm_.max(), md["mx"][int(np.argmax(mm_))],
+            ", ".join("%.4g" % md["m_force"][md["mx"].index(st["station_m"])] for st in doc["stations"])))
     xg70 = bands[4]["cg_station_m"]
     f_, j_, _ = body_integrals(xg70)
     print("70-s integrals (x_g = %.2f m): F0 %.6g, F1 %.6g, F2 %.6g, J0 %.6g, J1 %.6g, J2 %.6g; "
