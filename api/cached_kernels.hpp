@@ -20,7 +20,7 @@
 namespace aeroresp::api {
 
 // Bump when a change to the core alters cached numbers: old entries then simply stop matching.
-inline constexpr int kKernelCacheVersion = 1;
+inline constexpr int kKernelCacheVersion = 2;  // 2: impulsive responses keep their rates (accelerations, issue 18 item 5)
 
 // {"body": ..., "band": <the band's entry in the document>} of the job's vehicle (catalog or
 // inline), for the band at `flight_time_s`.

@@ -1313,6 +1313,15 @@ components:
               maximum: 0.02
               default: 0.004
               description: "Largest convolution step (also at most a 40th of the gust period)."
+        coordinates:
+          type: "array"
+          minItems: 1
+          maxItems: 64
+          items:
+            type: "string"
+            pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
+            description: "A model coordinate or a load indicator (docs/physics/load-indicators.md)."
+          description: "Coupled method only: the coordinates whose maxima each row reports (default: every model coordinate)."
     GustSweepJob_sweep:
       type: "object"
       required: ["from", "to", "count"]
@@ -1515,6 +1524,14 @@ components:
           type: "boolean"
           default: false
         include_events: {type: "boolean", default: true}
+        load_indicators:
+          type: "array"
+          maxItems: 64
+          items:
+            type: "string"
+            pattern: "^(alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
+            description: "A load indicator (docs/physics/load-indicators.md): alpha, alpha_sensor, alpha_wind, q_alpha, lateral_displacement@S, lateral_acceleration@S or bending_moment@S with S a station the vehicle names (its 'stations') or metres from the nose."
+          description: "Load indicators reported beside every model coordinate in `responses` (issue 18 item 5); an impulse input's deltas at t = 0 go to `load_indicator_deltas`."
     ImpulseResponseResult:
       title: "impulse_response result"
       description: "Indicial or impulsive responses of the coupled model per representation and coordinate (CR-326 Figs. 7-24), their events, jumps (Tables IX, X), steady states (Tables XI, XII), decay and the system's roots."
@@ -1539,7 +1556,8 @@ components:
             enum: ["II", "PP", "PWLG"]
           additionalProperties:
             type: "object"
-            propertyNames: {pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?$"}
+            propertyNames:
+              pattern: "^((y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
             additionalProperties:
               type: "array"
               items: {type: "number"}
@@ -1549,13 +1567,15 @@ components:
             enum: ["II", "PP", "PWLG"]
           additionalProperties:
             type: "object"
-            propertyNames: {pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?$"}
+            propertyNames:
+              pattern: "^((y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
             additionalProperties: {type: "number"}
         steady_state:
           oneOf:
             - {type: "null"}
             - type: "object"
-              propertyNames: {pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?$"}
+              propertyNames:
+                pattern: "^((y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
               additionalProperties: {type: "number"}
         decay:
           type: "object"
@@ -1563,7 +1583,8 @@ components:
             enum: ["II", "PP", "PWLG"]
           additionalProperties:
             type: "object"
-            propertyNames: {pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?$"}
+            propertyNames:
+              pattern: "^((y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
             additionalProperties: {type: "number"}
         eigenvalues:
           type: "array"
@@ -1584,7 +1605,8 @@ components:
             enum: ["II", "PP", "PWLG"]
           additionalProperties:
             type: "object"
-            propertyNames: {pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?$"}
+            propertyNames:
+              pattern: "^((y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
             additionalProperties:
               type: "array"
               items:
@@ -1618,6 +1640,16 @@ components:
           required: ["states", "inputs", "F", "G"]
           additionalProperties: false
         cache: {$ref: "#/components/schemas/Definitions_cache_usage"}
+        load_indicator_units:
+          type: "object"
+          description: "The unit of each load indicator asked for (load_indicators)."
+          additionalProperties: {type: "string"}
+        load_indicator_deltas:
+          type: "object"
+          description: "Impulse input: per representation, each load indicator's delta at t = 0 (weight; an acceleration's from the velocity jump, the flow angle's 1/U), which the histories, for t > 0, leave out."
+          additionalProperties:
+            type: "object"
+            additionalProperties: {type: "number"}
       required:
         - "kind"
         - "vehicle"
@@ -1842,7 +1874,7 @@ components:
           type: "array"
           items:
             type: "string"
-            pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e|alpha|alpha_sensor|alpha_wind|q_alpha)$"
+            pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
           minItems: 1
           maxItems: 40
           uniqueItems: true
@@ -2346,7 +2378,7 @@ components:
           type: "array"
           items:
             type: "string"
-            pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)$"
+            pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
           minItems: 1
           uniqueItems: true
         selection:
@@ -2554,7 +2586,8 @@ components:
               converged: {type: "boolean"}
               coordinates:
                 type: "object"
-                propertyNames: {pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)$"}
+                propertyNames:
+                  pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
                 additionalProperties:
                   type: "object"
                   propertyNames:
@@ -2796,7 +2829,7 @@ components:
           type: "array"
           items:
             type: "string"
-            pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)$"
+            pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
           minItems: 1
           uniqueItems: true
         reference:
@@ -2874,7 +2907,8 @@ components:
                   enum: ["II", "PP", "PWLG"]
                 additionalProperties:
                   type: "object"
-                  propertyNames: {pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?$"}
+                  propertyNames:
+                    pattern: "^((y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
                   additionalProperties: {$ref: "#/components/schemas/Definitions_paired_excursion_statistics"}
               altitude_m:
                 type: "array"
@@ -2885,7 +2919,8 @@ components:
                   enum: ["II", "PP", "PWLG"]
                 additionalProperties:
                   type: "object"
-                  propertyNames: {pattern: "^(y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?$"}
+                  propertyNames:
+                    pattern: "^((y0|phi|eta[1-9][0-9]*|xi[1-9][0-9]*|beta_c|beta_e)(_dot)?|alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
                   additionalProperties:
                     type: "array"
                     items: {type: "number"}

@@ -1,6 +1,7 @@
 #include "api/vehicle_json.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <initializer_list>
 #include <map>
@@ -139,7 +140,7 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
   if (!modes.is_array()) invalid(bp, "'bending_modes' must be an array");
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const std::string mp = append_json_pointer(bp, std::to_string(i));
-    check_known_fields(modes[i], mp, {"frequency_hz", "damping_ratio", "generalized_mass_kg", "shape"});
+    check_known_fields(modes[i], mp, {"frequency_hz", "damping_ratio", "generalized_mass_kg", "shape", "bending_moment"});
     vehicle::BendingMode m;
     m.frequency_hz = positive(modes[i], mp, "frequency_hz");
     m.damping_ratio = non_negative(modes[i], mp, "damping_ratio", 0.0);
@@ -149,6 +150,15 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
     auto xs = numbers(shape, sp, "stations_m");
     auto ys = numbers(shape, sp, "deflections");
     m.shape = with_pointer(sp, [&] { return geometry::ModeShape(xs, ys, b.gimbal_station_m); });
+    if (modes[i].contains("bending_moment")) {
+      const std::string mmp = append_json_pointer(mp, "bending_moment");
+      const auto& moment = member(modes[i], mp, "bending_moment");
+      check_known_fields(moment, mmp, {"stations_m", "moment_nm"});
+      auto mx = numbers(moment, mmp, "stations_m");
+      auto my = numbers(moment, mmp, "moment_nm");
+      if (mx.size() != my.size()) invalid(append_json_pointer(mmp, "moment_nm"), "needs one moment per station");
+      m.bending_moment_nm = with_pointer(mmp, [&] { return numerics::CubicSpline(mx, my); });
+    }
     b.bending_modes.push_back(std::move(m));
   }
   const std::string slp = append_json_pointer(p, "slosh_modes");
@@ -224,7 +234,7 @@ const std::map<std::string, CatalogEntry, std::less<>>& catalog() {
 
 vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
   if (!j.is_object()) invalid(p, "a vehicle is a catalog name or an object");
-  check_known_fields(j, p, {"name", "description", "sources", "body", "bands", "notes"});
+  check_known_fields(j, p, {"name", "description", "sources", "body", "bands", "notes", "stations"});
   vehicle::Vehicle v;
   // json::value would throw a type_error (a 500) for a number here: say which field instead.
   for (const char* field : {"name", "description"}) {
@@ -242,6 +252,33 @@ vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
   if (!bands.is_array() || bands.empty()) invalid(bands_p, "'bands' must be a non-empty array");
   for (std::size_t i = 0; i < bands.size(); ++i) {
     v.bands.push_back(parse_band(bands[i], append_json_pointer(bands_p, std::to_string(i)), v.body));
+  }
+  // Named load stations (issue 18 item 5): coordinates lateral_acceleration@<name>, bending_moment@<name>.
+  const std::string st_p = append_json_pointer(p, "stations");
+  const json empty = json::array();
+  const json& named = j.contains("stations") ? j.at("stations") : empty;
+  if (!named.is_array()) invalid(st_p, "'stations' must be an array");
+  for (std::size_t i = 0; i < named.size(); ++i) {
+    const std::string sp = append_json_pointer(st_p, std::to_string(i));
+    if (!named[i].is_object()) invalid(sp, "a station is an object {name, station_m}");
+    check_known_fields(named[i], sp, {"name", "station_m", "description", "source"});
+    const auto& name = member(named[i], sp, "name");
+    const std::string np = append_json_pointer(sp, "name");
+    if (!name.is_string() || name.get<std::string>().empty() || name.get<std::string>().size() > 64) {
+      invalid(np, "a station's name is a string of 1-64 characters");
+    }
+    const std::string text = name.get<std::string>();
+    for (const char c : text) {
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) {
+        invalid(np, "a station's name holds letters, digits, '_' and '-' only");
+      }
+    }
+    for (const auto& other : v.stations) {
+      if (other.name == text) invalid(np, "two stations are named '" + text + "'");
+    }
+    const double x = number(named[i], sp, "station_m");
+    if (x < 0.0 || x > v.body.length_m()) invalid(append_json_pointer(sp, "station_m"), "the station must lie on the body (0 to L)");
+    v.stations.push_back({text, x});
   }
   return v;
 }

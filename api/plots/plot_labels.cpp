@@ -1,5 +1,7 @@
 #include "api/plots/plot_labels.hpp"
 
+#include <utility>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -43,6 +45,12 @@ std::string coordinate_title(std::string_view coordinate) {
   if (const int m = mode_number(coordinate, "xi")) {
     return ordinal(m) + " sloshing \u03be" + std::to_string(m);
   }
+  for (const auto& [prefix, title] : {std::pair<std::string_view, std::string_view>{"lateral_displacement@", "lateral displacement at "},
+                                      {"lateral_acceleration@", "lateral acceleration at "},
+                                      {"bending_moment@", "bending moment at "}}) {
+    if (coordinate.starts_with(prefix)) return std::string(title) + std::string(coordinate.substr(prefix.size()));
+  }
+  if (coordinate == "q_alpha") return "q\u00b7\u03b1";
   return std::string(coordinate);
 }
 
@@ -57,6 +65,8 @@ std::string coordinate_unit(const nlohmann::json& units, std::string_view coordi
     key = "eta";
   } else if (mode_number(coordinate, "xi") > 0) {
     key = "xi";
+  } else {
+    key = std::string(coordinate);  // a load indicator's unit is given by its name
   }
   const auto it = units.find(key);
   return it != units.end() && it->is_string() ? it->get<std::string>() : "";

@@ -71,11 +71,19 @@ Trajectory concatenate(const std::vector<Trajectory>& parts) {
   all.states.resize(n, total);
   all.time_s.push_back(parts.front().time_s.front());
   all.states.col(0) = parts.front().states.col(0);
+  const bool rates = std::all_of(parts.begin(), parts.end(), [&](const Trajectory& p) { return p.rates.cols() == p.states.cols(); });
+  if (rates) {
+    all.rates.resize(n, total);
+    all.rates.col(0) = parts.front().rates.col(0);
+  }
   Eigen::Index at = 1;
   for (const auto& p : parts) {
     const auto add = static_cast<Eigen::Index>(p.time_s.size()) - 1;
     all.time_s.insert(all.time_s.end(), p.time_s.begin() + 1, p.time_s.end());
     all.states.middleCols(at, add) = p.states.rightCols(add);
+    // At an event between parts the forcing may jump; the rate kept there is the earlier part's
+    // (its left limit), as the state is.
+    if (rates) all.rates.middleCols(at, add) = p.rates.rightCols(add);
     at += add;
   }
   return all;
@@ -205,7 +213,7 @@ GustEntryResponse gust_entry_response(const SecondOrderModel& model, const Linea
       part = integrate_exact(sys, x, times, forcing(model, growth, rep, input, times, true, settle));
     } else {
       const Eigen::MatrixXd u = forcing(model, growth, rep, input, half, true, settle);
-      part = settings.integrator == Integrator::Exact ? integrate_exact_quadratic_hold(sys, x, times, u)
+      part = settings.integrator == Integrator::Exact ? integrate_exact_quadratic_hold(sys, x, times, u, true)
                                                       : integrate_rk4_sampled(sys, x, times, u);
     }
     x = part.states.col(part.states.cols() - 1);

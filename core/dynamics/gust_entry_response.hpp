@@ -58,7 +58,9 @@ struct GustEntrySettings {
 inline constexpr double kMaxIntegrationSteps = 2e7;
 
 struct GustEntryResponse {
-  Trajectory trajectory;   // x = [z; z'] at the integration times (fine where the forcing acts); no rates
+  // x = [z; z'] at the integration times (fine where the forcing acts) and the rates
+  // x' = F x + G u there (the accelerations of load indicators, issue 18 item 5).
+  Trajectory trajectory;
   double forcing_end_s = 0.0;
   Eigen::VectorXd initial_state;  // x(0+)
 };

@@ -72,8 +72,12 @@ void check(const dynamics::Trajectory& tr, Eigen::Index n, Eigen::Index i, const
 }
 
 // R(t_k) = dW Im(e^{i w t_k} [C_k - C_{k-m}]) on the grid.
+// `feedthrough` d adds d W(t) itself. With `rate`, the kernel is convolved with W'(t) =
+// dW omega cos(omega t) instead (an acceleration by parts, response/output_kernel.hpp: W(0) = 0,
+// so the boundary term vanishes).
 template <typename Sink>
-void convolve(const std::vector<double>& kernel, const SinusoidalGust& gust, const Grid& g, Sink&& sink) {
+void convolve(const std::vector<double>& kernel, const SinusoidalGust& gust, const Grid& g, Sink&& sink,
+              double feedthrough = 0.0, bool rate = false) {
   const double w = gust.frequency_rad_s();
   cd w0, w1;
   filon_weights(w, g.h, w0, w1);
@@ -89,10 +93,16 @@ void convolve(const std::vector<double>& kernel, const SinusoidalGust& gust, con
   const cd step_forward = std::conj(step);
   for (std::size_t k = 0; k < g.samples; ++k) {
     const cd window = k >= g.gust_steps ? c[k] - c[k - g.gust_steps] : c[k];
-    sink(k, gust.amplitude_mps * (forward * window).imag());
+    const cd turned = forward * window;
+    double r = rate ? gust.amplitude_mps * w * turned.real() : gust.amplitude_mps * turned.imag();
+    if (feedthrough != 0.0 && k <= g.gust_steps) r += feedthrough * gust.amplitude_mps * forward.imag();
+    sink(k, r);
     forward *= step_forward;
   }
 }
+
+Extremum largest_response(const std::vector<double>& kernel, double feedthrough, const std::vector<double>& added,
+                          const SinusoidalGust& gust, const Grid& g);
 
 }  // namespace
 
@@ -110,11 +120,43 @@ std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::Trajectory& impuls
   out.reserve(indices.size());
   for (const Eigen::Index i : indices) {
     check(impulse, n, i, g);
-    const auto kernel = resample(impulse, n, i, g.h, g.samples);
-    // Largest sample, then the vertex of the parabola through it and its neighbours.
-    double prev2 = 0.0, prev = 0.0;
-    Extremum best;
-    convolve(kernel, gust, g, [&](std::size_t k, double v) {
+    out.push_back(largest_response(resample(impulse, n, i, g.h, g.samples), 0.0, {}, gust, g));
+  }
+  return out;
+}
+
+std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::GustEntryResponse& impulse,
+                                              const std::vector<response::OutputCoordinate>& outputs,
+                                              const SinusoidalGust& gust, const CoupledSweepSettings& settings) {
+  validate(gust);
+  const Grid g = record_grid(gust, settings);
+  const Eigen::Index n = impulse.trajectory.states.rows() / 2;
+  check(impulse.trajectory, n, 0, g);
+  std::vector<Extremum> out;
+  out.reserve(outputs.size());
+  response::SampledKernel kernel{std::vector<double>(g.samples), {}, 0.0};
+  for (const auto& output : outputs) {
+    response::sample_output_kernel(impulse, output, g.h, kernel);
+    std::vector<double> by_parts;
+    if (!kernel.rate_samples.empty()) {
+      by_parts.resize(g.samples);
+      convolve(kernel.rate_samples, gust, g, [&](std::size_t k, double v) { by_parts[k] = v; }, 0.0, true);
+    }
+    out.push_back(largest_response(kernel.samples, kernel.feedthrough, by_parts, gust, g));
+  }
+  return out;
+}
+
+namespace {
+
+// max_t |R(t)| of the kernel's response (plus `added`, sample by sample, when not empty).
+Extremum largest_response(const std::vector<double>& kernel, double feedthrough, const std::vector<double>& added,
+                          const SinusoidalGust& gust, const Grid& g) {
+  // Largest sample, then the vertex of the parabola through it and its neighbours.
+  double prev2 = 0.0, prev = 0.0;
+  Extremum best;
+  convolve(kernel, gust, g, [&](std::size_t k, double v) {
+      if (!added.empty()) v += added[k];
       if (k >= 2 && std::abs(prev) >= std::abs(prev2) && std::abs(prev) >= std::abs(v) && std::abs(prev) > 0.0) {
         const double curvature = prev2 - 2.0 * prev + v;
         double offset = 0.0, peak = prev;
@@ -127,11 +169,11 @@ std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::Trajectory& impuls
       if (std::abs(v) > best.value && (k + 1 == g.samples)) best = {std::abs(v), static_cast<double>(k) * g.h};
       prev2 = prev;
       prev = v;
-    });
-    out.push_back(best);
-  }
-  return out;
+    }, feedthrough);
+  return best;
 }
+
+}  // namespace
 
 CoupledHistory coupled_sinusoid_response(const dynamics::Trajectory& impulse, Eigen::Index n, Eigen::Index index,
                                          const SinusoidalGust& gust, const CoupledSweepSettings& settings) {

@@ -15,6 +15,7 @@
 
 #include "core/dynamics/linear_system.hpp"
 #include "core/gust/sinusoidal_gust.hpp"
+#include "core/response/output_kernel.hpp"
 
 namespace aeroresp::gust {
 
@@ -32,6 +33,12 @@ double coupled_record_s(const SinusoidalGust& gust, const CoupledSweepSettings& 
 std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::Trajectory& impulse, Eigen::Index coordinates,
                                               const std::vector<Eigen::Index>& indices, const SinusoidalGust& gust,
                                               const CoupledSweepSettings& settings);
+
+// The same for output coordinates (load indicators included, response/output_coordinates.hpp)
+// of the impulsive response `impulse` (which carries its rates).
+std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::GustEntryResponse& impulse,
+                                              const std::vector<response::OutputCoordinate>& outputs,
+                                              const SinusoidalGust& gust, const CoupledSweepSettings& settings);
 
 // R_c on the record's grid (t = 0, h, 2h, ...) with its step, for tests and histories.
 struct CoupledHistory {

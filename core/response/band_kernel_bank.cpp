@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/response/duhamel_convolution.hpp"
+#include "core/response/output_kernel.hpp"
 
 namespace aeroresp::response {
 
@@ -43,10 +44,18 @@ BandKernelBank::BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::V
                                   " s record for " + code);
     }
     for (const auto& name : coordinates) {
-      const int i = model.index_of(name);
-      if (i < 0) throw std::invalid_argument("no coordinate '" + name + "' in this band's model");
-      Kernel k{code, name, std::vector<double>(n), {}};
-      sample_kernel(found->second.trajectory, i, dt, k.samples);
+      const auto output = output_coordinate(model, band, name, vehicle.stations);
+      if (!output) throw std::invalid_argument(*coordinate_problem(model, band, vehicle.stations, name));
+      SampledKernel sampled{std::vector<double>(n), {}, 0.0};
+      sample_output_kernel(found->second, *output, dt, sampled);
+      const double instantaneous = instantaneous_weight(sampled, dt);
+      Kernel k{code, name, std::move(sampled.samples), {}, instantaneous, std::move(sampled.rate_samples), {}};
+      if (!k.rate_samples.empty()) {
+        accelerations_ = true;
+        std::fill(padded_.begin(), padded_.end(), 0.0);
+        std::copy(k.rate_samples.begin(), k.rate_samples.end(), padded_.begin());
+        fft_.fwd(k.rate_spectrum, padded_);
+      }
       if (name != "y0") shape_.settle_time_s = std::max(shape_.settle_time_s, settle_time_s(k.samples, dt, settings.settle_fraction));
       std::fill(padded_.begin(), padded_.end(), 0.0);
       std::copy(k.samples.begin(), k.samples.end(), padded_.begin());
@@ -76,6 +85,15 @@ BandWindResponse BandKernelBank::respond(const wind::WindProfile& wind) {
   std::copy(weighted.begin(), weighted.end(), padded_.begin());
   fft_.fwd(wind_spectrum_, padded_);
 
+  std::vector<double> rate;
+  if (accelerations_) {  // accelerations by parts, against the wind's rate (output_kernel.hpp)
+    rate = wind_rate(wind_, dt);
+    const std::vector<double> weighted_rate = weighted_wind(rate, dt);
+    std::fill(padded_.begin(), padded_.end(), 0.0);
+    std::copy(weighted_rate.begin(), weighted_rate.end(), padded_.begin());
+    fft_.fwd(rate_spectrum_, padded_);
+  }
+
   BandWindResponse out = shape_;
   const double end_weight = dt / 3.0 * wind_[0];  // j = 0 carries 1/3, not the pattern's 2/3
   for (const Kernel& kernel : kernels_) {
@@ -84,7 +102,18 @@ BandWindResponse BandKernelBank::respond(const wind::WindProfile& wind) {
     fft_.inv(product_, spectrum_, static_cast<Eigen::Index>(size_));
     std::vector<double> in_window;
     in_window.reserve(window_samples_.size());
-    for (std::size_t k : window_samples_) in_window.push_back(product_[k] - kernel.samples[k] * end_weight);
+    for (std::size_t k : window_samples_) {
+      in_window.push_back(product_[k] - kernel.samples[k] * end_weight + kernel.instantaneous * wind_[k]);
+    }
+    if (!kernel.rate_samples.empty()) {
+      for (std::size_t i = 0; i < spectrum_.size(); ++i) spectrum_[i] = kernel.rate_spectrum[i] * rate_spectrum_[i];
+      fft_.inv(product_, spectrum_, static_cast<Eigen::Index>(size_));
+      const double start = dt / 3.0 * rate[0], end = kernel.rate_samples.front() * dt / 3.0;
+      for (std::size_t j = 0; j < window_samples_.size(); ++j) {
+        const std::size_t k = window_samples_[j];
+        in_window[j] += product_[k] - kernel.rate_samples[k] * start - end * rate[k] + kernel.rate_samples[k] * wind_[0];
+      }
+    }
     out.responses[kernel.representation][kernel.coordinate] = std::move(in_window);
   }
   return out;

@@ -35,6 +35,10 @@ class BandKernelBank {
     std::string representation, coordinate;
     std::vector<double> samples;  // for the j = 0 end correction
     std::vector<std::complex<double>> spectrum;
+    double instantaneous = 0.0;  // weight of v(t) itself (output_kernel.hpp)
+    // An acceleration's velocity kernel, convolved with the wind's rate (empty otherwise).
+    std::vector<double> rate_samples;
+    std::vector<std::complex<double>> rate_spectrum;
   };
   BandWindResponse shape_;  // everything but the responses
   ConvolutionGrid grid_;
@@ -43,7 +47,8 @@ class BandKernelBank {
   Eigen::FFT<double> fft_;
   std::vector<Kernel> kernels_;
   std::vector<double> wind_, padded_, product_;
-  std::vector<std::complex<double>> wind_spectrum_, spectrum_;
+  std::vector<std::complex<double>> wind_spectrum_, spectrum_, rate_spectrum_;
+  bool accelerations_ = false;
 };
 
 }  // namespace aeroresp::response

@@ -4,43 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/response/duhamel_convolution.hpp"
+#include "core/response/output_kernel.hpp"
 
 namespace aeroresp::response {
-namespace {
-
-// Cubic Hermite of displacement i from the trajectory (value and velocity rows).
-class TrajectorySampler {
- public:
-  explicit TrajectorySampler(const dynamics::Trajectory& tr) : tr_(tr), n_(tr.states.rows() / 2) {}
-  double at(Eigen::Index i, double t) {
-    const auto& times = tr_.time_s;
-    if (t <= times.front()) return tr_.states(i, 0);
-    while (k_ + 2 < times.size() && times[k_ + 1] < t) ++k_;
-    const double h = times[k_ + 1] - times[k_];
-    const double u = std::clamp((t - times[k_]) / h, 0.0, 1.0);
-    const auto c0 = static_cast<Eigen::Index>(k_), c1 = c0 + 1;
-    return (1 + 2 * u) * (1 - u) * (1 - u) * tr_.states(i, c0) + u * (1 - u) * (1 - u) * h * tr_.states(n_ + i, c0) +
-           u * u * (3 - 2 * u) * tr_.states(i, c1) + u * u * (u - 1) * h * tr_.states(n_ + i, c1);
-  }
-  void rewind() { k_ = 0; }
-
- private:
-  const dynamics::Trajectory& tr_;
-  Eigen::Index n_;
-  std::size_t k_ = 0;
-};
-
-}  // namespace
-
-void sample_kernel(const dynamics::Trajectory& trajectory, int coordinate, double dt, std::vector<double>& kernel) {
-  TrajectorySampler sampler(trajectory);
-  kernel[0] = 0.0;  // displacements start from rest: the impulse moves velocities only
-  for (std::size_t k = 1; k < kernel.size(); ++k) kernel[k] = sampler.at(coordinate, k * dt);
-}
 
 double settle_time_s(const std::vector<double>& kernel, double dt, double settle_fraction) {
   double peak = 0.0;
@@ -138,8 +109,21 @@ BandWindResponse band_wind_response(const vehicle::Vehicle& vehicle, const vehic
     cached = &computed;
   }
 
+  std::vector<OutputCoordinate> outputs;
+  for (std::size_t c = 0; c < coordinates.size(); ++c) {
+    auto output = output_coordinate(model, band, coordinates[c], vehicle.stations);
+    if (!output) {
+      throw ParameterError("/coordinates/" + std::to_string(c), *coordinate_problem(model, band, vehicle.stations, coordinates[c]));
+    }
+    outputs.push_back(std::move(*output));
+  }
   WindConvolution convolution(v, dt);  // one wind for every representation and coordinate
-  std::vector<double> kernel(samples);
+  // Accelerations are convolved as velocities against the wind's rate (output_kernel.hpp).
+  const bool accelerations = std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.has_acceleration(); });
+  const std::vector<double> v_rate = accelerations ? wind_rate(v, dt) : std::vector<double>();
+  std::optional<WindConvolution> rate_convolution;
+  if (accelerations) rate_convolution.emplace(v_rate, dt);
+  SampledKernel kernel{std::vector<double>(samples), {}, 0.0};
   for (const auto rep : reps) {
     const std::string code(aero::representation_code(rep));
     const auto found = cached->find(rep);
@@ -150,15 +134,22 @@ BandWindResponse band_wind_response(const vehicle::Vehicle& vehicle, const vehic
     const auto& impulse = found->second;
     for (std::size_t c = 0; c < coordinates.size(); ++c) {
       const auto& name = coordinates[c];
-      const int i = model.index_of(name);
-      if (i < 0) throw ParameterError("/coordinates/" + std::to_string(c), "no coordinate '" + name + "' in this band's model");
-      sample_kernel(impulse.trajectory, i, dt, kernel);
+      sample_output_kernel(impulse, outputs[c], dt, kernel);
       if (name != "y0") {  // the translation drift never returns; the others settle (CR-326 §III.C)
-        out.settle_time_s = std::max(out.settle_time_s, settle_time_s(kernel, dt, settings.settle_fraction));
+        out.settle_time_s = std::max(out.settle_time_s, settle_time_s(kernel.samples, dt, settings.settle_fraction));
       }
-      const auto r = convolution.apply(kernel);
+      const auto r = convolution.apply(kernel.samples);
+      const double instantaneous = instantaneous_weight(kernel, dt);
       std::vector<double> in_window;
-      for (std::size_t k : window_samples) in_window.push_back(r[k / 2]);
+      for (std::size_t k : window_samples) in_window.push_back(r[k / 2] + instantaneous * v[k]);
+      if (!kernel.rate_samples.empty()) {
+        const auto by_parts = rate_convolution->apply(kernel.rate_samples);
+        const double end = kernel.rate_samples.front() * dt / 3.0;  // the tau = t end, as instantaneous_weight
+        for (std::size_t j = 0; j < window_samples.size(); ++j) {
+          const std::size_t k = window_samples[j];
+          in_window[j] += by_parts[k / 2] - end * v_rate[k] + kernel.rate_samples[k] * v[0];
+        }
+      }
       out.responses[code][name] = std::move(in_window);
     }
   }

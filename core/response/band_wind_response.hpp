@@ -77,9 +77,6 @@ ConvolutionGrid convolution_grid(const vehicle::VehicleBand& band, const BandWin
 ConvolutionGrid convolution_grid(const vehicle::VehicleBand& band, const BandWindow& window, double start_altitude_m,
                                  double max_step_s);
 
-// Coordinate `coordinate`'s impulsive response at 0, dt, ..., (kernel.size() - 1) dt (cubic
-// Hermite in value and velocity; 0 at t = 0, a displacement starts from rest).
-void sample_kernel(const dynamics::Trajectory& trajectory, int coordinate, double dt, std::vector<double>& kernel);
 // The last time the kernel is beyond settle_fraction of its peak (0 when never).
 double settle_time_s(const std::vector<double>& kernel, double dt, double settle_fraction);
 

@@ -5,6 +5,7 @@
 
 #include "core/dynamics/exact_integrator.hpp"
 #include "core/numerics/gauss_legendre.hpp"
+#include "core/response/output_coordinates.hpp"
 
 namespace aeroresp::response {
 
@@ -84,15 +85,23 @@ std::map<std::string, std::vector<double>> direct_wind_response(const vehicle::V
     }
     u(m - 1, c) = wind_at(t) / band.velocity_mps;  // the flow sensor's alpha_w (Table VII row 18)
   }
-  const auto tr = dynamics::integrate_exact_quadratic_hold(sys, Eigen::VectorXd::Zero(sys.F.rows()), times, u);
+  const auto tr = dynamics::integrate_exact_quadratic_hold(sys, Eigen::VectorXd::Zero(sys.F.rows()), times, u, true);
 
+  // Any output coordinate: y = c x + a z'' + d v, z'' from the rates x' = F x + G u (the forcing
+  // enters the accelerations directly here: no delta to carry, unlike the Duhamel route).
   const auto window_samples = grid.window_samples();
+  const auto n = static_cast<Eigen::Index>(model.size());
   std::map<std::string, std::vector<double>> out;
   for (const auto& name : coordinates) {
-    const int i = model.index_of(name);
-    if (i < 0) throw std::invalid_argument("no coordinate '" + name + "' in this band's model");
+    const auto c = output_coordinate(model, band, name, vehicle.stations);
+    if (!c) throw std::invalid_argument(*coordinate_problem(model, band, vehicle.stations, name));
     auto& series = out[name];
-    for (std::size_t k : window_samples) series.push_back(tr.states(i, static_cast<Eigen::Index>(k)));
+    for (std::size_t k : window_samples) {
+      const auto col = static_cast<Eigen::Index>(k);
+      double y = c->state_row.dot(tr.states.col(col)) + c->wind_feedthrough * wind_at(times[k]);
+      if (c->has_acceleration()) y += c->acceleration_row.dot(tr.rates.col(col).tail(n));
+      series.push_back(y);
+    }
   }
   return out;
 }

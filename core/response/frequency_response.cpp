@@ -25,6 +25,7 @@ void require_shapes(const dynamics::LinearSystem& sys, const OutputMap& out, con
 Eigen::MatrixXcd resolvent_frequency_response(const dynamics::LinearSystem& sys, const OutputMap& out,
                                               const Eigen::MatrixXcd& forcing, std::span<const double> f) {
   require_shapes(sys, out, forcing, f);
+  if (has_accelerations(out)) return combine_velocity_form(resolvent_frequency_response(sys, velocity_form(out), forcing, f), f);
   const auto n = sys.states();
   const Eigen::MatrixXcd fc = sys.F.cast<Complex>();
   const Eigen::MatrixXcd gc = sys.G.cast<Complex>();
@@ -43,6 +44,7 @@ Eigen::MatrixXcd resolvent_frequency_response(const dynamics::LinearSystem& sys,
 Eigen::MatrixXcd frequency_response(const dynamics::LinearSystem& sys, const OutputMap& out,
                                     const Eigen::MatrixXcd& forcing, std::span<const double> f) {
   require_shapes(sys, out, forcing, f);
+  if (has_accelerations(out)) return combine_velocity_form(frequency_response(sys, velocity_form(out), forcing, f), f);
   const Eigen::EigenSolver<Eigen::MatrixXd> eig(sys.F);
   if (eig.info() != Eigen::Success) return resolvent_frequency_response(sys, out, forcing, f);
   const Eigen::MatrixXcd v = eig.eigenvectors();

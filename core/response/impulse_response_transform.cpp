@@ -17,6 +17,12 @@ ImpulseResponseTransform impulsive_response_transform(const dynamics::SecondOrde
                                                       const aero::GrowthFunctions& growth, aero::Representation rep,
                                                       const dynamics::GustEntryResponse& impulse,
                                                       const OutputMap& out, std::span<const double> f) {
+  if (has_accelerations(out)) {
+    auto stacked = impulsive_response_transform(model, sys, growth, rep, impulse, velocity_form(out), f);
+    stacked.response = combine_velocity_form(stacked.response, f);
+    stacked.tail = combine_velocity_form(stacked.tail, f);
+    return stacked;
+  }
   const auto& tr = impulse.trajectory;
   const auto steps = static_cast<Eigen::Index>(tr.time_s.size()) - 1;
   if (steps < 1) throw std::invalid_argument("impulsive response transform: the record has no steps");

@@ -46,7 +46,7 @@ BandTurbulenceResponse band_turbulence_response(const vehicle::Vehicle& vehicle,
   const auto model = dynamics::assemble_equations_of_motion(band, vehicle.body);
   const auto sys = model.state_space();
   const aero::GrowthFunctions growth = dynamics::band_growth_functions(vehicle, band);
-  out.outputs = output_map(model, band, coordinates);
+  out.outputs = output_map(model, band, coordinates, vehicle.stations);
   const auto p = out.outputs.state_rows.rows();
 
   std::vector<double> mode_f;
@@ -65,7 +65,9 @@ BandTurbulenceResponse band_turbulence_response(const vehicle::Vehicle& vehicle,
   const Eigen::MatrixXd direct = out.outputs.state_rows * sys.G;
   std::vector<double> tail_exponent;
   for (Eigen::Index i = 0; i < p; ++i) {
-    const int degree = out.outputs.wind_feedthrough[i] != 0.0 ? 0 : (direct.row(i).cwiseAbs().maxCoeff() > 0.0 ? 1 : 2);
+    // An acceleration reads the forces directly (degree 0 at most).
+    const bool immediate = out.outputs.wind_feedthrough[i] != 0.0 || !out.outputs.acceleration_rows.row(i).isZero(0.0);
+    const int degree = immediate ? 0 : (direct.row(i).cwiseAbs().maxCoeff() > 0.0 ? 1 : 2);
     tail_exponent.push_back(input_exponent + 2.0 * degree);
   }
   for (const auto rep : reps) {

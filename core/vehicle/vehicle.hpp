@@ -9,6 +9,7 @@
 
 #include "core/geometry/body_of_revolution.hpp"
 #include "core/geometry/mode_shape.hpp"
+#include "core/numerics/cubic_spline.hpp"
 
 namespace aeroresp::vehicle {
 
@@ -17,6 +18,15 @@ struct BendingMode {
   double damping_ratio = 0.0;        // structural, fraction of critical
   double generalized_mass_kg = 0.0;  // T_m, with the shape normalized to 1 at the gimbal
   geometry::ModeShape shape;
+  // The mode's bending moment M_m(x) = EI(x) Y_m''(x) per metre of modal deflection at the
+  // gimbal, N m/m (the mode-displacement method, issue 18 item 5); empty when not given.
+  numerics::CubicSpline bending_moment_nm;
+};
+
+// A station where loads are read (lateral acceleration, bending moment), by name.
+struct NamedStation {
+  std::string name;
+  double station_m = 0.0;  // x from the nose, positive aft
 };
 
 // Spring-mass analogy of one propellant slosh mode (CR-326 Fig. 40).
@@ -88,6 +98,7 @@ struct Vehicle {
   std::string description;
   geometry::BodyOfRevolution body;
   std::vector<VehicleBand> bands;
+  std::vector<NamedStation> stations;
 
   // The band whose flight time equals t (to 1e-9 s), or nullptr.
   const VehicleBand* band_at(double flight_time_s) const;

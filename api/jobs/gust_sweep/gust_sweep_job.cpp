@@ -13,6 +13,7 @@
 #include "api/vehicle_json.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/gust/coupled_gust_sweep.hpp"
+#include "core/response/output_coordinates.hpp"
 #include "core/gust/gust_sweep.hpp"
 
 namespace aeroresp::api {
@@ -156,6 +157,7 @@ struct GustSweepSetup {
   gust::GustSweepSettings settings;
   gust::CoupledSweepSettings cs;
   double record = 0.0;  // coupled: the impulse-response record needed
+  std::vector<std::string> coordinates;  // coupled: reported (model coordinates and load indicators)
 };
 
 GustSweepSetup setup_gust_sweep(const json& job) {
@@ -237,6 +239,24 @@ GustSweepSetup setup_gust_sweep(const json& job) {
               sweep.pointer);
     }
     g.record = record;
+    const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle->body);
+    if (job.contains("coordinates")) {
+      const auto& list = job.at("coordinates");
+      if (!list.is_array() || list.empty()) invalid("'coordinates' must be a non-empty array of names", "/coordinates");
+      for (std::size_t c = 0; c < list.size(); ++c) {
+        const std::string pointer = "/coordinates/" + std::to_string(c);
+        if (!list[c].is_string()) invalid("a coordinate is a name", pointer);
+        const auto name = list[c].get<std::string>();
+        if (const auto problem = response::coordinate_problem(model_eom, band, vehicle->stations, name)) invalid(*problem, pointer);
+        g.coordinates.push_back(name);
+      }
+    } else {
+      for (const auto& name : model_eom.coordinates) {
+        if (name != "beta_c_dd" && name != "beta_c_4d") g.coordinates.push_back(name);  // control auxiliaries, internal
+      }
+    }
+  } else if (job.contains("coordinates")) {
+    invalid("'coordinates' are reported by the coupled method only", "/coordinates");
   }
   return g;
 }
@@ -264,7 +284,7 @@ JobEstimate estimate_gust_sweep_job(const json& job) {
   const double rows = static_cast<double>(g.sweep.wavelengths_m.size());
   e.result_bytes = 4000.0 + 260.0 * rows;
   if (g.coupled) {
-    const double coordinates = 4.0 + 2.0 * static_cast<double>(g.band->bending_modes.size() + g.band->slosh_modes.size());
+    const double coordinates = 2.0 * static_cast<double>(g.coordinates.size());
     e.work += 2.0e4 * g.record + rows * static_cast<double>(g.reps.size()) * coordinates * g.record / g.cs.max_step_s * 0.01;
     e.result_bytes += rows * static_cast<double>(g.reps.size()) * coordinates * 30.0;
   }
@@ -312,16 +332,13 @@ json run_gust_sweep_job(const json& job, JobContext& context) {
     const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle->body);
     const auto kernels = coupled_impulse_responses(context, job, *vehicle, band, reps, record + 1e-6);
     context.progress(0.2);
-    std::vector<Eigen::Index> indices;
-    std::vector<std::string> names;
-    for (std::size_t i = 0; i < model_eom.coordinates.size(); ++i) {
-      const auto& name = model_eom.coordinates[i];
-      if (name == "beta_c_dd" || name == "beta_c_4d") continue;  // control auxiliaries, internal
-      indices.push_back(static_cast<Eigen::Index>(i));
-      names.push_back(name);
-    }
-    const auto n = static_cast<Eigen::Index>(model_eom.size());
+    std::vector<response::OutputCoordinate> outputs;
+    const std::vector<std::string>& names = g.coordinates;
+    for (const auto& name : names) outputs.push_back(*response::output_coordinate(model_eom, band, name, vehicle->stations));
     const std::string eta = "eta" + std::to_string(mode_number);
+    // The mode's coordinate gives each row's max_response, asked for or not.
+    const bool eta_asked = std::find(names.begin(), names.end(), eta) != names.end();
+    if (!eta_asked) outputs.push_back(*response::output_coordinate(model_eom, band, eta));
     SweepProgress progress(context, sweep.wavelengths_m.size(), 0.2, 0.8);
     for (std::size_t w = 0; w < sweep.wavelengths_m.size(); ++w) {
       auto row = sweep_row(g, sweep.wavelengths_m[w]);  // force, resonance
@@ -329,12 +346,13 @@ json run_gust_sweep_job(const json& job, JobContext& context) {
       json coordinates = json::object();
       bool first = true;
       for (const auto rep : reps) {
-        const auto maxima = gust::coupled_sinusoid_maxima(kernels.at(rep).trajectory, n, indices, g, cs);
+        const auto maxima = gust::coupled_sinusoid_maxima(kernels.at(rep), outputs, g, cs);
         json per = json::object();
         for (std::size_t c = 0; c < names.size(); ++c) {
           per[names[c]] = maxima[c].value;
           if (first && names[c] == eta) row.response = maxima[c];
         }
+        if (first && !eta_asked) row.response = maxima.back();
         coordinates[std::string(aero::representation_code(rep))] = std::move(per);
         first = false;
       }
@@ -397,7 +415,12 @@ json run_gust_sweep_job(const json& job, JobContext& context) {
                  {"max_response", "m at the gimbal (the mode's coordinate)"},
                  {"coordinates", "y0, eta, xi: m; phi, beta: rad"},
                  {"coefficient_n", "N per rad of gust angle W/U"}}}};
-  if (coupled) result["coupled"] = std::move(coupled_json);
+  if (coupled) {
+    for (const auto& c : g.coordinates) {
+      if (const auto unit = response::load_indicator_unit(c)) result["units"][c] = *unit;
+    }
+    result["coupled"] = std::move(coupled_json);
+  }
   return result;
 }
 

@@ -10,6 +10,7 @@
 #include "core/aero/growth_functions.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
+#include "core/response/output_kernel.hpp"
 #include "core/dynamics/modal_analysis.hpp"
 #include "core/dynamics/response_events.hpp"
 
@@ -73,6 +74,8 @@ struct ImpulseSetup {
   dynamics::GustEntrySettings settings;
   std::vector<aero::Representation> reps;
   dynamics::SecondOrderModel model;
+  // Load indicators asked for besides the model's coordinates (issue 18 item 5).
+  std::vector<response::OutputCoordinate> indicators;
 };
 
 ImpulseSetup setup_impulse_response(const json& job) {
@@ -111,6 +114,22 @@ ImpulseSetup setup_impulse_response(const json& job) {
   } catch (const std::invalid_argument& e) {
     throw_problem(422, "invalid-value", "Invalid value", e.what(), "/vehicle");
   }
+  if (job.contains("load_indicators")) {
+    const auto& list = job.at("load_indicators");
+    if (!list.is_array()) throw_problem(422, "invalid-value", "Invalid value", "'load_indicators' must be an array of names", "/load_indicators");
+    for (std::size_t c = 0; c < list.size(); ++c) {
+      const std::string pointer = "/load_indicators/" + std::to_string(c);
+      if (!list[c].is_string()) throw_problem(422, "invalid-value", "Invalid value", "a load indicator is a name", pointer);
+      const auto name = list[c].get<std::string>();
+      if (g.model.index_of(name) >= 0) {
+        throw_problem(422, "invalid-value", "Invalid value", "'" + name + "' is a model coordinate, reported anyway", pointer);
+      }
+      if (const auto problem = response::coordinate_problem(g.model, band, g.vehicle->stations, name)) {
+        throw_problem(422, "invalid-value", "Invalid value", *problem, pointer);
+      }
+      g.indicators.push_back(*response::output_coordinate(g.model, band, name, g.vehicle->stations));
+    }
+  }
   return g;
 }
 
@@ -125,7 +144,7 @@ JobEstimate estimate_impulse_response_job(const json& job) {
   const double samples = std::floor(g.duration / g.output_dt) + 1.0;
   JobEstimate e;
   e.work = 4.4 * reps * g.settings.integration_steps() * (1.0 + states * states / 500.0);
-  e.result_bytes = 8000.0 + reps * static_cast<double>(g.model.size()) * (samples * 22.0 + 400.0);
+  e.result_bytes = 8000.0 + reps * static_cast<double>(g.model.size() + g.indicators.size()) * (samples * 22.0 + 400.0);
   e.work_pointer = "/duration_s";
   e.size_pointer = "/output_dt_s";
   return e;
@@ -157,6 +176,7 @@ json run_impulse_response_job(const json& job, JobContext& context) {
 
   const json band_material = band_key_material(job, band.flight_time_s);
   json responses = json::object(), events = json::object(), decay = json::object(), initial = json::object();
+  json impulse_deltas = json::object();
   for (std::size_t rep_index = 0; rep_index < reps.size(); ++rep_index) {
     const auto rep = reps[rep_index];
     const std::string code(aero::representation_code(rep));
@@ -182,6 +202,18 @@ json run_impulse_response_job(const json& job, JobContext& context) {
         per_events[name] = std::move(list);
       }
     }
+    // Load indicators: y = c x + a z'' (+ d for a step wind) for t > 0; an impulse's deltas
+    // (an acceleration's, the flow angle's) are reported apart, as weights at t = 0.
+    json deltas = json::object();
+    for (const auto& indicator : g.indicators) {
+      auto k = response::output_history(r, indicator, output_dt, output_times.size(), !impulse);
+      double peak = 0.0;
+      for (const double v : k.samples) peak = std::max(peak, std::abs(v));
+      per_decay[indicator.name] = peak > 0.0 ? std::abs(k.samples.back()) / peak : 0.0;
+      if (impulse) deltas[indicator.name] = k.delta;
+      per_coordinate[indicator.name] = std::move(k.samples);
+    }
+    if (!g.indicators.empty() && impulse) impulse_deltas[code] = std::move(deltas);
     responses[code] = std::move(per_coordinate);
     decay[code] = std::move(per_decay);
     initial[code] = std::move(jump);
@@ -219,6 +251,12 @@ json run_impulse_response_job(const json& job, JobContext& context) {
       {"eigenvalues", std::move(roots)},
   };
   if (with_events) result["events"] = std::move(events);
+  if (!g.indicators.empty()) {
+    json units = json::object();
+    for (const auto& indicator : g.indicators) units[indicator.name] = indicator.unit + " " + per;
+    result["load_indicator_units"] = std::move(units);
+    if (impulse) result["load_indicator_deltas"] = std::move(impulse_deltas);
+  }
   if (job.value("include_state_space", false)) {
     result["state_space"] = {{"states", model.state_names()}, {"inputs", model.inputs},
                              {"F", matrix_json(sys.F)}, {"G", matrix_json(sys.G)}};

@@ -73,7 +73,7 @@ json check_json(JobContext& context, const json& job, const vehicle::Vehicle& ve
   const auto model = dynamics::assemble_equations_of_motion(band, vehicle.body);
   const auto sys = model.state_space();
   const auto growth = dynamics::band_growth_functions(vehicle, band);
-  const auto outputs = response::output_map(model, band, coordinates);
+  const auto outputs = response::output_map(model, band, coordinates, vehicle.stations);
   const auto f = response::frequency_grid(grid.front(), std::min(grid.back(), 12.0) > grid.front() ? std::min(grid.back(), 12.0) : grid.back(), 16, true);
   dynamics::GustEntrySettings kernel;
   const auto kernels = cached_band_impulse_responses(context, job, vehicle, band, reps, 60.0, kernel);
@@ -172,7 +172,7 @@ TurbulenceSetup setup_turbulence_response(const json& job) {
     // Each coordinate on its own, so a missing one is named by its index, not found in a message.
     for (std::size_t i = 0; i < tb.coordinates.size(); ++i) {
       try {
-        (void)response::output_map(model, *tb.band, {tb.coordinates[i]});
+        (void)response::output_map(model, *tb.band, {tb.coordinates[i]}, t.vehicle->stations);
       } catch (const std::invalid_argument& e) {
         invalid(e.what(), "/coordinates/" + std::to_string(i));
       }

@@ -12,6 +12,7 @@
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/problem.hpp"
 #include "api/vehicle_json.hpp"
+#include "core/response/output_coordinates.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/response/band_kernel_bank.hpp"
 #include "core/statistics/ensemble_statistics.hpp"
@@ -21,6 +22,16 @@ namespace aeroresp::api {
 namespace {
 
 using nlohmann::json;
+
+// The units object of the wind results, with each load indicator's under its name.
+json coordinate_units(const std::vector<std::string>& coordinates) {
+  json units = {{"y0", "m"}, {"angles", "rad"}, {"eta", "m at the gimbal"}, {"xi", "m"}, {"altitude_m", "m"}};
+  for (const auto& c : coordinates) {
+    if (const auto unit = response::load_indicator_unit(c)) units[c] = *unit;
+  }
+  return units;
+}
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A profile's convolution (FFT) and paired statistics, per response sample of each coordinate
 // and representation: calibrated on the example at 40 and 200 profiles of the 70 s band
@@ -78,9 +89,8 @@ Plan make_plan(const json& job) {
   for (const auto* band : p.bands) {
     const auto model = dynamics::assemble_equations_of_motion(*band, p.vehicle->body);
     for (std::size_t c = 0; c < p.coordinates.size(); ++c) {
-      if (model.index_of(p.coordinates[c]) < 0) {
-        invalid("/coordinates/" + std::to_string(c), "no coordinate '" + p.coordinates[c] + "' in the model of band " +
-                                                         std::to_string(band->flight_time_s) + " s");
+      if (const auto problem = response::coordinate_problem(model, *band, p.vehicle->stations, p.coordinates[c])) {
+        invalid("/coordinates/" + std::to_string(c), *problem + " (band " + std::to_string(band->flight_time_s) + " s)");
       }
     }
   }
@@ -417,7 +427,7 @@ json aggregate_wind_ensemble(const json& job, const std::vector<json>& parts) {
           {"profiles", {{"count", next}, {"source", winds.source()}, {"ids", std::move(ids)}}},
           {"settings", {{"percentiles", percents}, {"confidence", confidence},
                         {"bootstrap", {{"resamples", resamples}, {"seed", boot_seed}}}}},
-          {"units", {{"y0", "m"}, {"angles", "rad"}, {"eta", "m at the gimbal"}, {"xi", "m"}, {"altitude_m", "m"}}},
+          {"units", coordinate_units(plan.coordinates)},
           {"bands", std::move(bands)},
           {"summary", std::move(summary)},
           {"histories", std::move(histories)},

@@ -11,6 +11,7 @@
 #include "api/wind_json.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/response/band_wind_response.hpp"
+#include "core/response/output_coordinates.hpp"
 
 namespace aeroresp::api {
 namespace {
@@ -90,9 +91,8 @@ JobEstimate estimate_wind_response_job(const json& job) {
     if (job.contains("coordinates")) {
       const auto& list = job.at("coordinates");
       for (std::size_t c = 0; c < list.size(); ++c) {
-        if (model.index_of(list[c].get<std::string>()) < 0) {
-          invalid_value("/coordinates/" + std::to_string(c),
-                        "no coordinate '" + list[c].get<std::string>() + "' in this band's model");
+        if (const auto problem = response::coordinate_problem(model, *band, vehicle->stations, list[c].get<std::string>())) {
+          invalid_value("/coordinates/" + std::to_string(c), *problem);
         }
       }
       coordinates = static_cast<double>(list.size());
@@ -192,11 +192,17 @@ json run_wind_response_job(const json& job, JobContext& context) {
     context.progress(static_cast<double>(b + 1) / static_cast<double>(times.size()));
     for (const auto& row : analysis.rows) rows.push_back(paired_ratio_row_json(row));
   }
+  json units = {{"y0", "m"}, {"angles", "rad"}, {"eta", "m at the gimbal"}, {"xi", "m"}, {"altitude_m", "m"}};
+  if (job.contains("coordinates")) {
+    for (const auto& c : job.at("coordinates")) {
+      if (const auto unit = response::load_indicator_unit(c.get<std::string>())) units[c.get<std::string>()] = *unit;
+    }
+  }
   return {{"kind", "wind_response"},
           {"vehicle", vehicle->name},
           {"wind", {{"component", wind->component()},
                     {"altitude_range_m", {wind->min_altitude_m(), wind->max_altitude_m()}}}},
-          {"units", {{"y0", "m"}, {"angles", "rad"}, {"eta", "m at the gimbal"}, {"xi", "m"}, {"altitude_m", "m"}}},
+          {"units", std::move(units)},
           {"bands", std::move(bands)},
           {"ratios", {{"reference", reference}, {"rows", std::move(rows)}}}};
 }

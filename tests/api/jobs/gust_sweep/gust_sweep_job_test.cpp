@@ -255,5 +255,30 @@ TEST(GustSweepJob, BadModelInputsAreRejectedWithTheFieldsPointer) {
   EXPECT_NE(p.detail.find("unstable"), std::string::npos);
 }
 
+
+// Issue 18 item 5: the coupled sweep reports the coordinates asked for, load indicators among them.
+TEST(GustSweepJob, CoupledSweepTakesLoadIndicators) {
+  json j = example("api/examples/gust_sweep_coupled.json");
+  j["aero"] = "PP";
+  j["wavelength_m"] = {{"from", 300.0}, {"to", 650.0}, {"count", 4}};
+  j["coordinates"] = {"eta1", "lateral_acceleration@instrument_unit", "bending_moment@sic_sii_interstage"};
+  const json r = run_job(j);
+  EXPECT_NO_THROW(validate_against_schema(r, "schemas/gust_sweep.result.schema.json"));
+  for (const auto& row : r["rows"]) {
+    const auto& c = row["coordinates"]["PP"];
+    EXPECT_EQ(c.size(), 3u);
+    EXPECT_GT(c["lateral_acceleration@instrument_unit"].get<double>(), 0.0);
+    EXPECT_GT(c["bending_moment@sic_sii_interstage"].get<double>(), 0.0);
+    EXPECT_EQ(row["max_response"], c["eta1"]);
+  }
+  EXPECT_EQ(r["units"]["lateral_acceleration@instrument_unit"], "m/s^2");
+  json bad = j;
+  bad["coordinates"] = {"eta1", "bending_moment@nowhere"};
+  EXPECT_EQ(testing::problem_of(bad).pointer, "/coordinates/1");
+  json single = example("api/examples/gust_sweep.json");
+  single["coordinates"] = {"eta1"};
+  EXPECT_EQ(testing::problem_of(single).pointer, "/coordinates");
+}
+
 }  // namespace
 }  // namespace aeroresp::api

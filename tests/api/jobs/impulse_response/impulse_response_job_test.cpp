@@ -96,5 +96,38 @@ TEST(ImpulseResponseJob, BadInputNamesTheField) {
   EXPECT_EQ(p.pointer, "/output_dt_s");
 }
 
+
+// Issue 18 item 5: load indicators beside the model's coordinates. The acceleration at a station
+// is the second derivative of the displacement there; the deltas of an impulse are apart.
+TEST(ImpulseResponseJob, LoadIndicatorsBesideTheCoordinates) {
+  const json r = run_job(job({{"aero", {"PWLG"}}, {"duration_s", 6}, {"output_dt_s", 0.002}, {"include_events", false},
+                              {"load_indicators", {"lateral_displacement@instrument_unit", "lateral_acceleration@instrument_unit",
+                                                   "bending_moment@sic_sii_interstage", "alpha"}}}));
+  const auto& y = r.at("responses").at("PWLG").at("lateral_displacement@instrument_unit");
+  const auto& a = r.at("responses").at("PWLG").at("lateral_acceleration@instrument_unit");
+  ASSERT_EQ(y.size(), a.size());
+  const double dt = 0.002;
+  double peak = 0.0, worst = 0.0;
+  for (std::size_t k = 500; k + 1 < a.size(); ++k) {  // after the forces (t > 1 s): smooth
+    const double d2 = (y[k + 1].get<double>() - 2.0 * y[k].get<double>() + y[k - 1].get<double>()) / (dt * dt);
+    peak = std::max(peak, std::abs(a[k].get<double>()));
+    worst = std::max(worst, std::abs(d2 - a[k].get<double>()));
+  }
+  EXPECT_GT(peak, 0.0);
+  EXPECT_LT(worst, 2e-3 * peak);
+  EXPECT_EQ(r.at("load_indicator_units").at("lateral_acceleration@instrument_unit"), "m/s^2 per (m/s)*s of wind");
+  EXPECT_EQ(r.at("load_indicator_units").at("bending_moment@sic_sii_interstage"), "N m per (m/s)*s of wind");
+  // alpha's delta is the flow angle's 1/U; the bending moment starts from rest.
+  EXPECT_NEAR(r.at("load_indicator_deltas").at("PWLG").at("alpha").get<double>(), 1.0 / 401.6992822, 1e-9);  // 1/U at 70 s
+  EXPECT_EQ(r.at("load_indicator_deltas").at("PWLG").at("bending_moment@sic_sii_interstage").get<double>(), 0.0);
+  EXPECT_EQ(r.at("responses").at("PWLG").at("bending_moment@sic_sii_interstage").at(0).get<double>(), 0.0);
+
+  auto p = problem_of(job({{"load_indicators", {"alpha", "bending_moment@nowhere"}}}));
+  EXPECT_EQ(p.status, 422);
+  EXPECT_EQ(p.pointer, "/load_indicators/1");
+  p = problem_of(job({{"load_indicators", {"eta1"}}}));
+  EXPECT_EQ(p.pointer, "/load_indicators/0");
+}
+
 }  // namespace
 }  // namespace aeroresp::api

@@ -86,5 +86,31 @@ TEST(WindResponseJob, BadInputNamesTheField) {
   EXPECT_EQ(p.pointer, "/wind");
 }
 
+
+// Issue 18 item 5: load indicators are coordinates like the model's, with their statistics.
+TEST(WindResponseJob, LoadIndicatorsAreCoordinates) {
+  const json r = run_job(job({{"flight_times_s", {70}}, {"coordinates", {"eta1", "alpha", "lateral_acceleration@30", "q_alpha"}}}));
+  const auto& band = r.at("bands").at(0);
+  for (const char* c : {"alpha", "lateral_acceleration@30", "q_alpha"}) {
+    const auto& series = band.at("responses").at("PWLG").at(c);
+    ASSERT_TRUE(series.is_array()) << c;
+    double peak = 0.0;
+    for (const auto& v : series) peak = std::max(peak, std::abs(v.get<double>()));
+    EXPECT_GT(peak, 0.0) << c;
+    EXPECT_TRUE(std::isfinite(peak)) << c;
+  }
+  // q alpha is alpha times the band's q, sample by sample.
+  const auto& a = band.at("responses").at("II").at("alpha");
+  const auto& qa = band.at("responses").at("II").at("q_alpha");
+  const double ratio = qa.at(10).get<double>() / a.at(10).get<double>();
+  for (std::size_t k = 0; k < a.size(); k += 50) {
+    EXPECT_NEAR(qa.at(k).get<double>(), ratio * a.at(k).get<double>(), 1e-9 * std::abs(ratio * a.at(k).get<double>()) + 1e-12);
+  }
+  auto p = problem_of(job({{"coordinates", {"eta1", "lateral_acceleration@nowhere"}}}));
+  EXPECT_EQ(p.status, 422);
+  EXPECT_EQ(p.pointer, "/coordinates/1");
+  EXPECT_NE(p.detail.find("nowhere"), std::string::npos) << p.detail;
+}
+
 }  // namespace
 }  // namespace aeroresp::api

@@ -1,0 +1,89 @@
+#include "core/response/output_kernel.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace aeroresp::response {
+namespace {
+
+// Cubic Hermite of a row of values with its slopes, at k dt.
+void hermite(const std::vector<double>& times, const Eigen::RowVectorXd& value, const Eigen::RowVectorXd& slope, double dt,
+             std::vector<double>& out) {
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    const double t = static_cast<double>(j) * dt;
+    while (k + 2 < times.size() && times[k + 1] < t) ++k;
+    const double h = times[k + 1] - times[k];
+    const double u = std::clamp((t - times[k]) / h, 0.0, 1.0);
+    const auto c0 = static_cast<Eigen::Index>(k), c1 = c0 + 1;
+    out[j] = (1 + 2 * u) * (1 - u) * (1 - u) * value[c0] + u * (1 - u) * (1 - u) * h * slope[c0] +
+             u * u * (3 - 2 * u) * value[c1] + u * u * (u - 1) * h * slope[c1];
+  }
+}
+
+void require_rates(const dynamics::Trajectory& tr, const OutputCoordinate& coordinate) {
+  if (tr.rates.cols() != tr.states.cols()) {
+    throw std::invalid_argument("output kernel: '" + coordinate.name + "' needs the impulsive responses' rates");
+  }
+}
+
+}  // namespace
+
+void sample_output_kernel(const dynamics::GustEntryResponse& impulse, const OutputCoordinate& coordinate, double dt,
+                          SampledKernel& kernel) {
+  const auto& tr = impulse.trajectory;
+  const Eigen::Index states = tr.states.rows(), n = states / 2;
+  if (coordinate.state_row.size() != states) throw std::invalid_argument("output kernel: the row does not match the model");
+  const Eigen::RowVectorXd c_z = coordinate.state_row.head(n), c_v = coordinate.state_row.tail(n);
+  const bool velocity_part = !c_v.isZero(0.0), acceleration = coordinate.has_acceleration();
+  if (velocity_part || acceleration) require_rates(tr, coordinate);
+  // d/dt (c_z z + c_v z') = c_z z' + c_v z''.
+  Eigen::RowVectorXd slope = c_z * tr.states.bottomRows(n);
+  if (velocity_part) slope += c_v * tr.rates.bottomRows(n);
+  hermite(tr.time_s, coordinate.state_row * tr.states, slope, dt, kernel.samples);
+  kernel.feedthrough = coordinate.wind_feedthrough;
+  kernel.rate_samples.clear();
+  if (acceleration) {
+    kernel.rate_samples.resize(kernel.samples.size());
+    const Eigen::RowVectorXd& a = coordinate.acceleration_row;
+    hermite(tr.time_s, a * tr.states.bottomRows(n), a * tr.rates.bottomRows(n), dt, kernel.rate_samples);
+  }
+}
+
+OutputHistory output_history(const dynamics::GustEntryResponse& response, const OutputCoordinate& coordinate, double dt,
+                             std::size_t count, bool step_input) {
+  SampledKernel kernel{std::vector<double>(count), {}, 0.0};
+  OutputCoordinate without_acceleration = coordinate;
+  without_acceleration.acceleration_row.resize(0);
+  sample_output_kernel(response, without_acceleration, dt, kernel);
+  OutputHistory out{std::move(kernel.samples), step_input ? 0.0 : coordinate.wind_feedthrough};
+  if (step_input) {
+    for (double& y : out.samples) y += coordinate.wind_feedthrough;
+  }
+  if (!coordinate.has_acceleration()) return out;
+  const auto& tr = response.trajectory;
+  require_rates(tr, coordinate);
+  const Eigen::Index n = tr.states.rows() / 2;
+  const Eigen::RowVectorXd accel = coordinate.acceleration_row * tr.rates.bottomRows(n);
+  const auto& times = tr.time_s;
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    const double t = static_cast<double>(j) * dt;
+    while (k + 2 < times.size() && times[k + 1] < t) ++k;
+    const double u = std::clamp((t - times[k]) / (times[k + 1] - times[k]), 0.0, 1.0);
+    out.samples[j] += (1 - u) * accel[static_cast<Eigen::Index>(k)] + u * accel[static_cast<Eigen::Index>(k) + 1];
+  }
+  out.delta += coordinate.acceleration_row.dot(response.initial_state.tail(n));
+  return out;
+}
+
+std::vector<double> wind_rate(const std::vector<double>& wind, double dt) {
+  std::vector<double> rate(wind.size(), 0.0);
+  if (wind.size() < 2) return rate;
+  rate.front() = (wind[1] - wind[0]) / dt;
+  rate.back() = (wind[wind.size() - 1] - wind[wind.size() - 2]) / dt;
+  for (std::size_t k = 1; k + 1 < wind.size(); ++k) rate[k] = (wind[k + 1] - wind[k - 1]) / (2.0 * dt);
+  return rate;
+}
+
+}  // namespace aeroresp::response
