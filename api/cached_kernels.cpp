@@ -114,8 +114,13 @@ std::string encode_gust_entry_response(const dynamics::GustEntryResponse& r) {
   w.numbers(r.trajectory.time_s.data(), r.trajectory.time_s.size());
   w.count(static_cast<std::size_t>(r.trajectory.states.rows()));
   w.numbers(r.trajectory.states.data(), static_cast<std::size_t>(r.trajectory.states.size()));
-  w.count(static_cast<std::size_t>(r.trajectory.rates.rows()));
-  w.numbers(r.trajectory.rates.data(), static_cast<std::size_t>(r.trajectory.rates.size()));
+  // Of the rates x' = [z'; z''] only z'' is kept: z' is the states' lower half (F = [0 I; ...]),
+  // so an entry is 1.5 times the states, not twice.
+  const Eigen::Index n = r.trajectory.states.rows() / 2;
+  const bool rates = r.trajectory.rates.cols() == r.trajectory.states.cols() && r.trajectory.rates.cols() > 0;
+  const Eigen::MatrixXd accelerations = rates ? Eigen::MatrixXd(r.trajectory.rates.bottomRows(n)) : Eigen::MatrixXd();
+  w.count(static_cast<std::size_t>(accelerations.rows()));
+  w.numbers(accelerations.data(), static_cast<std::size_t>(accelerations.size()));
   return w.take();
 }
 
@@ -131,9 +136,14 @@ std::optional<dynamics::GustEntryResponse> decode_gust_entry_response(std::strin
   out.initial_state = Eigen::Map<const Eigen::VectorXd>(initial.data(), static_cast<Eigen::Index>(initial.size()));
   out.trajectory.states.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(times));
   if (!r.numbers(out.trajectory.states.data(), rows * times) || !r.count(rate_rows)) return std::nullopt;
-  out.trajectory.rates.resize(static_cast<Eigen::Index>(rate_rows), rate_rows == 0 ? 0 : static_cast<Eigen::Index>(times));
-  if (!r.numbers(out.trajectory.rates.data(), static_cast<std::size_t>(out.trajectory.rates.size())) || !r.done()) {
-    return std::nullopt;
+  if (rate_rows != 0 && 2 * rate_rows != rows) return std::nullopt;
+  Eigen::MatrixXd accelerations(static_cast<Eigen::Index>(rate_rows), rate_rows == 0 ? 0 : static_cast<Eigen::Index>(times));
+  if (!r.numbers(accelerations.data(), static_cast<std::size_t>(accelerations.size())) || !r.done()) return std::nullopt;
+  if (rate_rows > 0) {
+    const auto n = static_cast<Eigen::Index>(rate_rows);
+    out.trajectory.rates.resize(2 * n, static_cast<Eigen::Index>(times));
+    out.trajectory.rates.topRows(n) = out.trajectory.states.bottomRows(n);
+    out.trajectory.rates.bottomRows(n) = accelerations;
   }
   return out;
 }

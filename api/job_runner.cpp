@@ -84,6 +84,18 @@ const JobKind& validate_job_request(const nlohmann::json& job) {
 }
 
 nlohmann::json run_job(const nlohmann::json& job, JobContext& context) {
+  // A shard or a sharded parent (issue 16 item 5) carries the service's own members, "shard" and
+  // "shard_results", which no user may send (the schema refuses them at POST); the rest is the
+  // user's job and is checked as such.
+  if (job.is_object() && (job.contains("shard") || job.contains("shard_results"))) {
+    nlohmann::json user = job;
+    user.erase("shard");
+    user.erase("shard_results");
+    const JobKind& kind = validate_job_request(user);
+    nlohmann::json result = run_handler(kind.run, job, context);
+    result["cache"] = {{"hits", context.cache_usage().hits}, {"misses", context.cache_usage().misses}};
+    return result;
+  }
   const JobKind& kind = validate_job_request(job);
   nlohmann::json result = run_handler(kind.run, job, context);
   result["cache"] = {{"hits", context.cache_usage().hits}, {"misses", context.cache_usage().misses}};

@@ -333,6 +333,15 @@ components:
         started_at: {type: [string, 'null'], format: date-time}
         finished_at: {type: [string, 'null'], format: date-time}
         error: {oneOf: [{type: 'null'}, {$ref: '#/components/schemas/Problem'}]}
+        shards:
+          type: object
+          description: 'A job split into shard jobs (a wind_ensemble of more than --shard-profiles profiles): how many have succeeded. While it waits for them, progress is done / total; it then aggregates their results.'
+          required: [done, total]
+          properties:
+            done: {type: integer, minimum: 0}
+            total: {type: integer, minimum: 1}
+        parent: {type: string, description: 'A shard job: the id of the job it is part of (DELETE of that job ends it).'}
+        shard: {type: integer, minimum: 0, description: 'A shard job: its index in the parent, in profile order.'}
     Problem:
       type: object
       required: [type, title, status]

@@ -152,6 +152,7 @@ int main(int argc, char** argv) {
     service_options.metrics_public = options.metrics_public;
     service_options.cors_origin = options.cors_origin;
     service_options.max_queued_jobs = static_cast<std::size_t>(options.max_queue);
+    service_options.shard_units = static_cast<std::size_t>(options.shard_profiles);
     service_options.job_limits = options.job_limits;
     service_options.max_event_streams = options.max_streams;
     service_options.on_request = [](const httplib::Request& req, const httplib::Response& res,

@@ -474,7 +474,14 @@ void HttpService::submit_job(const Request& req, Response& res) {
 
   // The queue limit is checked in the insert's transaction: 16 clients racing for the last
   // places cannot take the queue past it (issue 14 saw 52 admitted under --max-queue 50).
-  JobStore::SubmitOutcome outcome = store_.submit(kind, job, 0, key, options_.max_queued_jobs);
+  const api::JobKind* descriptor = api::find_job_kind(kind);
+  const std::vector<json> shards =
+      descriptor != nullptr && descriptor->split != nullptr && options_.shard_units > 0
+          ? descriptor->split(job, options_.shard_units)
+          : std::vector<json>();
+  JobStore::SubmitOutcome outcome =
+      shards.empty() ? store_.submit(kind, job, 0, key, options_.max_queued_jobs)
+                     : store_.submit_sharded(kind, job, shards, 0, key, options_.max_queued_jobs);
   if (outcome.queue_full) {
     res.set_header("Retry-After", "5");
     api::throw_problem(429, "queue-full", "Queue full",

@@ -37,6 +37,9 @@ struct HttpServiceOptions {
   double max_wait_s = 60.0;               // upper bound of POST /v1/jobs?wait=S
   // POST /v1/jobs answers 429 (Retry-After) while this many jobs are queued.
   std::size_t max_queued_jobs = 100000;
+  // A job whose kind splits (api::JobKind::split) into more than this many units per shard is
+  // queued as shard jobs and a parent that aggregates them (issue 16 item 5); 0: never split.
+  std::size_t shard_units = 100;
   // POST /v1/jobs refuses (422 "job-too-large") a job whose estimated work or result size is
   // beyond these (--max-job-cost, --max-result-mb; api/job_cost.hpp).
   api::JobLimits job_limits;

@@ -46,7 +46,7 @@ nlohmann::json JobRecord::to_json() const {
   auto timestamp = [](const std::string& t) {
     return t.empty() ? nlohmann::json() : nlohmann::json(t);
   };
-  return {
+  nlohmann::json j = {
       {"id", id},
       {"kind", kind},
       {"status", status},
@@ -56,6 +56,16 @@ nlohmann::json JobRecord::to_json() const {
       {"finished_at", timestamp(finished_at)},
       {"error", error ? *error : nlohmann::json()},
   };
+  if (shards_total > 0) {
+    j["shards"] = {{"done", shards_done}, {"total", shards_total}};
+    // Waiting for its shards, a parent's progress is theirs (its own run, the aggregate, is short).
+    if (status == "queued") j["progress"] = static_cast<double>(shards_done) / static_cast<double>(shards_total);
+  }
+  if (!parent.empty()) {
+    j["parent"] = parent;
+    j["shard"] = shard;
+  }
+  return j;
 }
 
 }  // namespace aeroresp::server

@@ -58,6 +58,11 @@ struct JobRecord {
   int attempts = 0;
   bool cancel_requested = false;  // DELETE of a running job, seen at its next progress step
   std::string node;               // the node that claimed it last; empty before any claim
+  // Shards (issue 16 item 5): a parent job has shards_total > 0 and is claimable only once
+  // all of them have succeeded; a shard names its parent and its index.
+  int shards_total = 0, shards_done = 0;
+  std::string parent;
+  int shard = -1;
 
   // The DESIGN §3 job object; unset timestamps and a missing error are null.
   nlohmann::json to_json() const;
@@ -124,6 +129,19 @@ class JobStore {
   virtual SubmitOutcome submit(const std::string& kind, const nlohmann::json& request, int priority = 0,
                                std::optional<std::string> idempotency_key = {},
                                std::optional<std::size_t> max_queued = {}) = 0;
+
+  // A job split into shards (issue 16 item 5), in one transaction: the parent (kind, request)
+  // and one job of the same kind per entry of `shards` (its request), in that order. The parent
+  // stays queued but is not claimed until every shard has succeeded (then its run gets their
+  // results, shard_results); a shard that fails or is cancelled fails the parent, and a parent
+  // that fails or is cancelled cancels its shards that have not finished. Each shard counts
+  // against max_queued.
+  virtual SubmitOutcome submit_sharded(const std::string& kind, const nlohmann::json& request,
+                                       const std::vector<nlohmann::json>& shards, int priority = 0,
+                                       std::optional<std::string> idempotency_key = {},
+                                       std::optional<std::size_t> max_queued = {}) = 0;
+  // The stored results of a parent's shards in shard order; empty unless all have succeeded.
+  virtual std::vector<std::string> shard_results(const std::string& parent_id) const = 0;
 
   // with_result=false skips the (possibly megabytes of) result so status polling stays cheap.
   virtual std::optional<JobRecord> get(const std::string& id, bool with_result = true) const = 0;

@@ -23,7 +23,7 @@ namespace {
 // ones; never edit a released one. They mirror the SQLite file's (server/sqlite_job_store.cpp),
 // version for version, with PostgreSQL's types: results are bytea stored uncompressed out of line (STORAGE EXTERNAL)
 // so a streamed read of a slice fetches only that slice.
-constexpr std::array<const char*, 3> kMigrations = {
+constexpr std::array<const char*, 4> kMigrations = {
     // v1. The jobs table. The queue index is partial and matches claim_next's ORDER BY, so a
     // claim is an index seek whatever the history.
     R"sql(
@@ -72,6 +72,15 @@ ALTER TABLE jobs ADD COLUMN node TEXT;
 ALTER TABLE jobs ADD COLUMN lease_expires_at TIMESTAMPTZ;
 CREATE INDEX jobs_leases ON jobs (lease_expires_at) WHERE status = 'running';
 )sql",
+    // v4 (issue 16 item 5). Shards, as the SQLite store's v4.
+    R"sql(
+ALTER TABLE jobs ADD COLUMN parent TEXT;
+ALTER TABLE jobs ADD COLUMN shard INTEGER;
+ALTER TABLE jobs ADD COLUMN shards_total INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE jobs ADD COLUMN shards_pending INTEGER NOT NULL DEFAULT 0;
+CREATE INDEX jobs_parent ON jobs (parent, shard) WHERE parent IS NOT NULL;
+CREATE INDEX jobs_sharded ON jobs (status) WHERE shards_total > 0;
+)sql",
 };
 
 // An arbitrary constant: the advisory lock that serializes migrations of nodes starting at once.
@@ -79,7 +88,7 @@ constexpr const char* kMigrationLock = "7262551017";
 
 constexpr const char* kColumns =
     "id, kind, status, progress, submitted_at, started_at, finished_at, priority, request, "
-    "idempotency_key, attempts, cancel_requested, error, node";
+    "idempotency_key, attempts, cancel_requested, error, node, parent, shard, shards_total, shards_pending";
 
 std::string select_sql(bool with_result, const std::string& rest) {
   return std::string("SELECT ") + kColumns + (with_result ? ", convert_from(result, 'UTF8')" : ", NULL") +
@@ -102,7 +111,11 @@ JobRecord read_record(const PgResult& rows, int r) {
   job.cancel_requested = rows.boolean(r, 11);
   if (!rows.is_null(r, 12)) job.error = nlohmann::json::parse(rows.text(r, 12));
   job.node = rows.text(r, 13);
-  if (!rows.is_null(r, 14)) job.result = nlohmann::json::parse(rows.text(r, 14));
+  job.parent = rows.text(r, 14);
+  job.shard = rows.is_null(r, 15) ? -1 : static_cast<int>(rows.int64(r, 15));
+  job.shards_total = static_cast<int>(rows.int64(r, 16));
+  job.shards_done = job.shards_total - static_cast<int>(rows.int64(r, 17));
+  if (!rows.is_null(r, 18)) job.result = nlohmann::json::parse(rows.text(r, 18));
   return job;
 }
 
@@ -247,6 +260,7 @@ std::size_t PgJobStore::recover_interrupted() {
       "WHERE status = 'running' AND node = $1",
       {node_});
   const auto count = static_cast<std::size_t>(requeued.affected());
+  settle_shards();
   if (count > 0) notify("q");
   return count;
 }
@@ -328,6 +342,94 @@ JobStore::SubmitOutcome PgJobStore::submit(const std::string& kind, const nlohma
   return outcome;
 }
 
+JobStore::SubmitOutcome PgJobStore::submit_sharded(const std::string& kind, const nlohmann::json& request,
+                                                   const std::vector<nlohmann::json>& shards, int priority,
+                                                   std::optional<std::string> idempotency_key,
+                                                   std::optional<std::size_t> max_queued) {
+  const std::string canonical = request.dump();
+  SubmitOutcome outcome;
+  PgPool::Handle connection = pool_.acquire();
+  PgTransaction transaction(*connection);
+  if (idempotency_key) {
+    // Concurrent submits of one key: the second waits on this lock, then finds the first's job.
+    connection->exec("SELECT pg_advisory_xact_lock(hashtext('aeroresp-key'), hashtext($1))", {idempotency_key});
+    const PgResult existing = connection->exec(select_sql(false, "WHERE idempotency_key = $1"), {idempotency_key});
+    if (existing.rows() == 1) {
+      outcome.job = read_record(existing, 0);
+      outcome.conflict = outcome.job.kind != kind || existing.text(0, 8) != canonical;
+      return outcome;
+    }
+  }
+  if (max_queued) {
+    const PgResult queued = connection->exec("SELECT COUNT(*) FROM jobs WHERE status = 'queued'", {});
+    if (queued.rows() == 1 && static_cast<std::size_t>(queued.int64(0, 0)) + shards.size() >= *max_queued) {
+      outcome.queue_full = true;
+      return outcome;
+    }
+  }
+  const std::string id = new_id(), now = utc_now_rfc3339();
+  const auto count = static_cast<std::int64_t>(shards.size());
+  connection->exec("INSERT INTO jobs (id, kind, status, priority, submitted_at, request, idempotency_key, shards_total, "
+                   "shards_pending) VALUES ($1, $2, 'queued', $3::int, $4, $5, $6, $7::int, $7::int)",
+                   {id, kind, priority, now, canonical, idempotency_key, count});
+  for (std::int64_t i = 0; i < count; ++i) {
+    connection->exec("INSERT INTO jobs (id, kind, status, priority, submitted_at, request, parent, shard) "
+                     "VALUES ($1, $2, 'queued', $3::int, $4, $5, $6, $7::int)",
+                     {new_id(), kind, priority, now, shards[static_cast<std::size_t>(i)].dump(), id, i});
+  }
+  connection->exec("SELECT pg_notify($1, 'q')", {channel_});
+  const PgResult inserted = connection->exec(select_sql(false, "WHERE id = $1"), {id});
+  transaction.commit();
+  outcome.job = read_record(inserted, 0);
+  outcome.created = true;
+  return outcome;
+}
+
+std::vector<std::string> PgJobStore::shard_results(const std::string& parent_id) const {
+  const PgResult rows = pool_.exec("SELECT status, result FROM jobs WHERE parent = $1 ORDER BY shard", {parent_id},
+                                   /*binary_result=*/true);
+  std::vector<std::string> results;
+  for (int r = 0; r < rows.rows(); ++r) {
+    if (rows.text(r, 0) != "succeeded" || rows.is_null(r, 1)) return {};
+    results.push_back(rows.text(r, 1));
+  }
+  return results;
+}
+
+void PgJobStore::settle_shards() {
+  // One settle at a time across the nodes (an advisory lock taken before the statements' own
+  // snapshots), so the last shard's settle sees every shard that finished before it.
+  PgPool::Handle connection = pool_.acquire();
+  PgTransaction transaction(*connection);
+  connection->exec("SELECT pg_advisory_xact_lock(hashtext('aeroresp-shards'))");
+  const std::string now = utc_now_rfc3339();
+  connection->exec(
+      "WITH u AS (UPDATE jobs SET shards_pending = (SELECT COUNT(*) FROM jobs AS s "
+      "                                            WHERE s.parent = jobs.id AND s.status <> 'succeeded') "
+      "  WHERE shards_total > 0 AND status = 'queued' RETURNING shards_pending) "
+      "SELECT pg_notify($1, 'q') FROM u WHERE shards_pending = 0 LIMIT 1",
+      {channel_});
+  connection->exec(
+      "WITH u AS (UPDATE jobs SET status = 'failed', finished_at = $1, lease_expires_at = NULL, "
+      "  error = COALESCE((SELECT s.error FROM jobs AS s WHERE s.parent = jobs.id AND s.status = 'failed' "
+      "                    ORDER BY s.shard LIMIT 1), $2) "
+      "  WHERE shards_total > 0 AND status IN ('queued', 'running') AND EXISTS "
+      "    (SELECT 1 FROM jobs AS s WHERE s.parent = jobs.id AND s.status IN ('failed', 'cancelled')) RETURNING id) "
+      "SELECT pg_notify($3, 'e:' || id) FROM u",
+      {now, shard_cancelled_problem().dump(), channel_});
+  connection->exec(
+      "WITH u AS (UPDATE jobs SET status = 'cancelled', finished_at = $1 WHERE status = 'queued' AND parent IN "
+      "  (SELECT id FROM jobs WHERE shards_total > 0 AND status IN ('failed', 'cancelled')) RETURNING id) "
+      "SELECT pg_notify($2, 'e:' || id) FROM u",
+      {now, channel_});
+  connection->exec(
+      "WITH u AS (UPDATE jobs SET cancel_requested = true WHERE status = 'running' AND NOT cancel_requested AND "
+      "  parent IN (SELECT id FROM jobs WHERE shards_total > 0 AND status IN ('failed', 'cancelled')) RETURNING id) "
+      "SELECT pg_notify($1, 'k:' || id) FROM u",
+      {channel_});
+  transaction.commit();
+}
+
 std::optional<JobRecord> PgJobStore::get(const std::string& id, bool with_result) const {
   return load(id, with_result);
 }
@@ -375,7 +477,8 @@ std::optional<JobRecord> PgJobStore::claim_next() {
   const PgResult rows = pool_.exec(
       std::string("UPDATE jobs SET status = 'running', started_at = $1, attempts = attempts + 1, node = $2, "
                   "progress = 0, lease_expires_at = clock_timestamp() + make_interval(secs => $3::double precision) "
-                  "WHERE status = 'queued' AND seq = (SELECT seq FROM jobs WHERE status = 'queued' "
+                  "WHERE status = 'queued' AND shards_pending = 0 AND seq = (SELECT seq FROM jobs "
+                  "WHERE status = 'queued' AND shards_pending = 0 "
                   "ORDER BY priority DESC, seq LIMIT 1 FOR UPDATE SKIP LOCKED) RETURNING ") +
           kColumns + ", NULL::text",
       {utc_now_rfc3339(), node_, lease_seconds(lease_)});
@@ -423,15 +526,19 @@ bool PgJobStore::finish(const std::string& id, const char* status, const char* c
           ", finished_at = $3, lease_expires_at = NULL, "
           "progress = CASE WHEN $1 = 'succeeded' THEN 1 ELSE progress END "
           "WHERE id = $4 AND status = 'running' AND NOT cancel_requested AND ($5::int = 0 OR attempts = $5::int) "
-          "RETURNING id) SELECT pg_notify($6, 'e:' || id) FROM u",
+          "RETURNING id, (parent IS NOT NULL OR shards_total > 0) AS sharded) "
+          "SELECT pg_notify($6, 'e:' || id), sharded FROM u",
       {std::string(status), is_result ? PgParam::bytes(text) : PgParam(text), utc_now_rfc3339(), id, attempt,
        channel_});
   if (rows.rows() > 0) {
-    std::lock_guard lock(cancel_mutex_);
-    cancel_seen_.erase(id);
+    {
+      std::lock_guard lock(cancel_mutex_);
+      cancel_seen_.erase(id);
+    }
+    if (rows.boolean(0, 1)) settle_shards();
     return true;
   }
-  end_if_cancel_requested(id, attempt);  // the work is discarded: the client asked for it to stop
+  if (end_if_cancel_requested(id, attempt)) settle_shards();  // the work is discarded: the client asked for it to stop
   return false;
 }
 
@@ -451,6 +558,10 @@ std::optional<JobRecord> PgJobStore::cancel(const std::string& id) {
       "SELECT pg_notify($3, 'e:' || id) FROM q UNION ALL SELECT pg_notify($3, 'k:' || id) FROM r",
       {id, utc_now_rfc3339(), channel_});
   std::optional<JobRecord> job = load(id, false);
+  if (job && (job->shards_total > 0 || !job->parent.empty())) {
+    settle_shards();
+    job = load(id, false);
+  }
   if (job && job->cancel_requested) {
     std::lock_guard lock(cancel_mutex_);
     cancel_seen_[id] = {std::chrono::steady_clock::now(), true};
@@ -523,6 +634,7 @@ std::size_t PgJobStore::requeue_expired() {
       "WHERE status = 'running' AND lease_expires_at < clock_timestamp() RETURNING id) "
       "SELECT pg_notify($1, 'q') FROM u",
       {channel_});
+  settle_shards();  // also repairs a settle that a node's death cut off
   return static_cast<std::size_t>(rows.rows());
 }
 

@@ -49,6 +49,11 @@ class PgJobStore final : public JobStore {
   SubmitOutcome submit(const std::string& kind, const nlohmann::json& request, int priority = 0,
                        std::optional<std::string> idempotency_key = {},
                        std::optional<std::size_t> max_queued = {}) override;
+  SubmitOutcome submit_sharded(const std::string& kind, const nlohmann::json& request,
+                               const std::vector<nlohmann::json>& shards, int priority = 0,
+                               std::optional<std::string> idempotency_key = {},
+                               std::optional<std::size_t> max_queued = {}) override;
+  std::vector<std::string> shard_results(const std::string& parent_id) const override;
   std::optional<JobRecord> get(const std::string& id, bool with_result = true) const override;
   std::optional<std::string> result_text(const std::string& id) const override;
   std::optional<std::size_t> result_size(const std::string& id) const override;
@@ -94,6 +99,8 @@ class PgJobStore final : public JobStore {
   // max_attempts_ attempts fail as worker-crashed instead of going back to the queue.
   std::size_t fail_poison(const std::string& where, const std::vector<PgParam>& params, const std::string& cause);
   std::optional<JobRecord> load(const std::string& id, bool with_result) const;
+  // Carries the end of shards to their parents and back (job_store.hpp).
+  void settle_shards();
   bool finish(const std::string& id, const char* status, const char* column, const nlohmann::json& payload,
               int attempt);
   bool end_if_cancel_requested(const std::string& id, int attempt);

@@ -81,6 +81,10 @@ std::vector<CommandLineOption> server_option_table(ServerOptions& o) {
       {"max-queue", "N", "AERORESP_MAX_QUEUE", std::to_string(d.max_queue),
        "Queued jobs beyond which submissions are refused (429 with Retry-After).",
        [&o](std::string_view v) { return api::parse_int_in(v, 1, 1000000000, o.max_queue); }},
+      {"shard-profiles", "N", "AERORESP_SHARD_PROFILES", std::to_string(d.shard_profiles),
+       "Wind profiles per shard of a wind_ensemble job: a larger ensemble is split into shard jobs "
+       "that every worker (and node) claims; 0 runs every ensemble whole.",
+       [&o](std::string_view v) { return api::parse_int_in(v, 0, 1000000, o.shard_profiles); }},
       {"http-threads", "N", "AERORESP_HTTP_THREADS", std::to_string(d.http_threads),
        "Threads serving HTTP connections (keep-alive clients hold one each).",
        [&o](std::string_view v) { return api::parse_int_in(v, 2, 1024, o.http_threads); }},

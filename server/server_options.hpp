@@ -29,6 +29,7 @@ struct ServerOptions {
   double grace_s = 30.0;
   std::optional<std::string> cors_origin;
   int max_queue = 100000;
+  int shard_profiles = 100;  // --shard-profiles: wind profiles per shard of an ensemble (0: never split)
   // Enough that keep-alive clients (a dashboard, wrk with 32 connections) never wait for a thread.
   int http_threads = 64;
   int max_streams = 4;

@@ -21,7 +21,7 @@ namespace {
 
 // Schema migrations, in order: entry i takes the database from version i to i + 1. Append new
 // ones; never edit a released one (files in the field are already past it).
-constexpr std::array<const char*, 3> kMigrations = {
+constexpr std::array<const char*, 4> kMigrations = {
     // v1. seq is AUTOINCREMENT so it never repeats: it is the submission order. The queue
     // index matches claim_next's ORDER BY exactly, so claiming is an index seek.
     R"sql(
@@ -70,12 +70,22 @@ ALTER TABLE jobs ADD COLUMN node TEXT;
 ALTER TABLE jobs ADD COLUMN lease_expires_ms INTEGER;
 CREATE INDEX jobs_leases ON jobs (lease_expires_ms) WHERE status = 'running';
 )sql",
+    // v4 (issue 16 item 5). Shards: a parent counts its shards and those not yet succeeded
+    // (claimable at 0); a shard names its parent and its index.
+    R"sql(
+ALTER TABLE jobs ADD COLUMN parent TEXT;
+ALTER TABLE jobs ADD COLUMN shard INTEGER;
+ALTER TABLE jobs ADD COLUMN shards_total INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE jobs ADD COLUMN shards_pending INTEGER NOT NULL DEFAULT 0;
+CREATE INDEX jobs_parent ON jobs (parent, shard) WHERE parent IS NOT NULL;
+CREATE INDEX jobs_sharded ON jobs (status) WHERE shards_total > 0;
+)sql",
 };
 
 // Column list shared by every read; result is last so a cheap read can replace it by NULL.
 constexpr const char* kColumns =
     "id, kind, status, progress, submitted_at, started_at, finished_at, priority, request, "
-    "idempotency_key, attempts, cancel_requested, error, node";
+    "idempotency_key, attempts, cancel_requested, error, node, parent, shard, shards_total, shards_pending";
 
 std::string select_sql(bool with_result, const std::string& rest) {
   return std::string("SELECT ") + kColumns + (with_result ? ", result" : ", NULL") +
@@ -98,7 +108,11 @@ JobRecord read_record(const Statement& row) {
   job.cancel_requested = row.column_int64(11) != 0;
   if (!row.is_null(12)) job.error = nlohmann::json::parse(row.column_text(12));
   job.node = row.column_text(13);
-  if (!row.is_null(14)) job.result = nlohmann::json::parse(row.column_text(14));
+  job.parent = row.column_text(14);
+  job.shard = row.is_null(15) ? -1 : static_cast<int>(row.column_int64(15));
+  job.shards_total = static_cast<int>(row.column_int64(16));
+  job.shards_done = job.shards_total - static_cast<int>(row.column_int64(17));
+  if (!row.is_null(18)) job.result = nlohmann::json::parse(row.column_text(18));
   return job;
 }
 
@@ -157,6 +171,7 @@ std::size_t SqliteJobStore::recover_interrupted() {
                     "WHERE status = 'running'");
   requeue.run();
   const auto count = static_cast<std::size_t>(db_.changes());
+  settle_shards();
   transaction.commit();
   return count;
 }
@@ -179,9 +194,24 @@ JobStore::SubmitOutcome SqliteJobStore::submit(const std::string& kind, const nl
                                          int priority,
                                          std::optional<std::string> idempotency_key,
                                          std::optional<std::size_t> max_queued) {
+  return insert_jobs(kind, request, nullptr, priority, std::move(idempotency_key), max_queued);
+}
+
+JobStore::SubmitOutcome SqliteJobStore::submit_sharded(const std::string& kind, const nlohmann::json& request,
+                                                 const std::vector<nlohmann::json>& shards, int priority,
+                                                 std::optional<std::string> idempotency_key,
+                                                 std::optional<std::size_t> max_queued) {
+  return insert_jobs(kind, request, &shards, priority, std::move(idempotency_key), max_queued);
+}
+
+JobStore::SubmitOutcome SqliteJobStore::insert_jobs(const std::string& kind, const nlohmann::json& request,
+                                              const std::vector<nlohmann::json>* shards, int priority,
+                                              std::optional<std::string> idempotency_key,
+                                              std::optional<std::size_t> max_queued) {
   const std::string canonical = request.dump();
+  const std::size_t count = shards == nullptr ? 0 : shards->size();
   std::lock_guard lock(mutex_);
-  // One transaction: the key lookup and the insert cannot be split by another submit.
+  // One transaction: the key lookup and the inserts cannot be split by another submit.
   Transaction transaction(db_);
   SubmitOutcome outcome;
   if (idempotency_key) {
@@ -195,26 +225,70 @@ JobStore::SubmitOutcome SqliteJobStore::submit(const std::string& kind, const nl
   }
   if (max_queued) {
     Statement queued(db_, "SELECT COUNT(*) FROM jobs WHERE status = 'queued'");
-    if (queued.step() && static_cast<std::size_t>(queued.column_int64(0)) >= *max_queued) {
+    if (queued.step() && static_cast<std::size_t>(queued.column_int64(0)) + count >= *max_queued) {
       outcome.queue_full = true;
       return outcome;  // nothing written
     }
   }
   const std::string id = new_id();
+  const std::string now = utc_now_rfc3339();
   Statement insert(db_,
                    "INSERT INTO jobs (id, kind, status, priority, submitted_at, request, "
-                   "idempotency_key) VALUES (?, ?, 'queued', ?, ?, ?, ?)");
-  insert.bind(1, id).bind(2, kind).bind(3, priority).bind(4, utc_now_rfc3339()).bind(5, canonical);
+                   "idempotency_key, shards_total, shards_pending) VALUES (?, ?, 'queued', ?, ?, ?, ?, ?7, ?7)");
+  insert.bind(1, id).bind(2, kind).bind(3, priority).bind(4, now).bind(5, canonical);
   if (idempotency_key) {
     insert.bind(6, *idempotency_key);
   } else {
     insert.bind_null(6);
   }
+  insert.bind(7, static_cast<std::int64_t>(count));
   insert.run();
+  for (std::size_t i = 0; i < count; ++i) {
+    Statement shard(db_,
+                    "INSERT INTO jobs (id, kind, status, priority, submitted_at, request, parent, shard) "
+                    "VALUES (?, ?, 'queued', ?, ?, ?, ?, ?)");
+    shard.bind(1, new_id()).bind(2, kind).bind(3, priority).bind(4, now).bind(5, (*shards)[i].dump()).bind(6, id);
+    shard.bind(7, static_cast<std::int64_t>(i)).run();
+  }
   outcome.job = *load(id, false);
   outcome.created = true;
   transaction.commit();
   return outcome;
+}
+
+std::vector<std::string> SqliteJobStore::shard_results(const std::string& parent_id) const {
+  std::lock_guard lock(mutex_);
+  Statement query(db_, "SELECT status, result FROM jobs WHERE parent = ? ORDER BY shard");
+  query.bind(1, parent_id);
+  std::vector<std::string> results;
+  while (query.step()) {
+    if (query.column_text(0) != "succeeded" || query.is_null(1)) return {};
+    results.push_back(query.column_text(1));
+  }
+  return results;
+}
+
+void SqliteJobStore::settle_shards() {
+  const std::string now = utc_now_rfc3339();
+  // A parent waiting for its shards counts those not yet succeeded (claimable at 0).
+  db_.exec("UPDATE jobs SET shards_pending = (SELECT COUNT(*) FROM jobs AS s "
+           "                                  WHERE s.parent = jobs.id AND s.status <> 'succeeded') "
+           "WHERE shards_total > 0 AND status = 'queued'");
+  // A shard that failed or was cancelled fails its parent, with the first failed shard's problem.
+  Statement parents(db_,
+                    "UPDATE jobs SET status = 'failed', finished_at = ?1, lease_expires_ms = NULL, "
+                    "  error = COALESCE((SELECT s.error FROM jobs AS s WHERE s.parent = jobs.id AND s.status = 'failed' "
+                    "                    ORDER BY s.shard LIMIT 1), ?2) "
+                    "WHERE shards_total > 0 AND status IN ('queued', 'running') AND EXISTS "
+                    "  (SELECT 1 FROM jobs AS s WHERE s.parent = jobs.id AND s.status IN ('failed', 'cancelled'))");
+  parents.bind(1, now).bind(2, shard_cancelled_problem().dump()).run();
+  // A parent that ended unfinished ends its shards: queued ones now, running ones at their next step.
+  Statement queued(db_,
+                   "UPDATE jobs SET status = 'cancelled', finished_at = ? WHERE status = 'queued' AND parent IN "
+                   "(SELECT id FROM jobs WHERE shards_total > 0 AND status IN ('failed', 'cancelled'))");
+  queued.bind(1, now).run();
+  db_.exec("UPDATE jobs SET cancel_requested = 1 WHERE status = 'running' AND cancel_requested = 0 AND parent IN "
+           "(SELECT id FROM jobs WHERE shards_total > 0 AND status IN ('failed', 'cancelled'))");
 }
 
 std::optional<JobRecord> SqliteJobStore::get(const std::string& id, bool with_result) const {
@@ -256,7 +330,7 @@ std::optional<JobRecord> SqliteJobStore::claim_next() {
   Statement claim(db_,
                   "UPDATE jobs SET status = 'running', started_at = ?, attempts = attempts + 1, "
                   "                node = ?, lease_expires_ms = ? "
-                  "WHERE seq = (SELECT seq FROM jobs WHERE status = 'queued' "
+                  "WHERE seq = (SELECT seq FROM jobs WHERE status = 'queued' AND shards_pending = 0 "
                   "             ORDER BY priority DESC, seq LIMIT 1) "
                   "RETURNING id");
   claim.bind(1, utc_now_rfc3339()).bind(2, node_).bind(3, now_ms() + lease_.count());
@@ -313,6 +387,15 @@ std::size_t SqliteJobStore::fail_poison(const std::string& where, std::int64_t n
 bool SqliteJobStore::finish(const std::string& id, const char* status, const char* column, const std::string& text,
                             int attempt) {
   std::lock_guard lock(mutex_);
+  Transaction transaction(db_);
+  const bool done = finish_locked(id, status, column, text, attempt);
+  settle_shards();
+  transaction.commit();
+  return done;
+}
+
+bool SqliteJobStore::finish_locked(const std::string& id, const char* status, const char* column, const std::string& text,
+                                   int attempt) {
   // 'status = running' in the WHERE clause is what makes this happen at most once.
   Statement update(db_, std::string("UPDATE jobs SET status = ?1, ") + column +
                             " = ?2, finished_at = ?3, lease_expires_ms = NULL, "
@@ -349,6 +432,7 @@ std::optional<JobRecord> SqliteJobStore::cancel(const std::string& id) {
                       "UPDATE jobs SET cancel_requested = 1 WHERE id = ? AND status = 'running'");
     running.bind(1, id).run();
   }
+  settle_shards();
   auto job = load(id, false);
   transaction.commit();
   return job;
@@ -399,6 +483,7 @@ std::size_t SqliteJobStore::requeue_expired() {
                     "WHERE status = 'running' AND lease_expires_ms < ?");
   requeue.bind(1, now).run();
   const auto count = static_cast<std::size_t>(db_.changes());
+  settle_shards();
   transaction.commit();
   return count;
 }

@@ -46,6 +46,11 @@ class SqliteJobStore final : public JobStore {
   SubmitOutcome submit(const std::string& kind, const nlohmann::json& request, int priority = 0,
                        std::optional<std::string> idempotency_key = {},
                        std::optional<std::size_t> max_queued = {}) override;
+  SubmitOutcome submit_sharded(const std::string& kind, const nlohmann::json& request,
+                               const std::vector<nlohmann::json>& shards, int priority = 0,
+                               std::optional<std::string> idempotency_key = {},
+                               std::optional<std::size_t> max_queued = {}) override;
+  std::vector<std::string> shard_results(const std::string& parent_id) const override;
   std::optional<JobRecord> get(const std::string& id, bool with_result = true) const override;
   std::optional<std::string> result_text(const std::string& id) const override;
   std::optional<std::size_t> result_size(const std::string& id) const override;
@@ -89,9 +94,14 @@ class SqliteJobStore final : public JobStore {
   std::size_t recover_interrupted();
   std::optional<JobRecord> load(const std::string& id, bool with_result) const;
   bool finish(const std::string& id, const char* status, const char* column, const std::string& text, int attempt);
+  bool finish_locked(const std::string& id, const char* status, const char* column, const std::string& text, int attempt);
   // Fails as poison the running jobs that match `where` (SQL on jobs) and have used their
   // attempts; called in the transactions of recover_interrupted and requeue_expired.
   std::size_t fail_poison(const std::string& where, std::int64_t now_ms, const std::string& cause);
+  SubmitOutcome insert_jobs(const std::string& kind, const nlohmann::json& request, const std::vector<nlohmann::json>* shards,
+                            int priority, std::optional<std::string> idempotency_key, std::optional<std::size_t> max_queued);
+  // Carries the end of shards to their parents and back (job_store.hpp); inside a transaction.
+  void settle_shards();
   bool end_if_cancel_requested(const std::string& id, int attempt);
   std::string new_id();
 

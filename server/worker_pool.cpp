@@ -442,8 +442,23 @@ void WorkerPool::run_one(const JobRecord& job, std::unique_ptr<WorkerProcess>& w
       changed();
       emit({job.id, job.kind, "running", 0.0, attempt, ""});
       ProgressState state;
+      // A sharded parent runs once its shards have all succeeded, on their results in shard
+      // order (issue 16 item 5).
+      JobRecord parent;
+      const JobRecord* run = &job;
+      if (job.shards_total > 0) {
+        parent = job;
+        nlohmann::json parts = nlohmann::json::array();
+        for (const std::string& text : store_.shard_results(job.id)) parts.push_back(nlohmann::json::parse(text));
+        if (static_cast<int>(parts.size()) != job.shards_total) {
+          throw std::runtime_error("the results of " + std::to_string(job.shards_total) + " shards were expected, " +
+                                   std::to_string(parts.size()) + " found");
+        }
+        parent.request["shard_results"] = std::move(parts);
+        run = &parent;
+      }
       const Outcome outcome =
-          options_.processes ? run_in_process(job, state, worker) : run_in_thread(job, state);
+          options_.processes ? run_in_process(*run, state, worker) : run_in_thread(*run, state);
       const auto window = options_.end_retry;
       switch (outcome.end) {
         case Outcome::End::kStopped:

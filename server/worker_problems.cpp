@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "api/problem.hpp"
+#include "api/problem_types.hpp"
 
 namespace aeroresp::server {
 
@@ -57,6 +58,10 @@ nlohmann::json worker_crashed_problem(int attempts, int max_attempts, const std:
   problem["attempts"] = attempts;
   problem["signal"] = signal.empty() ? nlohmann::json() : nlohmann::json(signal);
   return problem;
+}
+
+nlohmann::json shard_cancelled_problem() {
+  return api::make_problem("job-cancelled", "a shard of this job was cancelled, so the job cannot finish").to_json();
 }
 
 }  // namespace aeroresp::server

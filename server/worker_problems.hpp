@@ -22,6 +22,9 @@ nlohmann::json job_limit_problem(JobLimit limit, double value);
 nlohmann::json worker_crashed_problem(int attempts, int max_attempts, const std::string& cause,
                                       const std::string& signal);
 
+// 409 "job-cancelled" for a parent one of whose shards was cancelled (issue 16 item 5).
+nlohmann::json shard_cancelled_problem();
+
 // "SIGSEGV" for 11; "signal N" for a number without a name.
 std::string signal_name(int signal);
 

@@ -30,8 +30,11 @@ BandKernelBank::BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::V
   for (std::size_t k : window_samples_) shape_.altitude_m.push_back(grid_.map.altitude_m(k * dt));
   shape_.window_opens_after_s = grid_.map.time_s(shape_.window.from_m);
 
-  // As WindConvolution's FFT path: a linear convolution, zero-padded to a fast size.
-  size_ = fast_fft_size(2 * n - 1);
+  // The phases of the stride (see the header): kernel phases of ceil(n / s) samples and wind
+  // phases of ceil((n - 1) / s) + 1, linearly convolved without wrap-around.
+  phases_ = grid_.stride;
+  const std::size_t kernel_phase = (n + phases_ - 1) / phases_, wind_phase = (n - 1 + phases_ - 1) / phases_ + 1;
+  size_ = fast_fft_size(kernel_phase + wind_phase - 1);
   fft_.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   padded_.assign(size_, 0.0);
   const auto model = dynamics::assemble_equations_of_motion(band, vehicle.body);
@@ -50,21 +53,18 @@ BandKernelBank::BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::V
       sample_output_kernel(found->second, *output, dt, sampled);
       const double instantaneous = instantaneous_weight(sampled, dt);
       Kernel k{code, name, std::move(sampled.samples), {}, instantaneous, std::move(sampled.rate_samples), {}};
+      k.spectra = kernel_spectra(k.samples);
       if (!k.rate_samples.empty()) {
         accelerations_ = true;
-        std::fill(padded_.begin(), padded_.end(), 0.0);
-        std::copy(k.rate_samples.begin(), k.rate_samples.end(), padded_.begin());
-        fft_.fwd(k.rate_spectrum, padded_);
+        k.rate_spectra = kernel_spectra(k.rate_samples);
       }
       if (name != "y0") shape_.settle_time_s = std::max(shape_.settle_time_s, settle_time_s(k.samples, dt, settings.settle_fraction));
-      std::fill(padded_.begin(), padded_.end(), 0.0);
-      std::copy(k.samples.begin(), k.samples.end(), padded_.begin());
-      fft_.fwd(k.spectrum, padded_);
       kernels_.push_back(std::move(k));
     }
   }
   shape_.converged = shape_.window_opens_after_s >= shape_.settle_time_s;
   wind_.resize(n);
+  altitudes_.resize(n);
 }
 
 BandWindResponse BandKernelBank::respond(const wind::WindProfile& wind) {
@@ -78,45 +78,78 @@ BandWindResponse BandKernelBank::respond(const wind::WindProfile& wind) {
   }
   const double dt = grid_.step_s;
   for (std::size_t k = 0; k < wind_.size(); ++k) {
-    wind_[k] = wind.at(std::min(grid_.map.altitude_m(static_cast<double>(k) * dt), wind.max_altitude_m()));
+    altitudes_[k] = std::min(grid_.map.altitude_m(static_cast<double>(k) * dt), wind.max_altitude_m());
   }
-  const std::vector<double> weighted = weighted_wind(wind_, dt);
-  std::fill(padded_.begin(), padded_.end(), 0.0);
-  std::copy(weighted.begin(), weighted.end(), padded_.begin());
-  fft_.fwd(wind_spectrum_, padded_);
-
+  wind.at_each(altitudes_, wind_);
+  const Spectra spectra = wind_spectra(weighted_wind(wind_, dt));
   std::vector<double> rate;
+  Spectra rate_wind;
   if (accelerations_) {  // accelerations by parts, against the wind's rate (output_kernel.hpp)
     rate = wind_rate(wind_, dt);
-    const std::vector<double> weighted_rate = weighted_wind(rate, dt);
-    std::fill(padded_.begin(), padded_.end(), 0.0);
-    std::copy(weighted_rate.begin(), weighted_rate.end(), padded_.begin());
-    fft_.fwd(rate_spectrum_, padded_);
+    rate_wind = wind_spectra(weighted_wind(rate, dt));
   }
 
   BandWindResponse out = shape_;
   const double end_weight = dt / 3.0 * wind_[0];  // j = 0 carries 1/3, not the pattern's 2/3
+  std::vector<double> sums;
   for (const Kernel& kernel : kernels_) {
-    spectrum_.resize(kernel.spectrum.size());
-    for (std::size_t i = 0; i < spectrum_.size(); ++i) spectrum_[i] = kernel.spectrum[i] * wind_spectrum_[i];
-    fft_.inv(product_, spectrum_, static_cast<Eigen::Index>(size_));
-    std::vector<double> in_window;
-    in_window.reserve(window_samples_.size());
-    for (std::size_t k : window_samples_) {
-      in_window.push_back(product_[k] - kernel.samples[k] * end_weight + kernel.instantaneous * wind_[k]);
+    decimated_sums(kernel.spectra, spectra, sums);
+    std::vector<double> in_window(window_samples_.size());
+    for (std::size_t j = 0; j < window_samples_.size(); ++j) {
+      const std::size_t k = window_samples_[j];
+      in_window[j] = sums[j] - kernel.samples[k] * end_weight + kernel.instantaneous * wind_[k];
     }
     if (!kernel.rate_samples.empty()) {
-      for (std::size_t i = 0; i < spectrum_.size(); ++i) spectrum_[i] = kernel.rate_spectrum[i] * rate_spectrum_[i];
-      fft_.inv(product_, spectrum_, static_cast<Eigen::Index>(size_));
+      decimated_sums(kernel.rate_spectra, rate_wind, sums);
       const double start = dt / 3.0 * rate[0], end = kernel.rate_samples.front() * dt / 3.0;
       for (std::size_t j = 0; j < window_samples_.size(); ++j) {
         const std::size_t k = window_samples_[j];
-        in_window[j] += product_[k] - kernel.rate_samples[k] * start - end * rate[k] + kernel.rate_samples[k] * wind_[0];
+        in_window[j] += sums[j] - kernel.rate_samples[k] * start - end * rate[k] + kernel.rate_samples[k] * wind_[0];
       }
     }
     out.responses[kernel.representation][kernel.coordinate] = std::move(in_window);
   }
   return out;
+}
+
+BandKernelBank::Spectra BandKernelBank::kernel_spectra(const std::vector<double>& h) {
+  Spectra out(phases_);
+  for (std::size_t r = 0; r < phases_; ++r) {
+    std::fill(padded_.begin(), padded_.end(), 0.0);
+    for (std::size_t q = 0; q * phases_ + r < grid_.samples; ++q) padded_[q] = h[q * phases_ + r];
+    fft_.fwd(out[r], padded_);
+  }
+  return out;
+}
+
+BandKernelBank::Spectra BandKernelBank::wind_spectra(const std::vector<double>& w) {
+  Spectra out(phases_);
+  for (std::size_t r = 0; r < phases_; ++r) {
+    std::fill(padded_.begin(), padded_.end(), 0.0);
+    for (std::size_t p = r == 0 ? 0 : 1; p * phases_ - r < grid_.samples; ++p) padded_[p] = w[p * phases_ - r];
+    fft_.fwd(out[r], padded_);
+  }
+  return out;
+}
+
+void BandKernelBank::decimated_sums(const Spectra& kernel, const Spectra& wind, std::vector<double>& out) {
+  spectrum_.assign(kernel.front().size(), {0.0, 0.0});
+  // sum_r a_r b_r on the interleaved (re, im) doubles (std::complex's layout), which the compiler
+  // vectorizes; the products are std::complex's own (a b = (ar br - ai bi, ar bi + ai br)).
+  double* sum = reinterpret_cast<double*>(spectrum_.data());
+  const std::size_t m = spectrum_.size();
+  for (std::size_t r = 0; r < phases_; ++r) {
+    const double* a = reinterpret_cast<const double*>(kernel[r].data());
+    const double* b = reinterpret_cast<const double*>(wind[r].data());
+    for (std::size_t i = 0; i < m; ++i) {
+      const double ar = a[2 * i], ai = a[2 * i + 1], br = b[2 * i], bi = b[2 * i + 1];
+      sum[2 * i] += ar * br - ai * bi;
+      sum[2 * i + 1] += ar * bi + ai * br;
+    }
+  }
+  fft_.inv(product_, spectrum_, static_cast<Eigen::Index>(size_));
+  out.resize(window_samples_.size());
+  for (std::size_t j = 0; j < window_samples_.size(); ++j) out[j] = product_[window_samples_[j] / phases_];
 }
 
 }  // namespace aeroresp::response

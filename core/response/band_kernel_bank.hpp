@@ -1,9 +1,16 @@
 #pragma once
 // The wind-independent half of a band's wind responses, prepared once for many winds (an
 // ensemble, issue 16 item 6): the convolution grid, each coordinate's sampled impulsive response,
-// its settle time and its spectrum. Each wind then costs one forward FFT of the weighted wind and
-// one product and inverse FFT per kernel; band_wind_response does the same sum for one wind
-// (the two agree to rounding, BandKernelBank.MatchesBandWindResponse).
+// its settle time and its spectra. band_wind_response does the same sum for one wind (the two
+// agree to rounding, BandKernelBank.MatchesBandWindResponse).
+//
+// Only the window's samples are reported, every `stride`-th sample of the grid (8 steps per
+// 12.5 m for the catalog bands). The Simpson sum y[k] = sum_i h[i] w[k - i] at k = K s (s the
+// stride) splits into the stride's phases i = q s + r:
+//   y[K s] = sum_r (h_r * w_r)[K],   h_r[q] = h[q s + r],   w_r[p] = w[p s - r]   (w[< 0] = 0),
+// so each wind costs s forward FFTs of length about 2 n / s (shared by every kernel) and each
+// kernel s spectrum products and one inverse FFT of that length, where the full convolution took
+// one inverse FFT of length 2 n per kernel (about 4x the work at s = 8).
 
 #include <complex>
 #include <string>
@@ -31,23 +38,32 @@ class BandKernelBank {
   std::size_t transform_size() const { return size_; }
 
  private:
+  using Spectra = std::vector<std::vector<std::complex<double>>>;  // one per phase r
   struct Kernel {
     std::string representation, coordinate;
-    std::vector<double> samples;  // for the j = 0 end correction
-    std::vector<std::complex<double>> spectrum;
+    std::vector<double> samples;  // for the end corrections
+    Spectra spectra;
     double instantaneous = 0.0;  // weight of v(t) itself (output_kernel.hpp)
     // An acceleration's velocity kernel, convolved with the wind's rate (empty otherwise).
     std::vector<double> rate_samples;
-    std::vector<std::complex<double>> rate_spectrum;
+    Spectra rate_spectra;
   };
+  // The phases' spectra of a kernel (h_r) or of a weighted wind (w_r).
+  Spectra kernel_spectra(const std::vector<double>& h);
+  Spectra wind_spectra(const std::vector<double>& w);
+  // sum_r a_r b_r, inverted: the decimated Simpson sums at the window's samples (before the
+  // end corrections), in window order.
+  void decimated_sums(const Spectra& kernel, const Spectra& wind, std::vector<double>& out);
+
   BandWindResponse shape_;  // everything but the responses
   ConvolutionGrid grid_;
   std::vector<std::size_t> window_samples_;
-  std::size_t size_ = 0;
+  std::size_t size_ = 0;    // the phases' FFT length
+  std::size_t phases_ = 1;  // the stride
   Eigen::FFT<double> fft_;
   std::vector<Kernel> kernels_;
-  std::vector<double> wind_, padded_, product_;
-  std::vector<std::complex<double>> wind_spectrum_, spectrum_, rate_spectrum_;
+  std::vector<double> wind_, altitudes_, padded_, product_;
+  std::vector<std::complex<double>> spectrum_, transform_;
   bool accelerations_ = false;
 };
 

@@ -86,9 +86,20 @@ std::vector<double> random_field(const SpectralWindModel& m, std::size_t count) 
     const double ca = sigma * a[i];
     const double cb = sigma * b[i];
     const double omega = kTwoPi * k[i] * m.grid.step_m;
-    for (std::size_t j = 0; j < count; ++j) {
-      const double phase = omega * static_cast<double>(j);
-      field[j] += ca * std::cos(phase) + cb * std::sin(phase);
+    // cos and sin of omega j by rotation, re-anchored on the exact values every kAnchor points:
+    // an ensemble's generator spent three quarters of its time in sincos; the rounding of the
+    // rotation stays below 1e-14 between anchors.
+    constexpr std::size_t kAnchor = 64;
+    const double cos_step = std::cos(omega), sin_step = std::sin(omega);
+    for (std::size_t start = 0; start < count; start += kAnchor) {
+      double c = std::cos(omega * static_cast<double>(start)), sn = std::sin(omega * static_cast<double>(start));
+      const std::size_t end = std::min(count, start + kAnchor);
+      for (std::size_t j = start; j < end; ++j) {
+        field[j] += ca * c + cb * sn;
+        const double next_c = c * cos_step - sn * sin_step;
+        sn = sn * cos_step + c * sin_step;
+        c = next_c;
+      }
     }
   }
   return field;
@@ -135,7 +146,10 @@ SpectralWindRealization realize_spectral_wind(const SpectralWindModel& model) {
   }
   const std::size_t n = altitudes.size();
   const auto shifts = static_cast<std::size_t>(std::floor(model.max_realization_shift_m / step + 1e-9));
-  const std::vector<double> field = random_field(model, n + shifts);
+  // The field for the first few shifts, and for all of them only when none of those is accepted
+  // (the rotation makes field[j] the same whatever the length computed).
+  constexpr std::size_t kFirstShifts = 64;
+  std::vector<double> field = random_field(model, n + std::min(shifts, kFirstShifts));
 
   const auto& jet = model.jet;
   const auto peak_index = static_cast<std::size_t>(std::lround((jet.peak_altitude_m - model.grid.from_m) / step));
@@ -143,6 +157,7 @@ SpectralWindRealization realize_spectral_wind(const SpectralWindModel& model) {
   for (std::size_t j = 0; j < n; ++j) shape[j] = jet_shape(jet, altitudes[j]);
 
   for (std::size_t shift = 0; shift <= shifts; ++shift) {
+    if (n + shift > field.size()) field = random_field(model, n + shifts);
     // A puts the total at the peak grid point exactly on peak_mps ...
     const double amplitude = (jet.peak_mps - jet.background_mps - field[peak_index + shift]) / shape[peak_index];
     if (!(amplitude > 0.0)) continue;

@@ -1,6 +1,7 @@
 #include "core/wind/wind_profile.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -81,6 +82,28 @@ double WindProfile::at(double altitude_m) const {
                                                altitude_m_.size() - 1);
   const double t = (h - altitude_m_[i - 1]) / (altitude_m_[i] - altitude_m_[i - 1]);
   return wind_mps_[i - 1] + t * (wind_mps_[i] - wind_mps_[i - 1]);
+}
+
+void WindProfile::at_each(std::span<const double> altitudes_m, std::span<double> out) const {
+  if (out.size() != altitudes_m.size()) throw std::invalid_argument("at_each: as many outputs as altitudes");
+  if (altitudes_m.empty()) return;
+  const double lo = altitude_m_.front();
+  const double hi = altitude_m_.back();
+  const double slack = 1e-9 * (hi - lo);
+  for (const double a : {altitudes_m.front(), altitudes_m.back()}) {
+    if (std::isnan(a) || a < lo - slack || a > hi + slack) (void)at(a);  // throws its message
+  }
+  const std::size_t last = altitude_m_.size() - 1;
+  std::size_t i = 1;  // the interval's upper knot, as at(): the first knot strictly above h
+  double previous = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < altitudes_m.size(); ++k) {
+    if (!(altitudes_m[k] >= previous)) throw std::invalid_argument("at_each: altitudes must not decrease");
+    previous = altitudes_m[k];
+    const double h = std::clamp(altitudes_m[k], lo, hi);
+    while (i < last && altitude_m_[i] <= h) ++i;
+    const double t = (h - altitude_m_[i - 1]) / (altitude_m_[i] - altitude_m_[i - 1]);
+    out[k] = wind_mps_[i - 1] + t * (wind_mps_[i] - wind_mps_[i - 1]);
+  }
 }
 
 std::vector<double> WindProfile::sample(double from_m, double step_m, std::size_t count) const {

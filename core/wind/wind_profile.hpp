@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ class WindProfile {
   // Linear interpolation. Throws std::out_of_range outside [min, max] (a round-off of 1e-9 of
   // the span beyond either end is accepted and clamped) or for a NaN altitude.
   double at(double altitude_m) const;
+  // at() of every altitude of a non-decreasing list, into `out` (as many): the same values,
+  // found with one pass over the table instead of a search each (an ensemble samples every
+  // profile at every step of five bands' grids). Throws as at() does.
+  void at_each(std::span<const double> altitudes_m, std::span<double> out) const;
   // at(from_m + i step_m) for i = 0 .. count-1; step_m > 0 unless count <= 1.
   std::vector<double> sample(double from_m, double step_m, std::size_t count) const;
 

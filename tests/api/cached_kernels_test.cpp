@@ -50,6 +50,19 @@ TEST(CachedKernels, GustEntryResponseRoundTripsBitForBit) {
   EXPECT_EQ(back->trajectory.rates.size(), 0);
 }
 
+// With rates (issue 18 item 5) only z'' is stored; z' comes back from the states exactly.
+TEST(CachedKernels, RatesRoundTripFromTheirLowerHalf) {
+  auto r = sample_response();
+  r.trajectory.rates.resize(4, 3);
+  r.trajectory.rates.topRows(2) = r.trajectory.states.bottomRows(2);
+  r.trajectory.rates.bottomRows(2) = Eigen::MatrixXd::Random(2, 3);
+  const auto bytes = encode_gust_entry_response(r);
+  EXPECT_LT(bytes.size(), encode_gust_entry_response(sample_response()).size() + 8 * 6 + 16);  // 2 rows more, not 4
+  const auto back = decode_gust_entry_response(bytes);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->trajectory.rates, r.trajectory.rates);
+}
+
 TEST(CachedKernels, MalformedBytesAreRefused) {
   const std::string bytes = encode_gust_entry_response(sample_response());
   for (std::size_t cut : {std::size_t{0}, std::size_t{7}, bytes.size() / 2, bytes.size() - 1}) {

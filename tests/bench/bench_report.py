@@ -7,7 +7,8 @@
 2. the SciPy reference comparison (tests/reference/wind_response_reference.py);
 3. the HTTP figures of issue 5 against a real aeroresp-server: wrk on GET /v1/jobs/{id}; a
    cached single-band wind_response submitted with ?wait= then its result fetched, 50 times;
-   10,000 queued jobs on a server without workers, then its VmRSS.
+   10,000 queued jobs on a server without workers, then its VmRSS; a 1,000-profile wind ensemble
+   through a server with 2 workers (its shards), wall time and peak RSS.
 """
 
 import argparse
@@ -222,6 +223,52 @@ def run_queued_memory(workdir, table, results, count=10000, threads=4):
               rss / 1024 < 300 and not errors and health.get("queue_depth") == count)
 
 
+def run_ensemble_through_server(workdir, table, results, count=1000):
+    """Issue 16 item 6: the example ensemble with 1,000 profiles (5 bands x 3 representations x 4
+    coordinates) through a server with 2 workers, its kernels cached by a first run; wall time of
+    the second from POST to the finished parent, and the peak VmRSS of the server and its workers."""
+    with open(os.path.join(ROOT, "api", "examples", "wind_ensemble.json"), encoding="utf-8") as f:
+        job = json.load(f)
+    job["winds"]["generator"]["count"] = count
+    server = Server(workdir, workers=2, name="ensemble-server").start()
+    peak_kb = [0]
+
+    def sample_rss():
+        total = 0
+        for pid in [server.pid] + [int(p) for p in subprocess.run(["pgrep", "-P", str(server.pid)], capture_output=True,
+                                                                  text=True).stdout.split()]:
+            try:
+                with open("/proc/%d/status" % pid, encoding="ascii") as f:
+                    for line in f:
+                        if line.startswith("VmRSS:"):
+                            total += int(line.split()[1])
+            except OSError:
+                pass
+        peak_kb[0] = max(peak_kb[0], total)
+
+    def run_once():
+        start = time.perf_counter()
+        record = server.submit(job).json()
+        while record["status"] not in ("succeeded", "failed", "cancelled"):
+            time.sleep(0.05)
+            sample_rss()
+            record = server.job(record["id"])
+        if record["status"] != "succeeded":
+            raise RuntimeError("ensemble did not succeed: %s" % record)
+        return time.perf_counter() - start, record
+
+    try:
+        cold, _ = run_once()
+        warm, record = run_once()
+    finally:
+        server.stop()
+    shards = record.get("shards", {}).get("total", 1)
+    results["ensemble_1000_s"] = {"cold": cold, "warm": warm, "shards": shards, "peak_rss_mb": peak_kb[0] / 1024}
+    table.add("%d-profile wind_ensemble (5 bands x 3 reps x 4 coordinates) through the server, 2 workers, %d shards, "
+              "kernels cached (cold %.1f s); peak RSS of server + workers %.0f MB" % (count, shards, cold, peak_kb[0] / 1024),
+              "%.1f s wall" % warm, "< 10 s, RSS < 500 MB", warm < 10.0 and peak_kb[0] < 500 * 1024)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--build", required=True)
@@ -242,6 +289,7 @@ def main():
             run_wrk(workdir, table, results)
             run_cached_wind_response(workdir, table, results)
             run_queued_memory(workdir, table, results)
+            run_ensemble_through_server(workdir, table, results)
         finally:
             shutil.rmtree(workdir, ignore_errors=True)
     print()

@@ -66,7 +66,7 @@ bool is_rfc3339_ms(const std::string& text) {
 TEST_F(JobStoreTest, SubmitGetListRoundTrip) {
   auto owned = open_store();
   JobStore& store = *owned;
-  EXPECT_EQ(store.schema_version(), 3);
+  EXPECT_EQ(store.schema_version(), 4);
   const auto outcome = store.submit("impulse_response", sample_request(), 0);
   EXPECT_TRUE(outcome.created);
   EXPECT_FALSE(outcome.conflict);
@@ -404,7 +404,7 @@ TEST_F(JobStoreTest, PersistsAcrossReopen) {
   }
   auto owned = open_store();
   JobStore& store = *owned;
-  EXPECT_EQ(store.schema_version(), 3);
+  EXPECT_EQ(store.schema_version(), 4);
   EXPECT_EQ(store.get(done)->result, (json{{"value", 42}}));
   EXPECT_EQ(store.get(done)->priority, 3);
   EXPECT_EQ(store.get(queued)->status, "queued");
@@ -662,7 +662,7 @@ INSERT INTO jobs (id, kind, status, submitted_at, request) VALUES ('old', 'extre
 INSERT INTO schema_version (version) VALUES (1);)sql");
   }
   SqliteJobStore store(db_path());
-  EXPECT_EQ(store.schema_version(), 3);
+  EXPECT_EQ(store.schema_version(), 4);
   EXPECT_EQ(store.get("old")->status, "queued");
   Database db(db_path());
   EXPECT_EQ(db.query_text("SELECT name FROM sqlite_master WHERE name = 'cache_entries'"), "cache_entries");
@@ -735,6 +735,82 @@ TEST_F(JobStoreDatabaseTest, ErrorsCarryCodeAndMessage) {
   } catch (const DatabaseError& error) {
     EXPECT_EQ(error.code() & 0xff, SQLITE_CONSTRAINT);
   }
+}
+
+
+// Issue 16 item 5: a parent and its shards. The parent waits (queued, not claimable) until every
+// shard has succeeded; its shards' results come back in shard order whatever order they ended in.
+TEST_F(JobStoreTest, AShardedParentRunsAfterAllItsShardsInShardOrder) {
+  auto store = open_store();
+  const json parent_request = sample_request();
+  std::vector<json> shards;
+  for (int i = 0; i < 3; ++i) {
+    json s = parent_request;
+    s["shard"] = {{"first", 10 * i}, {"count", 10}};
+    shards.push_back(s);
+  }
+  const auto outcome = store->submit_sharded("impulse_response", parent_request, shards);
+  ASSERT_TRUE(outcome.created);
+  const std::string parent = outcome.job.id;
+  EXPECT_EQ(outcome.job.shards_total, 3);
+  EXPECT_EQ(outcome.job.shards_done, 0);
+  EXPECT_EQ(outcome.job.to_json().at("shards"), json({{"done", 0}, {"total", 3}}));
+  std::vector<JobRecord> claimed;
+  for (int i = 0; i < 3; ++i) {
+    auto job = store->claim_next();
+    ASSERT_TRUE(job);
+    EXPECT_EQ(job->parent, parent);  // never the parent while a shard is unfinished
+    EXPECT_EQ(job->shard, i);
+    EXPECT_EQ(job->to_json().at("parent"), parent);
+    claimed.push_back(*job);
+  }
+  EXPECT_FALSE(store->claim_next());
+  // They end out of order: 2, 0, 1.
+  for (int i : {2, 0}) ASSERT_TRUE(store->complete(claimed[i].id, {{"part", i}}, claimed[i].attempts));
+  auto waiting = store->get(parent, false);
+  EXPECT_EQ(waiting->status, "queued");
+  EXPECT_EQ(waiting->shards_done, 2);
+  EXPECT_NEAR(waiting->to_json().at("progress").get<double>(), 2.0 / 3.0, 1e-12);
+  EXPECT_FALSE(store->claim_next());
+  EXPECT_TRUE(store->shard_results(parent).empty());  // not all succeeded yet
+  ASSERT_TRUE(store->complete(claimed[1].id, {{"part", 1}}, claimed[1].attempts));
+  auto run = store->claim_next();
+  ASSERT_TRUE(run);
+  EXPECT_EQ(run->id, parent);
+  const auto results = store->shard_results(parent);
+  ASSERT_EQ(results.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(json::parse(results[i]).at("part"), i);
+}
+
+TEST_F(JobStoreTest, CancellingAParentCancelsItsShardsAndAFailedShardFailsItsParent) {
+  auto store = open_store();
+  const json request = sample_request();
+  const std::vector<json> shards(3, request);
+  // DELETE of the parent: queued shards end now, a running one is asked to stop.
+  const std::string a = store->submit_sharded("impulse_response", request, shards).job.id;
+  auto running = store->claim_next();
+  ASSERT_TRUE(running);
+  const auto cancelled = store->cancel(a);
+  EXPECT_EQ(cancelled->status, "cancelled");
+  EXPECT_TRUE(store->cancel_requested(running->id));
+  for (const auto& job : store->list({}, {}, 100)) {
+    if (job.parent == a && job.id != running->id) EXPECT_EQ(job.status, "cancelled") << job.shard;
+  }
+  EXPECT_FALSE(store->claim_next());
+  // A shard that fails fails its parent with the shard's problem, and the other shards end.
+  const std::string b = store->submit_sharded("impulse_response", request, shards).job.id;
+  auto first = store->claim_next();
+  ASSERT_TRUE(first);
+  ASSERT_EQ(first->parent, b);
+  const json problem = {{"type", "https://aeroresp.dev/problems/internal"}, {"title", "Internal error"}, {"status", 500}};
+  ASSERT_TRUE(store->fail(first->id, problem, first->attempts));
+  const auto failed = store->get(b, false);
+  EXPECT_EQ(failed->status, "failed");
+  EXPECT_EQ(failed->error->at("type"), problem.at("type"));
+  for (const auto& job : store->list({}, {}, 100)) {
+    if (job.parent == b && job.id != first->id) EXPECT_EQ(job.status, "cancelled") << job.shard;
+  }
+  EXPECT_FALSE(store->claim_next());
 }
 
 }  // namespace

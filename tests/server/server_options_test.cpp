@@ -68,7 +68,7 @@ TEST(ServerOptions, EveryOptionComesFromItsVariable) {
       {"store", "postgresql://u@db:5432/jobs"}, {"node", "node-7"}, {"lease-s", "4.5"},
       {"job-memory-mb", "512"}, {"job-cpu-s", "5"}, {"job-wall-s", "60"}, {"max-attempts", "3"},
       {"test-worker-faults", R"([{"match":{"kind":"x"},"action":"segv"}])"}, {"metrics-public", "true"},
-      {"max-job-cost", "1e9"}, {"max-result-mb", "100"}};
+      {"max-job-cost", "1e9"}, {"max-result-mb", "100"}, {"shard-profiles", "25"}};
   for (const auto& row : aeroresp::server::server_option_table(scratch)) {
     ASSERT_EQ(row.env.rfind("AERORESP_", 0), 0u) << "--" << row.name << " has no AERORESP_* variable";
     EXPECT_FALSE(row.help.empty()) << row.name;
@@ -86,7 +86,7 @@ TEST(ServerOptions, EveryOptionComesFromItsVariable) {
       return std::tuple(o.port, o.host, o.db, o.workers, o.token, o.cache_mb, o.grace_s, o.cors_origin,
                         o.max_queue, o.http_threads, o.max_streams, o.store, o.node, o.lease_s,
                         o.job_memory_mb, o.job_cpu_s, o.job_wall_s, o.max_attempts, o.test_worker_faults,
-                        o.metrics_public, o.job_limits.max_work, o.job_limits.max_result_bytes);
+                        o.metrics_public, o.job_limits.max_work, o.job_limits.max_result_bytes, o.shard_profiles);
     };
     EXPECT_EQ(fields(from_env), fields(from_args)) << row.env;
     EXPECT_NE(fields(from_env), fields(defaults)) << row.env;

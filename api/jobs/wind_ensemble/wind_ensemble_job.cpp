@@ -467,12 +467,39 @@ JobEstimate estimate_wind_ensemble_job(const json& job) {
   return e;
 }
 
-json run_wind_ensemble_job(const json& job, JobContext& context) {
+json run_wind_ensemble_job(const json& request, JobContext& context) {
+  json job = request;
+  job.erase("shard");
+  job.erase("shard_results");
+  if (request.contains("shard")) {
+    const auto& shard = request.at("shard");
+    return run_wind_ensemble_profiles(job, shard.at("first").get<std::size_t>(), shard.at("count").get<std::size_t>(),
+                                      context);
+  }
+  if (request.contains("shard_results")) {
+    const auto& parts = request.at("shard_results");
+    json result = aggregate_wind_ensemble(job, std::vector<json>(parts.begin(), parts.end()));
+    context.progress(1.0);
+    return result;
+  }
   const EnsembleWinds winds(job.at("winds"), "/winds");
   json part = run_wind_ensemble_profiles(job, 0, winds.count(), context);
   json result = aggregate_wind_ensemble(job, {std::move(part)});
   context.progress(1.0);
   return result;
+}
+
+std::vector<json> split_wind_ensemble_job(const json& job, std::size_t per_shard) {
+  const EnsembleWinds winds(job.at("winds"), "/winds");
+  const std::size_t count = winds.count();
+  std::vector<json> shards;
+  if (per_shard == 0 || count <= per_shard) return shards;
+  for (std::size_t first = 0; first < count; first += per_shard) {
+    json shard = job;
+    shard["shard"] = {{"first", first}, {"count", std::min(per_shard, count - first)}};
+    shards.push_back(std::move(shard));
+  }
+  return shards;
 }
 
 }  // namespace aeroresp::api

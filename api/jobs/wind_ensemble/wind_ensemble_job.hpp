@@ -16,7 +16,14 @@
 namespace aeroresp::api {
 
 // `job` has passed schemas/wind_ensemble.job.schema.json.
+// A job with "shard": {"first", "count"} (the service's shard of a parent) returns the
+// per-profile part of those profiles; one with "shard_results" (the parent, after its shards)
+// aggregates them; any other runs whole.
 nlohmann::json run_wind_ensemble_job(const nlohmann::json& job, JobContext& context);
+
+// The shards of an ensemble of more than `per_shard` profiles: the job plus
+// "shard": {"first", "count"}, in profile order; empty for a smaller one (issue 16 item 5).
+std::vector<nlohmann::json> split_wind_ensemble_job(const nlohmann::json& job, std::size_t per_shard);
 
 // The same checks as run_wind_ensemble_job (profiles, coverage, coordinates, kept ids), without
 // responding; the work and result size, which grow with the profile count.
