@@ -25,6 +25,9 @@
 #include "api/job_context.hpp"
 #include "api/job_runner.hpp"
 #include "api/problem.hpp"
+#include "api/surface_catalog.hpp"
+#include "api/vehicle_json.hpp"
+#include "api/wind_json.hpp"
 #include "server/worker_problems.hpp"
 #include "server/worker_protocol.hpp"
 
@@ -262,6 +265,12 @@ int worker_main(int argc, char** argv) {
   }
 #endif
   try {
+    // The embedded catalogs are parsed once per worker, before it says ready: a job's wall-clock
+    // deadline (--job-wall-s) then counts the job's own work, not the parse (about 0.4 s under
+    // AddressSanitizer since the vehicle's modes carry bending-moment tables).
+    (void)api::catalog_vehicle_names();
+    (void)api::catalog_wind_names();
+    (void)api::surface_catalog_names();
     wp::write_frame(args.fd, {wp::Type::kReady, {std::to_string(getpid())}});
     while (true) {
       const wp::Frame frame = wp::read_frame(args.fd);
