@@ -52,13 +52,14 @@ BandKernelBank::BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::V
       SampledKernel sampled{std::vector<double>(n), {}, 0.0};
       sample_output_kernel(found->second, *output, dt, sampled);
       const double instantaneous = instantaneous_weight(sampled, dt);
+      const double settle = settle_time_s(sampled, dt, settings.settle_fraction);
       Kernel k{code, name, std::move(sampled.samples), {}, instantaneous, std::move(sampled.rate_samples), {}};
       k.spectra = kernel_spectra(k.samples);
       if (!k.rate_samples.empty()) {
         accelerations_ = true;
         k.rate_spectra = kernel_spectra(k.rate_samples);
       }
-      if (name != "y0") shape_.settle_time_s = std::max(shape_.settle_time_s, settle_time_s(k.samples, dt, settings.settle_fraction));
+      if (name != "y0") shape_.settle_time_s = std::max(shape_.settle_time_s, settle);
       kernels_.push_back(std::move(k));
     }
   }

@@ -22,6 +22,11 @@ double settle_time_s(const std::vector<double>& kernel, double dt, double settle
   return 0.0;
 }
 
+double settle_time_s(const SampledKernel& kernel, double dt, double settle_fraction) {
+  const double own = settle_time_s(kernel.samples, dt, settle_fraction);
+  return kernel.rate_samples.empty() ? own : std::max(own, settle_time_s(kernel.rate_samples, dt, settle_fraction));
+}
+
 BandWindow band_window(const vehicle::VehicleBand& band) {
   if (band.wind_window) {
     return {band.wind_window->altitude_from_m, band.wind_window->altitude_to_m, band.wind_window->response_increment_m};
@@ -136,7 +141,7 @@ BandWindResponse band_wind_response(const vehicle::Vehicle& vehicle, const vehic
       const auto& name = coordinates[c];
       sample_output_kernel(impulse, outputs[c], dt, kernel);
       if (name != "y0") {  // the translation drift never returns; the others settle (CR-326 §III.C)
-        out.settle_time_s = std::max(out.settle_time_s, settle_time_s(kernel.samples, dt, settings.settle_fraction));
+        out.settle_time_s = std::max(out.settle_time_s, settle_time_s(kernel, dt, settings.settle_fraction));
       }
       const auto r = convolution.apply(kernel.samples);
       const double instantaneous = instantaneous_weight(kernel, dt);

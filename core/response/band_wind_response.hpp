@@ -15,6 +15,7 @@
 #include "core/aero/growth_functions.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
+#include "core/response/output_kernel.hpp"
 #include "core/vehicle/vehicle.hpp"
 #include "core/wind/wind_profile.hpp"
 
@@ -79,6 +80,9 @@ ConvolutionGrid convolution_grid(const vehicle::VehicleBand& band, const BandWin
 
 // The last time the kernel is beyond settle_fraction of its peak (0 when never).
 double settle_time_s(const std::vector<double>& kernel, double dt, double settle_fraction);
+// The same for an output's kernel: an acceleration settles when its velocity kernel does (its
+// displacement part may be all zero).
+double settle_time_s(const SampledKernel& kernel, double dt, double settle_fraction);
 
 // Impulsive responses of a band per representation, long enough for a record of `duration_s`:
 // the kernels of the convolution, computed once and reusable for any wind (what a cache keeps).

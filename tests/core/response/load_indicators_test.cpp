@@ -228,5 +228,24 @@ TEST(LoadIndicators, TurbulenceAccelerationRmsIsTheFourthSpectralMomentOfTheDisp
   EXPECT_EQ(*r.steady_state[1], 0.0);
 }
 
+
+// An acceleration alone settles as its velocity does: a window that opens while the bending
+// still rings is not called converged because the acceleration's displacement kernel is zero.
+TEST(LoadIndicators, AnAccelerationSettlesWithItsVelocity) {
+  const auto& v = c5();
+  const auto& band = *v.band_at(70.0);
+  const auto model = dynamics::assemble_equations_of_motion(band, v.body);
+  const auto sys = model.state_space();
+  const auto growth = dynamics::band_growth_functions(v, band);
+  dynamics::GustEntrySettings settings;
+  settings.duration_s = 20.0;
+  const auto impulse = dynamics::gust_entry_response(model, sys, growth, Representation::PurePenetration,
+                                                     aero::WindInput::Impulse, settings);
+  SampledKernel kernel{std::vector<double>(4000), {}, 0.0};
+  sample_output_kernel(impulse, *output_coordinate(model, band, "lateral_acceleration@25"), 0.004, kernel);
+  EXPECT_EQ(settle_time_s(kernel.samples, 0.004, 0.05), 0.0);  // no displacement part
+  EXPECT_GT(settle_time_s(kernel, 0.004, 0.05), 1.0);         // the velocity rings for seconds
+}
+
 }  // namespace
 }  // namespace aeroresp::response
