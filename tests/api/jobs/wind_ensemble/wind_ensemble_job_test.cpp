@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "api/job_cost.hpp"
 #include "api/job_runner.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/jobs/wind_ensemble/wind_ensemble_job.hpp"
@@ -211,6 +212,32 @@ TEST_F(WindEnsembleJob, BadInputNamesTheProfile) {
   EXPECT_EQ(p.pointer, "/reference");
   p = problem_of(ensemble_job({{"winds", {{"generator", {{"count", 2}, {"model", "no-such-wind"}}}}}}));
   EXPECT_EQ(p.status, 404);
+}
+
+
+// Issue 16 item 5: the shard requests the service makes, run through run_job as a worker runs
+// them, give the unsplit result; a user cannot send the service's own members.
+TEST_F(WindEnsembleJob, ShardRequestsRunThroughRunJobGiveTheWholeResult) {
+  const json job = ensemble_job();
+  EXPECT_TRUE(split_wind_ensemble_job(job, 6).empty());  // not more than a shard: run whole
+  const auto shards = split_wind_ensemble_job(job, 4);
+  ASSERT_EQ(shards.size(), 2u);
+  EXPECT_EQ(shards[1].at("shard"), json({{"first", 4}, {"count", 2}}));
+  json parent = job;
+  parent["shard_results"] = json::array();
+  for (const auto& shard : shards) parent["shard_results"].push_back(json::parse(run(shard).dump()));
+  json a = run(parent), b = run(job);
+  a.erase("cache");
+  b.erase("cache");
+  EXPECT_EQ(a.dump(), b.dump());
+  json sent = job;
+  sent["shard"] = {{"first", 0}, {"count", 1}};
+  try {
+    validate_job(sent, {});
+    ADD_FAILURE() << "a user's \"shard\" was admitted";
+  } catch (const ProblemError& e) {
+    EXPECT_EQ(e.problem().status, 422);
+  }
 }
 
 }  // namespace
