@@ -726,9 +726,15 @@ components:
                 aero_chord:
                   enum: ["reference", "local"]
         aerodynamics:
-          enum: ["theodorsen", "supersonic", "piston", "piston_second_order"]
+          enum: ["theodorsen", "supersonic", "piston", "piston_second_order", "lifting_surface"]
           default: "theodorsen"
-          description: "theodorsen: incompressible (Mach ignored); supersonic: linearized supersonic oscillating airfoil (Garrick & Rubinow), section Mach > 1; piston: first-order piston theory; piston_second_order: with the thickness term."
+          description: "theodorsen: incompressible (Mach ignored); supersonic: linearized supersonic oscillating airfoil (Garrick & Rubinow), section Mach > 1; piston: first-order piston theory; piston_second_order: with the thickness term; lifting_surface: the supersonic Mach box lifting surface over the whole planform (surfaces only, flight Mach > 1; docs/physics/lifting-surface.md), Q(k) tabulated per Mach number for p-k."
+        lifting_surface_boxes:
+          type: "integer"
+          minimum: 4
+          maximum: 64
+          default: 16
+          description: "Mach boxes across the semispan for aerodynamics lifting_surface."
         method:
           enum: ["k", "pk"]
           default: "pk"

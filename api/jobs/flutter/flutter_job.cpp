@@ -13,8 +13,10 @@
 #include "api/surface_catalog.hpp"
 #include "core/flutter/assumed_modes.hpp"
 #include "core/flutter/flutter_solution.hpp"
+#include "core/flutter/lifting_surface_aerodynamics.hpp"
 #include "core/flutter/pk_method.hpp"
 #include "core/flutter/swept_surface.hpp"
+#include "core/flutter/tabulated_aerodynamics.hpp"
 #include "core/flutter/typical_section.hpp"
 #include "core/flutter/vg_method.hpp"
 
@@ -46,6 +48,20 @@ fl::AerodynamicTheory parse_theory(const json& job) {
   if (name == "piston") return fl::AerodynamicTheory::piston_first_order;
   if (name == "piston_second_order") return fl::AerodynamicTheory::piston_second_order;
   return fl::AerodynamicTheory::theodorsen;
+}
+
+// "aerodynamics": "lifting_surface": the Mach box lifting surface over the whole planform
+// instead of 2-D strips (docs/physics/lifting-surface.md), with this many boxes per semispan.
+struct LiftingSurfaceChoice {
+  bool enabled = false;
+  int spanwise_boxes = 16;
+};
+
+LiftingSurfaceChoice parse_lifting_surface(const json& job) {
+  LiftingSurfaceChoice c;
+  c.enabled = job.value("aerodynamics", std::string()) == "lifting_surface";
+  c.spanwise_boxes = job.value("lifting_surface_boxes", 16);
+  return c;
 }
 
 // A model ready to solve, with what the result needs to say about it.
@@ -122,7 +138,8 @@ std::vector<double> numbers_at(const json& j, const char* key) {
 }
 
 PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::AerodynamicTheory theory,
-                                    double density_kg_m3, const std::string& density_pointer) {
+                                    double density_kg_m3, const std::string& density_pointer,
+                                    const LiftingSurfaceChoice& lifting_surface) {
   fl::SweptSurface surface;
   surface.semispan_m = s.at("semispan_m").get<double>();
   surface.root_chord_m = s.at("root_chord_m").get<double>();
@@ -257,10 +274,17 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
   if (!(omega_ref > 0.0)) invalid("the surface has no stiffness: every natural frequency is zero", p);
 
   PreparedModel prepared;
-  prepared.model = fl::swept_surface_model(surface, modes, stiffness, g, omega_ref, options);
+  if (lifting_surface.enabled) {
+    prepared.model = fl::lifting_surface_flutter_model(surface, modes, stiffness, g, omega_ref,
+                                                       {lifting_surface.spanwise_boxes});
+  } else {
+    prepared.model = fl::swept_surface_model(surface, modes, stiffness, g, omega_ref, options);
+  }
   prepared.dimensional = true;
   prepared.density_kg_m3 = density_kg_m3;
-  prepared.mach_factor = options.strips == fl::StripMethod::velocity_component ? std::cos(surface.sweep_rad) : 1.0;
+  prepared.mach_factor = options.strips == fl::StripMethod::velocity_component && !lifting_surface.enabled
+                             ? std::cos(surface.sweep_rad)
+                             : 1.0;
   json natural_hz = json::array();
   for (int i = 0; i < natural.size(); ++i) natural_hz.push_back(natural(i) / (2.0 * std::numbers::pi));
   prepared.summary = {{"type", "swept_surface"},
@@ -359,6 +383,7 @@ namespace {
 // Everything the solve needs, read and checked: what the submission-time check runs.
 struct FlutterSetup {
   fl::AerodynamicTheory theory = fl::AerodynamicTheory::theodorsen;
+  LiftingSurfaceChoice lifting_surface;
   std::string method;
   std::vector<double> machs;
   const json* catalog = nullptr;
@@ -370,6 +395,7 @@ struct FlutterSetup {
 FlutterSetup setup_flutter(const json& job) {
   FlutterSetup setup;
   const fl::AerodynamicTheory theory = setup.theory = parse_theory(job);
+  const LiftingSurfaceChoice lifting_surface = setup.lifting_surface = parse_lifting_surface(job);
   setup.method = job.value("method", std::string("pk"));
   const json& model_json = job.at("model");
   const double thickness_ratio = number_or(job, "thickness_ratio", 0.0);
@@ -382,11 +408,12 @@ FlutterSetup setup_flutter(const json& job) {
   PreparedModel& prepared = setup.prepared;
   std::string& catalog_name = setup.catalog_name;
   if (model_json.contains("typical_section")) {
+    if (lifting_surface.enabled) invalid("the lifting surface needs a swept_surface or catalog model", "/aerodynamics");
     prepared = prepare_typical_section(model_json.at("typical_section"), "/model/typical_section", theory, thickness_ratio);
   } else if (model_json.contains("swept_surface")) {
     if (!job.contains("density_kgpm3")) invalid("a surface job needs density_kgpm3", "/density_kgpm3");
     prepared = prepare_swept_surface(model_json.at("swept_surface"), "/model/swept_surface", theory,
-                                     job.at("density_kgpm3").get<double>(), "/density_kgpm3");
+                                     job.at("density_kgpm3").get<double>(), "/density_kgpm3", lifting_surface);
   } else {
     catalog_name = model_json.at("catalog").get<std::string>();
     catalog = surface_catalog_document(catalog_name);
@@ -409,7 +436,7 @@ FlutterSetup setup_flutter(const json& job) {
       if (!flutter_point.is_object()) invalid("this surface has no measured flutter point: give mach", "/mach");
       machs.push_back(flutter_point.at("mach").get<double>());
     }
-    prepared = prepare_swept_surface(surface, "/model", theory, density, "/density_kgpm3");
+    prepared = prepare_swept_surface(surface, "/model", theory, density, "/density_kgpm3", lifting_surface);
   }
   if (machs.empty()) machs.push_back(0.0);
   for (std::size_t i = 0; i < machs.size(); ++i) {
@@ -420,6 +447,10 @@ FlutterSetup setup_flutter(const json& job) {
       invalid_value(e.path() == "/mach" ? mp : e.path(), e.what());
     }
     const double section_mach = machs[i] * prepared.mach_factor;
+    if (lifting_surface.enabled) {
+      if (!(machs[i] > 1.0)) invalid("the lifting surface needs a supersonic flight Mach number (> 1)", mp);
+      continue;
+    }
     if (theory != fl::AerodynamicTheory::theodorsen && !(section_mach > 1.0)) {
       invalid("supersonic and piston theory need a supersonic section Mach number; M = " + std::to_string(machs[i]) +
                   " gives " + std::to_string(section_mach) +
@@ -451,13 +482,27 @@ JobEstimate estimate_flutter_job(const json& job) {
 }
 
 json run_flutter_job(const json& job, JobContext& context) {
-  const FlutterSetup setup = setup_flutter(job);
+  FlutterSetup setup = setup_flutter(job);
+  const LiftingSurfaceChoice& lifting_surface = setup.lifting_surface;
   const std::string& method = setup.method;
   const std::vector<double>& machs = setup.machs;
   const json* catalog = setup.catalog;
-  const PreparedModel& prepared = setup.prepared;
+  PreparedModel& prepared = setup.prepared;
   const std::string& catalog_name = setup.catalog_name;
   const SpeedRange& range = setup.range;
+  if (lifting_surface.enabled && method != "k") {
+    // The Mach box march costs milliseconds per call: Q(k) tabulated once per Mach number over
+    // the k the speed range can reach and interpolated in k (tabulated_aerodynamics.hpp).
+    const Eigen::VectorXd natural = fl::natural_frequencies_rad_s(prepared.model.mass, prepared.model.stiffness);
+    const double b = prepared.model.reference_semichord_m, top = natural.maxCoeff();
+    double low = top;
+    for (int i = 0; i < natural.size(); ++i) {
+      if (natural(i) > 1e-6 * top) low = std::min(low, natural(i));
+    }
+    const double k_min = 0.1 * low * b / range.to, k_max = 2.0 * top * b / range.from;
+    prepared.model.aerodynamic_matrix =
+        fl::TabulatedAerodynamics(prepared.model.aerodynamic_matrix, machs, k_min, k_max).as_function();
+  }
 
   const Encoder encode{prepared.dimensional};
   json branches = json::array(), crossings = json::array(), boundary = json::array(), warnings = json::array();
@@ -511,6 +556,7 @@ json run_flutter_job(const json& job, JobContext& context) {
     context.progress(static_cast<double>(i + 1) / static_cast<double>(machs.size()));
   }
 
+  if (lifting_surface.enabled) prepared.summary["lifting_surface_boxes"] = lifting_surface.spanwise_boxes;
   json result = {{"kind", "flutter"},
                  {"method", method},
                  {"aerodynamics", job.value("aerodynamics", std::string("theodorsen"))},
