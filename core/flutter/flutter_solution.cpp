@@ -75,17 +75,38 @@ const FlutterCrossing* FlutterSolution::first_flutter() const {
   return first;
 }
 
+namespace {
+
+// Whether the zero of g at speed_mps between converged points a and b (indices into `points`)
+// is an onset: the branch's unstable side (its run of points with g >= 0 next to the zero)
+// lies at higher speeds. The side is judged by the run's point farthest in speed from the zero,
+// not by the adjacent point only: a V-g branch (points in k order) can fold in speed right at
+// the zero (omega falling faster than k during a coalescence), and then the adjacent point of
+// the unstable side may sit a hair below the interpolated zero although the run goes on to
+// higher speeds; p-k's speeds grow monotonically, so for it this is the adjacent-point rule.
+bool is_onset(const std::vector<const FlutterPoint*>& points, std::size_t a, std::size_t b, double speed_mps) {
+  const bool forward = points[b]->damping_g >= 0.0;  // the unstable run starts at b and goes on
+  double farthest = 0.0;
+  for (std::size_t i = forward ? b : a; i < points.size() && points[i]->damping_g >= 0.0; i = forward ? i + 1 : i - 1) {
+    const double d = points[i]->speed_mps - speed_mps;
+    if (std::abs(d) > std::abs(farthest)) farthest = d;
+    if (!forward && i == 0) break;
+  }
+  if (farthest != 0.0) return farthest > 0.0;
+  return (points[b]->damping_g - points[a]->damping_g) * (points[b]->speed_mps - points[a]->speed_mps) > 0.0;
+}
+
+}  // namespace
+
 std::vector<FlutterCrossing> find_crossings(const std::vector<FlutterBranch>& branches) {
   std::vector<FlutterCrossing> out;
   for (const auto& branch : branches) {
-    const FlutterPoint* last = nullptr;  // the previous converged point
-    for (const FlutterPoint& point : branch.points) {
-      if (!point.converged) continue;
-      const FlutterPoint* previous = last;
-      last = &point;
-      if (!previous) continue;
-      const FlutterPoint& a = *previous;
-      const FlutterPoint& b = point;
+    std::vector<const FlutterPoint*> points;  // the converged points
+    for (const FlutterPoint& point : branch.points)
+      if (point.converged) points.push_back(&point);
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const FlutterPoint& a = *points[i - 1];
+      const FlutterPoint& b = *points[i];
       // A zero exactly at a point belongs to the interval on its right only, so it is
       // counted once; g identically zero (no air) has no crossings.
       const bool up = a.damping_g < 0.0 && b.damping_g >= 0.0;
@@ -101,7 +122,7 @@ std::vector<FlutterCrossing> find_crossings(const std::vector<FlutterBranch>& br
       c.speed_ratio = lerp(a.speed_ratio, b.speed_ratio);
       c.frequency_ratio = lerp(a.frequency_ratio, b.frequency_ratio);
       // Onset means g rises with speed; a V-g branch's speed need not grow along the k list.
-      c.becomes_unstable = (b.damping_g - a.damping_g) * (b.speed_mps - a.speed_mps) > 0.0;
+      c.becomes_unstable = is_onset(points, i - 1, i, c.speed_mps);
       out.push_back(c);
     }
   }

@@ -104,7 +104,9 @@ struct FlutterBranch {
 // A zero of damping_g between two neighbouring converged points of a branch, linearly interpolated in
 // speed, frequency and k. `becomes_unstable` is true when g goes from negative to positive
 // as the speed increases (a flutter onset), false when the branch restabilizes (the far
-// side of one of the seed's "buckets", Figs. 9-13).
+// side of one of the seed's "buckets", Figs. 9-13): judged by where in speed the branch's
+// unstable run (g >= 0) next to the zero extends, so a V-g branch folding in speed at the
+// zero is classified by its unstable side, not by a neighbour a hair below the zero.
 struct FlutterCrossing {
   int mode = 0;
   double speed_mps = 0.0;

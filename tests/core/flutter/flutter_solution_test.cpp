@@ -67,6 +67,30 @@ TEST(FlutterCrossings, DirectionFollowsSpeedNotListOrder) {
   EXPECT_DOUBLE_EQ(reversed[0].speed_mps, 15.0);
 }
 
+TEST(FlutterCrossings, AVgBranchThatFoldsInSpeedAtItsZeroIsStillAnOnset) {
+  // The k method's coalescence branch of SWS-3d-87 under the lifting surface (M 1.935), points
+  // in descending k: omega falls faster than k near the zero, so the speed has a minimum there
+  // and the first point with g > 0 lies 0.06 m/s below the interpolated zero, while the
+  // unstable side runs on to higher speeds (p-k: onset at 661.0 m/s). Judged by the adjacent
+  // point alone it was taken for a restabilization and the k method reported no flutter.
+  const auto fold = find_crossings({branch_with(
+      0, {{665.2, -0.0618}, {664.2, -0.0477}, {662.6, -0.0275}, {661.0, 0.0010}, {661.0, 0.0390}, {664.5, 0.0843},
+          {672.2, 0.1327}, {683.8, 0.1805}})});
+  ASSERT_EQ(fold.size(), 1u);
+  EXPECT_NEAR(fold[0].speed_mps, 661.06, 0.01);
+  EXPECT_TRUE(fold[0].becomes_unstable);
+  // The mirror image (the unstable side folding back to lower speeds) restabilizes.
+  const auto back = find_crossings({branch_with(
+      0, {{683.8, 0.1805}, {672.2, 0.1327}, {664.5, 0.0843}, {661.0, 0.0390}, {661.0, 0.0010}, {662.6, -0.0275},
+          {664.2, -0.0477}})});
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_TRUE(back[0].becomes_unstable);  // the same curve listed the other way: still an onset
+  const auto recovery = find_crossings({branch_with(
+      0, {{700.0, -0.0618}, {680.0, -0.0275}, {681.0, 0.0010}, {660.0, 0.0390}, {640.0, 0.0843}})});
+  ASSERT_EQ(recovery.size(), 1u);
+  EXPECT_FALSE(recovery[0].becomes_unstable);  // g > 0 lies at lower speeds: a restabilization
+}
+
 TEST(FlutterCrossings, ZeroDampingEverywhereHasNoCrossingAndAZeroAtAPointCountsOnce) {
   EXPECT_TRUE(find_crossings({branch_with(0, {{10, 0.0}, {20, 0.0}, {30, 0.0}})}).empty());
   const auto once = find_crossings({branch_with(0, {{10, -0.1}, {20, 0.0}, {30, 0.1}})});

@@ -9,7 +9,7 @@
 
 #include "api/job_runner.hpp"
 #include "api/surface_catalog.hpp"
-#include "problem_testing.hpp"
+#include "tests/api/problem_testing.hpp"
 
 namespace aeroresp::api {
 namespace {
@@ -29,7 +29,11 @@ double measured_g(const std::string& name) {
   return g.is_number() ? g.get<double>() : 0.0;
 }
 
-// p-k on the tabulated Q(k) and the k method on the exact Q(k) find the same onset.
+// p-k on the tabulated Q(k) and the k method on the exact Q(k) find the same onset: at g = 0
+// both solve the same harmonic problem, so they differ only by the table's interpolation error
+// (measured 1e-4) and the crossings' linear interpolation between the speed/k points. (This
+// failed while find_crossings judged the k method's onset by the adjacent point only: the
+// V-g branch folds in speed at its zero here; flutter_solution_test covers that case.)
 TEST(FlutterLiftingSurface, PkOnTheTabulatedTableAgreesWithTheKMethod) {
   const json pk = run_job(catalog_job("sws-3d-87", "pk", 0.0));
   const json k = run_job(catalog_job("sws-3d-87", "k", 0.0));
@@ -37,9 +41,11 @@ TEST(FlutterLiftingSurface, PkOnTheTabulatedTableAgreesWithTheKMethod) {
   EXPECT_EQ(pk.at("model").at("lifting_surface_boxes"), 16);
   ASSERT_FALSE(pk.at("boundary")[0].at("speed").is_null());
   ASSERT_FALSE(k.at("boundary")[0].at("speed").is_null());
-  EXPECT_NEAR(pk.at("boundary")[0].at("speed").get<double>() / k.at("boundary")[0].at("speed").get<double>(), 1.0, 0.01);
-  EXPECT_NEAR(pk.at("boundary")[0].at("frequency").get<double>() / k.at("boundary")[0].at("frequency").get<double>(), 1.0, 0.02);
+  EXPECT_TRUE(k.at("boundary")[0].at("onset").get<bool>());
+  EXPECT_NEAR(pk.at("boundary")[0].at("speed").get<double>() / k.at("boundary")[0].at("speed").get<double>(), 1.0, 0.005);
+  EXPECT_NEAR(pk.at("boundary")[0].at("frequency").get<double>() / k.at("boundary")[0].at("frequency").get<double>(), 1.0, 0.005);
   EXPECT_TRUE(pk.at("computed_vs_measured").is_object());
+  EXPECT_TRUE(k.at("computed_vs_measured").is_object());
 }
 
 TEST(FlutterLiftingSurface, RejectsATypicalSectionAndSubsonicMach) {
