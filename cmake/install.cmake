@@ -67,7 +67,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://aeroresp.dev")
 # The runtime dependencies are Debian's packages of the shared libraries the binaries link
-# (dpkg-shlibdeps reads them off the ELF files: libcpp-httplib0.11, libsqlite3-0,
+# (dpkg-shlibdeps reads them off the ELF files: libcpp-httplib0.11, libsqlite3-0, libfftw3-double3,
 # libyaml-cpp0.7, libstdc++6, ...); scripts/package-test checks the list.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS OFF)

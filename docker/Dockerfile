@@ -33,7 +33,7 @@ FROM ${BINARIES} AS binaries
 # ---- runtime: the two binaries and their shared libraries ---------------------------------------
 FROM ${RUNTIME_BASE} AS runtime
 # docker/runtime-packages.txt: libcpp-httplib0.11 (it brings libssl3, zlib and brotli: Debian's
-# httplib is built with them), libsqlite3-0, libyaml-cpp0.7, libstdc++6, and curl for the health
+# httplib is built with them), libsqlite3-0, libfftw3-double3, libyaml-cpp0.7, libstdc++6, and curl for the health
 # check, libpq5 for the PostgreSQL store. apt runs only when one of them is missing from the base.
 COPY docker/runtime-packages.txt /usr/local/share/aeroresp/runtime-packages.txt
 RUN pkgs=$(grep -v '^#' /usr/local/share/aeroresp/runtime-packages.txt) \

@@ -9,6 +9,33 @@
 #include "core/response/output_kernel.hpp"
 
 namespace aeroresp::response {
+namespace {
+
+// sum (+)= a b over one phase's bins, on split real and imaginary parts: the hot loop of an
+// ensemble. Cloned for AVX2 where the processor has it: plain multiplies and adds (no FMA
+// contraction in ISO C++ mode), so both clones give the same bits.
+#if defined(__x86_64__) && defined(__has_attribute)
+#if __has_attribute(target_clones)
+__attribute__((target_clones("avx2", "default")))
+#endif
+#endif
+void accumulate_products(const double* __restrict ar, const double* __restrict ai, const double* __restrict br,
+                         const double* __restrict bi, double* __restrict sr, double* __restrict si, std::size_t m,
+                         bool first) {
+  if (first) {
+    for (std::size_t i = 0; i < m; ++i) {
+      sr[i] = ar[i] * br[i] - ai[i] * bi[i];
+      si[i] = ar[i] * bi[i] + ai[i] * br[i];
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    sr[i] += ar[i] * br[i] - ai[i] * bi[i];
+    si[i] += ar[i] * bi[i] + ai[i] * br[i];
+  }
+}
+
+}  // namespace
 
 BandKernelBank::BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                                const std::vector<aero::Representation>& reps,
@@ -35,8 +62,11 @@ BandKernelBank::BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::V
   phases_ = grid_.stride;
   const std::size_t kernel_phase = (n + phases_ - 1) / phases_, wind_phase = (n - 1 + phases_ - 1) / phases_ + 1;
   size_ = fast_fft_size(kernel_phase + wind_phase - 1);
-  fft_.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  padded_.assign(size_, 0.0);
+  fft_ = RealFft(size_);
+  bins_ = fft_.bins();
+  sum_re_.resize(bins_);
+  sum_im_.resize(bins_);
+  for (std::size_t k : window_samples_) decimated_window_.push_back(k / phases_);
   const auto model = dynamics::assemble_equations_of_motion(band, vehicle.body);
   const double needed_s = static_cast<double>(n - 1) * dt;
   for (const auto rep : reps) {
@@ -114,43 +144,51 @@ BandWindResponse BandKernelBank::respond(const wind::WindProfile& wind) {
 }
 
 BandKernelBank::Spectra BandKernelBank::kernel_spectra(const std::vector<double>& h) {
-  Spectra out(phases_);
+  Spectra out{std::vector<double>(phases_ * bins_), std::vector<double>(phases_ * bins_)};
   for (std::size_t r = 0; r < phases_; ++r) {
-    std::fill(padded_.begin(), padded_.end(), 0.0);
-    for (std::size_t q = 0; q * phases_ + r < grid_.samples; ++q) padded_[q] = h[q * phases_ + r];
-    fft_.fwd(out[r], padded_);
+    double* padded = fft_.sequence();
+    std::fill(padded, padded + size_, 0.0);
+    for (std::size_t q = 0; q * phases_ + r < grid_.samples; ++q) padded[q] = h[q * phases_ + r];
+    split_transform(r, out);
   }
   return out;
 }
 
 BandKernelBank::Spectra BandKernelBank::wind_spectra(const std::vector<double>& w) {
-  Spectra out(phases_);
+  Spectra out{std::vector<double>(phases_ * bins_), std::vector<double>(phases_ * bins_)};
   for (std::size_t r = 0; r < phases_; ++r) {
-    std::fill(padded_.begin(), padded_.end(), 0.0);
-    for (std::size_t p = r == 0 ? 0 : 1; p * phases_ - r < grid_.samples; ++p) padded_[p] = w[p * phases_ - r];
-    fft_.fwd(out[r], padded_);
+    double* padded = fft_.sequence();
+    std::fill(padded, padded + size_, 0.0);
+    for (std::size_t p = r == 0 ? 0 : 1; p * phases_ - r < grid_.samples; ++p) padded[p] = w[p * phases_ - r];
+    split_transform(r, out);
   }
   return out;
 }
 
-void BandKernelBank::decimated_sums(const Spectra& kernel, const Spectra& wind, std::vector<double>& out) {
-  spectrum_.assign(kernel.front().size(), {0.0, 0.0});
-  // sum_r a_r b_r on the interleaved (re, im) doubles (std::complex's layout), which the compiler
-  // vectorizes; the products are std::complex's own (a b = (ar br - ai bi, ar bi + ai br)).
-  double* sum = reinterpret_cast<double*>(spectrum_.data());
-  const std::size_t m = spectrum_.size();
-  for (std::size_t r = 0; r < phases_; ++r) {
-    const double* a = reinterpret_cast<const double*>(kernel[r].data());
-    const double* b = reinterpret_cast<const double*>(wind[r].data());
-    for (std::size_t i = 0; i < m; ++i) {
-      const double ar = a[2 * i], ai = a[2 * i + 1], br = b[2 * i], bi = b[2 * i + 1];
-      sum[2 * i] += ar * br - ai * bi;
-      sum[2 * i + 1] += ar * bi + ai * br;
-    }
+void BandKernelBank::split_transform(std::size_t r, Spectra& out) {
+  fft_.forward();
+  const std::complex<double>* spectrum = fft_.spectrum();
+  for (std::size_t i = 0; i < bins_; ++i) {
+    out.re[r * bins_ + i] = spectrum[i].real();
+    out.im[r * bins_ + i] = spectrum[i].imag();
   }
-  fft_.inv(product_, spectrum_, static_cast<Eigen::Index>(size_));
+}
+
+void BandKernelBank::decimated_sums(const Spectra& kernel, const Spectra& wind, std::vector<double>& out) {
+  // Each bin's sum runs over r in order (the first phase assigns): the same additions in both
+  // clones.
+  for (std::size_t r = 0; r < phases_; ++r) {
+    const std::size_t o = r * bins_;
+    accumulate_products(kernel.re.data() + o, kernel.im.data() + o, wind.re.data() + o, wind.im.data() + o,
+                        sum_re_.data(), sum_im_.data(), bins_, r == 0);
+  }
+  std::complex<double>* spectrum = fft_.spectrum();
+  for (std::size_t i = 0; i < bins_; ++i) spectrum[i] = {sum_re_[i], sum_im_[i]};
+  fft_.inverse();  // unnormalized: size_ times the sums
+  const double* product = fft_.sequence();
+  const double scale = 1.0 / static_cast<double>(size_);
   out.resize(window_samples_.size());
-  for (std::size_t j = 0; j < window_samples_.size(); ++j) out[j] = product_[window_samples_[j] / phases_];
+  for (std::size_t j = 0; j < decimated_window_.size(); ++j) out[j] = product[decimated_window_[j]] * scale;
 }
 
 }  // namespace aeroresp::response

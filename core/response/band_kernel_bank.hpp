@@ -16,9 +16,8 @@
 #include <string>
 #include <vector>
 
-#include <unsupported/Eigen/FFT>
-
 #include "core/response/band_wind_response.hpp"
+#include "core/response/real_fft.hpp"
 
 namespace aeroresp::response {
 
@@ -38,7 +37,11 @@ class BandKernelBank {
   std::size_t transform_size() const { return size_; }
 
  private:
-  using Spectra = std::vector<std::vector<std::complex<double>>>;  // one per phase r
+  // The phases' half spectra, real and imaginary parts apart (phase r's bin i at r * bins + i), so
+  // that the products vectorize without shuffles.
+  struct Spectra {
+    std::vector<double> re, im;
+  };
   struct Kernel {
     std::string representation, coordinate;
     std::vector<double> samples;  // for the end corrections
@@ -51,6 +54,8 @@ class BandKernelBank {
   // The phases' spectra of a kernel (h_r) or of a weighted wind (w_r).
   Spectra kernel_spectra(const std::vector<double>& h);
   Spectra wind_spectra(const std::vector<double>& w);
+  // The half spectrum of the transform's sequence into phase r of out.
+  void split_transform(std::size_t r, Spectra& out);
   // sum_r a_r b_r, inverted: the decimated Simpson sums at the window's samples (before the
   // end corrections), in window order.
   void decimated_sums(const Spectra& kernel, const Spectra& wind, std::vector<double>& out);
@@ -60,10 +65,11 @@ class BandKernelBank {
   std::vector<std::size_t> window_samples_;
   std::size_t size_ = 0;    // the phases' FFT length
   std::size_t phases_ = 1;  // the stride
-  Eigen::FFT<double> fft_;
+  std::size_t bins_ = 0;    // of a phase's half spectrum
+  RealFft fft_;
   std::vector<Kernel> kernels_;
-  std::vector<double> wind_, altitudes_, padded_, product_;
-  std::vector<std::complex<double>> spectrum_, transform_;
+  std::vector<std::size_t> decimated_window_;  // window_samples_ / phases_
+  std::vector<double> wind_, altitudes_, sum_re_, sum_im_;
   bool accelerations_ = false;
 };
 

@@ -21,6 +21,7 @@
 #include "api/allocator.hpp"
 #include "api/vehicle_json.hpp"
 #include "api/wind_json.hpp"
+#include "core/response/band_kernel_bank.hpp"
 #include "core/response/band_wind_response.hpp"
 
 namespace {
@@ -88,8 +89,27 @@ void BM_ReferenceBandConvolutionCachedKernels(benchmark::State& state) {
   }
 }
 
+// One more profile of an ensemble (issue 16 item 6): the band's kernels computed once and
+// prepared as a bank (core/response/band_kernel_bank.hpp); what each further wind costs, the
+// same 21 convolutions at the window's samples. The reference's --ensemble route times the same.
+void BM_ReferenceBandEnsembleProfile(benchmark::State& state) {
+  api::keep_freed_memory_for_reuse();
+  const auto& v = *api::catalog_vehicle("saturn-c5-like");
+  const auto& band = *v.band_at(kFlightTime);
+  const auto wind = reference_wind();
+  const response::WindResponseSettings settings;
+  const auto kernels =
+      response::band_impulse_responses(v, band, kReps, response::record_duration_s(band, wind) + 1e-9, settings);
+  response::BandKernelBank bank(v, band, kReps, kCoordinates, settings, kernels, wind.min_altitude_m());
+  for (auto _ : state) {
+    const auto r = bank.respond(wind);
+    benchmark::DoNotOptimize(r.responses.size());
+  }
+}
+
 BENCHMARK(BM_ReferenceBandKernelsComputed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceBandKernelsOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceBandConvolutionCachedKernels)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReferenceBandEnsembleProfile)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -40,6 +40,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicHermiteSpline, CubicSpline
 from scipy.linalg import expm, matrix_balance
+from scipy import fft as sp_fft
 from scipy.signal import fftconvolve
 
 REPRESENTATIONS = ["II", "PP", "PWLG"]
@@ -266,24 +267,79 @@ def grid_of(band, wind_min_m, window_to_m, max_step_s):
     return dt, samples
 
 
-def reference_responses(model, band, altitude, wind, rtol, refine, method="dop853"):
-    """{rep: {coordinate: R at the band's window altitudes}} by the SciPy route."""
+def band_grid(band, altitude, refine=1):
+    """The convolution grid's times, and the window's sample indices on it."""
     velocity = band["velocity_mps"]
     dt, samples = grid_of(band, altitude[0], band["window_m"][1], MAX_STEP_S)
     dt /= refine
     samples = (samples - 1) * refine + 1
     t = np.arange(samples) * dt
-    v = np.interp(np.minimum(altitude[0] + velocity * t, altitude[-1]), altitude, wind)
     window_k = np.rint((np.array(band["altitude_m"]) - altitude[0]) / velocity / dt).astype(int)
+    return t, window_k
+
+
+def wind_on_grid(band, altitude, wind, t):
+    return np.interp(np.minimum(altitude[0] + band["velocity_mps"] * t, altitude[-1]), altitude, wind)
+
+
+def coordinate_kernels(model, t, parameter, method):
+    """{rep: {coordinate: h on the grid t}}: the impulsive responses the convolutions take. They
+    do not depend on the wind, so an ensemble computes them once."""
     out = {}
     for rep in REPRESENTATIONS:
-        states = KERNELS[method][0](model, rep, t, rtol)
+        states = KERNELS[method][0](model, rep, t, parameter)
         out[rep] = {}
         for name in COORDINATES:
             h = states[model.states.index(name)].copy()
             h[0] = 0.0  # displacements start from rest: the impulse moves velocities only
-            out[rep][name] = duhamel_simpson(h, v, dt)[window_k]
+            out[rep][name] = h
     return out
+
+
+def reference_responses(model, band, altitude, wind, rtol, refine, method="dop853"):
+    """{rep: {coordinate: R at the band's window altitudes}} by the SciPy route."""
+    t, window_k = band_grid(band, altitude, refine)
+    v = wind_on_grid(band, altitude, wind, t)
+    kernels = coordinate_kernels(model, t, rtol, method)
+    dt = t[1] - t[0]
+    return {rep: {name: duhamel_simpson(h, v, dt)[window_k] for name, h in hs.items()}
+            for rep, hs in kernels.items()}
+
+
+class EnsembleConvolution:
+    """Many winds through one band's cached kernels, as a NumPy user would write it for an
+    ensemble (issue 16 item 6): the kernels' real spectra (scipy.fft at its fast length for the
+    linear convolution) made once; per batch of profiles, the Simpson-weighted winds' spectra in
+    one rfft, their products with every kernel's spectrum broadcast, one irfft, the end
+    corrections, and the window's samples. The same sums as duhamel_simpson (tested below)."""
+
+    def __init__(self, kernels, t, window_k, batch=16):
+        self.names = [(rep, name) for rep in REPRESENTATIONS for name in COORDINATES]
+        self.h = np.vstack([kernels[rep][name] for rep, name in self.names])
+        self.n = t.size
+        self.dt = t[1] - t[0]
+        self.window_k = window_k
+        self.batch = batch
+        self.length = sp_fft.next_fast_len(2 * self.n - 1, real=True)
+        self.spectra = sp_fft.rfft(self.h, self.length, axis=1)
+        self.simpson = np.where(np.arange(self.n) % 2 == 1, 4.0, 2.0)
+
+    def respond(self, winds_on_grid):
+        """[{rep: {coordinate: R at the window}}] for the rows of winds_on_grid (profiles x n)."""
+        out = []
+        k = self.window_k
+        for a in range(0, winds_on_grid.shape[0], self.batch):
+            v = winds_on_grid[a:a + self.batch]
+            spectra = sp_fft.rfft(v * self.simpson, self.length, axis=1)
+            sums = sp_fft.irfft(spectra[:, None, :] * self.spectra[None, :, :], self.length, axis=2)[:, :, k]
+            # w_0 = w_k = 1, not 2: R = dt/3 (c - h v_0 - h_0 v); h_0 = 0 here
+            r = self.dt / 3.0 * (sums - self.h[None, :, k] * v[:, None, :1] - self.h[None, :, :1] * v[:, None, k])
+            for row in r:
+                profile = {rep: {} for rep in REPRESENTATIONS}
+                for (rep, name), values in zip(self.names, row):
+                    profile[rep][name] = values
+                out.append(profile)
+        return out
 
 
 def max_relative_difference(a, b):
@@ -315,12 +371,97 @@ def run_benchmark(bench, wind_path, repeats):
     return best
 
 
+def compare_ensemble(model, band, altitude, ensemble, forcing_step_s, timings, repeats):
+    """The ensemble side by side (issue 16 item 6): P winds through one band's kernels, computed
+    once. SciPy: the expm kernels at the forcing step chosen above (the exact-discretization
+    route at aeroresp's accuracy), then per profile the wind on the grid and the convolutions,
+    batched (EnsembleConvolution) and, for comparison, one fftconvolve per coordinate as in the
+    single-band route. aeroresp: reference_band_bench's BM_ReferenceBandKernelsOnly once and
+    BM_ReferenceBandEnsembleProfile per profile (BandKernelBank::respond). Accuracy: the kept
+    profiles' histories of the `wind_ensemble` job and the SciPy answers, each against the
+    converged kernels (DOP853 rtol 1e-12) through the same convolution."""
+    winds = ensemble["winds"]
+    t, window_k = band_grid(band, altitude)
+    dt = t[1] - t[0]
+    kernel_wall = []
+    for _ in range(max(3, repeats // 2)):
+        start = time.perf_counter()
+        kernels = coordinate_kernels(model, t, forcing_step_s, "expm")
+        kernel_wall.append(time.perf_counter() - start)
+    convolution = EnsembleConvolution(kernels, t, window_k)
+    per_profile, answers = [], None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        on_grid = np.vstack([wind_on_grid(band, altitude, w, t) for w in winds])
+        answers = convolution.respond(on_grid)
+        per_profile.append((time.perf_counter() - start) / len(winds))
+    unbatched = []
+    few = min(len(winds), 20)
+    for _ in range(max(3, repeats // 2)):
+        start = time.perf_counter()
+        for w in winds[:few]:
+            v = wind_on_grid(band, altitude, w, t)
+            {rep: {name: duhamel_simpson(h, v, dt)[window_k] for name, h in hs.items()} for rep, hs in kernels.items()}
+        unbatched.append((time.perf_counter() - start) / few)
+    # The batched sums are the single-band route's, to rounding.
+    v0 = wind_on_grid(band, altitude, winds[0], t)
+    single = {rep: {name: duhamel_simpson(h, v0, dt)[window_k] for name, h in hs.items()} for rep, hs in kernels.items()}
+    batching_difference = max_relative_difference(answers[0], single)[0]
+    if batching_difference > 1e-10:
+        raise SystemExit("the batched ensemble convolution differs from duhamel_simpson by %.2e" % batching_difference)
+    yardstick = EnsembleConvolution(coordinate_kernels(model, t, 1e-12, "dop853"), t, window_k).respond(
+        np.vstack([wind_on_grid(band, altitude, winds[i], t) for i in ensemble["kept"]]))
+    kept = {h["id"]: h["bands"][0]["responses"] for h in ensemble["result"]["histories"]}
+    error_aeroresp = error_scipy = difference = 0.0
+    for i, truth in zip(ensemble["kept"], yardstick):
+        ours = kept["seed-%d" % (9 + i)]
+        error_aeroresp = max(error_aeroresp, max_relative_difference(ours, truth)[0])
+        error_scipy = max(error_scipy, max_relative_difference(answers[i], truth)[0])
+        difference = max(difference, max_relative_difference(ours, answers[i])[0])
+    out = {"profiles": len(winds), "forcing_step_s": forcing_step_s,
+           "scipy_kernels_s": min(kernel_wall), "scipy_per_profile_s": min(per_profile),
+           "scipy_per_profile_unbatched_s": min(unbatched),
+           "aeroresp_kernels_s": timings.get("BM_ReferenceBandKernelsOnly"),
+           "aeroresp_per_profile_s": timings.get("BM_ReferenceBandEnsembleProfile"),
+           "aeroresp_ensemble_cli_wall_s": ensemble["cli_wall_s"],
+           "error_vs_converged_aeroresp": error_aeroresp, "error_vs_converged_scipy": error_scipy,
+           "max_relative_difference": difference, "batching_difference": batching_difference,
+           "accuracy_equal_or_better": bool(error_aeroresp <= error_scipy * (1 + 1e-3))}
+    if out["aeroresp_per_profile_s"] and out["aeroresp_kernels_s"]:
+        out["speed_ratio_per_profile"] = out["scipy_per_profile_s"] / out["aeroresp_per_profile_s"]
+        out["speed_ratio_per_profile_unbatched"] = out["scipy_per_profile_unbatched_s"] / out["aeroresp_per_profile_s"]
+        for p in (100, 1000):
+            out["speed_ratio_%d_profiles" % p] = ((out["scipy_kernels_s"] + p * out["scipy_per_profile_s"])
+                                                  / (out["aeroresp_kernels_s"] + p * out["aeroresp_per_profile_s"]))
+    return out
+
+
+def print_ensemble(e):
+    print("ensemble of %d profiles through cached kernels (SciPy kernels: expm, forcing steps %.3g s):"
+          % (e["profiles"], e["forcing_step_s"]))
+    print("  SciPy: kernels %.2f ms once, then %.3f ms per profile batched (%.3f ms with one fftconvolve "
+          "per coordinate)" % (1e3 * e["scipy_kernels_s"], 1e3 * e["scipy_per_profile_s"],
+                               1e3 * e["scipy_per_profile_unbatched_s"]))
+    if e.get("speed_ratio_per_profile"):
+        print("  aeroresp: kernels %.2f ms once, then %.3f ms per profile (BandKernelBank)"
+              % (1e3 * e["aeroresp_kernels_s"], 1e3 * e["aeroresp_per_profile_s"]))
+        print("  speed ratio per profile %.1f (unbatched SciPy %.1f); 100 profiles with the kernels %.1f, "
+              "1,000 profiles %.1f" % (e["speed_ratio_per_profile"], e["speed_ratio_per_profile_unbatched"],
+                                      e["speed_ratio_100_profiles"], e["speed_ratio_1000_profiles"]))
+    print("  error against the converged kernels, kept profiles: aeroresp %.3e, SciPy %.3e; largest difference "
+          "%.2e of peak (batched vs per-coordinate SciPy: %.1e)" % (
+              e["error_vs_converged_aeroresp"], e["error_vs_converged_scipy"], e["max_relative_difference"],
+              e["batching_difference"]))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--cli", required=True, help="the aeroresp CLI")
     parser.add_argument("--bench", help="reference_band_bench (default: beside the CLI's build, tests/bench/)")
     parser.add_argument("--flight-time", type=float, default=70.0)
     parser.add_argument("--repeats", type=int, default=7, help="timing repeats (the best is kept)")
+    parser.add_argument("--ensemble", type=int, default=100,
+                        help="profiles of the ensemble comparison (cached kernels); 0 skips it")
     parser.add_argument("--json", help="write the summary here")
     args = parser.parse_args()
     bench = args.bench or os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(args.cli))),
@@ -342,6 +483,16 @@ def main():
             "aero": REPRESENTATIONS, "input": "impulse", "t_end_s": 2.5, "dt_s": 0.0001}, workdir, "growth")
         job = {"kind": "wind_response", "vehicle": "saturn-c5-like", "flight_times_s": [args.flight_time],
                "aero": REPRESENTATIONS, "wind": table, "coordinates": COORDINATES}
+        ensemble = None
+        if args.ensemble > 0:
+            ensemble = {"winds": [synthetic_wind(seed)[1] for seed in range(9, 9 + args.ensemble)]}
+            ensemble["kept"] = sorted({0, args.ensemble // 2, args.ensemble - 1})
+            ensemble["result"], ensemble["cli_wall_s"], _ = run_cli(args.cli, {
+                "kind": "wind_ensemble", "vehicle": "saturn-c5-like", "flight_times_s": [args.flight_time],
+                "aero": REPRESENTATIONS, "reference": "PWLG", "coordinates": COORDINATES,
+                "winds": {"profiles": [{"altitude_m": table["altitude_m"], "wind_mps": w.tolist(), "component": "W-E",
+                                        "name": "seed-%d" % (9 + i)} for i, w in enumerate(ensemble["winds"])]},
+                "keep_histories": ["seed-%d" % (9 + i) for i in ensemble["kept"]]}, workdir, "ensemble")
         cli_wall, cli_cpu = [], []
         for _ in range(args.repeats):
             result, wall, cpu = run_cli(args.cli, job, workdir, "wind")
@@ -413,6 +564,8 @@ def main():
     ref = routes[fastest]
 
     aeroresp_s = timings.get("BM_ReferenceBandKernelsComputed")
+    ensemble_summary = compare_ensemble(model, band, altitude, ensemble, routes["expm"]["parameter"], timings,
+                                        args.repeats) if ensemble else None
     summary = {
         "flight_time_s": args.flight_time,
         "window_samples": len(band["altitude_m"]),
@@ -430,6 +583,7 @@ def main():
         "python_error_vs_converged": ref["error_vs_converged"], "python_error_at": ref["error_at"],
         "accuracy_equal_or_better": ref["accuracy_equal_or_better"],
         "grid_quadrature_error": grid_error, "grid_quadrature_error_at": where_grid,
+        "ensemble": ensemble_summary,
     }
     print("band %g s, %d window samples, %s x %s" % (args.flight_time, summary["window_samples"],
                                                       "/".join(REPRESENTATIONS), ",".join(COORDINATES)))
@@ -457,6 +611,8 @@ def main():
     print("error against the converged reference: aeroresp %.3e (%s), SciPy %.3e (%s)"
           % (error_aeroresp, where_aeroresp, ref["error_vs_converged"], ref["error_at"]))
     print("quadrature error of the grid (both, Simpson at dt vs dt/2): %.3e (%s)" % (grid_error, where_grid))
+    if ensemble_summary:
+        print_ensemble(ensemble_summary)
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
             json.dump(summary, f, indent=2, default=float)
