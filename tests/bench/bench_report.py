@@ -110,6 +110,17 @@ def run_reference(build, table, results):
         s["accuracy_equal_or_better"])
     table.add("aeroresp CLI, whole process (wind_response job), for comparison", "%.1f ms wall" % (
         1e3 * s["aeroresp_cli_wall_s"]), "-", None)
+    e = s.get("ensemble")
+    if e and e.get("speed_ratio_per_profile"):
+        good = e["accuracy_equal_or_better"]
+        table.add("ensemble, %d profiles through cached kernels, per profile: aeroresp BandKernelBank vs SciPy "
+                  "expm kernels + batched rfft/irfft (error %.1e vs aeroresp %.1e)" % (
+                      e["profiles"], e["error_vs_converged_scipy"], e["error_vs_converged_aeroresp"]),
+                  "%.1fx (%.3f ms vs %.3f ms)" % (e["speed_ratio_per_profile"], 1e3 * e["aeroresp_per_profile_s"],
+                                                  1e3 * e["scipy_per_profile_s"]),
+                  ">= 5x", e["speed_ratio_per_profile"] >= 5.0 and good)
+        table.add("ensemble, 1,000 profiles with the kernels, aeroresp vs SciPy (the same routes)",
+                  "%.1fx" % e["speed_ratio_1000_profiles"], ">= 5x", e["speed_ratio_1000_profiles"] >= 5.0 and good)
 
 
 def server_supports(option):
