@@ -57,6 +57,8 @@ struct LiftingSurfaceChoice {
   int spanwise_boxes = 16;
 };
 
+constexpr double kLiftingSurfaceTableTopK = 4.0;
+
 LiftingSurfaceChoice parse_lifting_surface(const json& job) {
   LiftingSurfaceChoice c;
   c.enabled = job.value("aerodynamics", std::string()) == "lifting_surface";
@@ -475,6 +477,14 @@ JobEstimate estimate_flutter_job(const json& job) {
   const double per_point_us = 10.0;  // per branch-point and n^2, encoding included (calibrated)
   JobEstimate e;
   e.work = static_cast<double>(setup.machs.size()) * points * n * n * per_point_us;
+  if (setup.lifting_surface.enabled) {
+    // The Mach box march per reduced frequency grows like N^4 (N boxes per semispan: rows and
+    // columns both ~N, each box sums its forward cone); p-k tabulates ~120 k per Mach number,
+    // the k method marches at each of its `points`. Calibrated on tests/bench/
+    // lifting_surface_bench (SWS-1, 16 boxes, M 1.3-2.2): 1.4 ms per k.
+    const double per_k_us = 1400.0 * std::pow(setup.lifting_surface.spanwise_boxes / 16.0, 4.0);
+    e.work += static_cast<double>(setup.machs.size()) * (setup.method == "k" ? points : 120.0) * per_k_us;
+  }
   e.result_bytes = static_cast<double>(setup.machs.size()) * n * static_cast<double>(setup.range.count) * 110.0 + 4000.0;
   e.work_pointer = e.size_pointer = setup.machs.size() > 1 && setup.machs.size() * 50 >= static_cast<std::size_t>(setup.range.count)
                                         ? "/mach" : "/speed/count";
@@ -499,9 +509,15 @@ json run_flutter_job(const json& job, JobContext& context) {
     for (int i = 0; i < natural.size(); ++i) {
       if (natural(i) > 1e-6 * top) low = std::min(low, natural(i));
     }
-    const double k_min = 0.1 * low * b / range.to, k_max = 2.0 * top * b / range.from;
-    prepared.model.aerodynamic_matrix =
-        fl::TabulatedAerodynamics(prepared.model.aerodynamic_matrix, machs, k_min, k_max).as_function();
+    // The table stops at k = 4 (beyond it the exact march is called): 16 boxes resolve a
+    // reduced frequency of about 2 on the SWS planform (w = Omega dx ~ 1 per box), and an
+    // extreme stiffness (a torsion frequency of MHz) would otherwise ask for a table of
+    // millions of points.
+    const double k_min = 0.1 * low * b / range.to, k_max = std::min(2.0 * top * b / range.from, kLiftingSurfaceTableTopK);
+    if (k_max > k_min) {
+      prepared.model.aerodynamic_matrix =
+          fl::TabulatedAerodynamics(prepared.model.aerodynamic_matrix, machs, k_min, k_max).as_function();
+    }
   }
 
   const Encoder encode{prepared.dimensional};

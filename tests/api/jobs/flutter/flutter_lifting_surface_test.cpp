@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <vector>
 #include <string>
 
+#include "api/job_cost.hpp"
 #include "api/job_runner.hpp"
+#include "api/problem.hpp"
 #include "api/surface_catalog.hpp"
 #include "tests/api/problem_testing.hpp"
 
@@ -58,24 +62,158 @@ TEST(FlutterLiftingSurface, RejectsATypicalSectionAndSubsonicMach) {
   EXPECT_EQ(testing::problem_of(subsonic).pointer, "/mach/0");
 }
 
-// MIT/WADC Table 4 (seed 002; docs/catalog/sws-stabilizers.md §4-5): the nine fluttering
-// configurations at their measured Mach number and density with Table 4's g_av as structural
-// damping (0 where the OCR lost it), and the configurations that did not flutter in their runs.
+// The cost estimate counts the Mach box march (calibrated on lifting_surface_bench): a 16-box
+// job at one Mach number is a fraction of a second (measured 0.1-0.8 s), 64 boxes over 100 Mach
+// numbers (~2 hours of one core) is refused before it runs.
+TEST(FlutterLiftingSurface, CostEstimateCountsTheMachBoxMarch) {
+  json job = catalog_job("sws-3d-87", "pk", 0.0);
+  const JobEstimate one = validate_job(job, JobLimits{});
+  EXPECT_GT(one.work, 1.0e5);
+  EXPECT_LT(one.work, 1.0e6);
+  job["lifting_surface_boxes"] = 64;
+  job["mach"] = json::array();
+  for (int i = 0; i < 100; ++i) job["mach"].push_back(1.2 + 0.01 * i);
+  const Problem p = testing::problem_from([&] { validate_job(job, JobLimits{}); });
+  EXPECT_EQ(p.status, 422);
+  EXPECT_EQ(p.type, problem_type("job-too-large"));
+}
+
+// The computed/measured ratios of docs/catalog/sws-stabilizers.md §5's lifting-surface column.
+struct Table4Row {
+  const char* name;
+  double speed_ratio, frequency_ratio;  // computed / measured, 16 boxes, g = Table 4's g_av
+};
+constexpr Table4Row kLiftingSurfaceColumn[] = {
+    {"sws-1-98", 0.811, 1.043},  {"sws-1c-48", 0.756, 0.909}, {"sws-1e-74", 0.724, 0.749},
+    {"sws-3a-63", 1.062, 1.224}, {"sws-3b-53", 0.989, 1.055}, {"sws-3c-74", 1.262, 1.367},
+    {"sws-3d-87", 1.314, 1.228},
+};
+
+// MIT/WADC report (seed 002), Table 4: the nine fluttering configurations at their measured Mach
+// number and density (Table 4's v_f, f_f, M, mu_f via the catalog) with Table 4's g_av as
+// structural damping on every mode (0 for SWS-1-98, whose g_av the OCR lost). The ratios
+// reproduce the table of docs/catalog/sws-stabilizers.md §5; the two locked wings that
+// fluttered on retraction (SWS-1d, SWS-2) have no onset up to 1200 m/s. The goal is 7
+// of 9 within +-15 % in speed and +-20 % in frequency; 1 is achieved (SWS-3b-53).
 TEST(FlutterLiftingSurface, SlowMitTable4FlutterPoints) {
   int within = 0;
-  for (const char* name : {"sws-1-98", "sws-1c-48", "sws-1d-locked", "sws-1e-74", "sws-2-locked", "sws-3a-63", "sws-3b-53",
-                           "sws-3c-74", "sws-3d-87"}) {
-    const json r = run_job(catalog_job(name, "pk", measured_g(name)));
+  for (const Table4Row& row : kLiftingSurfaceColumn) {
+    const json r = run_job(catalog_job(row.name, "pk", measured_g(row.name)));
     const json& ratio = r.at("computed_vs_measured");
-    if (ratio.is_null()) {
-      std::printf("%-14s no onset in 100-1200 m/s\n", name);
-      continue;
-    }
+    ASSERT_TRUE(ratio.is_object()) << row.name;
     const double speed = ratio.at("speed_ratio").get<double>(), frequency = ratio.at("frequency_ratio").get<double>();
-    std::printf("%-14s speed %.2f frequency %.2f\n", name, speed, frequency);
+    EXPECT_NEAR(speed, row.speed_ratio, 0.002) << row.name;
+    EXPECT_NEAR(frequency, row.frequency_ratio, 0.002) << row.name;
     within += std::abs(speed - 1.0) <= 0.15 && std::abs(frequency - 1.0) <= 0.20 ? 1 : 0;
   }
-  EXPECT_GE(within, 1);  // the achieved count (docs/catalog/sws-stabilizers.md §5); the goal is 7
+  for (const char* name : {"sws-1d-locked", "sws-2-locked"}) {
+    EXPECT_TRUE(run_job(catalog_job(name, "pk", measured_g(name))).at("computed_vs_measured").is_null()) << name;
+  }
+  EXPECT_EQ(within, 1);  // docs/catalog/sws-stabilizers.md §5 states 1 of 9
+}
+
+// Box-count convergence of the Table 4 flutter points (first order, as the steady checks of
+// docs/physics/lifting-surface.md §3): 16 -> 32 boxes per semispan moves the onset speed by at
+// most 3.2 % (SWS-1-98) and the frequency by at most 2.3 %, an order below the scatter against
+// the tests (-28 % .. +31 %).
+TEST(FlutterLiftingSurface, SlowTable4FlutterPointsConvergeWithTheBoxCount) {
+  for (const char* name : {"sws-1-98", "sws-1e-74", "sws-3d-87"}) {
+    json coarse_job = catalog_job(name, "pk", measured_g(name)), fine_job = coarse_job;
+    fine_job["lifting_surface_boxes"] = 32;
+    const json coarse = run_job(coarse_job).at("boundary")[0], fine = run_job(fine_job).at("boundary")[0];
+    ASSERT_FALSE(coarse.at("speed").is_null()) << name;
+    ASSERT_FALSE(fine.at("speed").is_null()) << name;
+    const double ds = fine.at("speed").get<double>() / coarse.at("speed").get<double>() - 1.0;
+    const double df = fine.at("frequency").get<double>() / coarse.at("frequency").get<double>() - 1.0;
+    EXPECT_GT(ds, 0.0) << name;  // the same sign for all three: the first-order error's
+    EXPECT_LT(ds, 0.035) << name;
+    EXPECT_LT(std::abs(df), 0.025) << name;
+  }
+}
+
+// A tunnel condition of a run without flutter (Table 4's "No flutter" rows): Mach number, speed
+// and density (from mu_f as the catalog's flutter points: rho = m_0 / (pi mu b_0^2)).
+struct TunnelCondition {
+  std::string name;
+  double mach, speed_mps, density_kgpm3;
+};
+
+// Every run without flutter of the catalog, at its start and end where Table 4 gives M, v and
+// mu there. A run whose Mach number falls (SWS-3e-120, 1.965 -> 1.25; SWS-1 locked 1.65 ->
+// 1.35) is also sampled in between, mu interpolated linearly in M; where the OCR lost the end
+// speed (SWS-3e) it follows from the start's stagnation temperature held constant, an upper
+// bound for a blowdown tunnel whose stagnation temperature falls during the run (a higher test
+// speed makes the check stricter).
+std::vector<TunnelCondition> runs_without_flutter() {
+  std::vector<TunnelCondition> out;
+  for (const std::string& name : surface_catalog_names()) {
+    const json& document = *surface_catalog_document(name);
+    const json& measured = document.at("measured");
+    const double m0 = measured.at("root_mass_kg_per_m_streamwise").get<double>();
+    const double b0 = 0.5 * document.at("surface").at("root_chord_m").get<double>();
+    const auto density = [&](double mu) { return m0 / (std::numbers::pi * mu * b0 * b0); };
+    for (const json& run : measured.at("runs_without_flutter")) {
+      const auto machs = run.at("mach").get<std::vector<double>>();
+      const auto speeds = run.at("speed_mps").get<std::vector<double>>();
+      const auto mus = run.at("mass_ratio_mu").get<std::vector<double>>();
+      out.push_back({name, machs[0], speeds[0], density(mus[0])});
+      if (mus.size() < 2) continue;  // the end's mu is lost: the end is not checked
+      if (machs.size() < 2) {
+        if (speeds.size() == 2) out.push_back({name, machs[0], speeds[1], density(mus[1])});
+        continue;
+      }
+      const double gas = 1.4 * 287.05, a0 = speeds[0] / machs[0];
+      const double stagnation = a0 * a0 / gas * (1.0 + 0.2 * machs[0] * machs[0]);
+      for (int i = 1; i <= 5; ++i) {
+        const double t = i / 5.0, mach = machs[0] + t * (machs[1] - machs[0]);
+        const double speed = i == 5 && speeds.size() == 2
+                                 ? speeds[1]
+                                 : mach * std::sqrt(gas * stagnation / (1.0 + 0.2 * mach * mach));
+        out.push_back({name, mach, speed, density(mus[0] + t * (mus[1] - mus[0]))});
+      }
+    }
+  }
+  return out;
+}
+
+double lowest_onset(const std::string& name, double mach, double density, const json& model_extra = json::object()) {
+  json job = catalog_job(name, "pk", measured_g(name));
+  job["mach"] = json::array({mach});
+  job["density_kgpm3"] = density;
+  for (const auto& [key, value] : model_extra.items()) job["model"][key] = value;
+  const json result = run_job(job);
+  const json& b = result.at("boundary")[0];
+  return b.at("speed").is_null() ? std::numeric_limits<double>::infinity() : b.at("speed").get<double>();
+}
+
+// Table 4: SWS-3e-120 did not flutter over M 1.965-1.25, the locked SWS-1 and SWS-1b wings,
+// SWS-1-105, SWS-1-138, SWS-3-53 and SWS-1-98's first run neither. Under the lifting surface
+// (16 boxes, g_av) none of them may flutter at its test conditions: the lowest onset lies above
+// the test speed at every condition (smallest margin 1.016, SWS-1-105 at M 1.65; docs/catalog/
+// sws-stabilizers.md §5).
+TEST(FlutterLiftingSurface, SlowNoFlutterWhereTable4HasNone) {
+  const std::vector<TunnelCondition> conditions = runs_without_flutter();
+  ASSERT_GE(conditions.size(), 25u);
+  double smallest_margin = std::numeric_limits<double>::infinity();
+  for (const TunnelCondition& c : conditions) {
+    const double onset = lowest_onset(c.name, c.mach, c.density_kgpm3);
+    EXPECT_GT(onset, c.speed_mps) << c.name << " at M " << c.mach << ", " << c.speed_mps << " m/s";
+    smallest_margin = std::min(smallest_margin, onset / c.speed_mps);
+  }
+  EXPECT_NEAR(smallest_margin, 1.016, 0.003);
+}
+
+// The quick ones of the above, in the default run: SWS-3e-120 at the end of its run (M 1.25,
+// where its margin is smallest, 1.12), and the SWS-3 wings locked (the report designed them with
+// a 45 % margin in bending-torsion flutter; no locked SWS-3 run is in Table 4, so they are checked
+// at SWS-3d-87's flutter condition with the pitch mode removed: no onset up to 1200 m/s).
+TEST(FlutterLiftingSurface, NoFlutterForSws3eAtMach125NorTheLockedSws3Wing) {
+  const json& measured = surface_catalog_document("sws-3e-120")->at("measured");
+  const double m0 = measured.at("root_mass_kg_per_m_streamwise").get<double>(), b0 = 0.127;
+  const double density = m0 / (std::numbers::pi * 22.0 * b0 * b0);  // mu_f 22.0 at the run's end
+  EXPECT_GT(lowest_onset("sws-3e-120", 1.25, density), 1.10 * 377.4);
+  const json locked = {{"modes", {{"bending", 1}, {"torsion", 1}, {"pitch", false}, {"shapes", "seed_polynomials"}}}};
+  EXPECT_EQ(lowest_onset("sws-3d-87", 1.935, 0.6688, locked), std::numeric_limits<double>::infinity());
 }
 
 }  // namespace
