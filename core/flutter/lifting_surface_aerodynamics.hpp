@@ -31,6 +31,14 @@ TrapezoidalPlanform planform_of(const SweptSurface& surface);
 // The assumed modes as deflections of the planform (the header comment).
 std::vector<PlanformMode> planform_modes(const SweptSurface& surface, const AssumedModes& modes);
 
+// The grid of the p-k tables of A(k, M) for the lifting surface (tabulated_aerodynamics.hpp's
+// points_per_decade and max_k_step): half the default density. Its interpolation error against
+// the march is 2.5e-5 of the largest entry of k^2 A for SWS-1 at M 1.3 and 2 over k 0.01-2
+// (the default grid's 2.1e-6, 8 per decade and 0.15: 1.2e-4), tested in
+// lifting_surface_aerodynamics_test; each node costs a march, so the tables take half the time.
+inline constexpr int kLiftingSurfaceTablePointsPerDecade = 12;
+inline constexpr double kLiftingSurfaceTableMaxKStep = 0.1;
+
 struct LiftingSurfaceOptions {
   int spanwise_boxes = 16;  // Mach boxes across the semispan
 };

@@ -7,7 +7,8 @@
 // boxes per semispan (the flutter job's default), Mach 1.3..2.2 (the tunnel's 1.35-2.07 and a
 // little beyond; the lower the Mach number, the more box rows: dx = beta dy). The table spans
 // the k range the flutter job tabulates for this speed range, [0.1 omega_min b/U_max,
-// 2 omega_max b/U_min] (api/jobs/flutter/flutter_job.cpp). Each iteration builds the model
+// 2 omega_max b/U_min], on the job's grid (kLiftingSurfaceTable*, lifting_surface_aerodynamics.hpp)
+// (api/jobs/flutter/flutter_job.cpp). Each iteration builds the model
 // afresh, so the per-Mach grids and mode samples are timed too. The TableOnly and SweepOnly
 // variants split the time.
 
@@ -66,14 +67,18 @@ void run(benchmark::State& state, bool table, bool sweep) {
   if (!table) {  // SweepOnly: the tables once, outside the timing
     tabulated = sws1_lifting_surface_model();
     const auto [k_min, k_max] = k_range(tabulated);
-    tabulated.aerodynamic_matrix = TabulatedAerodynamics(tabulated.aerodynamic_matrix, ms, k_min, k_max).as_function();
+    tabulated.aerodynamic_matrix = TabulatedAerodynamics(tabulated.aerodynamic_matrix, ms, k_min, k_max,
+                                                          kLiftingSurfaceTablePointsPerDecade,
+                                                          kLiftingSurfaceTableMaxKStep)
+                                        .as_function();
   }
   for (auto _ : state) {
     FlutterModel model = tabulated;
     if (table) {
       model = sws1_lifting_surface_model();
       const auto [k_min, k_max] = k_range(model);
-      const TabulatedAerodynamics tables(model.aerodynamic_matrix, ms, k_min, k_max);
+      const TabulatedAerodynamics tables(model.aerodynamic_matrix, ms, k_min, k_max, kLiftingSurfaceTablePointsPerDecade,
+                                         kLiftingSurfaceTableMaxKStep);
       model.aerodynamic_matrix = tables.as_function();
     }
     if (!sweep) continue;

@@ -479,11 +479,11 @@ JobEstimate estimate_flutter_job(const json& job) {
   e.work = static_cast<double>(setup.machs.size()) * points * n * n * per_point_us;
   if (setup.lifting_surface.enabled) {
     // The Mach box march per reduced frequency grows like N^4 (N boxes per semispan: rows and
-    // columns both ~N, each box sums its forward cone); p-k tabulates ~120 k per Mach number,
+    // columns both ~N, each box sums its forward cone); p-k tabulates ~60 k per Mach number,
     // the k method marches at each of its `points`. Calibrated on tests/bench/
-    // lifting_surface_bench (SWS-1, 16 boxes, M 1.3-2.2): 1.4 ms per k.
+    // lifting_surface_bench (SWS-1, 16 boxes, M 1.3-2.2): 1.4 ms per k, ~60 k per table.
     const double per_k_us = 1400.0 * std::pow(setup.lifting_surface.spanwise_boxes / 16.0, 4.0);
-    e.work += static_cast<double>(setup.machs.size()) * (setup.method == "k" ? points : 120.0) * per_k_us;
+    e.work += static_cast<double>(setup.machs.size()) * (setup.method == "k" ? points : 60.0) * per_k_us;
   }
   e.result_bytes = static_cast<double>(setup.machs.size()) * n * static_cast<double>(setup.range.count) * 110.0 + 4000.0;
   e.work_pointer = e.size_pointer = setup.machs.size() > 1 && setup.machs.size() * 50 >= static_cast<std::size_t>(setup.range.count)
@@ -516,7 +516,9 @@ json run_flutter_job(const json& job, JobContext& context) {
     const double k_min = 0.1 * low * b / range.to, k_max = std::min(2.0 * top * b / range.from, kLiftingSurfaceTableTopK);
     if (k_max > k_min) {
       prepared.model.aerodynamic_matrix =
-          fl::TabulatedAerodynamics(prepared.model.aerodynamic_matrix, machs, k_min, k_max).as_function();
+          fl::TabulatedAerodynamics(prepared.model.aerodynamic_matrix, machs, k_min, k_max,
+                                    fl::kLiftingSurfaceTablePointsPerDecade, fl::kLiftingSurfaceTableMaxKStep)
+              .as_function();
     }
   }
 

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
+#include "core/flutter/tabulated_aerodynamics.hpp"
 #include "tests/core/flutter/flutter_test_models.hpp"
 
 namespace aeroresp::flutter {
@@ -44,6 +46,39 @@ TEST(LiftingSurfaceAerodynamics, PlanformModesKeepEquationOnesGeometry) {
   EXPECT_NEAR(m[0](x_tip, y_tip).w, 1.0, 1e-12);
   EXPECT_NEAR(m[1](x_tip, y_tip).w, 0.0, 1e-12);
   EXPECT_NEAR(m[1](x_tip, y_tip).w_x, std::cos(s.sweep_rad), 1e-12);  // unit tip twist about the swept axis
+}
+
+// The p-k tables (tabulated_aerodynamics.hpp) on the flutter job's grid for the lifting surface
+// (kLiftingSurfaceTable*) reproduce the Mach box A(k) of the 3-mode SWS-1 surface between their
+// nodes: k^2 A at 50 points between the nodes (stride 7.37 node spacings in u = ln k + k/kappa)
+// against the exact march, relative to the largest entry of k^2 A at that k, M 1.3 and 2.0,
+// k 0.01-2. Measured 2.5e-5 (the default grid of 24 per decade and 0.05: 2.1e-6; 8 and 0.15:
+// 1.2e-4; 6 and 0.2: 2.8e-4).
+TEST(LiftingSurfaceAerodynamics, TablesOnTheJobsGridInterpolateTheMarchTo1e4) {
+  const SweptSurface s = test_models::sws1_planform();
+  const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, true, ShapeFamily::seed_polynomials},
+                           RigidPitch{s.sweep_rad, 0.061722, 0.00115, 0.0});
+  const auto exact = std::make_shared<const LiftingSurfaceAerodynamics>(s, modes, LiftingSurfaceOptions{16});
+  const TabulatedAerodynamics::Function f = [exact](double k, double mach) { return (*exact)(k, mach); };
+  const int ppd = kLiftingSurfaceTablePointsPerDecade;
+  const double dk = kLiftingSurfaceTableMaxKStep;
+  const TabulatedAerodynamics table(f, {1.3, 2.0}, 0.01, 2.0, ppd, dk);
+  const double step = std::log(10.0) / ppd, kappa = dk / step;
+  double worst = 0.0;
+  int samples = 0;
+  for (const double mach : {1.3, 2.0}) {
+    for (double u = std::log(0.012) + 0.012 / kappa; u < std::log(1.9) + 1.9 / kappa; u += 7.37 * step / 4.0) {
+      double lnk = u;  // k from u = ln k + k/kappa (Newton)
+      for (int i = 0; i < 60; ++i) lnk -= (lnk + std::exp(lnk) / kappa - u) / (1.0 + std::exp(lnk) / kappa);
+      const double k = std::exp(lnk);
+      const Eigen::MatrixXcd e = k * k * f(k, mach), t = k * k * table(k, mach);
+      worst = std::max(worst, (t - e).cwiseAbs().maxCoeff() / e.cwiseAbs().maxCoeff());
+      ++samples;
+    }
+  }
+  EXPECT_GT(samples, 40);
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(worst, 1e-7);  // between the nodes, not on them
 }
 
 // For a long unswept wing the lifting surface approaches supersonic strip theory (streamwise
