@@ -288,41 +288,53 @@ std::string xml_escape(std::string_view text) {
   return out;
 }
 
-std::string render_svg(const Figure& figure) {
+namespace {
+
+// Where everything goes: the legend's entries wrap into rows under the x-axis title (they never
+// cover the data), the notes below them, and the plot area is what is left.
+struct LegendEntry {
+  std::size_t series;
+  double x, y;
+};
+
+struct FigureLayout {
+  double plot_left = 0.0, plot_right = 0.0, plot_top = 0.0, plot_bottom = 0.0;
+  std::vector<LegendEntry> legend;
+  int legend_rows = 0;
+  AxisMap xmap, ymap;
+  std::string clip_id;
+};
+
+FigureLayout layout_figure(const Figure& figure) {
   for (const Series& s : figure.series) {
     if (s.x.size() != s.y.size()) {
       throw std::invalid_argument("series '" + s.label + "' has " + std::to_string(s.x.size()) +
                                   " x values and " + std::to_string(s.y.size()) + " y values");
     }
   }
+  FigureLayout l;
   const double width = figure.width, height = figure.height;
   const double left = 84.0, right = 26.0;
   const double top = 58.0 + (figure.top_ticks.empty() ? 0.0 : 34.0);
-
-  // Legend entries wrap into rows under the x-axis title: they never cover the data.
-  struct LegendEntry {
-    std::size_t series;
-    double x, y;
-  };
-  std::vector<LegendEntry> legend;
   const double legend_width = width - left - right;
   double cursor = 0.0;
-  int rows = 0;
   for (std::size_t i = 0; i < figure.series.size(); ++i) {
     if (figure.series[i].label.empty()) continue;
     const double w = 30.0 + text_width(figure.series[i].label, kLegendFont) + 18.0;
-    if (rows == 0 || (cursor + w > legend_width && cursor > 0.0)) {
-      ++rows;
+    if (l.legend_rows == 0 || (cursor + w > legend_width && cursor > 0.0)) {
+      ++l.legend_rows;
       cursor = 0.0;
     }
-    legend.push_back({i, cursor, static_cast<double>(rows - 1)});
+    l.legend.push_back({i, cursor, static_cast<double>(l.legend_rows - 1)});
     cursor += w;
   }
   const double bottom =
-      46.0 + rows * kLegendRow + static_cast<double>(figure.notes.size()) * kNoteRow + 12.0;
-  const double plot_left = left, plot_right = width - right, plot_top = top;
-  const double plot_bottom = height - bottom;
-  if (plot_right - plot_left < 100.0 || plot_bottom - plot_top < 80.0) {
+      46.0 + l.legend_rows * kLegendRow + static_cast<double>(figure.notes.size()) * kNoteRow + 12.0;
+  l.plot_left = left;
+  l.plot_right = width - right;
+  l.plot_top = top;
+  l.plot_bottom = height - bottom;
+  if (l.plot_right - l.plot_left < 100.0 || l.plot_bottom - l.plot_top < 80.0) {
     throw std::invalid_argument("the figure is too small for its plot area, legend and notes");
   }
 
@@ -337,13 +349,21 @@ std::string render_svg(const Figure& figure) {
   for (const ReferenceLine& line : figure.reference_lines) {
     (line.orientation == ReferenceLine::Orientation::Vertical ? xs : ys).push_back(line.at);
   }
-  const AxisMap xmap = map_axis(figure.x, xs, plot_left, plot_right);
-  const AxisMap ymap = map_axis(figure.y, ys, plot_bottom, plot_top);
+  l.xmap = map_axis(figure.x, xs, l.plot_left, l.plot_right);
+  l.ymap = map_axis(figure.y, ys, l.plot_bottom, l.plot_top);
+  l.clip_id = "plot-area-" + std::to_string(fnv1a(figure.title + "\n" + figure.subtitle) % 100000000u);
+  return l;
+}
 
-  const std::string clip_id =
-      "plot-area-" + std::to_string(fnv1a(figure.title + "\n" + figure.subtitle) % 100000000u);
-  std::string svg;
-  svg.reserve(64 * 1024);
+std::string series_color(const Figure& figure, std::size_t i) {
+  const std::vector<std::string>& colors = palette();
+  const Series& s = figure.series[i];
+  return s.color.empty() ? colors[i % colors.size()] : s.color;
+}
+
+// The document's head: background, the plot area's clip path, title and subtitle.
+void draw_header(const Figure& figure, const FigureLayout& l, std::string& svg) {
+  const double width = figure.width, height = figure.height;
   svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(width) + "\" height=\"" +
          number(height) + "\" viewBox=\"0 0 " + number(width) + " " + number(height) +
@@ -353,9 +373,9 @@ std::string render_svg(const Figure& figure) {
          number(height) + "\" fill=\"#ffffff\"/>\n";
   // The clip leaves a marker's width around the frame, so points on the edge show whole.
   constexpr double kMarkerRoom = 6.0;
-  svg += "<defs><clipPath id=\"" + clip_id + "\"><rect x=\"" + number(plot_left - kMarkerRoom) + "\" y=\"" +
-         number(plot_top - kMarkerRoom) + "\" width=\"" + number(plot_right - plot_left + 2 * kMarkerRoom) +
-         "\" height=\"" + number(plot_bottom - plot_top + 2 * kMarkerRoom) + "\"/></clipPath></defs>\n";
+  svg += "<defs><clipPath id=\"" + l.clip_id + "\"><rect x=\"" + number(l.plot_left - kMarkerRoom) + "\" y=\"" +
+         number(l.plot_top - kMarkerRoom) + "\" width=\"" + number(l.plot_right - l.plot_left + 2 * kMarkerRoom) +
+         "\" height=\"" + number(l.plot_bottom - l.plot_top + 2 * kMarkerRoom) + "\"/></clipPath></defs>\n";
   // A long title is set smaller rather than cut at the edges (bold glyphs are ~0.66 em wide).
   const double title_glyphs = std::max(1.0, text_width(figure.title, 1.0) / 0.62);
   const double title_size = std::clamp((width - 24.0) / (0.66 * title_glyphs), 11.0, 17.0);
@@ -365,138 +385,143 @@ std::string render_svg(const Figure& figure) {
     svg += text_element(width / 2, 44, "middle", 12.5, xml_escape(figure.subtitle),
                         "class=\"subtitle\" fill=\"#444444\"");
   }
+}
 
-  // Grid and ticks.
+void draw_grid(const Figure& figure, const FigureLayout& l, std::string& svg) {
+  const AxisMap &xmap = l.xmap, &ymap = l.ymap;
   svg += "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">\n";
   for (const double t : xmap.minor) {
     const double px = xmap.to_pixel(t);
-    svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(plot_top) + "\" x2=\"" + number(px) +
-           "\" y2=\"" + number(plot_bottom) + "\" stroke=\"#f1f1f1\"/>\n";
+    svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(l.plot_top) + "\" x2=\"" + number(px) +
+           "\" y2=\"" + number(l.plot_bottom) + "\" stroke=\"#f1f1f1\"/>\n";
   }
   for (const double t : ymap.minor) {
     const double py = ymap.to_pixel(t);
-    svg += "<line x1=\"" + number(plot_left) + "\" y1=\"" + number(py) + "\" x2=\"" +
-           number(plot_right) + "\" y2=\"" + number(py) + "\" stroke=\"#f1f1f1\"/>\n";
+    svg += "<line x1=\"" + number(l.plot_left) + "\" y1=\"" + number(py) + "\" x2=\"" +
+           number(l.plot_right) + "\" y2=\"" + number(py) + "\" stroke=\"#f1f1f1\"/>\n";
   }
   for (const auto& [t, label] : xmap.labelled) {
     const double px = xmap.to_pixel(t);
-    svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(plot_top) + "\" x2=\"" + number(px) +
-           "\" y2=\"" + number(plot_bottom) + "\"/>\n";
+    svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(l.plot_top) + "\" x2=\"" + number(px) +
+           "\" y2=\"" + number(l.plot_bottom) + "\"/>\n";
   }
   for (const auto& [t, label] : ymap.labelled) {
     const double py = ymap.to_pixel(t);
-    svg += "<line x1=\"" + number(plot_left) + "\" y1=\"" + number(py) + "\" x2=\"" +
-           number(plot_right) + "\" y2=\"" + number(py) + "\"/>\n";
+    svg += "<line x1=\"" + number(l.plot_left) + "\" y1=\"" + number(py) + "\" x2=\"" +
+           number(l.plot_right) + "\" y2=\"" + number(py) + "\"/>\n";
   }
   svg += "</g>\n";
   // A zero line on a linear y axis that crosses zero: the responses swing about it.
   if (figure.y.scale == Scale::Linear && ymap.lo < 0.0 && ymap.hi > 0.0) {
     const double py = ymap.to_pixel(0.0);
-    svg += "<line class=\"zero\" x1=\"" + number(plot_left) + "\" y1=\"" + number(py) +
-           "\" x2=\"" + number(plot_right) + "\" y2=\"" + number(py) +
+    svg += "<line class=\"zero\" x1=\"" + number(l.plot_left) + "\" y1=\"" + number(py) +
+           "\" x2=\"" + number(l.plot_right) + "\" y2=\"" + number(py) +
            "\" stroke=\"#9a9a9a\" stroke-width=\"1\"/>\n";
   }
+}
+
+// Tick labels and titles of the x, y and (where given) top axes.
+void draw_axes(const Figure& figure, const FigureLayout& l, std::string& svg) {
+  const AxisMap &xmap = l.xmap, &ymap = l.ymap;
   svg += "<g class=\"x-axis\" fill=\"#222222\">\n";
   for (const auto& [t, label] : xmap.labelled) {
-    svg += text_element(xmap.to_pixel(t), plot_bottom + 17, "middle", kTickFont, xml_escape(label));
+    svg += text_element(xmap.to_pixel(t), l.plot_bottom + 17, "middle", kTickFont, xml_escape(label));
   }
-  svg += text_element((plot_left + plot_right) / 2, plot_bottom + 37, "middle", kLabelFont,
+  svg += text_element((l.plot_left + l.plot_right) / 2, l.plot_bottom + 37, "middle", kLabelFont,
                       axis_title(figure.x, xmap.exponent), "class=\"axis-label\"");
   svg += "</g>\n<g class=\"y-axis\" fill=\"#222222\">\n";
   for (const auto& [t, label] : ymap.labelled) {
-    svg += text_element(plot_left - 7, ymap.to_pixel(t) + 4, "end", kTickFont, xml_escape(label));
+    svg += text_element(l.plot_left - 7, ymap.to_pixel(t) + 4, "end", kTickFont, xml_escape(label));
   }
-  const double ymid = (plot_top + plot_bottom) / 2;
+  const double ymid = (l.plot_top + l.plot_bottom) / 2;
   svg += text_element(18, ymid, "middle", kLabelFont, axis_title(figure.y, ymap.exponent),
                       "class=\"axis-label\" transform=\"rotate(-90 18 " + number(ymid) + ")\"");
   svg += "</g>\n";
-  if (!figure.top_ticks.empty()) {
-    svg += "<g class=\"top-axis\" fill=\"#222222\">\n";
-    for (const auto& [t, label] : figure.top_ticks) {
-      if (t < std::min(xmap.lo, xmap.hi) || t > std::max(xmap.lo, xmap.hi)) continue;
-      const double px = xmap.to_pixel(t);
-      svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(plot_top) + "\" x2=\"" +
-             number(px) + "\" y2=\"" + number(plot_top - 5) + "\" stroke=\"#222222\"/>\n";
-      svg += text_element(px, plot_top - 8, "middle", 11, xml_escape(label));
-    }
-    svg += text_element((plot_left + plot_right) / 2, plot_top - 24, "middle", 12,
-                        xml_escape(figure.top_label), "class=\"axis-label\"");
-    svg += "</g>\n";
+  if (figure.top_ticks.empty()) return;
+  svg += "<g class=\"top-axis\" fill=\"#222222\">\n";
+  for (const auto& [t, label] : figure.top_ticks) {
+    if (t < std::min(xmap.lo, xmap.hi) || t > std::max(xmap.lo, xmap.hi)) continue;
+    const double px = xmap.to_pixel(t);
+    svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(l.plot_top) + "\" x2=\"" +
+           number(px) + "\" y2=\"" + number(l.plot_top - 5) + "\" stroke=\"#222222\"/>\n";
+    svg += text_element(px, l.plot_top - 8, "middle", 11, xml_escape(label));
   }
+  svg += text_element((l.plot_left + l.plot_right) / 2, l.plot_top - 24, "middle", 12,
+                      xml_escape(figure.top_label), "class=\"axis-label\"");
+  svg += "</g>\n";
+}
 
-  // Reference lines, then the data, both clipped to the plot area.
-  svg += "<g clip-path=\"url(#" + clip_id + ")\">\n";
+void draw_reference_lines(const Figure& figure, const FigureLayout& l, std::string& svg) {
   for (const ReferenceLine& line : figure.reference_lines) {
     const bool vertical = line.orientation == ReferenceLine::Orientation::Vertical;
     if (!usable(line.at, vertical ? figure.x.scale : figure.y.scale)) continue;
     svg += "<g class=\"reference-line\" data-label=\"" + xml_escape(line.label) + "\">";
     if (vertical) {
-      const double px = xmap.to_pixel(line.at);
-      svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(plot_top) + "\" x2=\"" +
-             number(px) + "\" y2=\"" + number(plot_bottom) +
+      const double px = l.xmap.to_pixel(line.at);
+      svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(l.plot_top) + "\" x2=\"" +
+             number(px) + "\" y2=\"" + number(l.plot_bottom) +
              "\" stroke=\"#555555\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"/>";
-      svg += text_element(px + 4, plot_top + 14, "start", 11.5, xml_escape(line.label),
+      svg += text_element(px + 4, l.plot_top + 14, "start", 11.5, xml_escape(line.label),
                           "fill=\"#333333\"");
     } else {
-      const double py = ymap.to_pixel(line.at);
-      svg += "<line x1=\"" + number(plot_left) + "\" y1=\"" + number(py) + "\" x2=\"" +
-             number(plot_right) + "\" y2=\"" + number(py) +
+      const double py = l.ymap.to_pixel(line.at);
+      svg += "<line x1=\"" + number(l.plot_left) + "\" y1=\"" + number(py) + "\" x2=\"" +
+             number(l.plot_right) + "\" y2=\"" + number(py) +
              "\" stroke=\"#555555\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"/>";
-      svg += text_element(plot_right - 4, py - 5, "end", 11.5, xml_escape(line.label),
+      svg += text_element(l.plot_right - 4, py - 5, "end", 11.5, xml_escape(line.label),
                           "fill=\"#333333\"");
     }
     svg += "</g>\n";
   }
-  const std::vector<std::string>& colors = palette();
-  for (std::size_t i = 0; i < figure.series.size(); ++i) {
-    const Series& s = figure.series[i];
-    const std::string color = s.color.empty() ? colors[i % colors.size()] : s.color;
-    svg += "<g class=\"series\" data-label=\"" + xml_escape(s.label) + "\" data-points=\"" +
-           std::to_string(s.x.size()) + "\">\n";
-    std::vector<std::vector<PixelPoint>> runs(1);
-    for (std::size_t k = 0; k < s.x.size(); ++k) {
-      if (!usable(s.x[k], figure.x.scale) || !usable(s.y[k], figure.y.scale)) {
-        if (!runs.back().empty()) runs.emplace_back();
-        continue;
-      }
-      runs.back().push_back({xmap.to_pixel(s.x[k]), ymap.to_pixel(s.y[k])});
+}
+
+// One series: runs of drawable points (a point off a log axis breaks the line) as polylines
+// thinned to the pixel columns, and markers.
+void draw_series(const Figure& figure, const FigureLayout& l, std::size_t i, std::string& svg) {
+  const Series& s = figure.series[i];
+  const std::string color = series_color(figure, i);
+  svg += "<g class=\"series\" data-label=\"" + xml_escape(s.label) + "\" data-points=\"" +
+         std::to_string(s.x.size()) + "\">\n";
+  std::vector<std::vector<PixelPoint>> runs(1);
+  for (std::size_t k = 0; k < s.x.size(); ++k) {
+    if (!usable(s.x[k], figure.x.scale) || !usable(s.y[k], figure.y.scale)) {
+      if (!runs.back().empty()) runs.emplace_back();
+      continue;
     }
-    if (s.style != SeriesStyle::Markers) {
-      const std::string stroke = " fill=\"none\" stroke=\"" + color +
-                                 "\" stroke-width=\"1.8\" stroke-linejoin=\"round\"" +
-                                 (s.dashed ? " stroke-dasharray=\"7 4\"" : "");
-      for (const auto& run : runs) {
-        if (run.size() < 2) continue;
-        svg += "<polyline" + stroke + " points=\"";
-        bool first = true;
-        for (const PixelPoint& p : thin_to_columns(run)) {
-          if (!first) svg += ' ';
-          first = false;
-          svg += number(p.x) + "," + number(p.y);
-        }
-        svg += "\"/>\n";
+    runs.back().push_back({l.xmap.to_pixel(s.x[k]), l.ymap.to_pixel(s.y[k])});
+  }
+  if (s.style != SeriesStyle::Markers) {
+    const std::string stroke = " fill=\"none\" stroke=\"" + color +
+                               "\" stroke-width=\"1.8\" stroke-linejoin=\"round\"" +
+                               (s.dashed ? " stroke-dasharray=\"7 4\"" : "");
+    for (const auto& run : runs) {
+      if (run.size() < 2) continue;
+      svg += "<polyline" + stroke + " points=\"";
+      bool first = true;
+      for (const PixelPoint& p : thin_to_columns(run)) {
+        if (!first) svg += ' ';
+        first = false;
+        svg += number(p.x) + "," + number(p.y);
       }
+      svg += "\"/>\n";
     }
-    if (s.style != SeriesStyle::Line) {
-      for (const auto& run : runs) {
-        for (const PixelPoint& p : run) svg += marker_svg(s.marker, p.x, p.y, color);
-      }
-      svg += "\n";
+  }
+  if (s.style != SeriesStyle::Line) {
+    for (const auto& run : runs) {
+      for (const PixelPoint& p : run) svg += marker_svg(s.marker, p.x, p.y, color);
     }
-    svg += "</g>\n";
+    svg += "\n";
   }
   svg += "</g>\n";
-  svg += "<rect class=\"frame\" x=\"" + number(plot_left) + "\" y=\"" + number(plot_top) +
-         "\" width=\"" + number(plot_right - plot_left) + "\" height=\"" +
-         number(plot_bottom - plot_top) + "\" fill=\"none\" stroke=\"#333333\"/>\n";
+}
 
-  // Legend and notes.
-  const double legend_top = plot_bottom + 46.0;
+void draw_legend_and_notes(const Figure& figure, const FigureLayout& l, std::string& svg) {
+  const double legend_top = l.plot_bottom + 46.0;
   svg += "<g class=\"legend\" font-size=\"" + number(kLegendFont) + "\" fill=\"#222222\">\n";
-  for (const LegendEntry& entry : legend) {
+  for (const LegendEntry& entry : l.legend) {
     const Series& s = figure.series[entry.series];
-    const std::string color = s.color.empty() ? colors[entry.series % colors.size()] : s.color;
-    const double x = plot_left + entry.x, y = legend_top + entry.y * kLegendRow + 9.0;
+    const std::string color = series_color(figure, entry.series);
+    const double x = l.plot_left + entry.x, y = legend_top + entry.y * kLegendRow + 9.0;
     svg += "<g class=\"legend-entry\">";
     if (s.style != SeriesStyle::Markers) {
       svg += "<line x1=\"" + number(x) + "\" y1=\"" + number(y) + "\" x2=\"" + number(x + 24) +
@@ -508,15 +533,34 @@ std::string render_svg(const Figure& figure) {
            xml_escape(s.label) + "</text></g>\n";
   }
   svg += "</g>\n";
-  if (!figure.notes.empty()) {
-    svg += "<g class=\"notes\" fill=\"#444444\">\n";
-    const double notes_top = legend_top + rows * kLegendRow + 12.0;
-    for (std::size_t k = 0; k < figure.notes.size(); ++k) {
-      svg += text_element(plot_left, notes_top + static_cast<double>(k) * kNoteRow, "start",
-                          kNoteFont, xml_escape(figure.notes[k]));
-    }
-    svg += "</g>\n";
+  if (figure.notes.empty()) return;
+  svg += "<g class=\"notes\" fill=\"#444444\">\n";
+  const double notes_top = legend_top + l.legend_rows * kLegendRow + 12.0;
+  for (std::size_t k = 0; k < figure.notes.size(); ++k) {
+    svg += text_element(l.plot_left, notes_top + static_cast<double>(k) * kNoteRow, "start",
+                        kNoteFont, xml_escape(figure.notes[k]));
   }
+  svg += "</g>\n";
+}
+
+}  // namespace
+
+std::string render_svg(const Figure& figure) {
+  const FigureLayout l = layout_figure(figure);
+  std::string svg;
+  svg.reserve(64 * 1024);
+  draw_header(figure, l, svg);
+  draw_grid(figure, l, svg);
+  draw_axes(figure, l, svg);
+  // Reference lines, then the data, both clipped to the plot area.
+  svg += "<g clip-path=\"url(#" + l.clip_id + ")\">\n";
+  draw_reference_lines(figure, l, svg);
+  for (std::size_t i = 0; i < figure.series.size(); ++i) draw_series(figure, l, i, svg);
+  svg += "</g>\n";
+  svg += "<rect class=\"frame\" x=\"" + number(l.plot_left) + "\" y=\"" + number(l.plot_top) +
+         "\" width=\"" + number(l.plot_right - l.plot_left) + "\" height=\"" +
+         number(l.plot_bottom - l.plot_top) + "\" fill=\"none\" stroke=\"#333333\"/>\n";
+  draw_legend_and_notes(figure, l, svg);
   svg += "</svg>\n";
   return svg;
 }
