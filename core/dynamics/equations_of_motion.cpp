@@ -33,48 +33,30 @@ LinearSystem SecondOrderModel::state_space() const {
   return sys;
 }
 
-SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band, const geometry::BodyOfRevolution& body) {
-  const auto nb = static_cast<Eigen::Index>(band.bending_modes.size());
-  const auto ns = static_cast<Eigen::Index>(band.slosh_modes.size());
-  const auto& ctl = band.control;
-  const bool control = std::any_of(ctl.abar.begin(), ctl.abar.end(), [](double a) { return a != 0.0; });
-  const bool compliant = band.engine.compliance_stiffness_nm_per_rad.has_value();
-  if (control && !(ctl.abar[6] > 0.0)) {
-    throw std::invalid_argument("control.abar[6] must be > 0: the control law is sixth order (CR-326 I-7)");
-  }
-  if (compliant && !(band.engine.inertia_kgm2 > 0.0)) {
-    throw std::invalid_argument("engine.inertia_kgm2 must be > 0 when the linkage is compliant (CR-326 I-6)");
-  }
-  if (!(band.velocity_mps > 0.0)) throw std::invalid_argument("velocity_mps must be > 0");
+namespace {
 
-  SecondOrderModel model;
-  model.has_control = control;
-  model.has_engine_compliance = compliant;
-  model.coordinates = {"y0", "phi"};
-  for (Eigen::Index i = 0; i < nb; ++i) model.coordinates.push_back("eta" + std::to_string(i + 1));
-  for (Eigen::Index j = 0; j < ns; ++j) model.coordinates.push_back("xi" + std::to_string(j + 1));
-  if (compliant) model.coordinates.push_back("beta_e");
-  if (control) {
-    model.coordinates.push_back("beta_c");
-    model.coordinates.push_back("beta_c_dd");  // T^2 d2(beta_c)/dt2 (I-18), T = control_time_scale_s
-    model.coordinates.push_back("beta_c_4d");  // T^4 d4(beta_c)/dt4 (I-19)
-  }
-  model.inputs = {"N", "M"};
-  for (Eigen::Index i = 0; i < nb; ++i) model.inputs.push_back("Q" + std::to_string(i + 1));
-  model.inputs.push_back("alpha_w");
-
-  const auto n = static_cast<Eigen::Index>(model.size());
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n), d = m, k = m;
-  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(model.inputs.size()));
-  const Eigen::Index iy = 0, iphi = 1, ieta = 2, ixi = 2 + nb;
-  const Eigen::Index ibe = compliant ? ixi + ns : -1;
-  const Eigen::Index ibc = control ? ixi + ns + (compliant ? 1 : 0) : -1;
-  const Eigen::Index inn = control ? ibc + 1 : -1, ipp = control ? ibc + 2 : -1;
+// Where each coordinate sits in the model (its row and column).
+struct CoordinateIndex {
+  Eigen::Index nb = 0, ns = 0;  // bending and slosh modes
+  Eigen::Index iy = 0, iphi = 1, ieta = 2, ixi = 2;
+  Eigen::Index ibe = -1;                      // beta_e, when the linkage is compliant
+  Eigen::Index ibc = -1, inn = -1, ipp = -1;  // beta_c and its scaled auxiliaries, with a control law
   // The engine deflection column: its own coordinate when compliant, beta_c when rigid, and
   // absent (no thrust vector control) without a control law.
-  const Eigen::Index col_be = compliant ? ibe : ibc;
+  Eigen::Index col_be = -1;
+};
 
-  // --- Aerodynamics: slender-body quasi-steady terms (Q = pi/2 D0^2 q; Notation integrals).
+// The matrices being assembled, and the bending modes at the gimbal, which several sections use.
+struct Assembly {
+  Eigen::MatrixXd m, d, k, e;
+  std::vector<double> ye, dye;  // Y_i(x_e), Y_i'(x_e)
+};
+
+// Slender-body quasi-steady terms (Q = pi/2 D0^2 q; Notation integrals).
+void add_aerodynamics(const vehicle::VehicleBand& band, const geometry::BodyOfRevolution& body,
+                      const CoordinateIndex& x, Assembly& a) {
+  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb;
+  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k;
   const auto ai = aero::slender_body_integrals(body, band.mode_shapes(), band.cg_station_m);
   const double u = band.velocity_mps;
   const double qq = 0.5 * std::numbers::pi * ai.reference_diameter_m * ai.reference_diameter_m * band.dynamic_pressure_pa;
@@ -111,19 +93,20 @@ SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band, 
       k(r, ieta + j) -= qq * ai.A(i, j);
     }
   }
+}
 
-  // --- Structure, thrust, gravity, engine: (I-1)-(I-3).
+// Structure, thrust, gravity, engine: (I-1)-(I-3).
+void add_structure_and_engine(const vehicle::VehicleBand& band, const CoordinateIndex& x, Assembly& a) {
+  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb, col_be = x.col_be;
+  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k;
   const double thrust = band.thrust_n, swivel = band.swivel_thrust_fraction * thrust, g = band.gravity_mps2;
   const double xg = band.cg_station_m, xe = band.gimbal_station_m, re = xe - xg;
   const double me = band.engine.mass_kg, se = band.engine.first_moment_kgm, te = band.engine.inertia_kgm2;
   m(iy, iy) += band.mass_kg;
   m(iphi, iphi) += band.pitch_inertia_kgm2;
   k(iy, iphi) -= thrust;
-  std::vector<double> ye(nb), dye(nb);
-  for (Eigen::Index i = 0; i < nb; ++i) {
-    ye[i] = band.bending_modes[i].shape.value(xe);
-    dye[i] = band.bending_modes[i].shape.slope(xe);
-  }
+  const std::vector<double>& ye = a.ye;
+  const std::vector<double>& dye = a.dye;
   for (Eigen::Index i = 0; i < nb; ++i) {
     const Eigen::Index r = ieta + i;
     const auto& mode = band.bending_modes[i];
@@ -157,8 +140,13 @@ SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band, 
     k(iy, col_be) -= swivel;
     k(iphi, col_be) += g * se + swivel * re;
   }
+}
 
-  // --- Slosh (I-4), (I-5), each row times m_S.
+// Slosh (I-4), (I-5), each row times m_S.
+void add_slosh(const vehicle::VehicleBand& band, const CoordinateIndex& x, Assembly& a) {
+  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, ixi = x.ixi, nb = x.nb, ns = x.ns;
+  const double xg = band.cg_station_m, g = band.gravity_mps2;
+  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k;
   for (Eigen::Index j = 0; j < ns; ++j) {
     const auto& s = band.slosh_modes[j];
     const Eigen::Index r = ixi + j;
@@ -181,70 +169,147 @@ SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band, 
       k(r, ieta + i) += s.mass_kg * g * shape.slope(s.station_m);
     }
   }
+}
 
-  // --- Compliant swivel engine (I-6).
-  if (compliant) {
-    const double ke = *band.engine.compliance_stiffness_nm_per_rad, ce = band.engine.compliance_damping_nms_per_rad;
-    m(ibe, iy) -= se;
-    m(ibe, iphi) += te + se * re;
-    for (Eigen::Index i = 0; i < nb; ++i) {
-      m(ibe, ieta + i) -= te * dye[i] + se * ye[i];
-      k(ibe, ieta + i) -= g * se * dye[i];
-    }
-    m(ibe, ibe) += te;
-    d(ibe, ibe) += ce;
-    k(ibe, iphi) += g * se;
-    k(ibe, ibe) += ke + g * se;
-    if (control) {
-      d(ibe, ibc) -= ce;
-      k(ibe, ibc) -= ke;
-    }
+// Compliant swivel engine (I-6).
+void add_compliant_engine(const vehicle::VehicleBand& band, const CoordinateIndex& x, bool control, Assembly& a) {
+  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb, ibe = x.ibe, ibc = x.ibc;
+  const double g = band.gravity_mps2, re = band.gimbal_station_m - band.cg_station_m;
+  const double se = band.engine.first_moment_kgm, te = band.engine.inertia_kgm2;
+  const std::vector<double>& ye = a.ye;
+  const std::vector<double>& dye = a.dye;
+  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k;
+  const double ke = *band.engine.compliance_stiffness_nm_per_rad, ce = band.engine.compliance_damping_nms_per_rad;
+  m(ibe, iy) -= se;
+  m(ibe, iphi) += te + se * re;
+  for (Eigen::Index i = 0; i < nb; ++i) {
+    m(ibe, ieta + i) -= te * dye[i] + se * ye[i];
+    k(ibe, ieta + i) -= g * se * dye[i];
   }
-
-  // --- Control law (I-7)-(I-10) as (I-17)-(I-19), with the auxiliaries scaled by the control
-  // time scale T = (abar6/abar0)^(1/6): N^ = T^2 N and P^ = T^4 P. Unscaled, abar6 ~ 3e-10 s^6
-  // puts entries ~ 1/abar6 = 3e9 into F and the matrix exponential of a 0.004 s step loses
-  // every digit; scaled, the entries of F are of the order of its roots.
+  m(ibe, ibe) += te;
+  d(ibe, ibe) += ce;
+  k(ibe, iphi) += g * se;
+  k(ibe, ibe) += ke + g * se;
   if (control) {
-    const auto& a = ctl.abar;
-    const double tc = std::pow(a[6] / std::max(a[0], 1e-300), 1.0 / 6.0);
-    const double t2 = tc * tc, t4 = t2 * t2;
-    model.control_time_scale_s = tc;
-    m(ibc, ibc) = t2;
-    k(ibc, inn) = -1.0;  // T^2 beta_c'' = N^   (I-18)
-    m(inn, inn) = t2;
-    k(inn, ipp) = -1.0;  // T^2 N^'' = P^       (I-19)
-    const double xphi = ctl.attitude_sensor_station_m, xv = ctl.flow_sensor_station_m;
-    m(ipp, ipp) = a[6] / t4;
-    d(ipp, ipp) += a[5] / t4;
-    k(ipp, ipp) += a[4] / t4;
-    d(ipp, inn) += a[3] / t2;
-    k(ipp, inn) += a[2] / t2;
-    d(ipp, ibc) += a[1];
-    k(ipp, ibc) += a[0];
-    // -(a0 phi_i + a1 phi_i' + b0 alpha_i), with phi_i = phi - sum Y_i'(x_phi) eta_i and
-    // alpha_i = -y0'/U + (x_v - x_g) phi'/U - sum Y_i(x_v) eta_i'/U + phi - sum Y_i'(x_v) eta_i + alpha_w.
-    d(ipp, iy) += ctl.b0 / u;
-    d(ipp, iphi) -= ctl.a1 + ctl.b0 * (xv - xg) / u;
-    k(ipp, iphi) -= ctl.a0 + ctl.b0;
-    for (Eigen::Index i = 0; i < nb; ++i) {
-      const auto& shape = band.bending_modes[i].shape;
-      d(ipp, ieta + i) += ctl.a1 * shape.slope(xphi) + ctl.b0 * shape.value(xv) / u;
-      k(ipp, ieta + i) += ctl.a0 * shape.slope(xphi) + ctl.b0 * shape.slope(xv);
-    }
-    e(ipp, e.cols() - 1) = ctl.b0;
+    d(ibe, ibc) -= ce;
+    k(ibe, ibc) -= ke;
   }
+}
 
-  // --- Wind forces: N, M, Q_m of the growth functions into the translation, rotation and
-  // bending rows (Table VII).
+// Control law (I-7)-(I-10) as (I-17)-(I-19), with the auxiliaries scaled by the control
+// time scale T = (abar6/abar0)^(1/6): N^ = T^2 N and P^ = T^4 P. Unscaled, abar6 ~ 3e-10 s^6
+// puts entries ~ 1/abar6 = 3e9 into F and the matrix exponential of a 0.004 s step loses
+// every digit; scaled, the entries of F are of the order of its roots.
+// Returns T.
+double add_control_law(const vehicle::VehicleBand& band, const CoordinateIndex& x, Assembly& a) {
+  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb, ibc = x.ibc, inn = x.inn, ipp = x.ipp;
+  const auto& ctl = band.control;
+  const double u = band.velocity_mps, xg = band.cg_station_m;
+  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k, &e = a.e;
+  const auto& abar = ctl.abar;
+  const double tc = std::pow(abar[6] / std::max(abar[0], 1e-300), 1.0 / 6.0);
+  const double t2 = tc * tc, t4 = t2 * t2;
+  m(ibc, ibc) = t2;
+  k(ibc, inn) = -1.0;  // T^2 beta_c'' = N^   (I-18)
+  m(inn, inn) = t2;
+  k(inn, ipp) = -1.0;  // T^2 N^'' = P^       (I-19)
+  const double xphi = ctl.attitude_sensor_station_m, xv = ctl.flow_sensor_station_m;
+  m(ipp, ipp) = abar[6] / t4;
+  d(ipp, ipp) += abar[5] / t4;
+  k(ipp, ipp) += abar[4] / t4;
+  d(ipp, inn) += abar[3] / t2;
+  k(ipp, inn) += abar[2] / t2;
+  d(ipp, ibc) += abar[1];
+  k(ipp, ibc) += abar[0];
+  // -(a0 phi_i + a1 phi_i' + b0 alpha_i), with phi_i = phi - sum Y_i'(x_phi) eta_i and
+  // alpha_i = -y0'/U + (x_v - x_g) phi'/U - sum Y_i(x_v) eta_i'/U + phi - sum Y_i'(x_v) eta_i + alpha_w.
+  d(ipp, iy) += ctl.b0 / u;
+  d(ipp, iphi) -= ctl.a1 + ctl.b0 * (xv - xg) / u;
+  k(ipp, iphi) -= ctl.a0 + ctl.b0;
+  for (Eigen::Index i = 0; i < nb; ++i) {
+    const auto& shape = band.bending_modes[i].shape;
+    d(ipp, ieta + i) += ctl.a1 * shape.slope(xphi) + ctl.b0 * shape.value(xv) / u;
+    k(ipp, ieta + i) += ctl.a0 * shape.slope(xphi) + ctl.b0 * shape.slope(xv);
+  }
+  e(ipp, e.cols() - 1) = ctl.b0;
+  return tc;
+}
+
+// Wind forces: N, M, Q_m of the growth functions into the translation, rotation and bending
+// rows (Table VII).
+void add_wind_inputs(const CoordinateIndex& x, Assembly& a) {
+  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb;
+  Eigen::MatrixXd& e = a.e;
   e(iy, 0) = 1.0;
   e(iphi, 1) = 1.0;
   for (Eigen::Index i = 0; i < nb; ++i) e(ieta + i, 2 + i) = 1.0;
+}
 
-  model.mass = std::move(m);
-  model.damping = std::move(d);
-  model.stiffness = std::move(k);
-  model.input = std::move(e);
+}  // namespace
+
+SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band, const geometry::BodyOfRevolution& body) {
+  const auto nb = static_cast<Eigen::Index>(band.bending_modes.size());
+  const auto ns = static_cast<Eigen::Index>(band.slosh_modes.size());
+  const auto& ctl = band.control;
+  const bool control = std::any_of(ctl.abar.begin(), ctl.abar.end(), [](double a) { return a != 0.0; });
+  const bool compliant = band.engine.compliance_stiffness_nm_per_rad.has_value();
+  if (control && !(ctl.abar[6] > 0.0)) {
+    throw std::invalid_argument("control.abar[6] must be > 0: the control law is sixth order (CR-326 I-7)");
+  }
+  if (compliant && !(band.engine.inertia_kgm2 > 0.0)) {
+    throw std::invalid_argument("engine.inertia_kgm2 must be > 0 when the linkage is compliant (CR-326 I-6)");
+  }
+  if (!(band.velocity_mps > 0.0)) throw std::invalid_argument("velocity_mps must be > 0");
+
+  SecondOrderModel model;
+  model.has_control = control;
+  model.has_engine_compliance = compliant;
+  model.coordinates = {"y0", "phi"};
+  for (Eigen::Index i = 0; i < nb; ++i) model.coordinates.push_back("eta" + std::to_string(i + 1));
+  for (Eigen::Index j = 0; j < ns; ++j) model.coordinates.push_back("xi" + std::to_string(j + 1));
+  if (compliant) model.coordinates.push_back("beta_e");
+  if (control) {
+    model.coordinates.push_back("beta_c");
+    model.coordinates.push_back("beta_c_dd");  // T^2 d2(beta_c)/dt2 (I-18), T = control_time_scale_s
+    model.coordinates.push_back("beta_c_4d");  // T^4 d4(beta_c)/dt4 (I-19)
+  }
+  model.inputs = {"N", "M"};
+  for (Eigen::Index i = 0; i < nb; ++i) model.inputs.push_back("Q" + std::to_string(i + 1));
+  model.inputs.push_back("alpha_w");
+
+  const auto n = static_cast<Eigen::Index>(model.size());
+  CoordinateIndex x;
+  x.nb = nb;
+  x.ns = ns;
+  x.ixi = 2 + nb;
+  x.ibe = compliant ? x.ixi + ns : -1;
+  x.ibc = control ? x.ixi + ns + (compliant ? 1 : 0) : -1;
+  x.inn = control ? x.ibc + 1 : -1;
+  x.ipp = control ? x.ibc + 2 : -1;
+  x.col_be = compliant ? x.ibe : x.ibc;
+  Assembly a;
+  a.m = Eigen::MatrixXd::Zero(n, n);
+  a.d = a.m;
+  a.k = a.m;
+  a.e = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(model.inputs.size()));
+  const double xe = band.gimbal_station_m;
+  for (const auto& mode : band.bending_modes) {
+    a.ye.push_back(mode.shape.value(xe));
+    a.dye.push_back(mode.shape.slope(xe));
+  }
+
+  // The sections add into the same entries in this order (the sums' rounding is the order's).
+  add_aerodynamics(band, body, x, a);
+  add_structure_and_engine(band, x, a);
+  add_slosh(band, x, a);
+  if (compliant) add_compliant_engine(band, x, control, a);
+  if (control) model.control_time_scale_s = add_control_law(band, x, a);
+  add_wind_inputs(x, a);
+
+  model.mass = std::move(a.m);
+  model.damping = std::move(a.d);
+  model.stiffness = std::move(a.k);
+  model.input = std::move(a.e);
   return model;
 }
 
