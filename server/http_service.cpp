@@ -285,12 +285,76 @@ httplib::Server::HandlerResponse HttpService::pre_route(const Request& req, Resp
   return httplib::Server::HandlerResponse::Unhandled;
 }
 
+namespace {
+
+// GET <path>: {"<plural>": names}; GET <path>/{name}: the catalog's document, or a 404 problem
+// "unknown-<noun>".
+void install_catalog_routes(HttpServer& server, const std::string& path, const std::string& plural,
+                            const std::string& noun, std::vector<std::string> (*names)(),
+                            const json* (*document_of)(std::string_view)) {
+  server.Get(path, guarded([plural, names](const Request&, Response& res) {
+               send_json(res, 200, json{{plural, names()}});
+             }));
+  server.Get(path + "/([^/]+)", guarded([noun, document_of](const Request& req, Response& res) {
+               const std::string name = req.matches[1];
+               const json* document = document_of(name);
+               if (document == nullptr) {
+                 api::throw_problem(404, "unknown-" + noun, "Unknown " + noun,
+                                    "no catalog " + noun + " is named '" + api::echo_text(name) + "'");
+               }
+               send_json(res, 200, *document);
+             }));
+}
+
+// The schemas and the OpenAPI document, as embedded in the binary.
+void install_document_routes(HttpServer& server) {
+  server.Get(R"(/v1/schemas/([A-Za-z0-9_.-]+\.json))", guarded([](const Request& req, Response& res) {
+               const std::string name = req.matches[1];
+               const std::optional<std::string_view> text = api::resource("schemas/" + name);
+               if (!text) {
+                 api::throw_problem(404, "unknown-schema", "Unknown schema", "no schema is named '" + name + "'");
+               }
+               res.status = 200;
+               res.set_content(std::string(*text), "application/schema+json");
+             }));
+  server.Get("/v1/openapi.json", guarded([](const Request&, Response& res) {
+               try {
+                 send_json(res, 200, openapi_document());
+               } catch (const std::runtime_error& e) {
+                 api::throw_internal_error(e.what());
+               }
+             }));
+  server.Get("/v1/openapi.yaml", guarded([](const Request&, Response& res) {
+               const std::optional<std::string_view> text = api::resource("api/openapi.yaml");
+               if (!text) {
+                 api::throw_problem(500, "internal", "Internal error",
+                                    "the OpenAPI document is not embedded in this build");
+               }
+               res.status = 200;
+               res.set_content(std::string(*text), "application/yaml");
+             }));
+}
+
+}  // namespace
+
 void HttpService::install(HttpServer& server) {
   server.set_payload_max_length(options_.max_body_bytes);
-
   server.set_pre_routing_handler(
       [this](const Request& req, Response& res) { return pre_route(req, res); });
+  install_error_handling(server);
+  install_request_log(server);
+  install_job_routes(server);
+  install_document_routes(server);
+  install_catalog_routes(server, "/v1/vehicles", "vehicles", "vehicle", api::catalog_vehicle_names,
+                         api::catalog_vehicle_document);
+  install_catalog_routes(server, "/v1/surfaces", "surfaces", "surface", api::surface_catalog_names,
+                         api::surface_catalog_document);
+  install_catalog_routes(server, "/v1/winds", "winds", "wind", api::catalog_wind_names,
+                         api::catalog_wind_document);
+  install_export_routes(server, store_);
+}
 
+void HttpService::install_error_handling(HttpServer& server) {
   // httplib's own errors (no route, body too large, bad request) and routes that set a status
   // without a body become problems; a route's own problem is left as it is.
   const std::size_t max_body = options_.max_body_bytes;
@@ -323,7 +387,9 @@ void HttpService::install(HttpServer& server) {
     res.headers.clear();
     send_internal_error(req, res, what);
   });
+}
 
+void HttpService::install_request_log(HttpServer& server) {
   if (options_.on_request || options_.metrics != nullptr) {
     auto on_request = options_.on_request;
     Metrics* metrics = options_.metrics;
@@ -340,7 +406,9 @@ void HttpService::install(HttpServer& server) {
       on_request(req, res, ms);
     });
   }
+}
 
+void HttpService::install_job_routes(HttpServer& server) {
   server.Get("/v1/health", guarded([this](const Request& req, Response& res) {
                health(req, res);
              }));
@@ -356,74 +424,11 @@ void HttpService::install(HttpServer& server) {
              guarded([this](const Request& req, Response& res) { get_result(req, res); }));
   server.Get(R"(/v1/jobs/([A-Za-z0-9_.-]+)/events)",
              guarded([this](const Request& req, Response& res) { job_events(req, res); }));
+  server.Delete(R"(/v1/jobs/([A-Za-z0-9_.-]+))",
+                guarded([this](const Request& req, Response& res) { cancel_job(req, res); }));
   server.Get("/v1/cache", guarded([this](const Request& req, Response& res) { get_cache(req, res); }));
   server.Delete("/v1/cache", guarded([this](const Request& req, Response& res) { clear_cache(req, res); }));
   server.Get("/metrics", guarded([this](const Request& req, Response& res) { metrics(req, res); }));
-  server.Get(R"(/v1/schemas/([A-Za-z0-9_.-]+\.json))", guarded([](const Request& req, Response& res) {
-               const std::string name = req.matches[1];
-               const std::optional<std::string_view> text = api::resource("schemas/" + name);
-               if (!text) {
-                 api::throw_problem(404, "unknown-schema", "Unknown schema", "no schema is named '" + name + "'");
-               }
-               res.status = 200;
-               res.set_content(std::string(*text), "application/schema+json");
-             }));
-  server.Get("/v1/openapi.json", guarded([](const Request&, Response& res) {
-               try {
-                 send_json(res, 200, openapi_document());
-               } catch (const std::runtime_error& e) {
-                 api::throw_internal_error(e.what());
-               }
-             }));
-  server.Delete(R"(/v1/jobs/([A-Za-z0-9_.-]+))",
-                guarded([this](const Request& req, Response& res) { cancel_job(req, res); }));
-
-  server.Get("/v1/vehicles", guarded([](const Request&, Response& res) {
-               send_json(res, 200, json{{"vehicles", api::catalog_vehicle_names()}});
-             }));
-  server.Get(R"(/v1/vehicles/([^/]+))", guarded([](const Request& req, Response& res) {
-               const std::string name = req.matches[1];
-               const json* document = api::catalog_vehicle_document(name);
-               if (document == nullptr) {
-                 api::throw_problem(404, "unknown-vehicle", "Unknown vehicle",
-                                    "no catalog vehicle is named '" + api::echo_text(name) + "'");
-               }
-               send_json(res, 200, *document);
-             }));
-  server.Get("/v1/surfaces", guarded([](const Request&, Response& res) {
-               send_json(res, 200, json{{"surfaces", api::surface_catalog_names()}});
-             }));
-  server.Get(R"(/v1/surfaces/([^/]+))", guarded([](const Request& req, Response& res) {
-               const std::string name = req.matches[1];
-               const json* document = api::surface_catalog_document(name);
-               if (document == nullptr) {
-                 api::throw_problem(404, "unknown-surface", "Unknown surface",
-                                    "no catalog surface is named '" + api::echo_text(name) + "'");
-               }
-               send_json(res, 200, *document);
-             }));
-  server.Get("/v1/winds", guarded([](const Request&, Response& res) {
-               send_json(res, 200, json{{"winds", api::catalog_wind_names()}});
-             }));
-  server.Get(R"(/v1/winds/([^/]+))", guarded([](const Request& req, Response& res) {
-               const std::string name = req.matches[1];
-               const json* document = api::catalog_wind_document(name);
-               if (document == nullptr) {
-                 api::throw_problem(404, "unknown-wind", "Unknown wind",
-                                    "no catalog wind is named '" + api::echo_text(name) + "'");
-               }
-               send_json(res, 200, *document);
-             }));
-  server.Get("/v1/openapi.yaml", guarded([](const Request&, Response& res) {
-               const std::optional<std::string_view> text = api::resource("api/openapi.yaml");
-               if (!text) {
-                 api::throw_problem(500, "internal", "Internal error",
-                                    "the OpenAPI document is not embedded in this build");
-               }
-               res.status = 200;
-               res.set_content(std::string(*text), "application/yaml");
-             }));
-  install_export_routes(server, store_);
 }
 
 void HttpService::health(const Request&, Response& res) {

@@ -72,6 +72,11 @@ class HttpService {
   void install(HttpServer& server);
 
  private:
+  // install's parts: httplib's errors and exceptions as problems, the request log and metrics,
+  // the /v1/jobs, /v1/health, /v1/cache and /metrics routes.
+  void install_error_handling(HttpServer& server);
+  void install_request_log(HttpServer& server);
+  void install_job_routes(HttpServer& server);
   void submit_job(const httplib::Request& req, httplib::Response& res);
   void get_job(const httplib::Request& req, httplib::Response& res);
   void get_result(const httplib::Request& req, httplib::Response& res);
