@@ -208,144 +208,156 @@ JobEstimate estimate_turbulence_response_job(const json& job) {
   return e;
 }
 
+namespace {
+
+// Per representation and output: rms, zero-crossing rate, exceedance level and the variance
+// budget; with spectra, |H|, its phase and the output PSD at every stride-th frequency.
+struct SpectralStatisticsJson {
+  json rms = json::object(), zero_crossing_rate = json::object(), statistics = json::object(),
+       levels = json::object(), frequency_response = json::object(), psd = json::object();
+};
+
+SpectralStatisticsJson spectral_statistics_json(const response::BandTurbulenceResponse& r, const TurbulenceSetup& t) {
+  SpectralStatisticsJson out;
+  for (const auto& [rep, spectra] : r.representations) {
+    const std::string code(aero::representation_code(rep));
+    for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
+      const auto& name = r.outputs.names[i];
+      const auto& st = spectra.statistics[i];
+      const double level = statistics::level_exceeded(st.rms, st.zero_crossing_rate_hz, t.duration_s, t.probability);
+      out.rms[code][name] = finite_or_null(st.rms);
+      out.zero_crossing_rate[code][name] = finite_or_null(st.zero_crossing_rate_hz);
+      out.levels[code][name] = finite_or_null(level);
+      out.statistics[code][name] = {{"rms", finite_or_null(st.rms)},
+                                    {"variance_in_grid", st.m0.in_grid},
+                                    {"variance_below_grid", st.m0.below_grid},
+                                    {"variance_above_grid", finite_or_null(st.m0.above_grid)},
+                                    {"variance_quadrature_error", st.m0.quadrature_error},
+                                    {"tail_exponent", finite_or_null(st.tail_exponent)},
+                                    {"zero_crossing_rate_hz", finite_or_null(st.zero_crossing_rate_hz)},
+                                    {"zero_crossing_rate_in_grid_only", st.zero_crossing_rate_in_grid_only},
+                                    {"level_exceeded", finite_or_null(level)}};
+      if (!t.with_spectra) continue;
+      std::vector<double> mag, phase, psd;
+      for (std::size_t k = 0; k < t.grid.size(); k += t.stride) {
+        const auto h = spectra.frequency_response(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k));
+        mag.push_back(std::abs(h));
+        phase.push_back(std::arg(h) * 180.0 / std::numbers::pi);
+        psd.push_back(spectra.psd[i][k]);
+      }
+      out.frequency_response[code][name] = {{"magnitude", std::move(mag)}, {"phase_deg", std::move(phase)}};
+      out.psd[code][name] = std::move(psd);
+    }
+  }
+  return out;
+}
+
+// The rms and exceedance-level ratios against the reference representation.
+json ratios_json(const response::BandTurbulenceResponse& r, const TurbulenceSetup& t) {
+  json ratio_rms = json::object(), ratio_level = json::object();
+  const auto& ref = r.representations.at(t.reference);
+  for (const auto& [rep, spectra] : r.representations) {
+    const std::string code(aero::representation_code(rep));
+    for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
+      const auto& name = r.outputs.names[i];
+      const double a = spectra.statistics[i].rms, e = ref.statistics[i].rms;
+      ratio_rms[code][name] = finite_or_null(a / e);
+      const double la = statistics::level_exceeded(a, spectra.statistics[i].zero_crossing_rate_hz, t.duration_s, t.probability);
+      const double le = statistics::level_exceeded(e, ref.statistics[i].zero_crossing_rate_hz, t.duration_s, t.probability);
+      ratio_level[code][name] = le > 0.0 ? finite_or_null(la / le) : json(nullptr);
+    }
+  }
+  return {{"reference", t.reference_code}, {"rms", std::move(ratio_rms)}, {"level_exceeded", std::move(ratio_level)}};
+}
+
+// Whether instantaneous immersion suffices, per coordinate and mode (response::immersion_adequacy).
+json adequacy_json(const response::BandTurbulenceResponse& r, const TurbulenceSetup& t) {
+  json table = json::array();
+  for (const auto& row : response::immersion_adequacy(r, t.reference)) {
+    json mode_rows = json::array();
+    for (const auto& m : row.modes) {
+      mode_rows.push_back({{"mode", m.mode},
+                           {"frequency_hz", m.frequency_hz},
+                           {"magnitude_ratio", finite_or_null(m.magnitude_ratio)},
+                           {"phase_difference_deg", finite_or_null(m.phase_difference_deg)},
+                           {"relative_difference", finite_or_null(m.relative_difference)},
+                           {"suffices", m.suffices}});
+    }
+    table.push_back({{"coordinate", row.coordinate},
+                     {"rms_ratio", finite_or_null(row.rms_ratio)},
+                     {"first_difference_hz", row.first_difference_hz ? json(*row.first_difference_hz) : json(nullptr)},
+                     {"suffices", row.suffices},
+                     {"modes", std::move(mode_rows)}});
+  }
+  return {{"reference", t.reference_code}, {"tolerance", 0.05}, {"rows", std::move(table)}};
+}
+
+json band_json(JobContext& context, const json& job, const TurbulenceSetup& t, const TurbulenceBand& tb,
+               const response::BandTurbulenceResponse& r) {
+  const vehicle::VehicleBand& band = *tb.band;
+  SpectralStatisticsJson s = spectral_statistics_json(r, t);
+  json steady = json::object();
+  for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
+    steady[r.outputs.names[i]] = r.steady_state[i] ? json(*r.steady_state[i]) : json(nullptr);
+  }
+  json modes = json::array();
+  for (const auto& m : r.modes) modes.push_back({{"mode", m.label}, {"frequency_hz", m.frequency_hz}, {"damping_ratio", m.damping_ratio}});
+  json out = {{"flight_time_s", band.flight_time_s},
+              {"altitude_m", band.altitude_m},
+              {"velocity_mps", band.velocity_mps},
+              {"mach", band.mach},
+              {"dynamic_pressure_pa", band.dynamic_pressure_pa},
+              {"spectrum", {{"form", wind::turbulence_form_code(t.form)},
+                            {"sigma_mps", tb.spectrum.sigma_mps},
+                            {"scale_m", tb.spectrum.scale_m},
+                            {"zero_frequency_psd", tb.spectrum.zero_frequency_psd(band.velocity_mps)}}},
+              {"rms", std::move(s.rms)},
+              {"zero_crossing_rate_hz", std::move(s.zero_crossing_rate)},
+              {"exceedance", {{"duration_s", t.duration_s}, {"probability", t.probability}, {"level", std::move(s.levels)}}},
+              {"statistics", std::move(s.statistics)},
+              {"ratios", ratios_json(r, t)},
+              {"steady_state", std::move(steady)},
+              {"modes", std::move(modes)}};
+  if (t.reference != Representation::InstantaneousImmersion &&
+      r.representations.count(Representation::InstantaneousImmersion) > 0) {
+    out["adequacy"] = adequacy_json(r, t);
+  }
+  if (t.verify) out["check"] = check_json(context, job, *t.vehicle, band, t.reps, tb.coordinates, t.grid);
+  if (t.with_spectra) {
+    std::vector<double> f_out, s_out;
+    for (std::size_t k = 0; k < t.grid.size(); k += t.stride) {
+      f_out.push_back(t.grid[k]);
+      s_out.push_back(r.input_psd[k]);
+    }
+    out["frequency_hz"] = std::move(f_out);
+    out["input_psd"] = std::move(s_out);
+    out["frequency_response"] = std::move(s.frequency_response);
+    out["psd"] = std::move(s.psd);
+  }
+  return out;
+}
+
+}  // namespace
+
 json run_turbulence_response_job(const json& job, JobContext& context) {
   const TurbulenceSetup t = setup_turbulence_response(job);
-  const auto& vehicle = t.vehicle;
-  const auto& reps = t.reps;
-  const std::string& reference_code = t.reference_code;
-  const Representation reference = t.reference;
-  const wind::TurbulenceForm form = t.form;
-  const double f_from = t.f_from, f_to = t.f_to;
-  const std::size_t count = t.count;
-  const bool logarithmic = t.logarithmic;
-  const std::vector<double>& grid = t.grid;
-  const double duration_s = t.duration_s, probability = t.probability;
-  const bool with_spectra = t.with_spectra, verify = t.verify;
-  const std::size_t stride = t.stride;
-
   json bands = json::array();
   json units = json::object();
   for (std::size_t b = 0; b < t.bands.size(); ++b) {
-    const vehicle::VehicleBand* band = t.bands[b].band;
-    const std::vector<std::string>& coordinates = t.bands[b].coordinates;
-    const wind::TurbulenceSpectrum& spectrum = t.bands[b].spectrum;
+    const TurbulenceBand& tb = t.bands[b];
     const response::BandTurbulenceResponse r =
-        response::band_turbulence_response(*vehicle, *band, spectrum, reps, coordinates, grid);
+        response::band_turbulence_response(*t.vehicle, *tb.band, tb.spectrum, t.reps, tb.coordinates, t.grid);
     for (std::size_t i = 0; i < r.outputs.names.size(); ++i) units[r.outputs.names[i]] = r.outputs.units[i];
-
-    json rms = json::object(), n0 = json::object(), stats = json::object(), levels = json::object();
-    json h_json = json::object(), psd_json = json::object();
-    for (const auto& [rep, spectra] : r.representations) {
-      const std::string code(aero::representation_code(rep));
-      for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
-        const auto& name = r.outputs.names[i];
-        const auto& st = spectra.statistics[i];
-        const double level = statistics::level_exceeded(st.rms, st.zero_crossing_rate_hz, duration_s, probability);
-        rms[code][name] = finite_or_null(st.rms);
-        n0[code][name] = finite_or_null(st.zero_crossing_rate_hz);
-        levels[code][name] = finite_or_null(level);
-        stats[code][name] = {{"rms", finite_or_null(st.rms)},
-                             {"variance_in_grid", st.m0.in_grid},
-                             {"variance_below_grid", st.m0.below_grid},
-                             {"variance_above_grid", finite_or_null(st.m0.above_grid)},
-                             {"variance_quadrature_error", st.m0.quadrature_error},
-                             {"tail_exponent", finite_or_null(st.tail_exponent)},
-                             {"zero_crossing_rate_hz", finite_or_null(st.zero_crossing_rate_hz)},
-                             {"zero_crossing_rate_in_grid_only", st.zero_crossing_rate_in_grid_only},
-                             {"level_exceeded", finite_or_null(level)}};
-        if (with_spectra) {
-          std::vector<double> mag, phase, psd;
-          for (std::size_t k = 0; k < grid.size(); k += stride) {
-            const auto h = spectra.frequency_response(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k));
-            mag.push_back(std::abs(h));
-            phase.push_back(std::arg(h) * 180.0 / std::numbers::pi);
-            psd.push_back(spectra.psd[i][k]);
-          }
-          h_json[code][name] = {{"magnitude", std::move(mag)}, {"phase_deg", std::move(phase)}};
-          psd_json[code][name] = std::move(psd);
-        }
-      }
-    }
-    // Ratios against the reference representation.
-    json ratio_rms = json::object(), ratio_level = json::object();
-    const auto& ref = r.representations.at(reference);
-    for (const auto& [rep, spectra] : r.representations) {
-      const std::string code(aero::representation_code(rep));
-      for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
-        const auto& name = r.outputs.names[i];
-        const double a = spectra.statistics[i].rms, e = ref.statistics[i].rms;
-        ratio_rms[code][name] = finite_or_null(a / e);
-        const double la = statistics::level_exceeded(a, spectra.statistics[i].zero_crossing_rate_hz, duration_s, probability);
-        const double le = statistics::level_exceeded(e, ref.statistics[i].zero_crossing_rate_hz, duration_s, probability);
-        ratio_level[code][name] = le > 0.0 ? finite_or_null(la / le) : json(nullptr);
-      }
-    }
-    json steady = json::object();
-    for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
-      steady[r.outputs.names[i]] = r.steady_state[i] ? json(*r.steady_state[i]) : json(nullptr);
-    }
-    json modes = json::array();
-    for (const auto& m : r.modes) modes.push_back({{"mode", m.label}, {"frequency_hz", m.frequency_hz}, {"damping_ratio", m.damping_ratio}});
-
-    json band_json = {{"flight_time_s", band->flight_time_s},
-                      {"altitude_m", band->altitude_m},
-                      {"velocity_mps", band->velocity_mps},
-                      {"mach", band->mach},
-                      {"dynamic_pressure_pa", band->dynamic_pressure_pa},
-                      {"spectrum", {{"form", wind::turbulence_form_code(form)},
-                                    {"sigma_mps", spectrum.sigma_mps},
-                                    {"scale_m", spectrum.scale_m},
-                                    {"zero_frequency_psd", spectrum.zero_frequency_psd(band->velocity_mps)}}},
-                      {"rms", std::move(rms)},
-                      {"zero_crossing_rate_hz", std::move(n0)},
-                      {"exceedance", {{"duration_s", duration_s}, {"probability", probability}, {"level", std::move(levels)}}},
-                      {"statistics", std::move(stats)},
-                      {"ratios", {{"reference", reference_code}, {"rms", std::move(ratio_rms)}, {"level_exceeded", std::move(ratio_level)}}},
-                      {"steady_state", std::move(steady)},
-                      {"modes", std::move(modes)}};
-    if (reference != Representation::InstantaneousImmersion &&
-        r.representations.count(Representation::InstantaneousImmersion) > 0) {
-      json table = json::array();
-      for (const auto& row : response::immersion_adequacy(r, reference)) {
-        json mode_rows = json::array();
-        for (const auto& m : row.modes) {
-          mode_rows.push_back({{"mode", m.mode},
-                               {"frequency_hz", m.frequency_hz},
-                               {"magnitude_ratio", finite_or_null(m.magnitude_ratio)},
-                               {"phase_difference_deg", finite_or_null(m.phase_difference_deg)},
-                               {"relative_difference", finite_or_null(m.relative_difference)},
-                               {"suffices", m.suffices}});
-        }
-        table.push_back({{"coordinate", row.coordinate},
-                         {"rms_ratio", finite_or_null(row.rms_ratio)},
-                         {"first_difference_hz", row.first_difference_hz ? json(*row.first_difference_hz) : json(nullptr)},
-                         {"suffices", row.suffices},
-                         {"modes", std::move(mode_rows)}});
-      }
-      band_json["adequacy"] = {{"reference", reference_code}, {"tolerance", 0.05}, {"rows", std::move(table)}};
-    }
-    if (verify) band_json["check"] = check_json(context, job, *vehicle, *band, reps, coordinates, grid);
-    if (with_spectra) {
-      std::vector<double> f_out, s_out;
-      for (std::size_t k = 0; k < grid.size(); k += stride) {
-        f_out.push_back(grid[k]);
-        s_out.push_back(r.input_psd[k]);
-      }
-      band_json["frequency_hz"] = std::move(f_out);
-      band_json["input_psd"] = std::move(s_out);
-      band_json["frequency_response"] = std::move(h_json);
-      band_json["psd"] = std::move(psd_json);
-    }
-    bands.push_back(std::move(band_json));
+    bands.push_back(band_json(context, job, t, tb, r));
     context.progress(static_cast<double>(b + 1) / static_cast<double>(t.bands.size()));
   }
   return {{"kind", "turbulence_response"},
-          {"vehicle", vehicle->name},
+          {"vehicle", t.vehicle->name},
           {"normalisation",
            "one-sided: int_0^inf S(f) df = sigma^2, S(f) = Phi(2 pi f / U) 2 pi / U (frozen turbulence at the band "
            "velocity U); PSDs in unit^2/Hz, H per (m/s) of lateral wind"},
-          {"frequency_grid", {{"from_hz", f_from}, {"to_hz", f_to}, {"count", count}, {"spacing", logarithmic ? "log" : "linear"},
-                              {"output_stride", stride}}},
+          {"frequency_grid", {{"from_hz", t.f_from}, {"to_hz", t.f_to}, {"count", t.count},
+                              {"spacing", t.logarithmic ? "log" : "linear"}, {"output_stride", t.stride}}},
           {"units", std::move(units)},
           {"bands", std::move(bands)}};
 }
