@@ -1,6 +1,7 @@
 #include "api/jobs/gust_sweep/gust_sweep_job.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -300,103 +301,90 @@ JobEstimate estimate_gust_sweep_job(const json& job) {
   return e;
 }
 
-json run_gust_sweep_job(const json& job, JobContext& context) {
-  const GustSweepSetup g = setup_gust_sweep(job);
+namespace {
+
+// The coupled sweep: each wavelength's sinusoid convolved with the cached impulsive responses of
+// every representation; the rows' force and resonance come from the single-mode model, their
+// max_response from the mode's coordinate of the first representation.
+struct CoupledSweep {
+  std::vector<gust::GustSweepRow> rows;
+  std::vector<json> coordinates;  // per row: {rep: {coordinate: maximum}}
+  json settings;
+};
+
+CoupledSweep run_coupled_sweep(const json& job, JobContext& context, const GustSweepSetup& g) {
   const auto& vehicle = g.vehicle;
   const auto& band = *g.band;
-  const int mode_number = g.mode_number;
-  const std::string& method = g.method;
-  const bool coupled = g.coupled;
-  const auto& reps = g.reps;
-  const auto& mode = g.mode;
-  const double lb = g.lb;
-  const auto& flow = g.flow;
-  const auto& config = g.config;
-  const auto& model = g.model;
-  const Sweep& sweep = g.sweep;
-  const auto& settings = g.settings;
-
-  json rows = json::array();
-  std::vector<gust::GustSweepRow> core_rows;
-  core_rows.reserve(sweep.wavelengths_m.size());
-  json coupled_json;
-  if (!coupled) {
-    SweepProgress progress(context, sweep.wavelengths_m.size(), 0.0, 1.0);
-    for (std::size_t i = 0; i < sweep.wavelengths_m.size(); ++i) {
-      core_rows.push_back(sweep_row(g, sweep.wavelengths_m[i]));
-      progress.done(i + 1);
-    }
-  } else {
-    const gust::CoupledSweepSettings& cs = g.cs;
-    const double record = g.record;
-    const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle->body);
-    const auto kernels = coupled_impulse_responses(context, job, *vehicle, band, reps, record + 1e-6);
-    context.progress(0.2);
-    std::vector<response::OutputCoordinate> outputs;
-    const std::vector<std::string>& names = g.coordinates;
-    for (const auto& name : names) outputs.push_back(*response::output_coordinate(model_eom, band, name, vehicle->stations));
-    const std::string eta = "eta" + std::to_string(mode_number);
-    // The mode's coordinate gives each row's max_response, asked for or not.
-    const bool eta_asked = std::find(names.begin(), names.end(), eta) != names.end();
-    if (!eta_asked) outputs.push_back(*response::output_coordinate(model_eom, band, eta));
-    SweepProgress progress(context, sweep.wavelengths_m.size(), 0.2, 0.8);
-    for (std::size_t w = 0; w < sweep.wavelengths_m.size(); ++w) {
-      auto row = sweep_row(g, sweep.wavelengths_m[w]);  // force, resonance
-      const gust::SinusoidalGust g{settings.amplitude_mps, sweep.wavelengths_m[w], settings.cycles, flow.velocity_mps};
-      json coordinates = json::object();
-      bool first = true;
-      for (const auto rep : reps) {
-        const auto maxima = gust::coupled_sinusoid_maxima(kernels.at(rep), outputs, g, cs);
-        json per = json::object();
-        for (std::size_t c = 0; c < names.size(); ++c) {
-          per[names[c]] = maxima[c].value;
-          if (first && names[c] == eta) row.response = maxima[c];
-        }
-        if (first && !eta_asked) row.response = maxima.back();
-        coordinates[std::string(aero::representation_code(rep))] = std::move(per);
-        first = false;
+  const gust::CoupledSweepSettings& cs = g.cs;
+  const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle->body);
+  const auto kernels = coupled_impulse_responses(context, job, *vehicle, band, g.reps, g.record + 1e-6);
+  context.progress(0.2);
+  std::vector<response::OutputCoordinate> outputs;
+  const std::vector<std::string>& names = g.coordinates;
+  for (const auto& name : names) outputs.push_back(*response::output_coordinate(model_eom, band, name, vehicle->stations));
+  const std::string eta = "eta" + std::to_string(g.mode_number);
+  // The mode's coordinate gives each row's max_response, asked for or not.
+  const bool eta_asked = std::find(names.begin(), names.end(), eta) != names.end();
+  if (!eta_asked) outputs.push_back(*response::output_coordinate(model_eom, band, eta));
+  CoupledSweep out;
+  SweepProgress progress(context, g.sweep.wavelengths_m.size(), 0.2, 0.8);
+  for (std::size_t w = 0; w < g.sweep.wavelengths_m.size(); ++w) {
+    auto row = sweep_row(g, g.sweep.wavelengths_m[w]);  // force, resonance
+    const gust::SinusoidalGust sinusoid{g.settings.amplitude_mps, g.sweep.wavelengths_m[w], g.settings.cycles,
+                                        g.flow.velocity_mps};
+    json coordinates = json::object();
+    bool first = true;
+    for (const auto rep : g.reps) {
+      const auto maxima = gust::coupled_sinusoid_maxima(kernels.at(rep), outputs, sinusoid, cs);
+      json per = json::object();
+      for (std::size_t c = 0; c < names.size(); ++c) {
+        per[names[c]] = maxima[c].value;
+        if (first && names[c] == eta) row.response = maxima[c];
       }
-      core_rows.push_back(row);
-      rows.push_back({{"coordinates", std::move(coordinates)}});
-      progress.done(w + 1);
+      if (first && !eta_asked) row.response = maxima.back();
+      coordinates[std::string(aero::representation_code(rep))] = std::move(per);
+      first = false;
     }
-    coupled_json = {{"tail_s", cs.tail_s}, {"max_step_s", cs.max_step_s}, {"impulse_record_s", record}};
+    out.rows.push_back(row);
+    out.coordinates.push_back(std::move(coordinates));
+    progress.done(w + 1);
   }
+  out.settings = {{"tail_s", cs.tail_s}, {"max_step_s", cs.max_step_s}, {"impulse_record_s", g.record}};
+  return out;
+}
 
-  for (std::size_t i = 0; i < core_rows.size(); ++i) {
-    const auto& r = core_rows[i];
-    json row = {{"wavelength_m", r.wavelength_m},
-                {"lb_over_lg", r.lb_over_lg},
-                {"gust_frequency_hz", r.gust_frequency_hz},
-                {"max_generalized_force", r.generalized_force.value},
-                {"max_generalized_force_time_s", r.generalized_force.time_s},
-                {"max_response", r.response.value},
-                {"max_response_time_s", r.response.time_s},
-                {"at_resonance", r.at_resonance}};
-    if (coupled) {
-      row["coordinates"] = std::move(rows[i]["coordinates"]);
-      rows[i] = std::move(row);
-    } else {
-      rows.push_back(std::move(row));
-    }
-  }
-  const auto strouhal = gust::strouhal_numbers(mode_number, model.omega_rad_s, lb, flow.velocity_mps);
-  const auto extremes = gust::extreme_force_wavelengths(core_rows);
+json sweep_row_json(const gust::GustSweepRow& r) {
+  return {{"wavelength_m", r.wavelength_m},
+          {"lb_over_lg", r.lb_over_lg},
+          {"gust_frequency_hz", r.gust_frequency_hz},
+          {"max_generalized_force", r.generalized_force.value},
+          {"max_generalized_force_time_s", r.generalized_force.time_s},
+          {"max_response", r.response.value},
+          {"max_response_time_s", r.response.time_s},
+          {"at_resonance", r.at_resonance}};
+}
+
+// Everything but the rows: the mode, flow, damping, loads, resonance and Strouhal numbers.
+json sweep_summary_json(const json& job, const GustSweepSetup& g, const std::vector<gust::GustSweepRow>& rows) {
+  const auto& band = *g.band;
+  const auto& model = g.model;
+  const auto strouhal = gust::strouhal_numbers(g.mode_number, model.omega_rad_s, g.lb, g.flow.velocity_mps);
+  const auto extremes = gust::extreme_force_wavelengths(rows);
   json aero_codes = json::array();
-  for (auto r : reps) aero_codes.push_back(std::string(aero::representation_code(r)));
-  json result = {
+  for (auto r : g.reps) aero_codes.push_back(std::string(aero::representation_code(r)));
+  return {
       {"kind", "gust_sweep"},
-      {"vehicle", vehicle->name},
+      {"vehicle", g.vehicle->name},
       {"flight_time_s", band.flight_time_s},
-      {"method", method},
+      {"method", g.method},
       {"aero", aero_codes},
-      {"mode", {{"number", mode_number}, {"frequency_hz", mode.frequency_hz}, {"generalized_mass_kg", mode.generalized_mass_kg}}},
-      {"velocity_mps", flow.velocity_mps},
-      {"dynamic_pressure_pa", flow.dynamic_pressure_pa},
-      {"reference_area_m2", config.reference_area_m2},
-      {"reference_length_m", config.reference_length_m},
-      {"characteristic_length_m", lb},
-      {"body_length_m", vehicle->body.length_m()},
+      {"mode", {{"number", g.mode_number}, {"frequency_hz", g.mode.frequency_hz}, {"generalized_mass_kg", g.mode.generalized_mass_kg}}},
+      {"velocity_mps", g.flow.velocity_mps},
+      {"dynamic_pressure_pa", g.flow.dynamic_pressure_pa},
+      {"reference_area_m2", g.config.reference_area_m2},
+      {"reference_length_m", g.config.reference_length_m},
+      {"characteristic_length_m", g.lb},
+      {"body_length_m", g.vehicle->body.length_m()},
       {"damping", {{"structural", model.damping.structural},
                    {"aerodynamic", model.damping.aerodynamic},
                    {"total", model.damping.total()},
@@ -405,21 +393,47 @@ json run_gust_sweep_job(const json& job, JobContext& context) {
                    {"d_fins", model.damping_coefficients.fins}}},
       {"aerodynamic_stiffness_ratio", model.aerodynamic_stiffness_ratio},
       {"cycles", job.value("cycles", 3)},
-      {"amplitude_mps", settings.amplitude_mps},
+      {"amplitude_mps", g.settings.amplitude_mps},
       {"loads", loads_json(model.forces)},
-      {"rows", std::move(rows)},
-      {"resonance_wavelength_m", gust::resonance_wavelength_m(model.omega_rad_s, flow.velocity_mps)},
+      {"resonance_wavelength_m", gust::resonance_wavelength_m(model.omega_rad_s, g.flow.velocity_mps)},
       {"strouhal", {{"actual", strouhal.actual}, {"critical", strouhal.critical}, {"optimum", strouhal.optimum}}},
       {"extreme_force_wavelengths_m", {{"max", extremes.max}, {"min", extremes.min}}},
       {"units", {{"max_generalized_force", "N (mode shape 1 at the gimbal)"},
                  {"max_response", "m at the gimbal (the mode's coordinate)"},
                  {"coordinates", "y0, eta, xi: m; phi, beta: rad"},
                  {"coefficient_n", "N per rad of gust angle W/U"}}}};
+}
+
+}  // namespace
+
+json run_gust_sweep_job(const json& job, JobContext& context) {
+  const GustSweepSetup g = setup_gust_sweep(job);
+  std::vector<gust::GustSweepRow> core_rows;
+  std::optional<CoupledSweep> coupled;
+  if (g.coupled) {
+    coupled = run_coupled_sweep(job, context, g);
+    core_rows = coupled->rows;
+  } else {
+    core_rows.reserve(g.sweep.wavelengths_m.size());
+    SweepProgress progress(context, g.sweep.wavelengths_m.size(), 0.0, 1.0);
+    for (std::size_t i = 0; i < g.sweep.wavelengths_m.size(); ++i) {
+      core_rows.push_back(sweep_row(g, g.sweep.wavelengths_m[i]));
+      progress.done(i + 1);
+    }
+  }
+  json rows = json::array();
+  for (std::size_t i = 0; i < core_rows.size(); ++i) {
+    json row = sweep_row_json(core_rows[i]);
+    if (coupled) row["coordinates"] = std::move(coupled->coordinates[i]);
+    rows.push_back(std::move(row));
+  }
+  json result = sweep_summary_json(job, g, core_rows);
+  result["rows"] = std::move(rows);
   if (coupled) {
     for (const auto& c : g.coordinates) {
       if (const auto unit = response::load_indicator_unit(c)) result["units"][c] = *unit;
     }
-    result["coupled"] = std::move(coupled_json);
+    result["coupled"] = std::move(coupled->settings);
   }
   return result;
 }
