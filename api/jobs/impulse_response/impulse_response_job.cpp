@@ -150,112 +150,134 @@ JobEstimate estimate_impulse_response_job(const json& job) {
   return e;
 }
 
-json run_impulse_response_job(const json& job, JobContext& context) {
-  const ImpulseSetup g = setup_impulse_response(job);
-  const auto& vehicle = g.vehicle;
-  const auto& band = *g.band;
-  const bool impulse = g.impulse;
-  const auto input = impulse ? aero::WindInput::Impulse : aero::WindInput::Step;
-  const double duration = g.duration;
-  const double output_dt = g.output_dt;
-  const dynamics::GustEntrySettings& settings = g.settings;
-  const std::vector<aero::Representation>& reps = g.reps;
+namespace {
+
+// One representation's part of the result: histories at the output times, decay, the jump at
+// t = 0+, turning points, and the load indicators (with an impulse's deltas apart).
+struct RepresentationJson {
+  json responses = json::object(), events = json::object(), decay = json::object(), initial = json::object(),
+       deltas = json::object();
+};
+
+RepresentationJson representation_json(const ImpulseSetup& g, const dynamics::GustEntryResponse& r,
+                                       const std::vector<double>& output_times, bool with_events) {
   const dynamics::SecondOrderModel& model = g.model;
-  const auto sys = model.state_space();
-  const auto shapes = band.mode_shapes();
-  const aero::GrowthFunctions growth = dynamics::band_growth_functions(*vehicle, band);
-
-  std::vector<double> output_times;
-  for (long k = 0;; ++k) {
-    const double t = k * output_dt;
-    if (t > duration + 1e-9) break;
-    output_times.push_back(std::min(t, duration));
-  }
   const auto n = static_cast<Eigen::Index>(model.size());
-  const bool with_events = job.value("include_events", true);
-
-  const json band_material = band_key_material(job, band.flight_time_s);
-  json responses = json::object(), events = json::object(), decay = json::object(), initial = json::object();
-  json impulse_deltas = json::object();
-  for (std::size_t rep_index = 0; rep_index < reps.size(); ++rep_index) {
-    const auto rep = reps[rep_index];
-    const std::string code(aero::representation_code(rep));
-    const auto r = cached_gust_entry_response(context, band_material, rep, input, settings, [&] {
-      return dynamics::gust_entry_response(model, sys, growth, rep, input, settings);
-    });
-    const auto& traj = r.trajectory;
-    json per_coordinate = json::object(), per_events = json::object(), per_decay = json::object(), jump = json::object();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto& name = model.coordinates[static_cast<std::size_t>(i)];
-      if (!reported(name)) continue;
-      const Eigen::RowVectorXd value = traj.states.row(i), rate = traj.states.row(n + i);
-      per_coordinate[name] = sample(traj.time_s, value, rate, output_times);
-      const double peak = value.cwiseAbs().maxCoeff();
-      per_decay[name] = peak > 0.0 ? std::abs(value[value.size() - 1]) / peak : 0.0;
-      jump[name] = r.initial_state[i];
-      jump[name + "_dot"] = r.initial_state[n + i];
-      if (with_events) {
-        json list = json::array();
-        for (const auto& e : dynamics::find_events(traj.time_s, value.transpose(), rate.transpose(), 1e-9 * peak)) {
-          list.push_back({{"t_s", e.time_s}, {"value", e.value}, {"type", event_name(e.type)}});
-        }
-        per_events[name] = std::move(list);
+  const auto& traj = r.trajectory;
+  RepresentationJson out;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& name = model.coordinates[static_cast<std::size_t>(i)];
+    if (!reported(name)) continue;
+    const Eigen::RowVectorXd value = traj.states.row(i), rate = traj.states.row(n + i);
+    out.responses[name] = sample(traj.time_s, value, rate, output_times);
+    const double peak = value.cwiseAbs().maxCoeff();
+    out.decay[name] = peak > 0.0 ? std::abs(value[value.size() - 1]) / peak : 0.0;
+    out.initial[name] = r.initial_state[i];
+    out.initial[name + "_dot"] = r.initial_state[n + i];
+    if (with_events) {
+      json list = json::array();
+      for (const auto& e : dynamics::find_events(traj.time_s, value.transpose(), rate.transpose(), 1e-9 * peak)) {
+        list.push_back({{"t_s", e.time_s}, {"value", e.value}, {"type", event_name(e.type)}});
       }
+      out.events[name] = std::move(list);
     }
-    // Load indicators: y = c x + a z'' (+ d for a step wind) for t > 0; an impulse's deltas
-    // (an acceleration's, the flow angle's) are reported apart, as weights at t = 0.
-    json deltas = json::object();
-    for (const auto& indicator : g.indicators) {
-      auto k = response::output_history(r, indicator, output_dt, output_times.size(), !impulse);
-      double peak = 0.0;
-      for (const double v : k.samples) peak = std::max(peak, std::abs(v));
-      per_decay[indicator.name] = peak > 0.0 ? std::abs(k.samples.back()) / peak : 0.0;
-      if (impulse) deltas[indicator.name] = k.delta;
-      per_coordinate[indicator.name] = std::move(k.samples);
-    }
-    if (!g.indicators.empty() && impulse) impulse_deltas[code] = std::move(deltas);
-    responses[code] = std::move(per_coordinate);
-    decay[code] = std::move(per_decay);
-    initial[code] = std::move(jump);
-    if (with_events) events[code] = std::move(per_events);
-    context.progress(static_cast<double>(rep_index + 1) / static_cast<double>(reps.size() + 1));
   }
+  // Load indicators: y = c x + a z'' (+ d for a step wind) for t > 0; an impulse's deltas
+  // (an acceleration's, the flow angle's) are reported apart, as weights at t = 0.
+  for (const auto& indicator : g.indicators) {
+    auto k = response::output_history(r, indicator, g.output_dt, output_times.size(), !g.impulse);
+    double peak = 0.0;
+    for (const double v : k.samples) peak = std::max(peak, std::abs(v));
+    out.decay[indicator.name] = peak > 0.0 ? std::abs(k.samples.back()) / peak : 0.0;
+    if (g.impulse) out.deltas[indicator.name] = k.delta;
+    out.responses[indicator.name] = std::move(k.samples);
+  }
+  return out;
+}
 
-  json steady = nullptr;
-  if (const auto s = dynamics::steady_state(model, growth, input)) {
-    steady = json::object();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto& name = model.coordinates[static_cast<std::size_t>(i)];
-      if (reported(name)) steady[i == 0 ? "y0_dot" : name] = (*s)[i];
-    }
+json steady_state_json(const dynamics::SecondOrderModel& model, const aero::GrowthFunctions& growth,
+                       aero::WindInput input) {
+  const auto s = dynamics::steady_state(model, growth, input);
+  if (!s) return nullptr;
+  json steady = json::object();
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(model.size()); ++i) {
+    const auto& name = model.coordinates[static_cast<std::size_t>(i)];
+    if (reported(name)) steady[i == 0 ? "y0_dot" : name] = (*s)[i];
   }
+  return steady;
+}
+
+json roots_json(const dynamics::SecondOrderModel& model) {
   json roots = json::array();
   for (const auto& root : dynamics::system_roots(model)) {
     roots.push_back({{"re", root.real}, {"im", root.imag}, {"frequency_hz", root.frequency_hz},
                      {"damping_ratio", root.damping_ratio}, {"label", root.coordinate}, {"role", root.role}});
   }
-  const std::string per = impulse ? "per (m/s)*s of wind" : "per (m/s) of wind";
+  return roots;
+}
+
+std::vector<double> output_times_of(double duration, double output_dt) {
+  std::vector<double> times;
+  for (long k = 0;; ++k) {
+    const double t = k * output_dt;
+    if (t > duration + 1e-9) break;
+    times.push_back(std::min(t, duration));
+  }
+  return times;
+}
+
+}  // namespace
+
+json run_impulse_response_job(const json& job, JobContext& context) {
+  const ImpulseSetup g = setup_impulse_response(job);
+  const auto& band = *g.band;
+  const auto input = g.impulse ? aero::WindInput::Impulse : aero::WindInput::Step;
+  const dynamics::SecondOrderModel& model = g.model;
+  const auto sys = model.state_space();
+  const aero::GrowthFunctions growth = dynamics::band_growth_functions(*g.vehicle, band);
+  const std::vector<double> output_times = output_times_of(g.duration, g.output_dt);
+  const bool with_events = job.value("include_events", true);
+
+  const json band_material = band_key_material(job, band.flight_time_s);
+  json responses = json::object(), events = json::object(), decay = json::object(), initial = json::object();
+  json impulse_deltas = json::object();
+  for (std::size_t rep_index = 0; rep_index < g.reps.size(); ++rep_index) {
+    const auto rep = g.reps[rep_index];
+    const std::string code(aero::representation_code(rep));
+    const auto r = cached_gust_entry_response(context, band_material, rep, input, g.settings, [&] {
+      return dynamics::gust_entry_response(model, sys, growth, rep, input, g.settings);
+    });
+    RepresentationJson part = representation_json(g, r, output_times, with_events);
+    if (!g.indicators.empty() && g.impulse) impulse_deltas[code] = std::move(part.deltas);
+    responses[code] = std::move(part.responses);
+    decay[code] = std::move(part.decay);
+    initial[code] = std::move(part.initial);
+    if (with_events) events[code] = std::move(part.events);
+    context.progress(static_cast<double>(rep_index + 1) / static_cast<double>(g.reps.size() + 1));
+  }
+
+  const std::string per = g.impulse ? "per (m/s)*s of wind" : "per (m/s) of wind";
   json result = {
       {"kind", "impulse_response"},
-      {"vehicle", vehicle->name},
+      {"vehicle", g.vehicle->name},
       {"flight_time_s", band.flight_time_s},
-      {"input", impulse ? "impulse" : "step"},
-      {"integrator", settings.integrator == dynamics::Integrator::Exact ? "exact" : "rk4-paper"},
+      {"input", g.impulse ? "impulse" : "step"},
+      {"integrator", g.settings.integrator == dynamics::Integrator::Exact ? "exact" : "rk4-paper"},
       {"units", {{"y0", "m " + per}, {"angles", "rad " + per}, {"eta", "m at the gimbal " + per},
                  {"xi", "m " + per}, {"time_s", "s"}}},
       {"time_s", output_times},
       {"responses", std::move(responses)},
       {"initial_conditions", std::move(initial)},
-      {"steady_state", std::move(steady)},
+      {"steady_state", steady_state_json(model, growth, input)},
       {"decay", std::move(decay)},
-      {"eigenvalues", std::move(roots)},
+      {"eigenvalues", roots_json(model)},
   };
   if (with_events) result["events"] = std::move(events);
   if (!g.indicators.empty()) {
     json units = json::object();
     for (const auto& indicator : g.indicators) units[indicator.name] = indicator.unit + " " + per;
     result["load_indicator_units"] = std::move(units);
-    if (impulse) result["load_indicator_deltas"] = std::move(impulse_deltas);
+    if (g.impulse) result["load_indicator_deltas"] = std::move(impulse_deltas);
   }
   if (job.value("include_state_space", false)) {
     result["state_space"] = {{"states", model.state_names()}, {"inputs", model.inputs},
