@@ -300,138 +300,187 @@ json maxima_json(const std::vector<double>& values, const std::vector<double>& p
 
 }  // namespace
 
+namespace {
+
+struct AggregateSettings {
+  double confidence = 0.95;
+  std::vector<double> percents;
+  std::size_t resamples = 1000;
+  std::uint64_t bootstrap_seed = 1;
+};
+
+AggregateSettings aggregate_settings(const json& job) {
+  AggregateSettings a;
+  a.confidence = job.value("confidence", 0.95);
+  a.percents = job.value("percentiles", std::vector<double>{50.0, 95.0, 99.0, 99.865});
+  const json bootstrap = job.value("bootstrap", json::object());
+  a.resamples = bootstrap.value("resamples", std::size_t{1000});
+  a.bootstrap_seed = bootstrap.value("seed", std::uint64_t{1});
+  return a;
+}
+
+// The parts in profile order, with what they hold besides the bands.
+struct ConcatenatedParts {
+  std::vector<json> ordered;
+  json ids = json::array(), histories = json::array();
+  std::size_t count = 0;
+  std::int64_t hits = 0, misses = 0;
+};
+
+ConcatenatedParts concatenate_parts(const std::vector<json>& parts) {
+  ConcatenatedParts c;
+  c.ordered = parts;
+  std::sort(c.ordered.begin(), c.ordered.end(),
+            [](const json& a, const json& b) { return a.at("first").get<std::size_t>() < b.at("first").get<std::size_t>(); });
+  for (const json& part : c.ordered) {
+    if (part.at("first").get<std::size_t>() != c.count) throw std::invalid_argument("ensemble parts leave a gap or overlap");
+    c.count += part.at("count").get<std::size_t>();
+    for (const auto& id : part.at("ids")) c.ids.push_back(id);
+    for (const auto& h : part.at("histories")) c.histories.push_back(h);
+  }
+  for (const json& part : c.ordered) {
+    c.hits += part.at("cache").at("hits").get<std::int64_t>();
+    c.misses += part.at("cache").at("misses").get<std::int64_t>();
+  }
+  return c;
+}
+
+// One channel's per-profile values across the parts (NaN where a part gave null), and the
+// first reason each ratio was missing.
+struct ChannelValues {
+  std::map<std::string, std::vector<double>> values;
+  json reasons = json::object();
+};
+
+ChannelValues channel_values(const ConcatenatedParts& parts, std::size_t b, const std::string& c, const std::string& rep) {
+  ChannelValues out;
+  for (const json& part : parts.ordered) {
+    const json& ch = part.at("bands").at(b).at("coordinates").at(c).at(rep);
+    for (const auto& [name, arr] : ch.items()) {
+      if (name == "reasons") {
+        for (const auto& [k, text] : arr.items()) {
+          if (!out.reasons.contains(k)) out.reasons[k] = text;
+        }
+        continue;
+      }
+      auto& v = out.values[name];
+      for (const auto& x : arr) v.push_back(number_or_nan(x));
+    }
+  }
+  return out;
+}
+
+// The distribution of one ratio across the profiles and its line of the summary table.
+struct RatioAggregate {
+  json distribution, summary_line;
+};
+
+RatioAggregate ratio_aggregate(const Plan& plan, const AggregateSettings& a, std::size_t b, const std::string& c,
+                               const std::string& rep, int k, const ChannelValues& channel) {
+  const double t = plan.bands[b]->flight_time_s;
+  static const std::vector<double> kNone;
+  const auto found = channel.values.find(kRatios[k]);
+  const std::vector<double>& v = found == channel.values.end() ? kNone : found->second;
+  std::vector<double> finite;
+  for (double x : v) {
+    if (std::isfinite(x)) finite.push_back(x);
+  }
+  json d = {{"count", finite.size()}, {"missing", v.size() - finite.size()}};
+  const std::string what = rep + "/" + plan.reference + " " + kRatioWords[k] + ", " + c + ", " + short_time(t) + " s";
+  json line = {{"flight_time_s", t}, {"coordinate", c}, {"representation", rep}, {"statistic", kRatios[k]}};
+  const json& reasons = channel.reasons;
+  if (finite.empty()) {
+    d.update({{"mean", nullptr}, {"median", nullptr}, {"p05", nullptr}, {"p95", nullptr}, {"ci", {nullptr, nullptr}}});
+    const std::string why = reasons.contains(kRatios[k]) ? reasons[kRatios[k]].get<std::string>() : "";
+    d["reason"] = "no profile gave this ratio" + (why.empty() ? "" : " (" + why + ")");
+    line.update({{"mean_change_percent", nullptr}, {"ci_percent", {nullptr, nullptr}},
+                 {"text", what + ": no ratio in any profile"}});
+    return {std::move(d), std::move(line)};
+  }
+  const auto s = statistics::summarize_sample(
+      finite, a.confidence, a.resamples,
+      statistics::statistic_seed(a.bootstrap_seed, std::to_string(b) + "/" + c + "/" + rep + "/" + kRatios[k]));
+  d.update({{"mean", s.mean}, {"median", s.median}, {"p05", s.p05}, {"p95", s.p95}, {"min", s.min},
+            {"max", s.max}, {"ci", {s.ci_lower, s.ci_upper}}});
+  if (reasons.contains(kRatios[k])) d["first_missing_reason"] = reasons[kRatios[k]];
+  std::string text = what + ": " + signed_percent(s.mean) + " % (" + confidence_words(a.confidence) + " % CI " +
+                     signed_percent(s.ci_lower) + " \u2026 " + signed_percent(s.ci_upper) + " %)";
+  if (d["missing"].get<std::size_t>() > 0) {
+    text += ", " + std::to_string(finite.size()) + " of " + std::to_string(v.size()) + " profiles";
+  }
+  line.update({{"mean_change_percent", 100.0 * (s.mean - 1.0)},
+               {"ci_percent", {100.0 * (s.ci_lower - 1.0), 100.0 * (s.ci_upper - 1.0)}},
+               {"text", std::move(text)}});
+  return {std::move(d), std::move(line)};
+}
+
+// One band of the aggregate; its summary lines are appended to `summary`.
+json band_aggregate(const Plan& plan, const AggregateSettings& a, const ConcatenatedParts& parts, std::size_t b,
+                    json& summary) {
+  const json& head = parts.ordered.front().at("bands").at(b);
+  bool converged = true;
+  for (const json& part : parts.ordered) {
+    const json& c = part.at("bands").at(b).at("converged");
+    converged = converged && (c.is_null() || c.get<bool>());
+  }
+  json coords = json::object();
+  for (const auto& c : plan.coordinates) {
+    for (const auto& rep : plan.codes) {
+      ChannelValues channel = channel_values(parts, b, c, rep);
+      json entry = json::object();
+      for (const char* name : kValues) {
+        json values = json::array();
+        for (double x : channel.values[name]) values.push_back(number_or_null(x));
+        entry[name] = std::move(values);
+      }
+      json maxima = json::object();
+      for (const char* name : kMaxima) maxima[name] = maxima_json(channel.values[name], a.percents, a.confidence);
+      entry["maxima"] = std::move(maxima);
+      if (rep != plan.reference) {
+        json ratios = json::object();
+        for (int k = 0; k < 3; ++k) {
+          json values = json::array();
+          for (double x : channel.values[kRatios[k]]) values.push_back(number_or_null(x));
+          entry[kRatios[k]] = std::move(values);
+          RatioAggregate r = ratio_aggregate(plan, a, b, c, rep, k, channel);
+          ratios[kRatios[k]] = std::move(r.distribution);
+          summary.push_back(std::move(r.summary_line));
+        }
+        entry["ratios"] = std::move(ratios);
+      }
+      coords[c][rep] = std::move(entry);
+    }
+  }
+  return {{"flight_time_s", plan.bands[b]->flight_time_s},
+          {"window_m", head.at("window_m")},
+          {"response_increment_m", head.at("response_increment_m")},
+          {"velocity_mps", head.at("velocity_mps")},
+          {"converged", converged},
+          {"coordinates", std::move(coords)}};
+}
+
+}  // namespace
+
 json aggregate_wind_ensemble(const json& job, const std::vector<json>& parts) {
   const Plan plan = make_plan(job);
-  const double confidence = job.value("confidence", 0.95);
-  const std::vector<double> percents = job.value("percentiles", std::vector<double>{50.0, 95.0, 99.0, 99.865});
-  const json bootstrap = job.value("bootstrap", json::object());
-  const std::size_t resamples = bootstrap.value("resamples", std::size_t{1000});
-  const std::uint64_t boot_seed = bootstrap.value("seed", std::uint64_t{1});
-
-  // Concatenate the parts in profile order.
-  std::vector<json> ordered = parts;
-  std::sort(ordered.begin(), ordered.end(),
-            [](const json& a, const json& b) { return a.at("first").get<std::size_t>() < b.at("first").get<std::size_t>(); });
-  std::size_t next = 0;
-  json ids = json::array(), histories = json::array();
-  for (const json& part : ordered) {
-    if (part.at("first").get<std::size_t>() != next) throw std::invalid_argument("ensemble parts leave a gap or overlap");
-    next += part.at("count").get<std::size_t>();
-    for (const auto& id : part.at("ids")) ids.push_back(id);
-    for (const auto& h : part.at("histories")) histories.push_back(h);
-  }
-  std::int64_t hits = 0, misses = 0;
-  for (const json& part : ordered) {
-    hits += part.at("cache").at("hits").get<std::int64_t>();
-    misses += part.at("cache").at("misses").get<std::int64_t>();
-  }
-
+  const AggregateSettings a = aggregate_settings(job);
+  ConcatenatedParts concatenated = concatenate_parts(parts);
   json bands = json::array(), summary = json::array();
-  for (std::size_t b = 0; b < plan.bands.size(); ++b) {
-    const double t = plan.bands[b]->flight_time_s;
-    const json& head = ordered.front().at("bands").at(b);
-    bool converged = true;
-    for (const json& part : ordered) {
-      const json& c = part.at("bands").at(b).at("converged");
-      converged = converged && (c.is_null() || c.get<bool>());
-    }
-    json coords = json::object();
-    for (const auto& c : plan.coordinates) {
-      for (const auto& rep : plan.codes) {
-        const bool is_ref = rep == plan.reference;
-        json entry = json::object();
-        std::map<std::string, std::vector<double>> values;
-        json reasons = json::object();
-        for (const json& part : ordered) {
-          const json& ch = part.at("bands").at(b).at("coordinates").at(c).at(rep);
-          for (const auto& [name, arr] : ch.items()) {
-            if (name == "reasons") {
-              for (const auto& [k, text] : arr.items()) {
-                if (!reasons.contains(k)) reasons[k] = text;
-              }
-              continue;
-            }
-            auto& v = values[name];
-            for (const auto& x : arr) v.push_back(number_or_nan(x));
-          }
-        }
-        for (const char* name : kValues) {
-          json a = json::array();
-          for (double x : values[name]) a.push_back(number_or_null(x));
-          entry[name] = std::move(a);
-        }
-        json maxima = json::object();
-        for (const char* name : kMaxima) maxima[name] = maxima_json(values[name], percents, confidence);
-        entry["maxima"] = std::move(maxima);
-        if (!is_ref) {
-          json ratios = json::object();
-          for (int k = 0; k < 3; ++k) {
-            const std::vector<double>& v = values[kRatios[k]];
-            json a = json::array();
-            std::vector<double> finite;
-            for (double x : v) {
-              a.push_back(number_or_null(x));
-              if (std::isfinite(x)) finite.push_back(x);
-            }
-            entry[kRatios[k]] = std::move(a);
-            json d = {{"count", finite.size()}, {"missing", v.size() - finite.size()}};
-            const std::string what = rep + "/" + plan.reference + " " + kRatioWords[k] + ", " + c + ", " +
-                                     short_time(t) + " s";
-            json line = {{"flight_time_s", t}, {"coordinate", c}, {"representation", rep},
-                         {"statistic", kRatios[k]}};
-            if (finite.empty()) {
-              d.update({{"mean", nullptr}, {"median", nullptr}, {"p05", nullptr}, {"p95", nullptr},
-                        {"ci", {nullptr, nullptr}}});
-              const std::string why = reasons.contains(kRatios[k]) ? reasons[kRatios[k]].get<std::string>() : "";
-              d["reason"] = "no profile gave this ratio" + (why.empty() ? "" : " (" + why + ")");
-              line.update({{"mean_change_percent", nullptr}, {"ci_percent", {nullptr, nullptr}},
-                           {"text", what + ": no ratio in any profile"}});
-            } else {
-              const auto s = statistics::summarize_sample(
-                  finite, confidence, resamples,
-                  statistics::statistic_seed(boot_seed, std::to_string(b) + "/" + c + "/" + rep + "/" + kRatios[k]));
-              d.update({{"mean", s.mean}, {"median", s.median}, {"p05", s.p05}, {"p95", s.p95}, {"min", s.min},
-                        {"max", s.max}, {"ci", {s.ci_lower, s.ci_upper}}});
-              if (reasons.contains(kRatios[k])) d["first_missing_reason"] = reasons[kRatios[k]];
-              std::string text = what + ": " + signed_percent(s.mean) + " % (" + confidence_words(confidence) +
-                                 " % CI " + signed_percent(s.ci_lower) + " \u2026 " + signed_percent(s.ci_upper) +
-                                 " %)";
-              if (d["missing"].get<std::size_t>() > 0) {
-                text += ", " + std::to_string(finite.size()) + " of " + std::to_string(v.size()) + " profiles";
-              }
-              line.update({{"mean_change_percent", 100.0 * (s.mean - 1.0)},
-                           {"ci_percent", {100.0 * (s.ci_lower - 1.0), 100.0 * (s.ci_upper - 1.0)}},
-                           {"text", std::move(text)}});
-            }
-            ratios[kRatios[k]] = std::move(d);
-            summary.push_back(std::move(line));
-          }
-          entry["ratios"] = std::move(ratios);
-        }
-        coords[c][rep] = std::move(entry);
-      }
-    }
-    bands.push_back({{"flight_time_s", t},
-                     {"window_m", head.at("window_m")},
-                     {"response_increment_m", head.at("response_increment_m")},
-                     {"velocity_mps", head.at("velocity_mps")},
-                     {"converged", converged},
-                     {"coordinates", std::move(coords)}});
-  }
+  for (std::size_t b = 0; b < plan.bands.size(); ++b) bands.push_back(band_aggregate(plan, a, concatenated, b, summary));
   const EnsembleWinds winds(job.at("winds"), "/winds");
   return {{"kind", "wind_ensemble"},
           {"vehicle", plan.vehicle->name},
           {"reference", plan.reference},
           {"representations", plan.codes},
           {"coordinates", plan.coordinates},
-          {"profiles", {{"count", next}, {"source", winds.source()}, {"ids", std::move(ids)}}},
-          {"settings", {{"percentiles", percents}, {"confidence", confidence},
-                        {"bootstrap", {{"resamples", resamples}, {"seed", boot_seed}}}}},
+          {"profiles", {{"count", concatenated.count}, {"source", winds.source()}, {"ids", std::move(concatenated.ids)}}},
+          {"settings", {{"percentiles", a.percents}, {"confidence", a.confidence},
+                        {"bootstrap", {{"resamples", a.resamples}, {"seed", a.bootstrap_seed}}}}},
           {"units", coordinate_units(plan.coordinates)},
           {"bands", std::move(bands)},
           {"summary", std::move(summary)},
-          {"histories", std::move(histories)},
-          {"cache", {{"hits", hits}, {"misses", misses}}}};
+          {"histories", std::move(concatenated.histories)},
+          {"cache", {{"hits", concatenated.hits}, {"misses", concatenated.misses}}}};
 }
 
 JobEstimate estimate_wind_ensemble_job(const json& job) {
