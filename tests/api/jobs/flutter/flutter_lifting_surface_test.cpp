@@ -187,7 +187,8 @@ double lowest_onset(const std::string& name, double mach, double density, const 
 }
 
 // Table 4: SWS-3e-120 did not flutter over M 1.965-1.25, the locked SWS-1 and SWS-1b wings,
-// SWS-1-105, SWS-1-138, SWS-3-53 and SWS-1-98's first run neither. Under the lifting surface
+// SWS-1-105, SWS-1-138, SWS-3-53 and SWS-1-98's first run neither; nor are the SWS-3 wings
+// locked expected to. Under the lifting surface
 // (16 boxes, g_av) none of them may flutter at its test conditions: the lowest onset lies above
 // the test speed at every condition (smallest margin 1.016, SWS-1-105 at M 1.65; docs/catalog/
 // sws-stabilizers.md §5).
@@ -201,6 +202,16 @@ TEST(FlutterLiftingSurface, SlowNoFlutterWhereTable4HasNone) {
     smallest_margin = std::min(smallest_margin, onset / c.speed_mps);
   }
   EXPECT_NEAR(smallest_margin, 1.016, 0.003);
+  // The SWS-3 wings locked (the report's 45 % bending-torsion margin; Table 4 has no locked
+  // SWS-3 run): no onset up to 1200 m/s at SWS-3-53's run and at SWS-3a...3d's flutter points.
+  const json locked = {{"modes", {{"bending", 1}, {"torsion", 1}, {"pitch", false}, {"shapes", "seed_polynomials"}}}};
+  for (const TunnelCondition& c : conditions)
+    if (c.name == "sws-3-53") EXPECT_TRUE(std::isinf(lowest_onset(c.name, c.mach, c.density_kgpm3, locked)));
+  for (const char* name : {"sws-3a-63", "sws-3b-53", "sws-3c-74", "sws-3d-87"}) {
+    const json& point = surface_catalog_document(name)->at("measured").at("flutter");
+    EXPECT_TRUE(std::isinf(lowest_onset(name, point.at("mach").get<double>(), point.at("density_kgpm3").get<double>(), locked)))
+        << name;
+  }
 }
 
 // The quick ones of the above, in the default run: SWS-3e-120 at the end of its run (M 1.25,
