@@ -73,7 +73,7 @@ const char* integrator_name(dynamics::Integrator integrator) {
   return integrator == dynamics::Integrator::Exact ? "exact" : "rk4-paper";
 }
 
-json settings_material(const dynamics::GustEntrySettings& s) {
+json settings_material(const dynamics::GustEntryOptions& s) {
   json m = {{"integrator", integrator_name(s.integrator)},
             {"duration_s", s.duration_s}};
   if (s.integrator == dynamics::Integrator::Exact) {
@@ -172,7 +172,7 @@ std::optional<aero::GrowthSeries> decode_growth_series(std::string_view bytes) {
 
 dynamics::GustEntryResponse cached_gust_entry_response(JobContext& context, const json& band_material,
                                                        aero::Representation representation, aero::WindInput input,
-                                                       const dynamics::GustEntrySettings& settings,
+                                                       const dynamics::GustEntryOptions& settings,
                                                        const std::function<dynamics::GustEntryResponse()>& compute) {
   const std::string material = json{{"version", kKernelCacheVersion},
                                     {"what", "gust_entry_response"},
@@ -194,7 +194,7 @@ response::ImpulseResponses cached_band_impulse_responses(JobContext& context, co
                                                          const vehicle::VehicleBand& band,
                                                          const std::vector<aero::Representation>& reps,
                                                          double duration_s,
-                                                         const dynamics::GustEntrySettings& kernel_settings,
+                                                         const dynamics::GustEntryOptions& kernel_settings,
                                                          const std::function<void(std::size_t)>& on_kernel) {
   auto settings = kernel_settings;
   settings.duration_s = 10.0 * std::ceil((duration_s + 1e-9) / 10.0);

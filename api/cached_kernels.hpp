@@ -1,6 +1,6 @@
 #pragma once
 // The expensive, reusable parts of jobs — impulsive/indicial responses of a band's coupled model
-// and growth-function histories — looked up in and stored to the job's cache (issue 5). The key
+// and growth-function histories — looked up in and stored to the job's cache. The key
 // material is canonical JSON of everything the numbers depend on: the body and the band's own
 // entry of the vehicle document (never the vehicle's name), the representation, the input and
 // every numerical setting, plus a format version to bump when the core's numbers change.
@@ -20,7 +20,7 @@
 namespace aeroresp::api {
 
 // Bump when a change to the core alters cached numbers: old entries then simply stop matching.
-inline constexpr int kKernelCacheVersion = 2;  // 2: impulsive responses keep their rates (accelerations, issue 18 item 5)
+inline constexpr int kKernelCacheVersion = 2;  // 2: impulsive responses keep their rates (accelerations)
 
 // {"body": ..., "band": <the band's entry in the document>} of the job's vehicle (catalog or
 // inline), for the band at `flight_time_s`.
@@ -28,7 +28,7 @@ nlohmann::json band_key_material(const nlohmann::json& job, double flight_time_s
 
 dynamics::GustEntryResponse cached_gust_entry_response(
     JobContext& context, const nlohmann::json& band_material, aero::Representation representation,
-    aero::WindInput input, const dynamics::GustEntrySettings& settings,
+    aero::WindInput input, const dynamics::GustEntryOptions& settings,
     const std::function<dynamics::GustEntryResponse()>& compute);
 
 // The band's impulsive responses (impulse input) for `reps`, at least `duration_s` long, through
@@ -38,7 +38,7 @@ dynamics::GustEntryResponse cached_gust_entry_response(
 response::ImpulseResponses cached_band_impulse_responses(
     JobContext& context, const nlohmann::json& job, const vehicle::Vehicle& vehicle,
     const vehicle::VehicleBand& band, const std::vector<aero::Representation>& reps, double duration_s,
-    const dynamics::GustEntrySettings& kernel_settings, const std::function<void(std::size_t)>& on_kernel = {});
+    const dynamics::GustEntryOptions& kernel_settings, const std::function<void(std::size_t)>& on_kernel = {});
 
 aero::GrowthSeries cached_growth_series(JobContext& context, const nlohmann::json& band_material,
                                         aero::GrowthMethod method, aero::Representation representation,

@@ -1,4 +1,4 @@
-// Conventional command lines for the programs (issue 19 item 6): one table of options, each with
+// Conventional command lines for the programs: one table of options, each with
 // its AERORESP_* environment variable, default and help text; `--name=value` and `--name value`
 // both work; the environment is read first, so the command line wins; --help is generated from
 // the same table, so it cannot drift from what is parsed.

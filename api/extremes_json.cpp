@@ -48,8 +48,8 @@ nlohmann::json ratio_table_json(const std::string& reference, const std::vector<
   return {{"reference", reference}, {"rows", std::move(list)}};
 }
 
-statistics::PairingSettings wind_pairing_settings_from_job(const nlohmann::json& job) {
-  statistics::PairingSettings p;
+statistics::PairingOptions wind_pairing_settings_from_job(const nlohmann::json& job) {
+  statistics::PairingOptions p;
   p.selection = envelope_selection_from_job(job);
   const bool has = job.contains("selection");
   if (!has || !job.at("selection").contains("min_range_fraction")) p.selection.min_range_fraction = 0.0;
@@ -86,7 +86,7 @@ nlohmann::json paired_extremes_json(const statistics::BandAnalysis& analysis) {
   return out;
 }
 
-nlohmann::json pairing_json(const statistics::BandAnalysis& analysis, const statistics::PairingSettings& settings) {
+nlohmann::json pairing_json(const statistics::BandAnalysis& analysis, const statistics::PairingOptions& settings) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [coordinate, a] : analysis.coordinates) {
     nlohmann::json dropped = nlohmann::json::array();

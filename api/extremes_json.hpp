@@ -20,14 +20,14 @@ nlohmann::json ratio_table_json(const std::string& reference, const std::vector<
 // Paired selection of the wind-driven jobs (wind_response, wind_ensemble): job["selection"]
 // with min_range_fraction 0 unless given (wind responses ride on a trend that follows the mean
 // wind, so a record's range says little about its swings), plus the pairing's own fields.
-statistics::PairingSettings wind_pairing_settings_from_job(const nlohmann::json& job);
+statistics::PairingOptions wind_pairing_settings_from_job(const nlohmann::json& job);
 // Statistics of one representation's matched points; missing values are null with "reason".
 nlohmann::json extreme_summary_json(const statistics::ExtremeSummary& s);
 // representation -> coordinate -> extreme_summary_json, of one band.
 nlohmann::json paired_extremes_json(const statistics::BandAnalysis& analysis);
 // coordinate -> {"reference", "tolerance_m", "reference_candidates", "matched_points", "dropped",
 // "max_difference"}: how the envelope was paired.
-nlohmann::json pairing_json(const statistics::BandAnalysis& analysis, const statistics::PairingSettings& settings);
+nlohmann::json pairing_json(const statistics::BandAnalysis& analysis, const statistics::PairingOptions& settings);
 // A ratio row; a null ratio comes with its reason in "reasons" (and the first in "reason").
 nlohmann::json paired_ratio_row_json(const statistics::PairedRatioRow& row);
 

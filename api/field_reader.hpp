@@ -3,7 +3,7 @@
 // field it reads, so every bad value becomes a 422 "invalid-value" problem that names it. The
 // schemas check types and simple ranges first; these readers check what a schema cannot (finite
 // values, integers that fit, sizes that fit in memory) and never let a value wrap or truncate
-// (issue 14: 2^53 read as int, 2^64-1 read as -1).
+// (2^53 read as int, 2^64-1 read as -1).
 //
 //   const FieldReader job(document);              // pointer ""
 //   const double dt = job.number("dt_s");          // "/dt_s" when missing or not finite

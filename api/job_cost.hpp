@@ -1,5 +1,5 @@
 #pragma once
-// What a job will cost, known before it is queued (issue 14 item 2). Each kind's estimator
+// What a job will cost, known before it is queued. Each kind's estimator
 // reads the request as its handler will (the same parsing and the same core validate() calls,
 // so every range check of the core runs at submission) and counts the work and the size of the
 // result from it: samples x steps, speeds x Mach numbers x modes, wavelengths x samples, ...
@@ -26,7 +26,7 @@ struct JobEstimate {
 struct JobLimits {
   // Defaults (server --max-job-cost, --max-result-mb; the CLI's options of the same names) admit
   // every example and benchmark job with a wide margin (the largest example costs about 2e6,
-  // the largest result is 9 MB) and refuse the runaway requests of issue 14.
+  // the largest result is 9 MB) and refuse runaway requests (docs/security.md).
   double max_work = 6.0e8;          // ~10 minutes of one core
   double max_result_bytes = 64.0e6;  // 64 MB
 };

@@ -41,7 +41,7 @@ struct JobKind {
   // The work and result size of a schema-valid job, with every range check its run makes, before
   // it is queued (api/job_cost.hpp). A kind without one is admitted at its schema.
   JobEstimate (*estimate)(const nlohmann::json& job) = nullptr;
-  // A kind whose work splits (issue 16 item 5): the shard requests of a valid job for at most
+  // A kind whose work splits: the shard requests of a valid job for at most
   // `per_shard` units each (empty: run it whole). The service queues them as shard jobs; the
   // parent then runs with their results in "shard_results". Null: never split.
   std::vector<nlohmann::json> (*split)(const nlohmann::json& job, std::size_t per_shard) = nullptr;

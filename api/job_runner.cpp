@@ -20,7 +20,7 @@ constexpr std::string_view kJobEnvelopeSchema = "schemas/job.schema.json";
 }  // namespace
 
 nlohmann::json parse_job_text(std::string_view text) {
-  // UTF-8 checked, nesting and value count bounded while parsing (issue 14).
+  // UTF-8 checked, nesting and value count bounded while parsing.
   return read_json(text);
 }
 
@@ -33,8 +33,8 @@ std::string internal_error_reference(std::string_view message) {
 }
 
 Problem internal_error_problem(std::string_view message) {
-  // The library's text goes to the log (the server's, or the CLI's stderr), never to the client
-  // (issue 14 item 3): the problem carries a reference to find it there.
+  // The library's text goes to the log (the server's, or the CLI's stderr), never to the client:
+  // the problem carries a reference to find it there.
   const std::string reference = internal_error_reference(message);
   std::cerr << "aeroresp: internal error " << reference << ": " << message << '\n';
   return Problem{500, problem_type("internal"), "Internal error",
@@ -84,7 +84,7 @@ const JobKind& validate_job_request(const nlohmann::json& job) {
 }
 
 nlohmann::json run_job(const nlohmann::json& job, JobContext& context) {
-  // A shard or a sharded parent (issue 16 item 5) carries the service's own members, "shard" and
+  // A shard or a sharded parent carries the service's own members, "shard" and
   // "shard_results", which no user may send (the schema refuses them at POST); the rest is the
   // user's job and is checked as such.
   if (job.is_object() && (job.contains("shard") || job.contains("shard_results"))) {

@@ -1,5 +1,5 @@
 #pragma once
-// The one reader of JSON that a client sent (issue 14): a job body over HTTP or a job file
+// The one reader of JSON that a client sent: a job body over HTTP or a job file
 // given to the CLI. Bounded while it parses, not after: nesting deeper than max_depth or more
 // than max_values values stop the parser at the value that crosses the limit, so 8 MiB of "["
 // costs microseconds instead of seconds and hundreds of megabytes. The text must be UTF-8.

@@ -1,6 +1,6 @@
 #pragma once
 // JSON text for output. nlohmann's dump() throws type_error 316 on a string that is not valid
-// UTF-8; a reply or a stored document must never fail that way (issue 14: one 404 message built
+// UTF-8; a reply or a stored document must never fail that way (one 404 message built
 // from a path with %ff aborted the server), so every dump that leaves the process goes through
 // here: invalid bytes become U+FFFD instead of an exception.
 

@@ -178,7 +178,7 @@ std::vector<std::string> other_offending_fields(const std::vector<Violation>& vi
 }
 
 // valijson's nlohmann adapter reads every integer as int64_t: an unsigned above INT64_MAX
-// (2^64 - 1) wraps negative and passes "maximum" (issue 14). The document it validates has such
+// (2^64 - 1) wraps negative and passes "maximum". The document it validates has such
 // numbers saturated to INT64_MAX, which keeps their order against every bound a schema can
 // state in the int64 range and keeps them integers; the problem still shows the real value.
 bool has_huge_unsigned(const nlohmann::json& value) {

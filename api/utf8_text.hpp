@@ -1,5 +1,5 @@
 #pragma once
-// UTF-8 checks and the one way client-supplied text is echoed back (issue 14): in problem
+// UTF-8 checks and the one way client-supplied text is echoed back: in problem
 // details, in log lines, in any message built from bytes a client sent. JSON output can only
 // hold valid UTF-8, and a reply should not grow with the size of a hostile name.
 

@@ -253,7 +253,7 @@ vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
   for (std::size_t i = 0; i < bands.size(); ++i) {
     v.bands.push_back(parse_band(bands[i], append_json_pointer(bands_p, std::to_string(i)), v.body));
   }
-  // Named load stations (issue 18 item 5): coordinates lateral_acceleration@<name>, bending_moment@<name>.
+  // Named load stations: coordinates lateral_acceleration@<name>, bending_moment@<name>.
   const std::string st_p = append_json_pointer(p, "stations");
   const json empty = json::array();
   const json& named = j.contains("stations") ? j.at("stations") : empty;

@@ -134,7 +134,7 @@ auto with_field_pointer(const json& obj, const std::string& pointer, Build&& bui
   }
 }
 
-// --- tables with units (issue 19 item 4) ------------------------------------------------------
+// --- tables with units ------------------------------------------------------
 
 // Altitudes from "altitude_m" (metres) or "altitude" with "altitude_unit" ("m" or "ft", default
 // "m"); `key` is the field used, for pointers.

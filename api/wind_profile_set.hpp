@@ -1,6 +1,6 @@
 #pragma once
 // Many wind profiles in one CSV, keyed by a `profile` column (how measured profile sets are
-// usually exchanged; issue 19 item 4, used by the wind_ensemble job kind of issue 16):
+// usually exchanged, used by the wind_ensemble job kind):
 //
 //   {"csv": "profile,altitude_m,wind_mps\njan-01,1000,3.2\njan-01,1025,3.4\njan-02,1000,1.0\n...",
 //    "heading_deg": 90, "component": "W-E", "max_gap_m": 500, "altitude_unit": ..., "speed_unit": ...}

@@ -141,29 +141,29 @@ bool is_missing_marker(std::string_view text) {
 
 // --- the column vocabulary -------------------------------------------------------------------
 
-enum class Role { none, altitude, speed, direction, u, v, wind, profile };
+enum class Role { None, Altitude, Speed, Direction, U, V, Wind, Profile };
 
 struct ColumnName {
-  Role role = Role::none;
+  Role role = Role::None;
   std::optional<std::string> unit;  // from a suffix (altitude_ft), brackets (height[ft]) or implied (SKNT)
 };
 
 Role role_of(const std::string& base) {
   static const std::pair<std::string_view, Role> kNames[] = {
-      {"altitude", Role::altitude}, {"alt", Role::altitude},       {"height", Role::altitude},
-      {"hght", Role::altitude},     {"hgt", Role::altitude},       {"z", Role::altitude},
-      {"gph", Role::altitude},      {"geopotential_height", Role::altitude},
-      {"speed", Role::speed},       {"wspd", Role::speed},         {"ff", Role::speed},
-      {"wind_speed", Role::speed},  {"sknt", Role::speed},         {"sped", Role::speed},
-      {"direction", Role::direction}, {"drct", Role::direction},   {"dir", Role::direction},
-      {"wdir", Role::direction},    {"dd", Role::direction},       {"wind_direction", Role::direction},
-      {"u", Role::u},               {"uwnd", Role::u},             {"v", Role::v},
-      {"vwnd", Role::v},            {"wind", Role::wind},          {"profile", Role::profile},
+      {"altitude", Role::Altitude}, {"alt", Role::Altitude},       {"height", Role::Altitude},
+      {"hght", Role::Altitude},     {"hgt", Role::Altitude},       {"z", Role::Altitude},
+      {"gph", Role::Altitude},      {"geopotential_height", Role::Altitude},
+      {"speed", Role::Speed},       {"wspd", Role::Speed},         {"ff", Role::Speed},
+      {"wind_speed", Role::Speed},  {"sknt", Role::Speed},         {"sped", Role::Speed},
+      {"direction", Role::Direction}, {"drct", Role::Direction},   {"dir", Role::Direction},
+      {"wdir", Role::Direction},    {"dd", Role::Direction},       {"wind_direction", Role::Direction},
+      {"u", Role::U},               {"uwnd", Role::U},             {"v", Role::V},
+      {"vwnd", Role::V},            {"wind", Role::Wind},          {"profile", Role::Profile},
   };
   for (const auto& [name, role] : kNames) {
     if (base == name) return role;
   }
-  return Role::none;
+  return Role::None;
 }
 
 ColumnName classify(std::string_view written) {
@@ -176,11 +176,11 @@ ColumnName classify(std::string_view written) {
     name = name.substr(0, open);
   }
   Role role = role_of(name);
-  if (role == Role::none && !unit) {
+  if (role == Role::None && !unit) {
     // altitude_ft, speed_kt, direction_deg, wind_mps
     if (const auto underscore = name.rfind('_'); underscore != std::string::npos) {
       const Role base = role_of(name.substr(0, underscore));
-      if (base != Role::none && base != Role::profile) {
+      if (base != Role::None && base != Role::Profile) {
         role = base;
         unit = name.substr(underscore + 1);
       }
@@ -194,14 +194,14 @@ ColumnName classify(std::string_view written) {
 
 const char* role_name(Role role) {
   switch (role) {
-    case Role::altitude: return "altitude";
-    case Role::speed: return "speed";
-    case Role::direction: return "direction";
-    case Role::u: return "u";
-    case Role::v: return "v";
-    case Role::wind: return "wind";
-    case Role::profile: return "profile";
-    case Role::none: break;
+    case Role::Altitude: return "altitude";
+    case Role::Speed: return "speed";
+    case Role::Direction: return "direction";
+    case Role::U: return "u";
+    case Role::V: return "v";
+    case Role::Wind: return "wind";
+    case Role::Profile: return "profile";
+    case Role::None: break;
   }
   return "other";
 }
@@ -293,7 +293,7 @@ WindTextTable read_wind_sounding_text(std::string_view text, const std::string& 
     if (header_fields.empty()) {
       // The header is the first line naming an altitude column; anything above it is a preamble.
       const bool names_height = std::any_of(fields.begin(), fields.end(), [](const Field& f) {
-        return classify(f.text).role == Role::altitude;
+        return classify(f.text).role == Role::Altitude;
       });
       if (!names_height) return;
       header_fields = std::move(fields);
@@ -352,8 +352,8 @@ WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions&
   std::vector<std::optional<std::string>> unit_of(table.header.size());
   for (std::size_t c = 0; c < table.header.size(); ++c) {
     ColumnName name = classify(table.header[c].text);
-    if (name.role == Role::profile && !with_profile) name.role = Role::none;
-    if (name.role == Role::none) continue;
+    if (name.role == Role::Profile && !with_profile) name.role = Role::None;
+    if (name.role == Role::None) continue;
     auto& slot = by_role[static_cast<std::size_t>(name.role)];
     const WindTextCell& h = table.header[c];
     if (slot) {
@@ -387,27 +387,27 @@ WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions&
   const std::string header_line = "line " + std::to_string(table.header.front().line) + ": ";
 
   WindColumns columns;
-  if (!role(Role::altitude)) {
+  if (!role(Role::Altitude)) {
     invalid(where, header_line + "no altitude column in the header (altitude_m, altitude_ft, height, HGHT, ...)");
   }
-  columns.altitude = *role(Role::altitude);
+  columns.altitude = *role(Role::Altitude);
   if (with_profile) {
-    if (!role(Role::profile)) invalid(where, header_line + "no 'profile' column in the header (it names each row's profile)");
-    columns.profile = role(Role::profile);
+    if (!role(Role::Profile)) invalid(where, header_line + "no 'profile' column in the header (it names each row's profile)");
+    columns.profile = role(Role::Profile);
   }
-  if (role(Role::speed) || role(Role::direction)) {
-    if (!role(Role::speed) || !role(Role::direction)) {
-      invalid(where, header_line + "a " + std::string(role(Role::speed) ? "speed" : "direction") +
-                         " column needs a " + (role(Role::speed) ? "direction" : "speed") + " column too");
+  if (role(Role::Speed) || role(Role::Direction)) {
+    if (!role(Role::Speed) || !role(Role::Direction)) {
+      invalid(where, header_line + "a " + std::string(role(Role::Speed) ? "speed" : "direction") +
+                         " column needs a " + (role(Role::Speed) ? "direction" : "speed") + " column too");
     }
-    columns.speed = role(Role::speed);
-    columns.direction = role(Role::direction);
-  } else if (role(Role::u) || role(Role::v)) {
-    if (!role(Role::u) || !role(Role::v)) invalid(where, header_line + "u and v columns come together");
-    columns.u = role(Role::u);
-    columns.v = role(Role::v);
-  } else if (role(Role::wind)) {
-    columns.wind = role(Role::wind);
+    columns.speed = role(Role::Speed);
+    columns.direction = role(Role::Direction);
+  } else if (role(Role::U) || role(Role::V)) {
+    if (!role(Role::U) || !role(Role::V)) invalid(where, header_line + "u and v columns come together");
+    columns.u = role(Role::U);
+    columns.v = role(Role::V);
+  } else if (role(Role::Wind)) {
+    columns.wind = role(Role::Wind);
   } else {
     invalid(where, header_line + "no wind columns in the header: expected speed and direction (speed_kt, "
                                  "direction_deg; SKNT, DRCT), u and v (u_mps, v_mps), or one component (wind_mps)");

@@ -1,5 +1,5 @@
 #pragma once
-// Wind tables as text (issue 19 item 4, docs/physics/winds.md "Measured winds"): CSV and
+// Wind tables as text (docs/physics/winds.md "Measured winds"): CSV and
 // radiosonde-style whitespace tables share one column vocabulary. A header names the columns;
 // the altitude column and one of (speed + direction), (u + v) or (a component, "wind") are
 // picked by name; units come from the name (altitude_ft, speed_kt, SKNT), a units row under a

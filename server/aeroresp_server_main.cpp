@@ -1,5 +1,5 @@
 // aeroresp-server: the HTTP service of docs/design.md §3 over a job store: a SQLite file (the
-// default) or PostgreSQL shared by many nodes (--store, issue 17, docs/scale-out.md).
+// default) or PostgreSQL shared by many nodes (--store, docs/scale-out.md).
 //
 //   aeroresp-server [OPTION]...   (the options, their AERORESP_* variables and defaults are
 //                                  one table in server/server_options.cpp; see --help)

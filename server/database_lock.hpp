@@ -1,5 +1,5 @@
 #pragma once
-// One server per database (issue 14): an exclusive lock held for the life of the process, so a
+// One server per database: an exclusive lock held for the life of the process, so a
 // second aeroresp-server started on the same SQLite file exits with a clear error instead of
 // re-queuing (and running again) the jobs the first one is running.
 //

@@ -215,7 +215,7 @@ void install_export_routes(httplib::Server& server, JobStore& store) {
   auto results = std::make_shared<ParsedResults>(store);
 
   server.Get("/", guarded([](const Request&, Response& res) { serve_dashboard_file("index.html", res); }));
-  // One optional level of vendor/<library>/ (dashboard/vendor/uplot/: issue 19 item 5); no dots
+  // One optional level of vendor/<library>/ (dashboard/vendor/uplot/, docs/dashboard.md); no dots
   // in directory names, so no path can climb out of dashboard/.
   server.Get(R"(/dashboard/((?:vendor/[a-z0-9-]+/)?[A-Za-z0-9_-][A-Za-z0-9_.-]*))", guarded([](const Request& req, Response& res) {
                serve_dashboard_file(req.matches[1].str(), res);

@@ -1,5 +1,5 @@
 #pragma once
-// Routes that present finished results to people (issue 8), installed beside HttpService's:
+// Routes that present finished results to people, installed beside HttpService's:
 //
 //   GET /                                  the dashboard (dashboard/index.html)
 //   GET /dashboard/{file}                  its static files; /dashboard/examples.json lists the

@@ -24,7 +24,7 @@ void send_problem(httplib::Response& res, const api::Problem& problem);
 void log_internal_error(const httplib::Request& req, std::string_view what);
 
 // 500 "internal error" to the client, `what` only to the log: no exception text of a library
-// (nlohmann, SQLite, the standard library) reaches a client (issue 14).
+// (nlohmann, SQLite, the standard library) reaches a client.
 void send_internal_error(const httplib::Request& req, httplib::Response& res, std::string_view what);
 
 // Answers the exception `error` of a route with its problem: a ProblemError as it says, a

@@ -1,5 +1,5 @@
 #pragma once
-// httplib::Server with connection handling that keeps HTTP framing in step (issue 14).
+// httplib::Server with connection handling that keeps HTTP framing in step.
 //
 // cpp-httplib 0.11 decides keep-alive only from the request's "Connection: close" and from a
 // failed write: a response that says "Connection: close" leaves the connection open, and bytes

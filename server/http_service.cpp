@@ -29,7 +29,7 @@
 namespace aeroresp::server {
 namespace {
 
-// Every sample gets node="<this server's node>" (issue 17): several nodes behind one load
+// Every sample gets node="<this server's node>": several nodes behind one load
 // balancer, scraped separately or summed, stay apart.
 std::string with_node_label(const std::string& text, const std::string& node) {
   std::string label = "node=\"";
@@ -185,7 +185,7 @@ bool bearer_token_matches(std::string_view header, std::string_view token) {
 }
 
 // The first part of the request that is not valid UTF-8 ("" when all are). Checked before
-// anything else reads the request, so no message is ever built from such bytes (issue 14).
+// anything else reads the request, so no message is ever built from such bytes.
 std::string invalid_utf8_part(const Request& req) {
   if (!api::is_valid_utf8(req.target) || !api::is_valid_utf8(req.path)) return "path";
   for (const auto& [name, value] : req.params) {
@@ -226,7 +226,7 @@ httplib::Server::HandlerResponse HttpService::pre_route(const Request& req, Resp
   request_start = std::chrono::steady_clock::now();
   add_cors_headers(req, res);
   // Every refusal here comes before the body is read: the connection ends after it, so unread
-  // body bytes are never parsed as a next request (issue 14).
+  // body bytes are never parsed as a next request.
   const auto refuse = [&res](const api::Problem& problem) {
     HttpServer::close_connection_after_response();
     send_problem(res, problem);
@@ -478,7 +478,7 @@ void HttpService::submit_job(const Request& req, Response& res) {
   const std::string kind = job.at("kind").get<std::string>();
 
   // The queue limit is checked in the insert's transaction: 16 clients racing for the last
-  // places cannot take the queue past it (issue 14 saw 52 admitted under --max-queue 50).
+  // places cannot take the queue past it (a burst once got 52 admitted under --max-queue 50).
   const api::JobKind* descriptor = api::find_job_kind(kind);
   const std::vector<json> shards =
       descriptor != nullptr && descriptor->split != nullptr && options_.shard_units > 0

@@ -1,5 +1,5 @@
 #pragma once
-// The HTTP routes of docs/design.md §3 (issue 5) over a JobStore and a WorkerPool, installed on a
+// The HTTP routes of docs/design.md §3 over a JobStore and a WorkerPool, installed on a
 // cpp-httplib server. Every error is an RFC 9457 problem (application/problem+json): from the
 // routes, from httplib itself (404 no route, 413 body too large) and from an exception that
 // escapes a handler (500; its text goes in the body's detail, never in a header).
@@ -38,7 +38,7 @@ struct HttpServiceOptions {
   // POST /v1/jobs answers 429 (Retry-After) while this many jobs are queued.
   std::size_t max_queued_jobs = 100000;
   // A job whose kind splits (api::JobKind::split) into more than this many units per shard is
-  // queued as shard jobs and a parent that aggregates them (issue 16 item 5); 0: never split.
+  // queued as shard jobs and a parent that aggregates them; 0: never split.
   std::size_t shard_units = 100;
   // POST /v1/jobs refuses (422 "job-too-large") a job whose estimated work or result size is
   // beyond these (--max-job-cost, --max-result-mb; api/job_cost.hpp).

@@ -1,5 +1,5 @@
 #pragma once
-// Durable job state for the service (issues 5 and 17): the interface every store backend
+// Durable job state for the service: the interface every store backend
 // implements — SQLite (server/sqlite_job_store.*, the embedded default: one file, one process)
 // and PostgreSQL (server/pg_job_store.*: many server nodes share one queue). Routes, workers and
 // tests talk to this interface only, so a job behaves the same on either backend.
@@ -58,7 +58,7 @@ struct JobRecord {
   int attempts = 0;
   bool cancel_requested = false;  // DELETE of a running job, seen at its next progress step
   std::string node;               // the node that claimed it last; empty before any claim
-  // Shards (issue 16 item 5): a parent job has shards_total > 0 and is claimable only once
+  // Shards: a parent job has shards_total > 0 and is claimable only once
   // all of them have succeeded; a shard names its parent and its index.
   int shards_total = 0, shards_done = 0;
   std::string parent;
@@ -104,7 +104,7 @@ struct StoreOptions {
   std::string node;                        // empty: "<hostname>-<pid>"
   std::chrono::milliseconds lease{30000};  // a claim's lifetime without renewal
   int connections = 8;                     // PostgreSQL: the pool's size per node
-  // Poison jobs (issue 14): a job found running when its worker is gone — at open (a crash of
+  // Poison jobs: a job found running when its worker is gone — at open (a crash of
   // the server) or when its lease ran out — goes back to the queue only while its attempts are
   // below this; else it fails as "worker-crashed" and never runs again. 0: no limit.
   int max_attempts = 0;
@@ -130,7 +130,7 @@ class JobStore {
                                std::optional<std::string> idempotency_key = {},
                                std::optional<std::size_t> max_queued = {}) = 0;
 
-  // A job split into shards (issue 16 item 5), in one transaction: the parent (kind, request)
+  // A job split into shards, in one transaction: the parent (kind, request)
   // and one job of the same kind per entry of `shards` (its request), in that order. The parent
   // stays queued but is not claimed until every shard has succeeded (then its run gets their
   // results, shard_results); a shard that fails or is cancelled fails the parent, and a parent

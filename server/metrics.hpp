@@ -18,7 +18,7 @@ namespace aeroresp::server {
 // "other", so a scan of random URLs cannot grow the series without bound.
 std::string route_label(std::string_view method, std::string_view path);
 
-// The methods the server serves as themselves, anything else "other" (issue 14: each new
+// The methods the server serves as themselves, anything else "other" (each new
 // method string made a new series forever).
 std::string method_label(std::string_view method);
 

@@ -1,5 +1,5 @@
 #pragma once
-// A thin RAII layer over libpq (Debian's libpq5) for the PostgreSQL store (issue 17): one
+// A thin RAII layer over libpq (Debian's libpq5) for the PostgreSQL store: one
 // connection (PgConnection), query results (PgResult) and a fixed pool of connections per node
 // (PgPool) that reconnects with exponential backoff. A connection that is lost (the server
 // restarted, the network dropped) throws StoreUnavailable, which callers treat as an outage of

@@ -72,7 +72,7 @@ ALTER TABLE jobs ADD COLUMN node TEXT;
 ALTER TABLE jobs ADD COLUMN lease_expires_at TIMESTAMPTZ;
 CREATE INDEX jobs_leases ON jobs (lease_expires_at) WHERE status = 'running';
 )sql",
-    // v4 (issue 16 item 5). Shards, as the SQLite store's v4.
+    // v4. Shards, as the SQLite store's v4.
     R"sql(
 ALTER TABLE jobs ADD COLUMN parent TEXT;
 ALTER TABLE jobs ADD COLUMN shard INTEGER;

@@ -1,5 +1,5 @@
 #pragma once
-// The shared store backend (issue 17): PostgreSQL through libpq, so any number of
+// The shared store backend: PostgreSQL through libpq, so any number of
 // aeroresp-server nodes share one queue, one result store and one cache (docs/scale-out.md).
 //
 // - Claims: UPDATE … WHERE seq = (SELECT … WHERE status = 'queued' ORDER BY priority DESC, seq

@@ -1,5 +1,5 @@
 #pragma once
-// The cache in PostgreSQL (issue 17): one cache_entries table shared by every node, so an
+// The cache in PostgreSQL: one cache_entries table shared by every node, so an
 // impulse response computed on one node is found by all, with a bounded in-memory LRU per node
 // in front of it (a hit there costs no round trip). The table's total size is bounded across
 // nodes: after a store, the least recently used rows beyond the limit are deleted, whichever

@@ -19,7 +19,7 @@ struct ServerOptions {
   std::string host = "127.0.0.1";
   std::string db = "var/aeroresp.db";
   // The job store when not the --db file: postgresql://user@host:port/dbname (shared by many
-  // nodes, issue 17) or sqlite:PATH.
+  // nodes) or sqlite:PATH.
   std::optional<std::string> store;
   std::string node;      // this server's name in claims; empty: <hostname>-<pid>
   double lease_s = 30.0;  // a claim's lease; renewed every third of it
@@ -33,7 +33,7 @@ struct ServerOptions {
   // Enough that keep-alive clients (a dashboard, wrk with 32 connections) never wait for a thread.
   int http_threads = 64;
   int max_streams = 4;
-  // Per-job limits of the worker processes (issue 14), generous enough for every example and
+  // Per-job limits of the worker processes, generous enough for every example and
   // benchmark job; 0 turns one off.
   double job_memory_mb = 4096.0;
   double job_cpu_s = 600.0;

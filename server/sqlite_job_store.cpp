@@ -63,14 +63,14 @@ CREATE TABLE cache_entries (
 );
 CREATE INDEX cache_entries_lru ON cache_entries (last_used);
 )sql",
-    // v3 (issue 17). Claims record the node and a lease expiry (ms since the epoch); attempts is
+    // v3. Claims record the node and a lease expiry (ms since the epoch); attempts is
     // the fencing token of the claim's writes.
     R"sql(
 ALTER TABLE jobs ADD COLUMN node TEXT;
 ALTER TABLE jobs ADD COLUMN lease_expires_ms INTEGER;
 CREATE INDEX jobs_leases ON jobs (lease_expires_ms) WHERE status = 'running';
 )sql",
-    // v4 (issue 16 item 5). Shards: a parent counts its shards and those not yet succeeded
+    // v4. Shards: a parent counts its shards and those not yet succeeded
     // (claimable at 0); a shard names its parent and its index.
     R"sql(
 ALTER TABLE jobs ADD COLUMN parent TEXT;

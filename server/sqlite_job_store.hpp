@@ -1,5 +1,5 @@
 #pragma once
-// The embedded store backend (issue 5): one SQLite file in WAL mode, one connection whose writes
+// The embedded store backend: one SQLite file in WAL mode, one connection whose writes
 // are serialized by a mutex, every multi-statement change in a BEGIN IMMEDIATE transaction and
 // synchronous=FULL, so a job the API has accepted is on disk before the reply. One process owns
 // the file: a job found 'running' when the store opens was cut off by a crash and goes back to

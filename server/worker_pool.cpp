@@ -443,7 +443,7 @@ void WorkerPool::run_one(const JobRecord& job, std::unique_ptr<WorkerProcess>& w
       emit({job.id, job.kind, "running", 0.0, attempt, ""});
       ProgressState state;
       // A sharded parent runs once its shards have all succeeded, on their results in shard
-      // order (issue 16 item 5).
+      // order.
       JobRecord parent;
       const JobRecord* run = &job;
       if (job.shards_total > 0) {

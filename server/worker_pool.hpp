@@ -1,5 +1,5 @@
 #pragma once
-// The threads that run queued jobs (issues 5 and 14): each loops JobStore::claim_next -> run ->
+// The threads that run queued jobs: each loops JobStore::claim_next -> run ->
 // complete | fail, every write fenced by the claim's attempt (server/job_store.hpp). Only these
 // threads (and the HTTP routes) talk to the store.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The problems a job gets from the supervisor rather than from its own code (issue 14): it
+// The problems a job gets from the supervisor rather than from its own code: it
 // exceeded a per-job limit, or it killed its worker process --max-attempts times (poison).
 
 #include <string>
@@ -22,7 +22,7 @@ nlohmann::json job_limit_problem(JobLimit limit, double value);
 nlohmann::json worker_crashed_problem(int attempts, int max_attempts, const std::string& cause,
                                       const std::string& signal);
 
-// 409 "job-cancelled" for a parent one of whose shards was cancelled (issue 16 item 5).
+// 409 "job-cancelled" for a parent one of whose shards was cancelled.
 nlohmann::json shard_cancelled_problem();
 
 // "SIGSEGV" for 11; "signal N" for a number without a name.

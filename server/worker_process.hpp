@@ -1,5 +1,5 @@
 #pragma once
-// The supervisor's handle on one worker process (issue 14): posix_spawn of the server binary
+// The supervisor's handle on one worker process: posix_spawn of the server binary
 // with --worker on one end of an AF_UNIX socketpair (server/worker_main.hpp is the other side),
 // framed messages (server/worker_protocol.hpp), and its end: SIGKILL, and the wait status.
 

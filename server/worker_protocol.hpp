@@ -1,6 +1,6 @@
 #pragma once
 // The framed messages between the supervisor (the server process) and a worker process, over
-// one AF_UNIX stream socketpair (issue 14). A frame is
+// one AF_UNIX stream socketpair. A frame is
 //
 //   u8 type | u32 field count | per field: u64 length, bytes
 //

@@ -111,7 +111,7 @@ Eigen::VectorXd input_delta_weights(const SecondOrderModel& model, const aero::G
   return w;
 }
 
-double GustEntrySettings::integration_steps() const {
+double GustEntryOptions::integration_steps() const {
   if (integrator == Integrator::Exact) {
     // The forcing lasts at most the body's transit plus the lift growth: well under 2 s.
     return duration_s / coarse_dt_s + std::min(duration_s, 2.0) / std::min(fine_dt_s, coarse_dt_s);
@@ -121,7 +121,7 @@ double GustEntrySettings::integration_steps() const {
          (b1 / schedule.dt1_s + (b2 - b1) / schedule.dt2_s + (duration_s - b2) / schedule.dt3_s);
 }
 
-void GustEntrySettings::validate() const {
+void GustEntryOptions::validate() const {
   require_parameter(duration_s >= 1e-3 && std::isfinite(duration_s), "/duration_s",
                     "the record duration_s must be at least 0.001 s");
   require_parameter(coarse_dt_s > 0.0 && fine_dt_s > 0.0 && std::isfinite(coarse_dt_s), "/output_dt_s",
@@ -136,7 +136,7 @@ void GustEntrySettings::validate() const {
 
 GustEntryResponse gust_entry_response(const SecondOrderModel& model, const LinearSystem& sys,
                                       const aero::GrowthFunctions& growth, Representation rep, WindInput input,
-                                      const GustEntrySettings& settings) {
+                                      const GustEntryOptions& settings) {
   settings.validate();
   GustEntryResponse out;
   out.initial_state = sys.G * input_delta_weights(model, growth, rep, input);

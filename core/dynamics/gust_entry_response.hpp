@@ -31,7 +31,7 @@ enum class ForcingHold {
   FirstOrder,   // straight line (exact for piecewise-linear forcing; second order otherwise)
 };
 
-struct GustEntrySettings {
+struct GustEntryOptions {
   Integrator integrator = Integrator::Exact;
   ForcingHold hold = ForcingHold::Quadratic;
   double duration_s = 20.0;
@@ -59,7 +59,7 @@ inline constexpr double kMaxIntegrationSteps = 2e7;
 
 struct GustEntryResponse {
   // x = [z; z'] at the integration times (fine where the forcing acts) and the rates
-  // x' = F x + G u there (the accelerations of load indicators, issue 18 item 5).
+  // x' = F x + G u there (the accelerations of load indicators).
   Trajectory trajectory;
   double forcing_end_s = 0.0;
   Eigen::VectorXd initial_state;  // x(0+)
@@ -75,7 +75,7 @@ Eigen::VectorXd input_delta_weights(const SecondOrderModel& model, const aero::G
 
 GustEntryResponse gust_entry_response(const SecondOrderModel& model, const LinearSystem& system,
                                       const aero::GrowthFunctions& growth, aero::Representation representation,
-                                      aero::WindInput input, const GustEntrySettings& settings);
+                                      aero::WindInput input, const GustEntryOptions& settings);
 
 // s -> 0 limits (CR-326 App. III, Tables XI-XII), the same for every representation. With the
 // translation written in y0' (its drift has no stiffness), `coordinates` holds y0' in place of

@@ -18,7 +18,7 @@ struct Grid {
   std::size_t gust_steps = 0;  // T_g / h
 };
 
-Grid record_grid(const SinusoidalGust& gust, const CoupledSweepSettings& s) {
+Grid record_grid(const SinusoidalGust& gust, const CoupledSweepOptions& s) {
   const double tg = gust.duration_s();
   const double period = gust.wavelength_m / gust.velocity_mps;
   const double h_max = std::min(s.max_step_s, period / 40.0);
@@ -106,14 +106,14 @@ Extremum largest_response(const std::vector<double>& kernel, double feedthrough,
 
 }  // namespace
 
-double coupled_record_s(const SinusoidalGust& gust, const CoupledSweepSettings& settings) {
+double coupled_record_s(const SinusoidalGust& gust, const CoupledSweepOptions& settings) {
   const Grid g = record_grid(gust, settings);
   return static_cast<double>(g.samples - 1) * g.h;
 }
 
 std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::Trajectory& impulse, Eigen::Index n,
                                               const std::vector<Eigen::Index>& indices, const SinusoidalGust& gust,
-                                              const CoupledSweepSettings& settings) {
+                                              const CoupledSweepOptions& settings) {
   validate(gust);
   const Grid g = record_grid(gust, settings);
   std::vector<Extremum> out;
@@ -127,7 +127,7 @@ std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::Trajectory& impuls
 
 std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::GustEntryResponse& impulse,
                                               const std::vector<response::OutputCoordinate>& outputs,
-                                              const SinusoidalGust& gust, const CoupledSweepSettings& settings) {
+                                              const SinusoidalGust& gust, const CoupledSweepOptions& settings) {
   validate(gust);
   const Grid g = record_grid(gust, settings);
   const Eigen::Index n = impulse.trajectory.states.rows() / 2;
@@ -176,7 +176,7 @@ Extremum largest_response(const std::vector<double>& kernel, double feedthrough,
 }  // namespace
 
 CoupledHistory coupled_sinusoid_response(const dynamics::Trajectory& impulse, Eigen::Index n, Eigen::Index index,
-                                         const SinusoidalGust& gust, const CoupledSweepSettings& settings) {
+                                         const SinusoidalGust& gust, const CoupledSweepOptions& settings) {
   validate(gust);
   const Grid g = record_grid(gust, settings);
   check(impulse, n, index, g);

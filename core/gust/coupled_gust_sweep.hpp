@@ -19,26 +19,26 @@
 
 namespace aeroresp::gust {
 
-struct CoupledSweepSettings {
+struct CoupledSweepOptions {
   double tail_s = 5.0;        // record continues this long after the gust ends
   double max_step_s = 0.004;  // at most this, and at most a 40th of the gust period
 };
 
 // The record one wavelength needs from the impulsive responses: T_g + tail.
-double coupled_record_s(const SinusoidalGust& gust, const CoupledSweepSettings& settings);
+double coupled_record_s(const SinusoidalGust& gust, const CoupledSweepOptions& settings);
 
 // max_t |R_c(t)| over the record for each coordinate index c of the impulsive response
 // `impulse` (states [z; z'], z of size `coordinates`). Throws std::invalid_argument when the
 // trajectory is shorter than the record or an index is out of range.
 std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::Trajectory& impulse, Eigen::Index coordinates,
                                               const std::vector<Eigen::Index>& indices, const SinusoidalGust& gust,
-                                              const CoupledSweepSettings& settings);
+                                              const CoupledSweepOptions& settings);
 
 // The same for output coordinates (load indicators included, response/output_coordinates.hpp)
 // of the impulsive response `impulse` (which carries its rates).
 std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::GustEntryResponse& impulse,
                                               const std::vector<response::OutputCoordinate>& outputs,
-                                              const SinusoidalGust& gust, const CoupledSweepSettings& settings);
+                                              const SinusoidalGust& gust, const CoupledSweepOptions& settings);
 
 // R_c on the record's grid (t = 0, h, 2h, ...) with its step, for tests and histories.
 struct CoupledHistory {
@@ -47,6 +47,6 @@ struct CoupledHistory {
 };
 CoupledHistory coupled_sinusoid_response(const dynamics::Trajectory& impulse, Eigen::Index coordinates,
                                          Eigen::Index index, const SinusoidalGust& gust,
-                                         const CoupledSweepSettings& settings);
+                                         const CoupledSweepOptions& settings);
 
 }  // namespace aeroresp::gust

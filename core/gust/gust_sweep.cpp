@@ -10,7 +10,7 @@
 
 namespace aeroresp::gust {
 
-double single_mode_row_samples(const SingleModeGustModel& model, double wavelength_m, const GustSweepSettings& settings) {
+double single_mode_row_samples(const SingleModeGustModel& model, double wavelength_m, const GustSweepOptions& settings) {
   const double u = model.flow.velocity_mps, omega = model.omega_rad_s;
   double longest_delay_s = 0.0;
   for (const auto& f : model.forces) longest_delay_s = std::max(longest_delay_s, f.delay_s);
@@ -21,7 +21,7 @@ double single_mode_row_samples(const SingleModeGustModel& model, double waveleng
 }
 
 GustSweepRow single_mode_gust_row(const SingleModeGustModel& model, double wavelength_m,
-                                  const GustSweepSettings& settings) {
+                                  const GustSweepOptions& settings) {
   const double samples = single_mode_row_samples(model, wavelength_m, settings);
   if (!(samples <= kMaxRowSamples)) {
     throw ParameterError("/wavelength_m", "a gust wavelength of " + std::to_string(wavelength_m) + " m needs " +
@@ -52,7 +52,7 @@ GustSweepRow single_mode_gust_row(const SingleModeGustModel& model, double wavel
 }
 
 std::vector<GustSweepRow> single_mode_gust_sweep(const SingleModeGustModel& model, std::span<const double> wavelengths_m,
-                                                 const GustSweepSettings& settings) {
+                                                 const GustSweepOptions& settings) {
   std::vector<GustSweepRow> rows;
   rows.reserve(wavelengths_m.size());
   for (double l : wavelengths_m) rows.push_back(single_mode_gust_row(model, l, settings));

@@ -11,7 +11,7 @@
 
 namespace aeroresp::gust {
 
-struct GustSweepSettings {
+struct GustSweepOptions {
   double amplitude_mps = 1.0;  // dW_g
   double cycles = 1.0;         // nu
   EntryState entry;            // state of the mode at gust entry (4.48), superposed
@@ -33,7 +33,7 @@ struct GustSweepRow {
 
 // Samples single_mode_gust_row marches through for one wavelength (24 per shortest period in
 // closed form, 400 in the time domain, over the gust and one free period after it): its cost.
-double single_mode_row_samples(const SingleModeGustModel& model, double wavelength_m, const GustSweepSettings& settings);
+double single_mode_row_samples(const SingleModeGustModel& model, double wavelength_m, const GustSweepOptions& settings);
 
 // The most samples one row may take (1e8: about a second): single_mode_gust_row throws
 // ParameterError at "/wavelength_m" beyond, a gust so long against the mode's period that it
@@ -41,9 +41,9 @@ double single_mode_row_samples(const SingleModeGustModel& model, double waveleng
 inline constexpr double kMaxRowSamples = 1e8;
 
 GustSweepRow single_mode_gust_row(const SingleModeGustModel& model, double wavelength_m,
-                                  const GustSweepSettings& settings);
+                                  const GustSweepOptions& settings);
 std::vector<GustSweepRow> single_mode_gust_sweep(const SingleModeGustModel& model, std::span<const double> wavelengths_m,
-                                                 const GustSweepSettings& settings);
+                                                 const GustSweepOptions& settings);
 
 // L_g at which omega_g = 2 pi U / L_g equals omega (5.1).
 double resonance_wavelength_m(double omega_rad_s, double velocity_mps);

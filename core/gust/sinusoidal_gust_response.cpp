@@ -98,7 +98,7 @@ Extremum SinusoidalGustResponse::max_abs_displacement() const {
     const double a = events_[k], b = k + 1 < events_.size() ? events_[k + 1] : end;
     if (b <= a) continue;
     const double steps = std::ceil((b - a) / h_target);
-    // An int would wrap for a gust millions of periods long (issue 14): say so instead.
+    // An int would wrap for a gust millions of periods long: say so instead.
     if (!(steps <= 1e9)) throw ParameterError("/wavelength_m", "the gust lasts more than 1e9 sampling steps of the mode");
     const int n = std::max(2, static_cast<int>(steps));
     const double h = (b - a) / n;

@@ -39,7 +39,7 @@ void accumulate_products(const double* __restrict ar, const double* __restrict a
 
 BandKernelBank::BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                                const std::vector<aero::Representation>& reps,
-                               const std::vector<std::string>& coordinates, const WindResponseSettings& settings,
+                               const std::vector<std::string>& coordinates, const WindResponseOptions& settings,
                                const ImpulseResponses& kernels, double start_altitude_m) {
   shape_.flight_time_s = band.flight_time_s;
   shape_.window = band_window(band);

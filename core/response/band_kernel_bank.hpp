@@ -1,6 +1,6 @@
 #pragma once
 // The wind-independent half of a band's wind responses, prepared once for many winds (an
-// ensemble, issue 16 item 6): the convolution grid, each coordinate's sampled impulsive response,
+// ensemble): the convolution grid, each coordinate's sampled impulsive response,
 // its settle time and its spectra. band_wind_response does the same sum for one wind (the two
 // agree to rounding, BandKernelBank.MatchesBandWindResponse).
 //
@@ -28,7 +28,7 @@ class BandKernelBank {
   // std::invalid_argument as band_wind_response does.
   BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                  const std::vector<aero::Representation>& reps, const std::vector<std::string>& coordinates,
-                 const WindResponseSettings& settings, const ImpulseResponses& kernels, double start_altitude_m);
+                 const WindResponseOptions& settings, const ImpulseResponses& kernels, double start_altitude_m);
 
   // The responses to `wind`, which must start at start_altitude_m and reach the window's top.
   BandWindResponse respond(const wind::WindProfile& wind);

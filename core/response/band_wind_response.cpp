@@ -67,7 +67,7 @@ double record_duration_s(const vehicle::VehicleBand& band, const wind::WindProfi
 
 ImpulseResponses band_impulse_responses(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                                         const std::vector<aero::Representation>& reps, double duration_s,
-                                        const WindResponseSettings& settings) {
+                                        const WindResponseOptions& settings) {
   const auto model = dynamics::assemble_equations_of_motion(band, vehicle.body);
   const auto sys = model.state_space();
   const aero::GrowthFunctions growth = dynamics::band_growth_functions(vehicle, band);
@@ -82,7 +82,7 @@ ImpulseResponses band_impulse_responses(const vehicle::Vehicle& vehicle, const v
 
 BandWindResponse band_wind_response(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                                     const wind::WindProfile& wind, const std::vector<aero::Representation>& reps,
-                                    const std::vector<std::string>& coordinates, const WindResponseSettings& settings,
+                                    const std::vector<std::string>& coordinates, const WindResponseOptions& settings,
                                     const ImpulseResponses* cached) {
   BandWindResponse out;
   out.flight_time_s = band.flight_time_s;

@@ -51,14 +51,14 @@ struct BandWindResponse {
   std::map<std::string, std::map<std::string, std::vector<double>>> responses;
 };
 
-struct WindResponseSettings {
+struct WindResponseOptions {
   double max_step_s = 0.004;  // convolution step at most this (Simpson, kinks on even samples)
   // A window counts as converged when it opens after every reported impulsive response (but
   // the translation drift) has stayed within this fraction of its peak. CR-326 does not state
   // its criterion; 5 % lets the slow path root of the attitude (a few per cent at 20 s) pass
   // while a window opening during the oscillatory transient is flagged.
   double settle_fraction = 0.05;
-  dynamics::GustEntrySettings kernel;  // how the impulsive responses are computed
+  dynamics::GustEntryOptions kernel;  // how the impulsive responses are computed
 };
 
 // The uniform grid of one band's convolution: an even number of steps per response increment
@@ -89,7 +89,7 @@ double settle_time_s(const SampledKernel& kernel, double dt, double settle_fract
 using ImpulseResponses = std::map<aero::Representation, dynamics::GustEntryResponse>;
 ImpulseResponses band_impulse_responses(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                                         const std::vector<aero::Representation>& reps, double duration_s,
-                                        const WindResponseSettings& settings);
+                                        const WindResponseOptions& settings);
 // The record a wind needs in this band: from the wind's lowest altitude to the window's top.
 double record_duration_s(const vehicle::VehicleBand& band, const wind::WindProfile& wind);
 
@@ -97,7 +97,7 @@ double record_duration_s(const vehicle::VehicleBand& band, const wind::WindProfi
 // its bottom (the text names the altitudes), or when `cached` kernels are too short.
 BandWindResponse band_wind_response(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                                     const wind::WindProfile& wind, const std::vector<aero::Representation>& reps,
-                                    const std::vector<std::string>& coordinates, const WindResponseSettings& settings,
+                                    const std::vector<std::string>& coordinates, const WindResponseOptions& settings,
                                     const ImpulseResponses* cached = nullptr);
 
 }  // namespace aeroresp::response

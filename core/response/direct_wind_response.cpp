@@ -14,7 +14,7 @@ std::map<std::string, std::vector<double>> direct_wind_response(const vehicle::V
                                                                  const wind::WindProfile& wind,
                                                                  aero::Representation rep,
                                                                  const std::vector<std::string>& coordinates,
-                                                                 const WindResponseSettings& settings) {
+                                                                 const WindResponseOptions& settings) {
   const auto w = band_window(band);
   const auto grid = convolution_grid(band, w, wind, settings.max_step_s);
   const auto& map = grid.map;

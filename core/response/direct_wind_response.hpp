@@ -21,6 +21,6 @@ std::map<std::string, std::vector<double>> direct_wind_response(const vehicle::V
                                                                  const wind::WindProfile& wind,
                                                                  aero::Representation representation,
                                                                  const std::vector<std::string>& coordinates,
-                                                                 const WindResponseSettings& settings);
+                                                                 const WindResponseOptions& settings);
 
 }  // namespace aeroresp::response

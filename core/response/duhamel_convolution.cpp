@@ -40,7 +40,7 @@ std::vector<double> duhamel_direct(std::span<const double> kernel, std::span<con
 }
 
 std::vector<double> duhamel_fft(std::span<const double> kernel, std::span<const double> wind, double dt) {
-  return WindConvolution(wind, dt, WindConvolution::Method::fft).apply(kernel);
+  return WindConvolution(wind, dt, WindConvolution::Method::Fft).apply(kernel);
 }
 
 std::size_t fast_fft_size(std::size_t n) {
@@ -61,7 +61,7 @@ WindConvolution::WindConvolution(std::span<const double> wind, double dt, Method
   if (!(dt > 0.0)) throw std::invalid_argument("Duhamel convolution: dt must be > 0");
   if (wind.empty()) throw std::invalid_argument("Duhamel convolution: empty wind record");
   weighted_ = weighted_wind(wind, dt);
-  if (method == Method::automatic && wind.size() <= kDirectConvolutionLimit) return;
+  if (method == Method::Automatic && wind.size() <= kDirectConvolutionLimit) return;
   size_ = fast_fft_size(2 * wind.size() - 1);
   fft_.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   padded_.assign(size_, 0.0);

@@ -40,10 +40,10 @@ inline constexpr std::size_t kDirectConvolutionLimit = 600;
 class WindConvolution {
  public:
   enum class Method {
-    automatic,  // the direct sum up to kDirectConvolutionLimit samples, else FFT
-    fft,        // always FFT (duhamel_fft)
+    Automatic,  // the direct sum up to kDirectConvolutionLimit samples, else FFT
+    Fft,        // always FFT (duhamel_fft)
   };
-  WindConvolution(std::span<const double> wind, double dt, Method method = Method::automatic);
+  WindConvolution(std::span<const double> wind, double dt, Method method = Method::Automatic);
   std::vector<double> apply(std::span<const double> kernel);
   std::size_t transform_size() const { return size_; }  // 0 when the direct sum is used
 

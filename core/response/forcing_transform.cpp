@@ -23,7 +23,7 @@ struct ForcingQuadrature {
 
 ForcingQuadrature forcing_quadrature(const dynamics::SecondOrderModel& model, const aero::GrowthFunctions& growth,
                                      aero::Representation rep, double max_frequency_hz,
-                                     const ForcingTransformSettings& settings) {
+                                     const ForcingTransformOptions& settings) {
   ForcingQuadrature q;
   const auto rows = static_cast<Eigen::Index>(model.inputs.size()) - 1;
   if (rep == aero::Representation::InstantaneousImmersion) {
@@ -98,7 +98,7 @@ double max_of(std::span<const double> f) {
 Eigen::MatrixXcd impulsive_forcing_transform_direct(const dynamics::SecondOrderModel& model,
                                                     const aero::GrowthFunctions& growth, aero::Representation rep,
                                                     std::span<const double> f_hz,
-                                                    const ForcingTransformSettings& settings) {
+                                                    const ForcingTransformOptions& settings) {
   const auto count = static_cast<Eigen::Index>(f_hz.size());
   const auto q = forcing_quadrature(model, growth, rep, max_of(f_hz), settings);
   Eigen::MatrixXcd smooth = Eigen::MatrixXcd::Zero(q.weighted.rows(), q.nodes.empty() ? 0 : count);
@@ -113,7 +113,7 @@ Eigen::MatrixXcd impulsive_forcing_transform_direct(const dynamics::SecondOrderM
 
 Eigen::MatrixXcd impulsive_forcing_transform(const dynamics::SecondOrderModel& model,
                                              const aero::GrowthFunctions& growth, aero::Representation rep,
-                                             std::span<const double> f_hz, const ForcingTransformSettings& settings) {
+                                             std::span<const double> f_hz, const ForcingTransformOptions& settings) {
   const auto count = static_cast<Eigen::Index>(f_hz.size());
   const double fmax = max_of(f_hz);
   if (rep == aero::Representation::InstantaneousImmersion) return with_deltas(model, growth, rep, {}, count);

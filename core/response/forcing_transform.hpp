@@ -27,7 +27,7 @@
 
 namespace aeroresp::response {
 
-struct ForcingTransformSettings {
+struct ForcingTransformOptions {
   double tail_tolerance = 1e-7;
   double panels_per_period = 2.0;           // 8-point panels at the highest frequency (a quarter turn per node)
   double auxiliary_points_per_hz_s = 32.0;  // auxiliary step 1/(this * settle)
@@ -37,7 +37,7 @@ struct ForcingTransformSettings {
 Eigen::MatrixXcd impulsive_forcing_transform(const dynamics::SecondOrderModel& model,
                                              const aero::GrowthFunctions& growth, aero::Representation representation,
                                              std::span<const double> frequency_hz,
-                                             const ForcingTransformSettings& settings = {});
+                                             const ForcingTransformOptions& settings = {});
 
 // The same sums evaluated at each frequency directly (no auxiliary grid): the reference the
 // interpolation is tested against, and cheaper for a few frequencies.
@@ -45,6 +45,6 @@ Eigen::MatrixXcd impulsive_forcing_transform_direct(const dynamics::SecondOrderM
                                                     const aero::GrowthFunctions& growth,
                                                     aero::Representation representation,
                                                     std::span<const double> frequency_hz,
-                                                    const ForcingTransformSettings& settings = {});
+                                                    const ForcingTransformOptions& settings = {});
 
 }  // namespace aeroresp::response

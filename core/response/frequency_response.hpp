@@ -1,5 +1,5 @@
 #pragma once
-// Frequency responses of a band's outputs to a sinusoidal frozen gust (issue 18 item 2):
+// Frequency responses of a band's outputs to a sinusoidal frozen gust:
 //
 //     H(f) = C (i 2 pi f I - F)^-1 G U(f) + d
 //

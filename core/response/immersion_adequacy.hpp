@@ -1,6 +1,6 @@
 #pragma once
 // When is instantaneous immersion adequate? (CR-326 §VI, recommendations 1 and 4, answered in
-// the frequency domain; issue 18 item 4.) Per output of a band's turbulence response: at each
+// the frequency domain.) Per output of a band's turbulence response: at each
 // coupled mode's frequency the ratio |H_II / H_ref| and the phase of H_II against H_ref, the
 // lowest grid frequency at which |H_II| and |H_ref| differ by more than `tolerance` (of |H_ref|),
 // and the turbulence rms ratio sigma_II / sigma_ref. A stationary random input sees |H|^2 only,

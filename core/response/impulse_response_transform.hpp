@@ -1,6 +1,6 @@
 #pragma once
 // The Fourier transform of a time-domain impulsive response: the first of the two checks of
-// frequency_response (issue 18 item 2), independent of the transformed forcing.
+// frequency_response, independent of the transformed forcing.
 //
 //     H(f) = d + int_0^T y(t) exp(-i 2 pi f t) dt + exp(-i 2 pi f T) C (i 2 pi f I - F)^-1 x(T)
 //

@@ -1,6 +1,6 @@
 #pragma once
 // The impulsive response of one output coordinate y = c x + a z'' + d v (output_coordinates.hpp)
-// on the uniform grid of a convolution, from a band's impulsive responses (issue 18 item 5).
+// on the uniform grid of a convolution, from a band's impulsive responses.
 //
 // An impulsive wind makes x jump to x(0+) = G w (gust_entry_response.hpp): displacements start
 // from rest, velocities do not, and the forces of a penetrating gust jump at every penetration

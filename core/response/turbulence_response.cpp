@@ -27,7 +27,7 @@ BandTurbulenceResponse band_turbulence_response(const vehicle::Vehicle& vehicle,
                                                 const wind::TurbulenceSpectrum& spectrum,
                                                 const std::vector<aero::Representation>& reps,
                                                 const std::vector<std::string>& coordinates,
-                                                std::span<const double> f, const ForcingTransformSettings& settings) {
+                                                std::span<const double> f, const ForcingTransformOptions& settings) {
   spectrum.validate();
   for (std::size_t k = 0; k < f.size(); ++k) {
     if (!(f[k] > 0.0) || (k > 0 && !(f[k] > f[k - 1]))) {

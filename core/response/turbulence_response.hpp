@@ -1,5 +1,5 @@
 #pragma once
-// Responses of one band to continuous turbulence (issue 18): the lateral component, frozen and
+// Responses of one band to continuous turbulence: the lateral component, frozen and
 // convected at the band velocity, with penetration and lift growth exact through the
 // transformed impulsive growth functions; for each representation the frequency responses
 // H(f) of the outputs, their PSDs |H|^2 S_v and the spectral statistics, plus H at the coupled
@@ -55,7 +55,7 @@ BandTurbulenceResponse band_turbulence_response(const vehicle::Vehicle& vehicle,
                                                 const std::vector<aero::Representation>& representations,
                                                 const std::vector<std::string>& coordinates,
                                                 std::span<const double> frequency_hz,
-                                                const ForcingTransformSettings& settings = {});
+                                                const ForcingTransformOptions& settings = {});
 
 // A frequency grid from `from` to `to` (> from > 0) with `count` (>= 3) points, log- or
 // linearly spaced.

@@ -1,5 +1,5 @@
 #pragma once
-// Statistics across an ensemble of wind profiles (issue 16 item 4; CR-326 §VI recommendation
+// Statistics across an ensemble of wind profiles (CR-326 §VI recommendation
 // 3): percentiles of the maxima with distribution-free confidence bounds from order statistics,
 // and the distribution of a ratio with a seeded bootstrap confidence interval of its mean.
 // docs/physics/ensembles.md states the definitions and their sources.

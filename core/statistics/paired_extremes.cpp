@@ -67,7 +67,7 @@ std::optional<ExtremePoint> match_in(const std::vector<double>& altitude_m, cons
 
 PairedSelection select_paired_extremes(const std::vector<double>& altitude_m,
                                        const std::map<std::string, std::vector<double>>& series,
-                                       const std::string& reference, const PairingSettings& settings) {
+                                       const std::string& reference, const PairingOptions& settings) {
   if (!(std::isfinite(settings.match_tolerance_m) && settings.match_tolerance_m >= 0.0)) {
     throw std::invalid_argument("match_tolerance_m must be finite and >= 0");
   }
@@ -268,7 +268,7 @@ BandAnalysis analyze_band(const std::vector<double>& altitude_m,
                           const std::map<std::string, std::map<std::string, std::vector<double>>>& responses,
                           const std::vector<std::string>& representations,
                           const std::vector<std::string>& coordinates, const std::string& reference,
-                          double flight_time_s, const PairingSettings& settings) {
+                          double flight_time_s, const PairingOptions& settings) {
   BandAnalysis out;
   for (const std::string& coordinate : coordinates) {
     std::map<std::string, std::vector<double>> series;

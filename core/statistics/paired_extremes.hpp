@@ -1,6 +1,6 @@
 #pragma once
 // Paired envelope selection and ratio rows of several aerodynamic representations of one
-// response (CR-326 §IV, Tables III-IV; issue 16). The envelope is selected once, on the
+// response (CR-326 §IV, Tables III-IV). The envelope is selected once, on the
 // reference representation, and every other representation contributes its turning point of
 // the same type at the matching altitude, so each ratio compares the same swings.
 // docs/physics/extremes.md ("Paired selection", "Ratios that can be given") has the rules.
@@ -14,7 +14,7 @@
 
 namespace aeroresp::statistics {
 
-struct PairingSettings {
+struct PairingOptions {
   EnvelopeSelection selection;  // the automatic selection, applied to the reference only
   // A representation's match of a reference point lies within this distance of it, and short of
   // the reference point's neighbours of the same type. CR-326's II and PWLG turning points of
@@ -54,7 +54,7 @@ struct PairedSelection {
 // point alone goes).
 PairedSelection select_paired_extremes(const std::vector<double>& altitude_m,
                                        const std::map<std::string, std::vector<double>>& series,
-                                       const std::string& reference, const PairingSettings& settings);
+                                       const std::string& reference, const PairingOptions& settings);
 
 // Statistics of one representation's selection that are defined with what it has: the local
 // average and observed maximum from one point on, the excursions, the line and the expected
@@ -84,7 +84,7 @@ struct PairedRatioRow {
   std::size_t matched_points = 0;
 };
 
-// The ratio of `value` to `reference` under the rule of PairingSettings (NaN and a reason when
+// The ratio of `value` to `reference` under the rule of PairingOptions (NaN and a reason when
 // it cannot be given). `what` names the statistic in the reason.
 double guarded_ratio(double value, double reference, double reference_mean_excursion, double min_fraction,
                      const std::string& what, std::string& reason);
@@ -107,6 +107,6 @@ BandAnalysis analyze_band(const std::vector<double>& altitude_m,
                           const std::map<std::string, std::map<std::string, std::vector<double>>>& responses,
                           const std::vector<std::string>& representations,
                           const std::vector<std::string>& coordinates, const std::string& reference,
-                          double flight_time_s, const PairingSettings& settings);
+                          double flight_time_s, const PairingOptions& settings);
 
 }  // namespace aeroresp::statistics

@@ -1,7 +1,7 @@
 #pragma once
 // Statistics of a stationary Gaussian response from its one-sided PSD S(f) (f in Hz,
 // int_0^inf S df = sigma^2): the rms, Rice's zero-crossing rate and exceedance rate, and the
-// level exceeded with a given probability in a given time (issue 18 item 3).
+// level exceeded with a given probability in a given time.
 //
 //   sigma^2 = m0 = int S df,  m2 = int f^2 S df,
 //   N0 = sqrt(m2 / m0)                 upward zero crossings per second (Rice 1944, eq. 3.3-11),

@@ -19,7 +19,7 @@ struct BendingMode {
   double generalized_mass_kg = 0.0;  // T_m, with the shape normalized to 1 at the gimbal
   geometry::ModeShape shape;
   // The mode's bending moment M_m(x) = EI(x) Y_m''(x) per metre of modal deflection at the
-  // gimbal, N m/m (the mode-displacement method, issue 18 item 5); empty when not given.
+  // gimbal, N m/m (the mode-displacement method); empty when not given.
   numerics::CubicSpline bending_moment_nm;
 };
 

@@ -1,7 +1,6 @@
 #pragma once
 // A seeded sample of frozen lateral turbulence against altitude (or distance), with a given
-// spatial spectrum: the record the spectral results are checked against in the time domain
-// (issue 18 item 6).
+// spatial spectrum: the record the spectral results are checked against in the time domain.
 //
 //   v(h_j) = sum_k sqrt(Phi(Omega_k) dOmega) (a_k cos(Omega_k h_j) + b_k sin(Omega_k h_j)),
 //   Omega_k = k dOmega, dOmega = 2 pi / (count step), k = 1 .. count/2 - 1,

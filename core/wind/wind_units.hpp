@@ -1,5 +1,5 @@
 #pragma once
-// Units in which measured winds come (issue 19 item 4): altitudes in metres or feet, speeds in
+// Units in which measured winds come: altitudes in metres or feet, speeds in
 // m/s, knots or ft/s. The factors are exact by definition: the international foot is 0.3048 m
 // and the international nautical mile 1852 m (both 1959 / BIPM SI Brochure, Table 8), so
 // 1 kt = 1852/3600 m/s.

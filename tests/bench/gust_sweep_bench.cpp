@@ -44,7 +44,7 @@ void BM_SingleModeSweep400(benchmark::State& state) {
   api::keep_freed_memory_for_reuse();  // as the CLI and server do
   const auto model = example_model();
   const auto l = wavelengths(400, 50.0, 3000.0);
-  gust::GustSweepSettings s;
+  gust::GustSweepOptions s;
   s.amplitude_mps = 5.0;
   s.cycles = 3;
   s.characteristic_length_m = c5().body.length_m();
@@ -62,7 +62,7 @@ void BM_CoupledSweep100Cached(benchmark::State& state) {
   const auto& band = *c5().band_at(80.0);
   const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
   const auto l = wavelengths(100, 100.0, 2000.0);
-  const gust::CoupledSweepSettings cs;
+  const gust::CoupledSweepOptions cs;
   double record = 0.0;
   for (double x : l) record = std::max(record, gust::coupled_record_s({5.0, x, 3, band.velocity_mps}, cs));
   const auto kernels = response::band_impulse_responses(c5(), band, {aero::Representation::PurePenetration}, record + 1e-6, {});

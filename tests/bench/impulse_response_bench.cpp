@@ -28,7 +28,7 @@ struct Setup {
 void run(benchmark::State& state, dynamics::Integrator integrator) {
   api::keep_freed_memory_for_reuse();  // as the CLI and server do
   static const Setup s;
-  dynamics::GustEntrySettings settings;
+  dynamics::GustEntryOptions settings;
   settings.integrator = integrator;
   settings.schedule = s.band.rk4_schedule;
   for (auto _ : state) {

@@ -57,7 +57,7 @@ void BM_ReferenceBandKernelsComputed(benchmark::State& state) {
   const auto& v = *api::catalog_vehicle("saturn-c5-like");
   const auto& band = *v.band_at(kFlightTime);
   const auto wind = reference_wind();
-  const response::WindResponseSettings settings;
+  const response::WindResponseOptions settings;
   for (auto _ : state) {
     const auto r = response::band_wind_response(v, band, wind, kReps, kCoordinates, settings);
     benchmark::DoNotOptimize(r.responses.size());
@@ -68,7 +68,7 @@ void BM_ReferenceBandKernelsOnly(benchmark::State& state) {
   const auto& v = *api::catalog_vehicle("saturn-c5-like");
   const auto& band = *v.band_at(kFlightTime);
   const auto wind = reference_wind();
-  const response::WindResponseSettings settings;
+  const response::WindResponseOptions settings;
   const double duration = response::record_duration_s(band, wind) + 1e-9;
   for (auto _ : state) {
     const auto k = response::band_impulse_responses(v, band, kReps, duration, settings);
@@ -80,7 +80,7 @@ void BM_ReferenceBandConvolutionCachedKernels(benchmark::State& state) {
   const auto& v = *api::catalog_vehicle("saturn-c5-like");
   const auto& band = *v.band_at(kFlightTime);
   const auto wind = reference_wind();
-  const response::WindResponseSettings settings;
+  const response::WindResponseOptions settings;
   const auto kernels =
       response::band_impulse_responses(v, band, kReps, response::record_duration_s(band, wind) + 1e-9, settings);
   for (auto _ : state) {
@@ -97,7 +97,7 @@ void BM_ReferenceBandEnsembleProfile(benchmark::State& state) {
   const auto& v = *api::catalog_vehicle("saturn-c5-like");
   const auto& band = *v.band_at(kFlightTime);
   const auto wind = reference_wind();
-  const response::WindResponseSettings settings;
+  const response::WindResponseOptions settings;
   const auto kernels =
       response::band_impulse_responses(v, band, kReps, response::record_duration_s(band, wind) + 1e-9, settings);
   response::BandKernelBank bank(v, band, kReps, kCoordinates, settings, kernels, wind.min_altitude_m());

@@ -76,7 +76,7 @@ void BM_ProfileFiveBandsThroughBanks(benchmark::State& state) {
   const std::vector<std::string> codes{"II", "PP", "PWLG"}, coordinates{"eta1", "eta2", "xi1", "beta_c"};
   const api::EnsembleWinds winds(job(1000)["winds"], "/winds");
   const auto wind = winds.profile(0);
-  const response::WindResponseSettings settings;
+  const response::WindResponseOptions settings;
   std::vector<response::BandKernelBank> banks;
   for (double t : {50.0, 60.0, 70.0, 80.0, 90.0}) {
     const auto& band = *v.band_at(t);
@@ -84,8 +84,8 @@ void BM_ProfileFiveBandsThroughBanks(benchmark::State& state) {
                                                           settings);
     banks.emplace_back(v, band, reps, coordinates, settings, kernels, wind->min_altitude_m());
   }
-  const statistics::PairingSettings pairing = [] {
-    statistics::PairingSettings p;
+  const statistics::PairingOptions pairing = [] {
+    statistics::PairingOptions p;
     p.selection.min_range_fraction = 0.0;
     return p;
   }();

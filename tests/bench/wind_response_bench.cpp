@@ -45,7 +45,7 @@ void run(benchmark::State& state, bool cached) {
   api::keep_freed_memory_for_reuse();
   const auto& v = *api::catalog_vehicle("saturn-c5-like");
   const auto wind = api::catalog_wind("profile-1-like");
-  const response::WindResponseSettings settings;
+  const response::WindResponseOptions settings;
   std::map<double, response::ImpulseResponses> cache;
   if (cached) {
     for (double t : {50.0, 60.0, 70.0, 80.0, 90.0}) {

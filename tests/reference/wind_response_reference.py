@@ -45,7 +45,7 @@ from scipy.signal import fftconvolve
 
 REPRESENTATIONS = ["II", "PP", "PWLG"]
 COORDINATES = ["y0", "phi", "eta1", "eta2", "xi1", "xi2", "beta_c"]
-MAX_STEP_S = 0.004  # aeroresp's convolution step bound (WindResponseSettings::max_step_s)
+MAX_STEP_S = 0.004  # aeroresp's convolution step bound (WindResponseOptions::max_step_s)
 RTOLS = (1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)
 # Sub-steps of the exact (expm) route through the forcing, loosest first.
 FORCING_STEPS_S = (4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5, 3.125e-5)

@@ -45,7 +45,7 @@ GrowthSetup setup_growth_functions(const json& job) {
   g.band = &resolve_band(*vehicle, job);
   const double t_end = g.t_end = job.at("t_end_s").get<double>();
   const double dt = g.dt = job.at("dt_s").get<double>();
-  // A 64-bit read: 2^53 must not wrap to 0 (an endless decimation loop, issue 14).
+  // A 64-bit read: 2^53 must not wrap to 0 (an endless decimation loop).
   g.every = static_cast<std::size_t>(FieldReader(job).integer_or("output_every", 1, 1));
   g.impulse = job.at("input").get<std::string>() == "impulse";
 

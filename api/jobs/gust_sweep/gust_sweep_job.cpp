@@ -136,7 +136,7 @@ response::ImpulseResponses coupled_impulse_responses(JobContext& context, const 
                                                      const std::vector<aero::Representation>& reps,
                                                      double duration_s) {
   return cached_band_impulse_responses(context, job, vehicle, band, reps, duration_s,
-                                       response::WindResponseSettings{}.kernel);
+                                       response::WindResponseOptions{}.kernel);
 }
 
 namespace {
@@ -155,8 +155,8 @@ struct GustSweepSetup {
   gust::GustAeroConfiguration config;
   gust::SingleModeGustModel model;
   Sweep sweep;
-  gust::GustSweepSettings settings;
-  gust::CoupledSweepSettings cs;
+  gust::GustSweepOptions settings;
+  gust::CoupledSweepOptions cs;
   double record = 0.0;  // coupled: the impulse-response record needed
   std::vector<std::string> coordinates;  // coupled: reported (model coordinates and load indicators)
 };
@@ -315,7 +315,7 @@ struct CoupledSweep {
 CoupledSweep run_coupled_sweep(const json& job, JobContext& context, const GustSweepSetup& g) {
   const auto& vehicle = g.vehicle;
   const auto& band = *g.band;
-  const gust::CoupledSweepSettings& cs = g.cs;
+  const gust::CoupledSweepOptions& cs = g.cs;
   const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle->body);
   const auto kernels = coupled_impulse_responses(context, job, *vehicle, band, g.reps, g.record + 1e-6);
   context.progress(0.2);

@@ -71,10 +71,10 @@ struct ImpulseSetup {
   bool impulse = true;
   double duration = 0.0;
   double output_dt = 0.0;
-  dynamics::GustEntrySettings settings;
+  dynamics::GustEntryOptions settings;
   std::vector<aero::Representation> reps;
   dynamics::SecondOrderModel model;
-  // Load indicators asked for besides the model's coordinates (issue 18 item 5).
+  // Load indicators asked for besides the model's coordinates.
   std::vector<response::OutputCoordinate> indicators;
 };
 
@@ -90,7 +90,7 @@ ImpulseSetup setup_impulse_response(const json& job) {
     throw_problem(422, "invalid-value", "Invalid value",
                   "duration_s / output_dt_s gives more than 1e6 output samples per coordinate", "/output_dt_s");
   }
-  dynamics::GustEntrySettings& settings = g.settings;
+  dynamics::GustEntryOptions& settings = g.settings;
   settings.duration_s = duration;
   settings.integrator =
       job.value("integrator", std::string("exact")) == "rk4-paper" ? dynamics::Integrator::Rk4Paper : dynamics::Integrator::Exact;

@@ -62,7 +62,7 @@ std::vector<std::string> default_coordinates(const vehicle::VehicleBand& band) {
 
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
-// The two-way check of H at a few frequencies (issue 18 item 2): the transform of the
+// The two-way check of H at a few frequencies: the transform of the
 // time-domain impulsive response and the LU resolvent, each against the modal route; the
 // largest difference over the check frequencies relative to the largest |H| of the output there.
 constexpr double kCheckTolerance = 1e-4;
@@ -75,7 +75,7 @@ json check_json(JobContext& context, const json& job, const vehicle::Vehicle& ve
   const auto growth = dynamics::band_growth_functions(vehicle, band);
   const auto outputs = response::output_map(model, band, coordinates, vehicle.stations);
   const auto f = response::frequency_grid(grid.front(), std::min(grid.back(), 12.0) > grid.front() ? std::min(grid.back(), 12.0) : grid.back(), 16, true);
-  dynamics::GustEntrySettings kernel;
+  dynamics::GustEntryOptions kernel;
   const auto kernels = cached_band_impulse_responses(context, job, vehicle, band, reps, 60.0, kernel);
   json time_domain = json::object(), resolvent = json::object();
   bool agrees = true;

@@ -1,5 +1,5 @@
 #pragma once
-// Job kind "turbulence_response" (issue 18): each band's responses to continuous lateral
+// Job kind "turbulence_response": each band's responses to continuous lateral
 // turbulence (von Karman or Dryden, frozen at the band velocity) with penetration and lift
 // growth exact, for every representation: H(f), PSDs, rms, zero-crossing rates, Rice's
 // exceedance, the level exceeded with a probability in a duration, ratios against the

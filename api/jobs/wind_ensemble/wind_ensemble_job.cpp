@@ -58,7 +58,7 @@ struct Plan {
   std::vector<aero::Representation> reps;
   std::vector<std::string> codes, coordinates;
   std::string reference;
-  statistics::PairingSettings pairing;
+  statistics::PairingOptions pairing;
 };
 
 Plan make_plan(const json& job) {
@@ -147,7 +147,7 @@ json run_wind_ensemble_profiles(const json& job, std::size_t first, std::size_t 
   }
   check_coverage(winds, plan);
   const std::set<std::string> keep = kept_ids(job, winds);
-  const response::WindResponseSettings settings;
+  const response::WindResponseOptions settings;
 
   // The kernels, one set per band for the longest record any profile needs (so every shard of
   // a job uses the same kernels), and a bank of their transforms per distinct start altitude.
@@ -302,15 +302,15 @@ json maxima_json(const std::vector<double>& values, const std::vector<double>& p
 
 namespace {
 
-struct AggregateSettings {
+struct AggregateOptions {
   double confidence = 0.95;
   std::vector<double> percents;
   std::size_t resamples = 1000;
   std::uint64_t bootstrap_seed = 1;
 };
 
-AggregateSettings aggregate_settings(const json& job) {
-  AggregateSettings a;
+AggregateOptions aggregate_options(const json& job) {
+  AggregateOptions a;
   a.confidence = job.value("confidence", 0.95);
   a.percents = job.value("percentiles", std::vector<double>{50.0, 95.0, 99.0, 99.865});
   const json bootstrap = job.value("bootstrap", json::object());
@@ -375,7 +375,7 @@ struct RatioAggregate {
   json distribution, summary_line;
 };
 
-RatioAggregate ratio_aggregate(const Plan& plan, const AggregateSettings& a, std::size_t b, const std::string& c,
+RatioAggregate ratio_aggregate(const Plan& plan, const AggregateOptions& a, std::size_t b, const std::string& c,
                                const std::string& rep, int k, const ChannelValues& channel) {
   const double t = plan.bands[b]->flight_time_s;
   static const std::vector<double> kNone;
@@ -415,7 +415,7 @@ RatioAggregate ratio_aggregate(const Plan& plan, const AggregateSettings& a, std
 }
 
 // One band of the aggregate; its summary lines are appended to `summary`.
-json band_aggregate(const Plan& plan, const AggregateSettings& a, const ConcatenatedParts& parts, std::size_t b,
+json band_aggregate(const Plan& plan, const AggregateOptions& a, const ConcatenatedParts& parts, std::size_t b,
                     json& summary) {
   const json& head = parts.ordered.front().at("bands").at(b);
   bool converged = true;
@@ -463,7 +463,7 @@ json band_aggregate(const Plan& plan, const AggregateSettings& a, const Concaten
 
 json aggregate_wind_ensemble(const json& job, const std::vector<json>& parts) {
   const Plan plan = make_plan(job);
-  const AggregateSettings a = aggregate_settings(job);
+  const AggregateOptions a = aggregate_options(job);
   ConcatenatedParts concatenated = concatenate_parts(parts);
   json bands = json::array(), summary = json::array();
   for (std::size_t b = 0; b < plan.bands.size(); ++b) bands.push_back(band_aggregate(plan, a, concatenated, b, summary));
@@ -489,7 +489,7 @@ JobEstimate estimate_wind_ensemble_job(const json& job) {
   const EnsembleWinds winds(job.at("winds"), "/winds");
   check_coverage(winds, plan);
   const std::set<std::string> keep = kept_ids(job, winds);
-  const response::WindResponseSettings settings;
+  const response::WindResponseOptions settings;
   const double profiles = static_cast<double>(winds.count());
   const double reps = static_cast<double>(plan.reps.size());
   const double coordinates = static_cast<double>(plan.coordinates.size());

@@ -1,5 +1,5 @@
 #pragma once
-// Job kind "wind_ensemble" (issue 16 item 4; CR-326 §VI recommendation 3): the wind_response
+// Job kind "wind_ensemble" (CR-326 §VI recommendation 3): the wind_response
 // analysis (paired envelope statistics and ratios, per band, representation and coordinate)
 // over many wind profiles, with per-profile summaries in profile order and the distributions
 // across the ensemble: percentiles of the maxima with distribution-free confidence bounds, and
@@ -22,7 +22,7 @@ namespace aeroresp::api {
 nlohmann::json run_wind_ensemble_job(const nlohmann::json& job, JobContext& context);
 
 // The shards of an ensemble of more than `per_shard` profiles: the job plus
-// "shard": {"first", "count"}, in profile order; empty for a smaller one (issue 16 item 5).
+// "shard": {"first", "count"}, in profile order; empty for a smaller one.
 std::vector<nlohmann::json> split_wind_ensemble_job(const nlohmann::json& job, std::size_t per_shard);
 
 // The same checks as run_wind_ensemble_job (profiles, coverage, coordinates, kept ids), without

@@ -23,7 +23,7 @@ using nlohmann::json;
 response::ImpulseResponses band_kernels(JobContext& context, const json& job, const vehicle::Vehicle& vehicle,
                                         const vehicle::VehicleBand& band, const wind::WindProfile& wind,
                                         const std::vector<aero::Representation>& reps,
-                                        const response::WindResponseSettings& settings, double progress_from,
+                                        const response::WindResponseOptions& settings, double progress_from,
                                         double progress_span) {
   if (wind.min_altitude_m() > response::band_window(band).from_m ||
       wind.max_altitude_m() < response::band_window(band).to_m) {
@@ -75,7 +75,7 @@ JobEstimate estimate_wind_response_job(const json& job) {
   const auto& wind = request.wind;
   const auto& reps = request.reps;
   const bool with_histories = request.with_histories;
-  const response::WindResponseSettings settings;
+  const response::WindResponseOptions settings;
   JobEstimate e;
   e.result_bytes = 4000.0;
   const auto& times = job.at("flight_times_s");
@@ -128,7 +128,7 @@ json run_wind_response_job(const json& job, JobContext& context) {
   const auto& wind = request.wind;
   const auto& reps = request.reps;
   const std::string& reference = request.reference;
-  const statistics::PairingSettings pairing = wind_pairing_settings_from_job(job);
+  const statistics::PairingOptions pairing = wind_pairing_settings_from_job(job);
   const bool with_histories = request.with_histories;
 
   json bands = json::array();
@@ -153,7 +153,7 @@ json run_wind_response_job(const json& job, JobContext& context) {
     }
     response::BandWindResponse r;
     try {
-      const response::WindResponseSettings settings;
+      const response::WindResponseOptions settings;
       const auto kernels = band_kernels(context, job, *vehicle, *band, *wind, reps, settings,
                                         static_cast<double>(b) / static_cast<double>(times.size()),
                                         1.0 / static_cast<double>(times.size()));
@@ -171,7 +171,7 @@ json run_wind_response_job(const json& job, JobContext& context) {
     }
     std::vector<std::string> codes;
     for (auto rep : reps) codes.emplace_back(aero::representation_code(rep));
-    // The envelope is selected once, on the reference, and matched in the others (issue 16).
+    // The envelope is selected once, on the reference, and matched in the others.
     const auto analysis = statistics::analyze_band(r.altitude_m, r.responses, codes, coordinates, reference,
                                                    band->flight_time_s, pairing);
     json extremes = paired_extremes_json(analysis);

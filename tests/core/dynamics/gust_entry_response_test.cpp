@@ -32,7 +32,7 @@ struct Band70 {
   }
   GustEntryResponse run(Representation rep, WindInput input, Integrator integrator = Integrator::Exact,
                         int refinement = 1) const {
-    GustEntrySettings s;
+    GustEntryOptions s;
     s.integrator = integrator;
     s.schedule = band.rk4_schedule;
     s.rk4_refinement = refinement;
@@ -137,7 +137,7 @@ TEST(GustEntryResponse, SteadyStateMatchesTheEndOfTheIndicialResponse) {  // Tab
   const auto& b = band70();
   const auto s = steady_state(b.model, b.growth, WindInput::Step);
   ASSERT_TRUE(s.has_value());
-  GustEntrySettings long_run;
+  GustEntryOptions long_run;
   long_run.duration_s = 600.0;
   long_run.coarse_dt_s = 0.02;
   const auto tr = gust_entry_response(b.model, b.sys, b.growth, kPWLG, WindInput::Step, long_run).trajectory;
@@ -179,7 +179,7 @@ namespace {
 
 TEST(GustEntryResponse, FirstOrderHoldAgreesWithThePaperRungeKutta) {
   const auto& b = band70();
-  GustEntrySettings foh;
+  GustEntryOptions foh;
   foh.hold = ForcingHold::FirstOrder;
   foh.fine_dt_s = 0.0005;
   foh.onset_step_fraction = 0.25;

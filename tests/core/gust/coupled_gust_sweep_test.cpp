@@ -35,7 +35,7 @@ TEST(CoupledGustSweep, RunningConvolutionOfOscillatorKernelIsTheSingleModeClosed
   const auto tr = oscillator_impulse_response(w, zeta, 20.0);
   for (double lg : {150.0, 400.0, 1500.0}) {
     const SinusoidalGust gust{4.0, lg, 3, 500.0};
-    const CoupledSweepSettings settings{4.0, 0.004};
+    const CoupledSweepOptions settings{4.0, 0.004};
     ASSERT_LT(coupled_record_s(gust, settings), 20.0);
     const SinusoidalGustResponse exact({w, zeta}, {{0.0, gust.amplitude_mps}}, gust);
     const auto h = coupled_sinusoid_response(tr, 1, 0, gust, settings);
@@ -54,7 +54,7 @@ TEST(CoupledGustSweep, AgreesWithSimpsonDuhamelOfTheWholeRecord) {
   const double w = 2 * kPi * 0.9, zeta = 0.05;
   const auto tr = oscillator_impulse_response(w, zeta, 20.0);
   const SinusoidalGust gust{2.0, 700.0, 2, 500.0};
-  const CoupledSweepSettings settings{3.0, 0.002};
+  const CoupledSweepOptions settings{3.0, 0.002};
   const auto h = coupled_sinusoid_response(tr, 1, 0, gust, settings);
   std::vector<double> kernel(h.response.size()), wind(h.response.size());
   for (std::size_t k = 0; k < kernel.size(); ++k) {

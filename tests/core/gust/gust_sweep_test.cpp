@@ -42,7 +42,7 @@ std::vector<double> wavelengths_for(double lb, double from_ratio, double to_rati
 void expect_force_peaks_at(int mode_number, double offset) {
   const auto model = cone_cylinder_model(mode_number);
   const double lb_star = kLoadSpacing;
-  GustSweepSettings s;
+  GustSweepOptions s;
   s.cycles = 4;
   s.characteristic_length_m = lb_star;
   const auto rows = single_mode_gust_sweep(model, wavelengths_for(lb_star, 0.7, 3.8, 311), s);
@@ -74,7 +74,7 @@ TEST(GustSweep, ResponsePeaksAtResonanceWhereGustFrequencyIsModeFrequency_Eq5_1)
   const auto model = cone_cylinder_model(1, 0.005, critical_frequency_hz(1.0));
   const double l_res = resonance_wavelength_m(model.omega_rad_s, kVelocity);
   EXPECT_NEAR(l_res, kLoadSpacing, 1e-9);
-  GustSweepSettings s;
+  GustSweepOptions s;
   s.cycles = 30;
   s.characteristic_length_m = kLoadSpacing;
   std::vector<double> l;
@@ -95,7 +95,7 @@ TEST(GustSweep, ResponsePeaksAtResonanceWhereGustFrequencyIsModeFrequency_Eq5_1)
 TEST(GustSweep, ResonanceAtCriticalStrouhalNumberLoadsMoreThanAtOptimum_Eq5_5_5_6) {
   // Same vehicle, stiffness tuned so resonance meets a force peak (S* = 1) or a valley (S* = 1.5):
   // the resonant response per unit of dynamic amplification, q omega^2 zeta_T, follows the force.
-  GustSweepSettings s;
+  GustSweepOptions s;
   s.cycles = 30;
   s.characteristic_length_m = kLoadSpacing;
   auto resonant_load = [&](double strouhal) {
@@ -113,7 +113,7 @@ TEST(GustSweep, StructuralDampingMattersAtResonanceAndHardlyOffIt) {
   // response. At resonance, the effect of damping is of course dominant (4.51)."
   const double f = critical_frequency_hz(1.0);
   const auto light = cone_cylinder_model(1, 0.005, f), heavy = cone_cylinder_model(1, 0.02, f);
-  GustSweepSettings s;
+  GustSweepOptions s;
   s.cycles = 400;  // long enough for both to reach their steady amplitude, ~ 1/zeta_T (4.51)
   s.characteristic_length_m = kLoadSpacing;
   const double l_res = resonance_wavelength_m(light.omega_rad_s, kVelocity);
@@ -154,7 +154,7 @@ TEST(GustSweep, OffResonanceMaximumIsReachedWithinTwoGustCycles_Fig10b) {
   // Fig. 10b) and "only two consecutive sinusoidal gust waves are needed to reach" it.
   const auto model = cone_cylinder_model(1, 0.005, critical_frequency_hz(1.0));
   const double l = resonance_wavelength_m(model.omega_rad_s, kVelocity) / 0.6;
-  GustSweepSettings s;
+  GustSweepOptions s;
   s.characteristic_length_m = kLoadSpacing;
   s.cycles = 12;
   const auto row = single_mode_gust_row(model, l, s);

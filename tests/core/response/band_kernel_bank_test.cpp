@@ -16,7 +16,7 @@ TEST(BandKernelBank, MatchesBandWindResponse) {
   const std::vector<aero::Representation> reps = {aero::Representation::InstantaneousImmersion,
                                                   aero::Representation::PenetrationWithLiftGrowth};
   const std::vector<std::string> coordinates = {"eta1", "xi1", "beta_c"};
-  const WindResponseSettings settings;
+  const WindResponseOptions settings;
   for (double t : {50.0, 80.0}) {
     const auto& band = *v.band_at(t);
     const auto wind1 = aeroresp::testing::catalog_wind("profile-1-like");

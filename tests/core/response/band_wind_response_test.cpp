@@ -14,7 +14,7 @@ TEST(BandWindResponse, AUnitStepWindReproducesTheIndicialResponse) {
   const auto& v = *aeroresp::testing::catalog_vehicle("saturn-c5-like");
   const auto& band = *v.band_at(70.0);
   const wind::WindProfile unit({2000.0, 2100.0, 20000.0}, {1.0, 1.0, 1.0}, "W-E", 1e9);
-  WindResponseSettings settings;
+  WindResponseOptions settings;
   const auto r = band_wind_response(v, band, unit, {aero::Representation::PenetrationWithLiftGrowth},
                                     {"phi", "eta1", "beta_c"}, settings);
   const auto model = dynamics::assemble_equations_of_motion(band, v.body);
@@ -86,7 +86,7 @@ TEST(BandWindResponse, DuhamelAndDirectStateSpaceRoutesAgree) {
   const std::vector<std::string> coords{"phi", "eta1", "eta2", "xi1", "beta_c"};
   for (auto rep : {aero::Representation::InstantaneousImmersion, aero::Representation::PurePenetration,
                    aero::Representation::PenetrationWithLiftGrowth}) {
-    WindResponseSettings s;
+    WindResponseOptions s;
     const auto duhamel = band_wind_response(v, band, profile, {rep}, coords, s);
     const auto direct = direct_wind_response(v, band, profile, rep, coords, s);
     for (const auto& c : coords) {

@@ -74,7 +74,7 @@ TEST(FrequencyResponse, EqualsTheTransformOfTheTimeDomainImpulsiveResponse) {
   const auto growth = dynamics::band_growth_functions(c5(), band);
   const auto out = output_map(model, band, {"phi", "eta1", "eta2", "beta_c", "alpha", "alpha_sensor"});
   const auto f = frequency_grid(0.02, 12.0, 25, true);
-  dynamics::GustEntrySettings settings;
+  dynamics::GustEntryOptions settings;
   settings.duration_s = 60.0;
   for (const auto rep : kReps) {
     const auto impulse = dynamics::gust_entry_response(model, sys, growth, rep, aero::WindInput::Impulse, settings);

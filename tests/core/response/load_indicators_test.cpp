@@ -100,7 +100,7 @@ TEST(LoadIndicators, AccelerationTransformIsMinusOmegaSquaredTimesTheDisplacemen
   const auto growth = dynamics::band_growth_functions(c5(), band);
   const auto out = output_map(model, band, {"lateral_displacement@25", "lateral_acceleration@25", "lateral_acceleration@95"});
   const auto f = frequency_grid(0.05, 10.0, 40, true);
-  dynamics::GustEntrySettings settings;
+  dynamics::GustEntryOptions settings;
   settings.duration_s = 60.0;
   for (const auto rep : kReps) {
     const auto u = impulsive_forcing_transform_direct(model, growth, rep, f);
@@ -136,7 +136,7 @@ TEST(LoadIndicators, DuhamelAndDirectRoutesAgreeForEveryIndicator) {
   const wind::WindProfile profile(h, w);
   const std::vector<std::string> coords{"lateral_displacement@25", "lateral_acceleration@25", "lateral_acceleration@mid_body",
                                         "bending_moment@mid_body", "alpha", "alpha_sensor", "q_alpha"};
-  WindResponseSettings s;
+  WindResponseOptions s;
   const auto kernels = band_impulse_responses(v, band, {kReps[0], kReps[1], kReps[2]},
                                               record_duration_s(band, profile) + 1e-9, s);
   BandKernelBank bank(v, band, {kReps[0], kReps[1], kReps[2]}, coords, s, kernels, profile.min_altitude_m());
@@ -173,12 +173,12 @@ TEST(LoadIndicators, CoupledSweepTakesOutputCoordinates) {
   const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
   const auto sys = model.state_space();
   const auto growth = dynamics::band_growth_functions(c5(), band);
-  dynamics::GustEntrySettings settings;
+  dynamics::GustEntryOptions settings;
   settings.duration_s = 40.0;
   const auto impulse = dynamics::gust_entry_response(model, sys, growth, Representation::PurePenetration,
                                                      aero::WindInput::Impulse, settings);
   const gust::SinusoidalGust g{1.0, 2000.0, 3, band.velocity_mps};
-  gust::CoupledSweepSettings cs;
+  gust::CoupledSweepOptions cs;
   cs.tail_s = 2.0;
   const auto n = static_cast<Eigen::Index>(model.size());
   const auto by_index = gust::coupled_sinusoid_maxima(impulse.trajectory, n, {model.index_of("eta1")}, g, cs);
@@ -237,7 +237,7 @@ TEST(LoadIndicators, AnAccelerationSettlesWithItsVelocity) {
   const auto model = dynamics::assemble_equations_of_motion(band, v.body);
   const auto sys = model.state_space();
   const auto growth = dynamics::band_growth_functions(v, band);
-  dynamics::GustEntrySettings settings;
+  dynamics::GustEntryOptions settings;
   settings.duration_s = 20.0;
   const auto impulse = dynamics::gust_entry_response(model, sys, growth, Representation::PurePenetration,
                                                      aero::WindInput::Impulse, settings);

@@ -46,7 +46,7 @@ TEST(TurbulenceTimeDomain, SpectralRmsMatchesALongSeededRecordThroughTheWindRout
   band.wind_window = vehicle::WindWindow{0.0, 0.0, from, to, 12.5};
   const std::vector<std::string> names{"phi", "eta1", "eta2", "beta_c"};
   const auto rep = aero::Representation::PenetrationWithLiftGrowth;
-  const auto time_domain = band_wind_response(v, band, profile, {rep}, names, WindResponseSettings{});
+  const auto time_domain = band_wind_response(v, band, profile, {rep}, names, WindResponseOptions{});
   const double duration = (to - from) / u;
 
   // The spectral side over the record's band: its fundamental U / length to 60 Hz (the record's

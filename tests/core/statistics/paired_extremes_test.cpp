@@ -56,7 +56,7 @@ std::vector<double> perturbed(const Record& r, std::size_t shift, double scale, 
 TEST(PairedExtremes, IdenticalRepresentationsGiveTheSamePointsAndRatiosOfOne) {
   const Record r = random_record(1, 10.0);
   const auto band = analyze_band(r.altitude_m, {{"II", {{"eta1", r.values}}}, {"PWLG", {{"eta1", r.values}}}},
-                                 {"II", "PWLG"}, {"eta1"}, "PWLG", 70.0, PairingSettings{});
+                                 {"II", "PWLG"}, {"eta1"}, "PWLG", 70.0, PairingOptions{});
   const auto& a = band.coordinates.at("eta1");
   ASSERT_GE(a.selection.points.at("PWLG").size(), 8u);
   EXPECT_TRUE(a.selection.dropped.empty());
@@ -73,7 +73,7 @@ TEST(PairedExtremes, IdenticalRepresentationsGiveTheSamePointsAndRatiosOfOne) {
 TEST(PairedExtremes, MatchesShiftedTurningPointsOfTheSameType) {
   const Record r = random_record(2, 10.0);
   const std::vector<double> shifted = perturbed(r, 1, 1.0, 0.0, 100.0);  // one increment later
-  const auto sel = select_paired_extremes(r.altitude_m, {{"II", shifted}, {"PWLG", r.values}}, "PWLG", PairingSettings{});
+  const auto sel = select_paired_extremes(r.altitude_m, {{"II", shifted}, {"PWLG", r.values}}, "PWLG", PairingOptions{});
   const auto& ref = sel.points.at("PWLG");
   const auto& ii = sel.points.at("II");
   ASSERT_EQ(ref.size(), ii.size());
@@ -95,7 +95,7 @@ TEST(PairedExtremes, UnmatchedPointIsDroppedFromEveryRepresentationWithANeighbou
     // Between the MINs at 8700 and 9100 m the other representation stays flat: no MAX there.
     other.push_back(a >= 8700.0 && a <= 9100.0 ? 4.0 : 5.0 + wave);
   }
-  PairingSettings settings;
+  PairingOptions settings;
   const auto sel = select_paired_extremes(h, {{"II", other}, {"PWLG", ref}}, "PWLG", settings);
   ASSERT_FALSE(sel.dropped.empty());
   EXPECT_NE(sel.dropped[0].reason.find("no "), std::string::npos) << sel.dropped[0].reason;
@@ -121,7 +121,7 @@ TEST(PairedExtremes, RatioBoundHoldsOnRandomRecords) {
     const std::size_t shift = static_cast<std::size_t>(rng.uniform() * 3.0);
     const auto other = perturbed(r, shift, 0.97 + 0.06 * rng.uniform(), 0.05 * rng.uniform(), 60.0 + 200.0 * rng.uniform());
     const auto band = analyze_band(r.altitude_m, {{"II", {{"eta1", other}}}, {"PWLG", {{"eta1", r.values}}}},
-                                   {"II", "PWLG"}, {"eta1"}, "PWLG", 70.0, PairingSettings{});
+                                   {"II", "PWLG"}, {"eta1"}, "PWLG", 70.0, PairingOptions{});
     const auto& a = band.coordinates.at("eta1");
     const double d = a.selection.max_difference.at("II");
     const auto& ref = a.summaries.at("PWLG");
@@ -142,7 +142,7 @@ TEST(PairedExtremes, TooFewExcursionsGiveAverageAndObservedButNoExpectedMaximum)
   const std::vector<double> h = {100, 200, 300, 400, 500};
   const std::vector<double> v = {1.0, 2.0, 1.5, 2.5, 2.0};  // turning points 200, 300, 400: 2 excursions
   const auto band = analyze_band(h, {{"II", {{"xi1", v}}}, {"PWLG", {{"xi1", v}}}}, {"II", "PWLG"}, {"xi1"}, "PWLG",
-                                 60.0, PairingSettings{});
+                                 60.0, PairingOptions{});
   const auto& row = band.rows[0];
   EXPECT_EQ(row.matched_points, 3u);
   EXPECT_DOUBLE_EQ(row.average_ratio, 1.0);
@@ -152,7 +152,7 @@ TEST(PairedExtremes, TooFewExcursionsGiveAverageAndObservedButNoExpectedMaximum)
   // A monotonic response: a row all the same, every ratio null with the reason.
   const std::vector<double> rising = {1, 2, 3, 4, 5};
   const auto flat = analyze_band(h, {{"II", {{"xi1", rising}}}, {"PWLG", {{"xi1", rising}}}}, {"II", "PWLG"}, {"xi1"},
-                                 "PWLG", 60.0, PairingSettings{});
+                                 "PWLG", 60.0, PairingOptions{});
   ASSERT_EQ(flat.rows.size(), 2u);
   EXPECT_TRUE(std::isnan(flat.rows[0].average_ratio));
   EXPECT_NE(flat.rows[0].average_reason.find("no envelope extremes"), std::string::npos);
@@ -179,7 +179,7 @@ TEST(PairedExtremes, NoNegativeOrInfiniteRatiosOnRecordsAboutZero) {
     const Record r = random_record(seed, -0.5 + rng.uniform() - 0.0004 * 2700.0);
     const auto other = perturbed(r, 1, 1.0 + 0.1 * (rng.uniform() - 0.5), 0.2, 90.0);
     const auto band = analyze_band(r.altitude_m, {{"II", {{"eta1", other}}}, {"PWLG", {{"eta1", r.values}}}},
-                                   {"II", "PWLG"}, {"eta1"}, "PWLG", 70.0, PairingSettings{});
+                                   {"II", "PWLG"}, {"eta1"}, "PWLG", 70.0, PairingOptions{});
     for (const auto& row : band.rows) {
       for (const auto& [x, why] : {std::pair{row.average_ratio, row.average_reason},
                                    std::pair{row.observed_max_ratio, row.observed_max_reason},
@@ -245,7 +245,7 @@ const std::vector<double> kFig27Value = {
 TEST(PairedExtremes, ReproducesCR326TableIIIFirstBending70sFromFigs25And27) {
   std::vector<double> grid;
   const auto records = lists_as_records({{"II", {kFig25Altitude, kFig25Value}}, {"PWLG", {kFig27Altitude, kFig27Value}}}, grid);
-  PairingSettings settings;
+  PairingOptions settings;
   settings.selection.include_record_ends = true;  // CR-326's lists start and end with the window
   settings.selection.min_range_fraction = 0.05;   // as the extremes job's calibration on Fig. 27
   const auto band = analyze_band(grid, {{"II", {{"eta1", records.at("II")}}}, {"PWLG", {{"eta1", records.at("PWLG")}}}},
@@ -297,7 +297,7 @@ TEST(PairedExtremes, CR326TableIIISecondBending70sFromFigs28And29) {
   std::vector<double> fig29_altitude = kFig29Altitude;
   for (double& h : fig29_altitude) h -= 100.0;
   const auto records = lists_as_records({{"II", {kFig28Altitude, kFig28Value}}, {"PP", {fig29_altitude, kFig29Value}}}, grid);
-  PairingSettings settings;
+  PairingOptions settings;
   settings.selection.include_record_ends = true;
   settings.selection.min_range_fraction = 0.05;
   const auto band = analyze_band(grid, {{"II", {{"eta2", records.at("II")}}}, {"PP", {{"eta2", records.at("PP")}}}},
