@@ -54,18 +54,18 @@ ShapeDerivatives seed_second_bending(double eta) {
 
 ShapeDerivatives bending_shape(ShapeFamily family, int j, double eta) {
   switch (family) {
-    case ShapeFamily::beam_eigenfunctions: return clamped_free_beam(j, eta);
-    case ShapeFamily::power_series: return power(j + 1, eta);
-    case ShapeFamily::seed_polynomials: return j == 1 ? power(2, eta) : seed_second_bending(eta);
+    case ShapeFamily::BeamEigenfunctions: return clamped_free_beam(j, eta);
+    case ShapeFamily::PowerSeries: return power(j + 1, eta);
+    case ShapeFamily::SeedPolynomials: return j == 1 ? power(2, eta) : seed_second_bending(eta);
   }
   throw std::logic_error("unknown shape family");
 }
 
 ShapeDerivatives torsion_shape(ShapeFamily family, int j, double eta) {
   switch (family) {
-    case ShapeFamily::beam_eigenfunctions: return uniform_shaft(j, eta);
-    case ShapeFamily::power_series:
-    case ShapeFamily::seed_polynomials: return power(j, eta);
+    case ShapeFamily::BeamEigenfunctions: return uniform_shaft(j, eta);
+    case ShapeFamily::PowerSeries:
+    case ShapeFamily::SeedPolynomials: return power(j, eta);
   }
   throw std::logic_error("unknown shape family");
 }
@@ -107,9 +107,9 @@ void CantileverBeam::validate() const {
 
 std::string AssumedMode::name() const {
   switch (kind) {
-    case ModeKind::bending: return "bending" + std::to_string(index);
-    case ModeKind::torsion: return "torsion" + std::to_string(index);
-    case ModeKind::rigid_pitch: return "pitch";
+    case ModeKind::Bending: return "bending" + std::to_string(index);
+    case ModeKind::Torsion: return "torsion" + std::to_string(index);
+    case ModeKind::RigidPitch: return "pitch";
   }
   return "?";
 }
@@ -118,14 +118,14 @@ AssumedModes::AssumedModes(double length_m, const ModeSelection& selection, std:
     : length_m_(length_m), selection_(selection), pitch_(pitch) {
   require(std::isfinite(length_m) && length_m > 0.0, "beam length must be positive");
   require(selection.bending >= 0 && selection.torsion >= 0, "mode counts must be >= 0");
-  const int max_bending = selection.shapes == ShapeFamily::seed_polynomials ? 2 : kMaxFamilyModes;
-  const int max_torsion = selection.shapes == ShapeFamily::seed_polynomials ? 1 : kMaxFamilyModes;
+  const int max_bending = selection.shapes == ShapeFamily::SeedPolynomials ? 2 : kMaxFamilyModes;
+  const int max_torsion = selection.shapes == ShapeFamily::SeedPolynomials ? 1 : kMaxFamilyModes;
   require(selection.bending <= max_bending, "too many bending modes for this shape family");
   require(selection.torsion <= max_torsion, "too many torsion modes for this shape family");
   require(!selection.pitch || pitch.has_value(), "a pitch mode needs its axis (RigidPitch)");
-  for (int j = 1; j <= selection.bending; ++j) modes_.push_back({ModeKind::bending, j});
-  for (int j = 1; j <= selection.torsion; ++j) modes_.push_back({ModeKind::torsion, j});
-  if (selection.pitch) modes_.push_back({ModeKind::rigid_pitch, 1});
+  for (int j = 1; j <= selection.bending; ++j) modes_.push_back({ModeKind::Bending, j});
+  for (int j = 1; j <= selection.torsion; ++j) modes_.push_back({ModeKind::Torsion, j});
+  if (selection.pitch) modes_.push_back({ModeKind::RigidPitch, 1});
   require(!modes_.empty(), "at least one mode is needed");
 }
 
@@ -141,20 +141,20 @@ ModeSample AssumedModes::sample(int mode, double eta) const {
   const double l = length_m_;
   ModeSample s;
   switch (m.kind) {
-    case ModeKind::bending: {
+    case ModeKind::Bending: {
       const auto f = bending_shape(selection_.shapes, m.index, eta);
       s.plunge = f.value;
       s.plunge_slope = f.first / l;
       s.plunge_curvature = f.second / (l * l);
       break;
     }
-    case ModeKind::torsion: {
+    case ModeKind::Torsion: {
       const auto f = torsion_shape(selection_.shapes, m.index, eta);
       s.twist = f.value;
       s.twist_rate = f.first / l;
       break;
     }
-    case ModeKind::rigid_pitch: {
+    case ModeKind::RigidPitch: {
       const double sweep = pitch_->sweep_rad;
       s.plunge = eta * l * std::sin(sweep) - pitch_->axis_offset_m;
       s.plunge_slope = std::sin(sweep);
@@ -183,7 +183,7 @@ Eigen::MatrixXd generalized_mass(const CantileverBeam& beam, const AssumedModes&
                             i_alpha * a * a.transpose();
     return local;
   });
-  const int p = modes.index_of(ModeKind::rigid_pitch, 1);
+  const int p = modes.index_of(ModeKind::RigidPitch, 1);
   if (p >= 0) mass(p, p) += modes.pitch()->added_inertia_kgm2;
   return mass;
 }
@@ -203,7 +203,7 @@ Eigen::MatrixXd rayleigh_ritz_stiffness(const CantileverBeam& beam, const Assume
                             beam.torsion_stiffness_nm2.at(c) * twist_rate * twist_rate.transpose();
     return local;
   });
-  const int p = modes.index_of(ModeKind::rigid_pitch, 1);
+  const int p = modes.index_of(ModeKind::RigidPitch, 1);
   if (p >= 0) stiffness(p, p) += modes.pitch()->spring_nm_per_rad;
   return stiffness;
 }

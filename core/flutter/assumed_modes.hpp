@@ -51,14 +51,14 @@ struct CantileverBeam {
   void validate() const;
 };
 
-enum class ModeKind { bending, torsion, rigid_pitch };
+enum class ModeKind { Bending, Torsion, RigidPitch };
 
 // Which functions span the bending and torsion deflections.
 enum class ShapeFamily {
-  beam_eigenfunctions,  // uniform clamped-free beam modes (beta_j l = 1.8751, 4.6941, ...) and
+  BeamEigenfunctions,  // uniform clamped-free beam modes (beta_j l = 1.8751, 4.6941, ...) and
                         // uniform shaft modes sin((2j-1) pi eta / 2), each 1 at the tip
-  power_series,         // eta^(j+1) for bending, eta^j for torsion (the seed's eqs. 40-41 for j=1)
-  seed_polynomials,     // the seed's eqs. 40-42: eta^2, eq. 42's second bending, eta (j <= 2, 1)
+  PowerSeries,         // eta^(j+1) for bending, eta^j for torsion (the seed's eqs. 40-41 for j=1)
+  SeedPolynomials,     // the seed's eqs. 40-42: eta^2, eq. 42's second bending, eta (j <= 2, 1)
 };
 
 // The rigid pitch of the whole surface about a root axis (seed eq. 1, last term).
@@ -73,7 +73,7 @@ struct ModeSelection {
   int bending = 1;
   int torsion = 1;
   bool pitch = false;
-  ShapeFamily shapes = ShapeFamily::beam_eigenfunctions;
+  ShapeFamily shapes = ShapeFamily::BeamEigenfunctions;
 };
 
 // H, A and their derivatives along y_Omega (per metre) of one mode at one station.
@@ -86,7 +86,7 @@ struct ModeSample {
 };
 
 struct AssumedMode {
-  ModeKind kind = ModeKind::bending;
+  ModeKind kind = ModeKind::Bending;
   int index = 1;  // 1-based within its kind
   std::string name() const;  // "bending1", "torsion1", "pitch"
 };

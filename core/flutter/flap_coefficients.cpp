@@ -15,13 +15,13 @@ Eigen::Matrix3cd plunge_pitch_flap_coefficients(AerodynamicTheory theory, double
   if (!(a >= -1.0 && a <= 1.0)) throw std::invalid_argument("flap coefficients: the axis a must lie on the chord");
   if (!(c > -1.0 && c < 1.0)) throw std::invalid_argument("flap coefficients: the hinge c must lie inside the chord");
   switch (theory) {
-    case AerodynamicTheory::theodorsen:
+    case AerodynamicTheory::Theodorsen:
       return theodorsen_flap_coefficients(k, a, c);
-    case AerodynamicTheory::supersonic:
+    case AerodynamicTheory::Supersonic:
       return supersonic_generalized_forces(plunge_pitch_flap_modes(a, c), k, mach);
-    case AerodynamicTheory::piston_first_order:
+    case AerodynamicTheory::PistonFirstOrder:
       return piston_theory_generalized_forces(plunge_pitch_flap_modes(a, c), k, mach, false, section);
-    case AerodynamicTheory::piston_second_order:
+    case AerodynamicTheory::PistonSecondOrder:
       return piston_theory_generalized_forces(plunge_pitch_flap_modes(a, c), k, mach, true, section);
   }
   throw std::invalid_argument("flap coefficients: unknown theory");

@@ -27,7 +27,7 @@ std::vector<PlanformMode> planform_modes(const SweptSurface& surface, const Assu
   auto shared = std::make_shared<const AssumedModes>(modes);
   std::vector<PlanformMode> out;
   for (int j = 0; j < modes.size(); ++j) {
-    const bool rigid = modes.modes()[static_cast<std::size_t>(j)].kind == ModeKind::rigid_pitch;
+    const bool rigid = modes.modes()[static_cast<std::size_t>(j)].kind == ModeKind::RigidPitch;
     out.emplace_back([=](double x, double y) {
       const double y_o = (x - x_ea0) * sin_o + y * cos_o;
       const double x_o = (x - x_ea0) * cos_o - y * sin_o;

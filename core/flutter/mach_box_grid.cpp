@@ -7,7 +7,7 @@
 namespace aeroresp::flutter {
 
 int MachBoxGrid::wing_box_count() const {
-  return static_cast<int>(std::count(region.begin(), region.end(), BoxRegion::wing));
+  return static_cast<int>(std::count(region.begin(), region.end(), BoxRegion::Wing));
 }
 
 namespace {
@@ -60,7 +60,7 @@ MachBoxGrid make_mach_box_grid(const TrapezoidalPlanform& planform, double mach,
   g.x_origin_m = l.x_origin;
   g.rows = static_cast<int>(l.rows);
   g.columns = static_cast<int>(l.columns);
-  g.region.assign(static_cast<std::size_t>(g.rows * g.columns), BoxRegion::diaphragm);
+  g.region.assign(static_cast<std::size_t>(g.rows * g.columns), BoxRegion::Diaphragm);
   for (int j = 0; j < spanwise_boxes; ++j) {
     MachBoxStrip strip;
     strip.y_m = g.y_center_m(j);
@@ -70,11 +70,11 @@ MachBoxGrid make_mach_box_grid(const TrapezoidalPlanform& planform, double mach,
       const double x = g.x_center_m(i);
       BoxRegion& r = g.region[g.index(i, j)];
       if (x >= strip.leading_edge_x_m && x <= strip.trailing_edge_x_m) {
-        r = BoxRegion::wing;
+        r = BoxRegion::Wing;
         if (strip.first_row < 0) strip.first_row = i;
         strip.last_row = i;
       } else if (x > strip.trailing_edge_x_m) {
-        r = BoxRegion::wake;
+        r = BoxRegion::Wake;
       }
     }
     g.strips.push_back(strip);

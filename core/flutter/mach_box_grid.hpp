@@ -19,7 +19,7 @@
 
 namespace aeroresp::flutter {
 
-enum class BoxRegion { wing, diaphragm, wake };
+enum class BoxRegion { Wing, Diaphragm, Wake };
 
 // One spanwise strip of the half wing (one column of boxes inside the span).
 struct MachBoxStrip {

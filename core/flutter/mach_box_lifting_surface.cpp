@@ -41,7 +41,7 @@ MachBoxLiftingSurface::MachBoxLiftingSurface(const TrapezoidalPlanform& planform
     : grid_(make_mach_box_grid(planform, mach, spanwise_boxes)) {
   wing_slot_.assign(static_cast<std::size_t>(grid_.box_count()), -1);
   for (int b = 0; b < grid_.box_count(); ++b) {
-    if (grid_.region[b] == BoxRegion::wing) {
+    if (grid_.region[b] == BoxRegion::Wing) {
       wing_slot_[b] = static_cast<int>(wing_boxes_.size());
       wing_boxes_.push_back(b);
     }
@@ -119,11 +119,11 @@ LiftingSurfaceSolution MachBoxLiftingSurface::solve(const SampledModes& modes, d
     if (row > 0) reach = std::max(reach, last_source[row - 1]) + 1;
     for (int column = 0; column < columns; ++column) {
       const int r = g.index(row, column);
-      if (column > reach && g.region[r] != BoxRegion::wing && g.region[r] != BoxRegion::wake) continue;
+      if (column > reach && g.region[r] != BoxRegion::Wing && g.region[r] != BoxRegion::Wake) continue;
       // Sources in the forward Mach cone: rows up to this one, |column offset| <= row offset,
       // and the mirrored half's boxes at offset column + source + 1.
       sum.setZero();
-      if (g.region[r] == BoxRegion::wing) {
+      if (g.region[r] == BoxRegion::Wing) {
         first_source[row] = std::min(first_source[row], column);
         last_source[row] = std::max(last_source[row], column);
       }
@@ -139,14 +139,14 @@ LiftingSurfaceSolution MachBoxLiftingSurface::solve(const SampledModes& modes, d
         }
       }
       const BoxRegion region = g.region[r];
-      if (region == BoxRegion::wing) {
+      if (region == BoxRegion::Wing) {
         out.potential.row(r) = scale * sum;
         continue;
       }
       // Off the wing the potential is prescribed and the box's own upwash is the unknown
       // (its own contribution is table(0, 0) times it; sum holds it as zero so far).
       Eigen::RowVectorXcd target = Eigen::RowVectorXcd::Zero(n);
-      if (region == BoxRegion::wake) {
+      if (region == BoxRegion::Wake) {
         const MachBoxStrip& s = g.strips[static_cast<std::size_t>(column)];
         if (!te_known[column]) {
           out.strip_potential_te.row(column) = trailing_edge_potential(g, s, out.potential, column);

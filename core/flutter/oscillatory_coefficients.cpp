@@ -11,13 +11,13 @@ namespace aeroresp::flutter {
 OscillatoryCoefficients oscillatory_coefficients(AerodynamicTheory theory, double k, double mach,
                                                  const AirfoilSection& section) {
   switch (theory) {
-    case AerodynamicTheory::theodorsen:
+    case AerodynamicTheory::Theodorsen:
       return incompressible_coefficients(k);
-    case AerodynamicTheory::supersonic:
+    case AerodynamicTheory::Supersonic:
       return supersonic_coefficients(k, mach);
-    case AerodynamicTheory::piston_first_order:
+    case AerodynamicTheory::PistonFirstOrder:
       return piston_theory_coefficients(k, mach, false, section);
-    case AerodynamicTheory::piston_second_order:
+    case AerodynamicTheory::PistonSecondOrder:
       return piston_theory_coefficients(k, mach, true, section);
   }
   throw std::invalid_argument("oscillatory_coefficients: unknown theory");

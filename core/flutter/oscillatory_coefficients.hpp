@@ -31,22 +31,22 @@ namespace aeroresp::flutter {
 
 // Which 2-D theory gives the coefficients.
 enum class AerodynamicTheory {
-  theodorsen,           // incompressible, Theodorsen's function C(k); Mach is ignored
-  supersonic,           // linearized supersonic oscillating airfoil (Garrick & Rubinow, NACA
+  Theodorsen,           // incompressible, Theodorsen's function C(k); Mach is ignored
+  Supersonic,           // linearized supersonic oscillating airfoil (Garrick & Rubinow, NACA
                         // Rep. 846), the exact solution evaluated numerically; needs Mach > 1
-  piston_first_order,   // Lighthill / Ashley-Zartarian piston theory, linear term; Mach > 1
-  piston_second_order,  // piston theory with the (gamma+1)/2 M dz_t/dx thickness term; Mach > 1
+  PistonFirstOrder,   // Lighthill / Ashley-Zartarian piston theory, linear term; Mach > 1
+  PistonSecondOrder,  // piston theory with the (gamma+1)/2 M dz_t/dx thickness term; Mach > 1
 };
 
 // Half-thickness distribution used by second-order piston theory.
 enum class ThicknessShape {
-  double_wedge,  // symmetric double wedge, maximum thickness at midchord (the seed's models)
-  biconvex,      // symmetric parabolic-arc (biconvex) section
+  DoubleWedge,  // symmetric double wedge, maximum thickness at midchord (the seed's models)
+  Biconvex,      // symmetric parabolic-arc (biconvex) section
 };
 
 struct AirfoilSection {
   double thickness_ratio = 0.0;  // t/c; used by piston_second_order only
-  ThicknessShape thickness_shape = ThicknessShape::double_wedge;
+  ThicknessShape thickness_shape = ThicknessShape::DoubleWedge;
   double ratio_of_specific_heats = 1.4;  // gamma; used by piston_second_order only
 };
 

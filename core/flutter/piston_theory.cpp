@@ -15,9 +15,9 @@ namespace {
 double half_thickness_slope(const AirfoilSection& section, double xi) {
   const double tau = section.thickness_ratio;
   switch (section.thickness_shape) {
-    case ThicknessShape::double_wedge:
+    case ThicknessShape::DoubleWedge:
       return xi < 1.0 ? tau : -tau;  // z_t rises linearly to t/2 at midchord
-    case ThicknessShape::biconvex:
+    case ThicknessShape::Biconvex:
       return 2.0 * tau * (1.0 - xi);  // z_t = 2 tau x (c - x) / c
   }
   throw std::invalid_argument("piston theory: unknown thickness shape");

@@ -73,7 +73,7 @@ SurfaceAerodynamics::SurfaceAerodynamics(const SweptSurface& surface, const Assu
   require(options.quadrature_points >= 2 && options.quadrature_points <= 64, "quadrature points must be in [2, 64]");
   const int n = modes.size();
   const double cos_sweep = std::cos(surface.sweep_rad), sin_sweep = std::sin(surface.sweep_rad);
-  const bool normal_strips = options.strips == StripMethod::velocity_component;
+  const bool normal_strips = options.strips == StripMethod::VelocityComponent;
   tan_sweep_ = normal_strips ? std::tan(surface.sweep_rad) : 0.0;
   mach_factor_ = normal_strips ? cos_sweep : 1.0;
   // Strips normal to the elastic axis have b cos(Lambda) and span dy_Omega = l_Omega d eta;
@@ -121,7 +121,7 @@ SurfaceAerodynamics::SurfaceAerodynamics(const SweptSurface& surface, const Assu
   };
 
   const auto& rule = numerics::gauss_legendre(static_cast<std::size_t>(options.quadrature_points));
-  if (options.chord == AerodynamicChord::reference) {
+  if (options.chord == AerodynamicChord::Reference) {
     Station s = new_station(1.0);
     for (std::size_t g = 0; g < rule.nodes.size(); ++g) {
       accumulate(s, 0.5 * (1.0 + rule.nodes[g]), 0.5 * rule.weights[g] * span, b_ref * chord_factor);

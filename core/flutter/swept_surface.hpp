@@ -58,18 +58,18 @@ struct SweptSurface {
   CantileverBeam beam() const;
 };
 
-enum class StripMethod { velocity_component, strip_theory };
+enum class StripMethod { VelocityComponent, StripTheory };
 
 // Which semichord the aerodynamic strips use: the seed's rectangular replacement at the
 // reference station (coefficients constant along the span; the seed's choice), or the local
 // chord (coefficients at the local reduced frequency at every quadrature station).
-enum class AerodynamicChord { reference, local };
+enum class AerodynamicChord { Reference, Local };
 
 struct SurfaceAerodynamicsOptions {
-  AerodynamicTheory theory = AerodynamicTheory::theodorsen;
+  AerodynamicTheory theory = AerodynamicTheory::Theodorsen;
   AirfoilSection section;
-  StripMethod strips = StripMethod::velocity_component;
-  AerodynamicChord chord = AerodynamicChord::reference;
+  StripMethod strips = StripMethod::VelocityComponent;
+  AerodynamicChord chord = AerodynamicChord::Reference;
   int quadrature_points = 16;
 };
 

@@ -55,7 +55,7 @@ struct TypicalSection {
   double semichord_m = 1.0;
   double pitch_frequency_rad_s = 1.0;        // omega_alpha
   double density_kg_m3 = 1.225;              // m = mu pi rho b^2 follows from it
-  AerodynamicTheory theory = AerodynamicTheory::theodorsen;
+  AerodynamicTheory theory = AerodynamicTheory::Theodorsen;
   AirfoilSection section;
   std::optional<TrailingEdgeFlap> flap;      // absent: plunge and pitch only
 

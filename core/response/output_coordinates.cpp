@@ -41,6 +41,19 @@ std::optional<std::string> load_indicator_unit(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<std::string> coordinate_unit_symbol(std::string_view name) {
+  if (const auto unit = load_indicator_unit(name)) return unit;
+  if (name == "y0" || name.starts_with("xi") || name.starts_with("eta")) return "m";
+  if (name == "phi" || name == "beta_e" || name == "beta_c") return "rad";
+  return std::nullopt;
+}
+
+const std::vector<std::pair<std::string, std::string>>& model_coordinate_unit_groups() {
+  static const std::vector<std::pair<std::string, std::string>> groups{
+      {"y0", "m"}, {"angles", "rad"}, {"eta", "m at the gimbal"}, {"xi", "m"}};
+  return groups;
+}
+
 std::optional<double> station_of(const std::vector<vehicle::NamedStation>& stations, std::string_view spec) {
   for (const auto& s : stations) {
     if (s.name == spec) return s.station_m;

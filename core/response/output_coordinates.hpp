@@ -26,6 +26,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,6 +50,14 @@ struct OutputCoordinate {
 // The unit of a load indicator by its name ("m/s^2" for lateral_acceleration@S ...); nothing for
 // a model coordinate or an unknown name.
 std::optional<std::string> load_indicator_unit(std::string_view name);
+
+// The unit symbol of a model coordinate (y0, eta_i, xi_j: m; phi, beta_e, beta_c: rad) or of a
+// load indicator, for axes and column headers; nothing for an unknown name.
+std::optional<std::string> coordinate_unit_symbol(std::string_view name);
+
+// The model coordinates' units by group as the results state them: y0, angles, eta (a mode's
+// coordinate is its deflection at the gimbal), xi.
+const std::vector<std::pair<std::string, std::string>>& model_coordinate_unit_groups();
 
 // The station of "name" among `stations`, or a number of metres ("45.2"); nothing otherwise.
 std::optional<double> station_of(const std::vector<vehicle::NamedStation>& stations, std::string_view spec);

@@ -3,23 +3,10 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/dynamics/trajectory_sampling.hpp"
+
 namespace aeroresp::response {
 namespace {
-
-// Cubic Hermite of a row of values with its slopes, at k dt.
-void hermite(const std::vector<double>& times, const Eigen::RowVectorXd& value, const Eigen::RowVectorXd& slope, double dt,
-             std::vector<double>& out) {
-  std::size_t k = 0;
-  for (std::size_t j = 0; j < out.size(); ++j) {
-    const double t = static_cast<double>(j) * dt;
-    while (k + 2 < times.size() && times[k + 1] < t) ++k;
-    const double h = times[k + 1] - times[k];
-    const double u = std::clamp((t - times[k]) / h, 0.0, 1.0);
-    const auto c0 = static_cast<Eigen::Index>(k), c1 = c0 + 1;
-    out[j] = (1 + 2 * u) * (1 - u) * (1 - u) * value[c0] + u * (1 - u) * (1 - u) * h * slope[c0] +
-             u * u * (3 - 2 * u) * value[c1] + u * u * (u - 1) * h * slope[c1];
-  }
-}
 
 void require_rates(const dynamics::Trajectory& tr, const OutputCoordinate& coordinate) {
   if (tr.rates.cols() != tr.states.cols()) {
@@ -40,13 +27,13 @@ void sample_output_kernel(const dynamics::GustEntryResponse& impulse, const Outp
   // d/dt (c_z z + c_v z') = c_z z' + c_v z''.
   Eigen::RowVectorXd slope = c_z * tr.states.bottomRows(n);
   if (velocity_part) slope += c_v * tr.rates.bottomRows(n);
-  hermite(tr.time_s, coordinate.state_row * tr.states, slope, dt, kernel.samples);
+  dynamics::hermite_resample_uniform(tr.time_s, coordinate.state_row * tr.states, slope, dt, kernel.samples);
   kernel.feedthrough = coordinate.wind_feedthrough;
   kernel.rate_samples.clear();
   if (acceleration) {
     kernel.rate_samples.resize(kernel.samples.size());
     const Eigen::RowVectorXd& a = coordinate.acceleration_row;
-    hermite(tr.time_s, a * tr.states.bottomRows(n), a * tr.rates.bottomRows(n), dt, kernel.rate_samples);
+    dynamics::hermite_resample_uniform(tr.time_s, a * tr.states.bottomRows(n), a * tr.rates.bottomRows(n), dt, kernel.rate_samples);
   }
 }
 

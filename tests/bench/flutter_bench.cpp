@@ -28,7 +28,7 @@ FlutterModel two_strip_model() {
   root.radius_of_gyration_squared = 0.25;
   root.mass_ratio_mu = 30.0;
   root.frequency_ratio_sigma = 0.5;
-  root.theory = AerodynamicTheory::supersonic;
+  root.theory = AerodynamicTheory::Supersonic;
   TypicalSection tip = root;
   tip.frequency_ratio_sigma = 0.8;
   tip.pitch_frequency_rad_s = 1.3;
@@ -52,7 +52,7 @@ FlutterModel two_strip_model() {
   // Both strips have the same chord and axis, so one set of 2-D coefficients serves both.
   m.aerodynamic_matrix = [a_axis = root.elastic_axis_a, b = root.semichord_m](double k, double mach) {
     const Eigen::Matrix2cd strip =
-        0.5 * plunge_pitch_aerodynamic_matrix(oscillatory_coefficients(AerodynamicTheory::supersonic, k, mach), a_axis, b);
+        0.5 * plunge_pitch_aerodynamic_matrix(oscillatory_coefficients(AerodynamicTheory::Supersonic, k, mach), a_axis, b);
     Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(4, 4);
     out.topLeftCorner(2, 2) = strip;
     out.bottomRightCorner(2, 2) = strip;

@@ -67,27 +67,27 @@ void run_sweep(benchmark::State& state, AerodynamicTheory theory, double first_m
 }
 
 void BM_PkSweepSurface4Modes200Speeds10MachsSupersonic(benchmark::State& state) {
-  run_sweep(state, AerodynamicTheory::supersonic, 1.6);
+  run_sweep(state, AerodynamicTheory::Supersonic, 1.6);
 }
 BENCHMARK(BM_PkSweepSurface4Modes200Speeds10MachsSupersonic)->Unit(benchmark::kMillisecond);
 
 void BM_PkSweepSurface4Modes200Speeds10MachsSupersonicEigenSolveOnly(benchmark::State& state) {
-  run_sweep(state, AerodynamicTheory::supersonic, 1.6, false, false);
+  run_sweep(state, AerodynamicTheory::Supersonic, 1.6, false, false);
 }
 BENCHMARK(BM_PkSweepSurface4Modes200Speeds10MachsSupersonicEigenSolveOnly)->Unit(benchmark::kMillisecond);
 
 void BM_PkSweepSurface4Modes200Speeds10MachsSupersonicTabulated(benchmark::State& state) {
-  run_sweep(state, AerodynamicTheory::supersonic, 1.6, true);
+  run_sweep(state, AerodynamicTheory::Supersonic, 1.6, true);
 }
 BENCHMARK(BM_PkSweepSurface4Modes200Speeds10MachsSupersonicTabulated)->Unit(benchmark::kMillisecond);
 
 void BM_PkSweepSurface4Modes200Speeds10MachsPiston(benchmark::State& state) {
-  run_sweep(state, AerodynamicTheory::piston_first_order, 1.6);
+  run_sweep(state, AerodynamicTheory::PistonFirstOrder, 1.6);
 }
 BENCHMARK(BM_PkSweepSurface4Modes200Speeds10MachsPiston)->Unit(benchmark::kMillisecond);
 
 void BM_PkSweepSurface4Modes200Speeds10MachsTheodorsen(benchmark::State& state) {
-  run_sweep(state, AerodynamicTheory::theodorsen, 0.0);
+  run_sweep(state, AerodynamicTheory::Theodorsen, 0.0);
 }
 BENCHMARK(BM_PkSweepSurface4Modes200Speeds10MachsTheodorsen)->Unit(benchmark::kMillisecond);
 

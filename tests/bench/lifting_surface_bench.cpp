@@ -44,7 +44,7 @@ std::vector<double> machs() {
 
 FlutterModel sws1_lifting_surface_model() {
   const SweptSurface s = test_models::sws1_planform();
-  const AssumedModes modes(s.elastic_axis_length_m(), {2, 1, true, ShapeFamily::seed_polynomials},
+  const AssumedModes modes(s.elastic_axis_length_m(), {2, 1, true, ShapeFamily::SeedPolynomials},
                            RigidPitch{s.sweep_rad, 0.061722, 0.00115, 0.0});
   const Eigen::MatrixXd mass = generalized_mass(s.beam(), modes);
   const Eigen::Vector4d omega = 2.0 * test_models::kPi * Eigen::Vector4d(64.5, 239.0, 214.0, 98.3);

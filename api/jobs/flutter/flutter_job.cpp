@@ -44,10 +44,10 @@ void require_positive(double value, const std::string& pointer, const std::strin
 
 fl::AerodynamicTheory parse_theory(const json& job) {
   const std::string name = job.value("aerodynamics", std::string("theodorsen"));
-  if (name == "supersonic") return fl::AerodynamicTheory::supersonic;
-  if (name == "piston") return fl::AerodynamicTheory::piston_first_order;
-  if (name == "piston_second_order") return fl::AerodynamicTheory::piston_second_order;
-  return fl::AerodynamicTheory::theodorsen;
+  if (name == "supersonic") return fl::AerodynamicTheory::Supersonic;
+  if (name == "piston") return fl::AerodynamicTheory::PistonFirstOrder;
+  if (name == "piston_second_order") return fl::AerodynamicTheory::PistonSecondOrder;
+  return fl::AerodynamicTheory::Theodorsen;
 }
 
 // "aerodynamics": "lifting_surface": the Mach box lifting surface over the whole planform
@@ -126,9 +126,9 @@ fl::ChordPowerLaw power_law(const json& s, const char* value_key, const char* ex
 }
 
 fl::ShapeFamily parse_shapes(const std::string& name) {
-  if (name == "power_series") return fl::ShapeFamily::power_series;
-  if (name == "seed_polynomials") return fl::ShapeFamily::seed_polynomials;
-  return fl::ShapeFamily::beam_eigenfunctions;
+  if (name == "power_series") return fl::ShapeFamily::PowerSeries;
+  if (name == "seed_polynomials") return fl::ShapeFamily::SeedPolynomials;
+  return fl::ShapeFamily::BeamEigenfunctions;
 }
 
 std::vector<double> numbers_at(const json& j, const char* key) {
@@ -179,8 +179,8 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
   selection.torsion = modes_json.value("torsion", 1);
   selection.pitch = modes_json.value("pitch", false);
   selection.shapes = parse_shapes(modes_json.value("shapes", std::string("beam_eigenfunctions")));
-  const int max_bending = selection.shapes == fl::ShapeFamily::seed_polynomials ? 2 : 4;
-  const int max_torsion = selection.shapes == fl::ShapeFamily::seed_polynomials ? 1 : 4;
+  const int max_bending = selection.shapes == fl::ShapeFamily::SeedPolynomials ? 2 : 4;
+  const int max_torsion = selection.shapes == fl::ShapeFamily::SeedPolynomials ? 1 : 4;
   if (selection.bending > max_bending) invalid("at most " + std::to_string(max_bending) + " bending modes", at(p, "modes/bending"));
   if (selection.torsion > max_torsion) invalid("at most " + std::to_string(max_torsion) + " torsion modes", at(p, "modes/torsion"));
   if (selection.bending + selection.torsion + (selection.pitch ? 1 : 0) == 0) invalid("at least one mode is needed", at(p, "modes"));
@@ -195,7 +195,7 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
   }
   fl::AssumedModes modes(surface.elastic_axis_length_m(), selection, pitch);
   Eigen::MatrixXd mass = fl::generalized_mass(beam, modes);
-  const int pitch_index = modes.index_of(fl::ModeKind::rigid_pitch, 1);
+  const int pitch_index = modes.index_of(fl::ModeKind::RigidPitch, 1);
   if (pitch_index >= 0 && pitch_json.contains("inertia_kgm2")) {
     // The measured total (surface and root fitting, seed Table 3) replaces the surface's own.
     const double total = pitch_json.at("inertia_kgm2").get<double>();
@@ -219,11 +219,11 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
     for (int i = 0; i < modes.size(); ++i) {
       const fl::AssumedMode& m = modes.modes()[i];
       double hz = 0.0;
-      if (m.kind == fl::ModeKind::bending) {
+      if (m.kind == fl::ModeKind::Bending) {
         if (static_cast<int>(bending.size()) < m.index) invalid("one bending frequency per bending mode is needed", at(fp, "bending"));
         hz = bending[m.index - 1];
         require_positive(hz, at(at(fp, "bending"), std::to_string(m.index - 1)), "a bending frequency");
-      } else if (m.kind == fl::ModeKind::torsion) {
+      } else if (m.kind == fl::ModeKind::Torsion) {
         if (static_cast<int>(torsion.size()) < m.index) invalid("one torsion frequency per torsion mode is needed", at(fp, "torsion"));
         hz = torsion[m.index - 1];
         require_positive(hz, at(at(fp, "torsion"), std::to_string(m.index - 1)), "a torsion frequency");
@@ -263,14 +263,14 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
   options.theory = theory;
   options.section.thickness_ratio = number_or(s, "thickness_ratio", 0.0);
   options.strips = s.value("strips", std::string("normal_to_elastic_axis")) == "streamwise"
-                       ? fl::StripMethod::strip_theory
-                       : fl::StripMethod::velocity_component;
-  options.chord = s.value("aero_chord", std::string("reference")) == "local" ? fl::AerodynamicChord::local
-                                                                               : fl::AerodynamicChord::reference;
+                       ? fl::StripMethod::StripTheory
+                       : fl::StripMethod::VelocityComponent;
+  options.chord = s.value("aero_chord", std::string("reference")) == "local" ? fl::AerodynamicChord::Local
+                                                                               : fl::AerodynamicChord::Reference;
   // The seed normalizes by the first torsion frequency omega_alpha1; without torsion, by the
   // lowest natural frequency.
   const Eigen::VectorXd natural = fl::natural_frequencies_rad_s(mass, stiffness);
-  const int torsion1 = modes.index_of(fl::ModeKind::torsion, 1);
+  const int torsion1 = modes.index_of(fl::ModeKind::Torsion, 1);
   double omega_ref = torsion1 >= 0 ? std::sqrt(stiffness(torsion1, torsion1) / mass(torsion1, torsion1)) : 0.0;
   for (int i = 0; i < natural.size() && !(omega_ref > 0.0); ++i) omega_ref = natural(i);  // ascending
   if (!(omega_ref > 0.0)) invalid("the surface has no stiffness: every natural frequency is zero", p);
@@ -284,7 +284,7 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
   }
   prepared.dimensional = true;
   prepared.density_kg_m3 = density_kg_m3;
-  prepared.mach_factor = options.strips == fl::StripMethod::velocity_component && !lifting_surface.enabled
+  prepared.mach_factor = options.strips == fl::StripMethod::VelocityComponent && !lifting_surface.enabled
                              ? std::cos(surface.sweep_rad)
                              : 1.0;
   json natural_hz = json::array();
@@ -384,7 +384,7 @@ namespace {
 
 // Everything the solve needs, read and checked: what the submission-time check runs.
 struct FlutterSetup {
-  fl::AerodynamicTheory theory = fl::AerodynamicTheory::theodorsen;
+  fl::AerodynamicTheory theory = fl::AerodynamicTheory::Theodorsen;
   LiftingSurfaceChoice lifting_surface;
   std::string method;
   std::vector<double> machs;
@@ -453,7 +453,7 @@ FlutterSetup setup_flutter(const json& job) {
       if (!(machs[i] > 1.0)) invalid("the lifting surface needs a supersonic flight Mach number (> 1)", mp);
       continue;
     }
-    if (theory != fl::AerodynamicTheory::theodorsen && !(section_mach > 1.0)) {
+    if (theory != fl::AerodynamicTheory::Theodorsen && !(section_mach > 1.0)) {
       invalid("supersonic and piston theory need a supersonic section Mach number; M = " + std::to_string(machs[i]) +
                   " gives " + std::to_string(section_mach) +
                   (prepared.mach_factor < 1.0 ? " normal to the elastic axis (M cos(sweep))" : ""),

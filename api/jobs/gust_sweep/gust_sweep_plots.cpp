@@ -5,6 +5,7 @@
 #include <string>
 
 #include "api/plots/plot_labels.hpp"
+#include "core/response/output_coordinates.hpp"
 
 namespace aeroresp::api::plots {
 namespace {
@@ -84,8 +85,7 @@ std::optional<Figure> coordinate_figure(const json& result, const std::string& c
   std::vector<double> wavelengths;
   for (const json* row : ordered) wavelengths.push_back(row->value("wavelength_m", std::nan("")));
   figure.x = wavelength_axis(wavelengths);
-  const bool angle = coordinate == "phi" || coordinate.rfind("beta", 0) == 0;
-  figure.y = {"maximum " + coordinate_title(coordinate), angle ? "rad" : "m"};
+  figure.y = {"maximum " + coordinate_title(coordinate), response::coordinate_unit_symbol(coordinate).value_or("")};
   figure.y.include_zero = true;
   std::size_t index = 0;
   for (const std::string& code : representation_order(member(rows.front(), "coordinates"))) {

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "api/plots/plot_labels.hpp"
+#include "core/response/output_coordinates.hpp"
 
 namespace aeroresp::api {
 
@@ -31,8 +32,7 @@ std::vector<csv::Table> gust_sweep_tables(const json& result) {
     for (const std::string& code : representation_order(first)) {
       for (const auto& [name, v] : first.at(code).items()) {
         coordinates.emplace_back(code, name);
-        const bool angle = name == "phi" || name.rfind("beta", 0) == 0;
-        header.push_back(with_unit("max " + code + " " + name, angle ? "rad" : "m"));
+        header.push_back(with_unit("max " + code + " " + name, response::coordinate_unit_symbol(name).value_or("")));
       }
     }
     w.header(header);

@@ -13,6 +13,7 @@
 #include "core/response/output_kernel.hpp"
 #include "core/dynamics/modal_analysis.hpp"
 #include "core/dynamics/response_events.hpp"
+#include "core/dynamics/trajectory_sampling.hpp"
 
 namespace aeroresp::api {
 namespace {
@@ -23,23 +24,6 @@ constexpr double kMaxOutputSamples = 1.0e6;
 
 // Coordinates reported: the physical ones (the control auxiliaries N, P are internal).
 bool reported(const std::string& name) { return name != "beta_c_dd" && name != "beta_c_4d"; }
-
-// Cubic Hermite from values and exact rates at the integration times.
-std::vector<double> sample(const std::vector<double>& t, const Eigen::RowVectorXd& value,
-                           const Eigen::RowVectorXd& rate, const std::vector<double>& at) {
-  std::vector<double> out;
-  out.reserve(at.size());
-  std::size_t k = 0;
-  for (double s : at) {
-    while (k + 2 < t.size() && t[k + 1] < s) ++k;
-    const double h = t[k + 1] - t[k];
-    const double u = std::clamp((s - t[k]) / h, 0.0, 1.0);
-    const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u);
-    const double h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
-    out.push_back(h00 * value[k] + h10 * h * rate[k] + h01 * value[k + 1] + h11 * h * rate[k + 1]);
-  }
-  return out;
-}
 
 const char* event_name(dynamics::EventType t) {
   switch (t) {
@@ -169,7 +153,7 @@ RepresentationJson representation_json(const ImpulseSetup& g, const dynamics::Gu
     const auto& name = model.coordinates[static_cast<std::size_t>(i)];
     if (!reported(name)) continue;
     const Eigen::RowVectorXd value = traj.states.row(i), rate = traj.states.row(n + i);
-    out.responses[name] = sample(traj.time_s, value, rate, output_times);
+    out.responses[name] = dynamics::hermite_resample(traj.time_s, value, rate, output_times);
     const double peak = value.cwiseAbs().maxCoeff();
     out.decay[name] = peak > 0.0 ? std::abs(value[value.size() - 1]) / peak : 0.0;
     out.initial[name] = r.initial_state[i];
@@ -257,14 +241,15 @@ json run_impulse_response_job(const json& job, JobContext& context) {
   }
 
   const std::string per = g.impulse ? "per (m/s)*s of wind" : "per (m/s) of wind";
+  json units = {{"time_s", "s"}};
+  for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit + " " + per;
   json result = {
       {"kind", "impulse_response"},
       {"vehicle", g.vehicle->name},
       {"flight_time_s", band.flight_time_s},
       {"input", g.impulse ? "impulse" : "step"},
       {"integrator", g.settings.integrator == dynamics::Integrator::Exact ? "exact" : "rk4-paper"},
-      {"units", {{"y0", "m " + per}, {"angles", "rad " + per}, {"eta", "m at the gimbal " + per},
-                 {"xi", "m " + per}, {"time_s", "s"}}},
+      {"units", units},
       {"time_s", output_times},
       {"responses", std::move(responses)},
       {"initial_conditions", std::move(initial)},

@@ -79,9 +79,9 @@ Described parse_surface(const json& s, const std::string& p) {
   selection.torsion = modes_json.value("torsion", 1);
   selection.pitch = modes_json.value("pitch", false);
   const std::string shapes = modes_json.value("shapes", std::string("beam_eigenfunctions"));
-  selection.shapes = shapes == "power_series"       ? fl::ShapeFamily::power_series
-                     : shapes == "seed_polynomials" ? fl::ShapeFamily::seed_polynomials
-                                                    : fl::ShapeFamily::beam_eigenfunctions;
+  selection.shapes = shapes == "power_series"       ? fl::ShapeFamily::PowerSeries
+                     : shapes == "seed_polynomials" ? fl::ShapeFamily::SeedPolynomials
+                                                    : fl::ShapeFamily::BeamEigenfunctions;
   std::optional<fl::RigidPitch> pitch;
   if (selection.pitch) {
     if (!s.contains("pitch")) invalid("a pitch mode needs \"pitch\": {\"axis_offset_m\": ...}", p);
@@ -336,8 +336,8 @@ json run_lifting_surface_job(const json& job, JobContext& context) {
 
   int diaphragm = 0, wake = 0;
   for (const fl::BoxRegion r : grid.region) {
-    diaphragm += r == fl::BoxRegion::diaphragm ? 1 : 0;
-    wake += r == fl::BoxRegion::wake ? 1 : 0;
+    diaphragm += r == fl::BoxRegion::Diaphragm ? 1 : 0;
+    wake += r == fl::BoxRegion::Wake ? 1 : 0;
   }
   const double beta = grid.beta;
   return {{"kind", "lifting_surface"},

@@ -1,5 +1,5 @@
 #pragma once
-// Job kind "lifting_surface" (issue 20; docs/physics/lifting-surface.md): the unsteady
+// Job kind "lifting_surface" (docs/physics/lifting-surface.md): the unsteady
 // supersonic lifting-surface aerodynamics of a trapezoidal planform by the Mach box method,
 // alone: steady lift and moment slopes and centre of pressure of the whole mirrored wing (with
 // their convergence in box count), the span load, the generalized aerodynamic forces Q_ij(k)

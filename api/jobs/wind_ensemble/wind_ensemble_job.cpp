@@ -25,7 +25,8 @@ using nlohmann::json;
 
 // The units object of the wind results, with each load indicator's under its name.
 json coordinate_units(const std::vector<std::string>& coordinates) {
-  json units = {{"y0", "m"}, {"angles", "rad"}, {"eta", "m at the gimbal"}, {"xi", "m"}, {"altitude_m", "m"}};
+  json units = {{"altitude_m", "m"}};
+  for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit;
   for (const auto& c : coordinates) {
     if (const auto unit = response::load_indicator_unit(c)) units[c] = *unit;
   }

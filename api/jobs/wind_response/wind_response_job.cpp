@@ -192,7 +192,8 @@ json run_wind_response_job(const json& job, JobContext& context) {
     context.progress(static_cast<double>(b + 1) / static_cast<double>(times.size()));
     for (const auto& row : analysis.rows) rows.push_back(paired_ratio_row_json(row));
   }
-  json units = {{"y0", "m"}, {"angles", "rad"}, {"eta", "m at the gimbal"}, {"xi", "m"}, {"altitude_m", "m"}};
+  json units = {{"altitude_m", "m"}};
+  for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit;
   if (job.contains("coordinates")) {
     for (const auto& c : job.at("coordinates")) {
       if (const auto unit = response::load_indicator_unit(c.get<std::string>())) units[c.get<std::string>()] = *unit;

@@ -38,12 +38,12 @@ TEST(AssumedModes, UniformCantileverBeamFunctionsGiveTheClosedFormFrequencies) {
   // Clamped-free beam omega_j = (beta_j l)^2 sqrt(EI/(m l^4)), (beta l) = 1.8751, 4.6941, 7.8548,
   // 10.9955; uniform shaft omega_j = (2j-1)(pi/2) sqrt(GJ/(I l^2)).
   const CantileverBeam beam = uniform_beam();
-  const Eigen::VectorXd bending = frequencies(beam, {4, 0, false, ShapeFamily::beam_eigenfunctions});
+  const Eigen::VectorXd bending = frequencies(beam, {4, 0, false, ShapeFamily::BeamEigenfunctions});
   const double beta[] = {1.875104068712, 4.694091132974, 7.854757438238, 10.995540734876};
   for (int j = 0; j < 4; ++j) {
     EXPECT_NEAR(bending(j) / bending_scale(beam), beta[j] * beta[j], 1e-8 * beta[j] * beta[j]) << j;
   }
-  const Eigen::VectorXd torsion = frequencies(beam, {0, 3, false, ShapeFamily::beam_eigenfunctions});
+  const Eigen::VectorXd torsion = frequencies(beam, {0, 3, false, ShapeFamily::BeamEigenfunctions});
   for (int j = 0; j < 3; ++j) {
     EXPECT_NEAR(torsion(j) / torsion_scale(beam), (2 * j + 1) * kPi / 2.0, 1e-9) << j;
   }
@@ -51,7 +51,7 @@ TEST(AssumedModes, UniformCantileverBeamFunctionsGiveTheClosedFormFrequencies) {
 
 TEST(AssumedModes, BeamFunctionsAreMassOrthogonalOnAUniformBeam) {
   const CantileverBeam beam = uniform_beam();
-  const AssumedModes modes(beam.length_m, {3, 2, false, ShapeFamily::beam_eigenfunctions});
+  const AssumedModes modes(beam.length_m, {3, 2, false, ShapeFamily::BeamEigenfunctions});
   const Eigen::MatrixXd m = generalized_mass(beam, modes);
   // Bending modes: int phi_i phi_j = l/4 * delta_ij for tip-normalized clamped-free modes
   // (|phi(1)| = 2 in the classical normalization where int phi^2 = l); shaft modes l/2.
@@ -71,7 +71,7 @@ TEST(AssumedModes, PowerSeriesRayleighRitzConvergesFromAboveToTheBeamFrequency) 
   const double exact = 1.875104068712 * 1.875104068712;
   double previous_error = 1e9;
   for (int terms = 1; terms <= 4; ++terms) {
-    const double omega = frequencies(beam, {terms, 0, false, ShapeFamily::power_series})(0) / bending_scale(beam);
+    const double omega = frequencies(beam, {terms, 0, false, ShapeFamily::PowerSeries})(0) / bending_scale(beam);
     if (terms == 1) EXPECT_NEAR(omega, std::sqrt(20.0), 1e-12);
     const double error = omega - exact;
     EXPECT_GT(error, -1e-9) << terms;
@@ -80,9 +80,9 @@ TEST(AssumedModes, PowerSeriesRayleighRitzConvergesFromAboveToTheBeamFrequency) 
   }
   EXPECT_LT(previous_error / exact, 1e-4);
   // Torsion: one term eta gives sqrt(3) against pi/2; three terms within 0.1 %.
-  EXPECT_NEAR(frequencies(beam, {0, 1, false, ShapeFamily::power_series})(0) / torsion_scale(beam), std::sqrt(3.0),
+  EXPECT_NEAR(frequencies(beam, {0, 1, false, ShapeFamily::PowerSeries})(0) / torsion_scale(beam), std::sqrt(3.0),
               1e-12);
-  EXPECT_NEAR(frequencies(beam, {0, 3, false, ShapeFamily::power_series})(0) / torsion_scale(beam), kPi / 2.0,
+  EXPECT_NEAR(frequencies(beam, {0, 3, false, ShapeFamily::PowerSeries})(0) / torsion_scale(beam), kPi / 2.0,
               1e-3 * kPi / 2.0);
 }
 
@@ -95,9 +95,9 @@ TEST(AssumedModes, TaperedBeamFrequencyConvergesWithMoreModes) {
   beam.inertia_kgm2_per_m.exponent = 4.0;
   beam.bending_stiffness_nm2.exponent = 4.0;
   beam.torsion_stiffness_nm2.exponent = 4.0;
-  const double power4 = frequencies(beam, {4, 0, false, ShapeFamily::power_series})(0);
-  const double beam4 = frequencies(beam, {4, 0, false, ShapeFamily::beam_eigenfunctions})(0);
-  const double beam1 = frequencies(beam, {1, 0, false, ShapeFamily::beam_eigenfunctions})(0);
+  const double power4 = frequencies(beam, {4, 0, false, ShapeFamily::PowerSeries})(0);
+  const double beam4 = frequencies(beam, {4, 0, false, ShapeFamily::BeamEigenfunctions})(0);
+  const double beam1 = frequencies(beam, {1, 0, false, ShapeFamily::BeamEigenfunctions})(0);
   EXPECT_NEAR(power4, beam4, 2e-4 * beam4);
   EXPECT_GT(beam1, beam4);
   // Taper stiffens the cantilever relative to its root properties (less tip mass).
@@ -107,7 +107,7 @@ TEST(AssumedModes, TaperedBeamFrequencyConvergesWithMoreModes) {
 TEST(AssumedModes, SeedSecondBendingShapeMeetsItsThreeConditions) {
   // Eq. (42): cantilever root (F = F' = 0), node at 75 % span, tip 1, orthogonal to eta^2
   // under the stabilizers' mass law m ~ (1 - eta/2)^2.
-  const AssumedModes modes(1.0, {2, 0, false, ShapeFamily::seed_polynomials});
+  const AssumedModes modes(1.0, {2, 0, false, ShapeFamily::SeedPolynomials});
   EXPECT_EQ(modes.sample(1, 0.0).plunge, 0.0);
   EXPECT_EQ(modes.sample(1, 0.0).plunge_slope, 0.0);
   EXPECT_NEAR(modes.sample(1, 0.75).plunge, 0.0, 1e-3);
@@ -135,7 +135,7 @@ TEST(AssumedModes, StabilizerMassIntegralsReproduceSeedEqs43To58) {
   beam.inertia_kgm2_per_m = {0.25, 4.0};
   beam.bending_stiffness_nm2 = {1.0, 4.0};
   beam.torsion_stiffness_nm2 = {1.0, 4.0};
-  const AssumedModes modes(beam.length_m, {2, 1, true, ShapeFamily::seed_polynomials},
+  const AssumedModes modes(beam.length_m, {2, 1, true, ShapeFamily::SeedPolynomials},
                            RigidPitch{sweep, 0.66798, 0.0, 0.0});
   const Eigen::MatrixXd m = generalized_mass(beam, modes, 32) * (30.0 / beam.length_m);
   const auto expect_seed = [&](int i, int j, double seed, const char* eq) {
@@ -158,7 +158,7 @@ TEST(AssumedModes, StabilizerMassIntegralsReproduceSeedEqs43To58) {
 
 TEST(AssumedModes, UncoupledFrequenciesSetTheDiagonalStiffness) {
   const CantileverBeam beam = uniform_beam();
-  const AssumedModes modes(beam.length_m, {1, 1, false, ShapeFamily::beam_eigenfunctions});
+  const AssumedModes modes(beam.length_m, {1, 1, false, ShapeFamily::BeamEigenfunctions});
   const Eigen::MatrixXd m = generalized_mass(beam, modes);
   const Eigen::MatrixXd k = stiffness_from_uncoupled_frequencies(m, Eigen::Vector2d(10.0, 40.0));
   EXPECT_DOUBLE_EQ(k(0, 0), 100.0 * m(0, 0));
@@ -175,9 +175,9 @@ TEST(AssumedModes, PitchModeIsRigidAndAddsTheFittingInertia) {
   const double sweep = 0.6;
   CantileverBeam beam = uniform_beam();
   beam.cg_offset_semichords = 0.1;
-  const AssumedModes modes(beam.length_m, {1, 1, true, ShapeFamily::beam_eigenfunctions},
+  const AssumedModes modes(beam.length_m, {1, 1, true, ShapeFamily::BeamEigenfunctions},
                            RigidPitch{sweep, 0.3, 0.05, 700.0});
-  const int p = modes.index_of(ModeKind::rigid_pitch, 1);
+  const int p = modes.index_of(ModeKind::RigidPitch, 1);
   ASSERT_EQ(p, 2);
   const ModeSample tip = modes.sample(p, 1.0);
   EXPECT_NEAR(tip.plunge, beam.length_m * std::sin(sweep) - 0.3, 1e-12);
@@ -185,7 +185,7 @@ TEST(AssumedModes, PitchModeIsRigidAndAddsTheFittingInertia) {
   EXPECT_EQ(tip.twist_rate, 0.0);
   const Eigen::MatrixXd k = rayleigh_ritz_stiffness(beam, modes);
   EXPECT_DOUBLE_EQ(k(p, p), 700.0);  // only the spring: the surface does not deform
-  const AssumedModes without(beam.length_m, {1, 1, true, ShapeFamily::beam_eigenfunctions},
+  const AssumedModes without(beam.length_m, {1, 1, true, ShapeFamily::BeamEigenfunctions},
                              RigidPitch{sweep, 0.3, 0.0, 700.0});
   EXPECT_NEAR(generalized_mass(beam, modes)(p, p) - generalized_mass(beam, without)(p, p), 0.05, 1e-12);
 }
@@ -199,7 +199,7 @@ TEST(AssumedModes, RejectsNonPhysicalBeamsAndModeSets) {
   EXPECT_THROW(beam.validate(), std::invalid_argument);
   EXPECT_THROW(AssumedModes(1.0, {0, 0, false}), std::invalid_argument);
   EXPECT_THROW(AssumedModes(1.0, {1, 1, true}), std::invalid_argument);  // pitch without its axis
-  EXPECT_THROW(AssumedModes(1.0, {3, 1, false, ShapeFamily::seed_polynomials}), std::invalid_argument);
+  EXPECT_THROW(AssumedModes(1.0, {3, 1, false, ShapeFamily::SeedPolynomials}), std::invalid_argument);
   EXPECT_THROW(AssumedModes(1.0, {5, 1, false}), std::invalid_argument);
 }
 

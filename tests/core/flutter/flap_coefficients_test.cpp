@@ -28,11 +28,11 @@ struct TheoryCase {
   AerodynamicTheory theory;
   double mach;
 };
-const std::vector<TheoryCase> kTheories = {{AerodynamicTheory::theodorsen, 0.0},
-                                           {AerodynamicTheory::supersonic, 2.0},
-                                           {AerodynamicTheory::supersonic, 1.25},
-                                           {AerodynamicTheory::piston_first_order, 3.0},
-                                           {AerodynamicTheory::piston_second_order, 3.0}};
+const std::vector<TheoryCase> kTheories = {{AerodynamicTheory::Theodorsen, 0.0},
+                                           {AerodynamicTheory::Supersonic, 2.0},
+                                           {AerodynamicTheory::Supersonic, 1.25},
+                                           {AerodynamicTheory::PistonFirstOrder, 3.0},
+                                           {AerodynamicTheory::PistonSecondOrder, 3.0}};
 
 AirfoilSection thick_section() {
   AirfoilSection s;
@@ -97,7 +97,7 @@ TEST(TheodorsenFlap, ApparentMassIsSymmetricPositiveDefinite) {
   // positive quadratic form of (h, alpha, beta).
   for (double a : {-0.6, -0.2, 0.3}) {
     for (double c : {-0.3, 0.4, 0.8}) {
-      const Eigen::Matrix3d m = plunge_pitch_flap_coefficients(AerodynamicTheory::theodorsen, 1e7, 0.0, a, c).real();
+      const Eigen::Matrix3d m = plunge_pitch_flap_coefficients(AerodynamicTheory::Theodorsen, 1e7, 0.0, a, c).real();
       EXPECT_LT((m - m.transpose()).norm(), 1e-6 * m.norm()) << a << " " << c;
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (m + m.transpose()));
       EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0) << a << " " << c;
@@ -151,7 +151,7 @@ TEST(TheodorsenFlap, SteadyLoadsAreGlauertsThinAirfoilValues) {
   const double k = 1e-6;
   for (double a : {-0.4, 0.0, 0.2}) {
     for (double c : {-0.5, 0.2, 0.6}) {
-      const Eigen::Matrix3cd m = plunge_pitch_flap_coefficients(AerodynamicTheory::theodorsen, k, 0.0, a, c);
+      const Eigen::Matrix3cd m = plunge_pitch_flap_coefficients(AerodynamicTheory::Theodorsen, k, 0.0, a, c);
       const GlauertFlapLoads g = glauert_flap_loads(a, c);
       EXPECT_NEAR(-kPi * k * k * m(0, 2).real(), g.lift, 2e-4 * std::abs(g.lift)) << a << " " << c;
       EXPECT_NEAR(kPi * k * k * m(1, 2).real(), g.moment, 2e-4 * std::abs(g.lift)) << a << " " << c;
@@ -169,8 +169,8 @@ TEST(SupersonicFlap, AFlapCarriesTheLoadsOfAnAirfoilOfItsOwnChord) {
     for (double c : {-0.2, 0.5}) {
       for (double k : {0.1, 0.6}) {
         const double lambda = 0.5 * (1.0 - c);
-        const Eigen::Matrix3cd m = plunge_pitch_flap_coefficients(AerodynamicTheory::supersonic, k, mach, 0.1, c);
-        const OscillatoryCoefficients sub = oscillatory_coefficients(AerodynamicTheory::supersonic, lambda * k, mach);
+        const Eigen::Matrix3cd m = plunge_pitch_flap_coefficients(AerodynamicTheory::Supersonic, k, mach, 0.1, c);
+        const OscillatoryCoefficients sub = oscillatory_coefficients(AerodynamicTheory::Supersonic, lambda * k, mach);
         const cd lift = std::pow(lambda, 3) * sub.lift_due_to_pitch(-1.0);
         const cd hinge = std::pow(lambda, 4) * sub.moment_due_to_pitch(-1.0);
         EXPECT_LT(std::abs(m(0, 2) - lift), 1e-9 * std::abs(lift)) << mach << " " << c << " " << k;
@@ -184,9 +184,9 @@ TEST(SupersonicFlap, ApproachesPistonTheoryAsMachGrows) {
   for (double k : {0.1, 0.5}) {
     double previous = 1e300;
     for (double mach : {2.0, 3.0, 5.0, 10.0}) {
-      const Eigen::Matrix3cd exact = plunge_pitch_flap_coefficients(AerodynamicTheory::supersonic, k, mach, -0.2, 0.5);
+      const Eigen::Matrix3cd exact = plunge_pitch_flap_coefficients(AerodynamicTheory::Supersonic, k, mach, -0.2, 0.5);
       const Eigen::Matrix3cd piston =
-          plunge_pitch_flap_coefficients(AerodynamicTheory::piston_first_order, k, mach, -0.2, 0.5);
+          plunge_pitch_flap_coefficients(AerodynamicTheory::PistonFirstOrder, k, mach, -0.2, 0.5);
       double d = 0.0;
       for (int j = 0; j < 3; ++j) d = std::max(d, std::abs(exact(j, 2) - piston(j, 2)) / std::abs(exact(j, 2)));
       for (int j = 0; j < 2; ++j) d = std::max(d, std::abs(exact(2, j) - piston(2, j)) / std::abs(exact(2, j)));
@@ -198,12 +198,12 @@ TEST(SupersonicFlap, ApproachesPistonTheoryAsMachGrows) {
 }
 
 TEST(FlapCoefficients, RejectHingesOffTheChordAndBadFrequencies) {
-  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::theodorsen, 0.3, 0.0, 0.0, 1.0), std::invalid_argument);
-  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::theodorsen, 0.3, 0.0, 0.0, -1.2), std::invalid_argument);
-  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::supersonic, 0.3, 0.9, 0.0, 0.5), std::invalid_argument);
-  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::piston_first_order, 0.0, 2.0, 0.0, 0.5),
+  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::Theodorsen, 0.3, 0.0, 0.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::Theodorsen, 0.3, 0.0, 0.0, -1.2), std::invalid_argument);
+  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::Supersonic, 0.3, 0.9, 0.0, 0.5), std::invalid_argument);
+  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::PistonFirstOrder, 0.0, 2.0, 0.0, 0.5),
                std::invalid_argument);
-  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::theodorsen, 0.3, 0.0, 1.5, 0.5), std::invalid_argument);
+  EXPECT_THROW(plunge_pitch_flap_coefficients(AerodynamicTheory::Theodorsen, 0.3, 0.0, 1.5, 0.5), std::invalid_argument);
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ inline SweptSurface sws1_planform() {
 // uncoupled frequencies: the p-k benchmark's surface.
 inline FlutterModel sws1_four_mode_model(AerodynamicTheory theory) {
   const SweptSurface s = sws1_planform();
-  const AssumedModes modes(s.elastic_axis_length_m(), {2, 1, true, ShapeFamily::seed_polynomials},
+  const AssumedModes modes(s.elastic_axis_length_m(), {2, 1, true, ShapeFamily::SeedPolynomials},
                            RigidPitch{s.sweep_rad, 0.061722, 0.00115, 0.0});
   const Eigen::MatrixXd mass = generalized_mass(s.beam(), modes);
   const Eigen::Vector4d omega = 2.0 * kPi * Eigen::Vector4d(64.5, 239.0, 214.0, 98.3);
@@ -60,11 +60,11 @@ inline FlutterModel sws1_four_mode_model(AerodynamicTheory theory) {
 // cross-flow Mach 1.17 (rho = 0.925, M = 1.6).
 inline FlutterModel sws1_two_mode_supersonic_model() {
   const SweptSurface s = sws1_planform();
-  const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, false, ShapeFamily::seed_polynomials});
+  const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, false, ShapeFamily::SeedPolynomials});
   const Eigen::MatrixXd mass = generalized_mass(s.beam(), modes);
   const Eigen::MatrixXd k = stiffness_from_uncoupled_frequencies(mass, 2.0 * kPi * Eigen::Vector2d(53.5, 214.0));
   SurfaceAerodynamicsOptions options;
-  options.theory = AerodynamicTheory::supersonic;
+  options.theory = AerodynamicTheory::Supersonic;
   options.section.thickness_ratio = 0.06;
   return swept_surface_model(s, modes, k, Eigen::VectorXd::Zero(2), std::sqrt(k(1, 1) / mass(1, 1)), options);
 }

@@ -29,7 +29,7 @@ TEST(LiftingSurfaceAerodynamics, PlanformOfTheSwsStabilizer) {
 TEST(LiftingSurfaceAerodynamics, PlanformModesKeepEquationOnesGeometry) {
   const SweptSurface s = test_models::sws1_planform();
   const double d = 0.061722;
-  const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, true, ShapeFamily::seed_polynomials},
+  const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, true, ShapeFamily::SeedPolynomials},
                            RigidPitch{s.sweep_rad, d, 0.0, 0.0});
   const std::vector<PlanformMode> m = planform_modes(s, modes);
   const double x_ea0 = 0.4 * s.root_chord_m;
@@ -56,7 +56,7 @@ TEST(LiftingSurfaceAerodynamics, PlanformModesKeepEquationOnesGeometry) {
 // 1.2e-4; 6 and 0.2: 2.8e-4).
 TEST(LiftingSurfaceAerodynamics, TablesOnTheJobsGridInterpolateTheMarchTo1e4) {
   const SweptSurface s = test_models::sws1_planform();
-  const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, true, ShapeFamily::seed_polynomials},
+  const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, true, ShapeFamily::SeedPolynomials},
                            RigidPitch{s.sweep_rad, 0.061722, 0.00115, 0.0});
   const auto exact = std::make_shared<const LiftingSurfaceAerodynamics>(s, modes, LiftingSurfaceOptions{16});
   const TabulatedAerodynamics::Function f = [exact](double k, double mach) { return (*exact)(k, mach); };
@@ -96,11 +96,11 @@ TEST(LiftingSurfaceAerodynamics, LongUnsweptWingApproachesSupersonicStrips) {
     s.cg_chord_fraction = 0.45;
     s.mass_kg_per_m = {2.0, 0.0};
     s.inertia_kgm2_per_m = {0.01, 0.0};
-    const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, false, ShapeFamily::beam_eigenfunctions});
+    const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, false, ShapeFamily::BeamEigenfunctions});
     SurfaceAerodynamicsOptions strips;
-    strips.theory = AerodynamicTheory::supersonic;
-    strips.strips = StripMethod::strip_theory;
-    strips.chord = AerodynamicChord::local;
+    strips.theory = AerodynamicTheory::Supersonic;
+    strips.strips = StripMethod::StripTheory;
+    strips.chord = AerodynamicChord::Local;
     strips.quadrature_points = 32;
     const Eigen::MatrixXcd a_strip = SurfaceAerodynamics(s, modes, strips)(k, mach);
     const Eigen::MatrixXcd a_surface = LiftingSurfaceAerodynamics(s, modes, {static_cast<int>(40 * semispan)})(k, mach);
@@ -113,7 +113,7 @@ TEST(LiftingSurfaceAerodynamics, LongUnsweptWingApproachesSupersonicStrips) {
 
 TEST(LiftingSurfaceAerodynamics, NeedsSupersonicFlow) {
   const SweptSurface s = test_models::sws1_planform();
-  const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, false, ShapeFamily::seed_polynomials});
+  const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, false, ShapeFamily::SeedPolynomials});
   const LiftingSurfaceAerodynamics a(s, modes, {});
   EXPECT_THROW(a(0.1, 0.95), std::invalid_argument);
   EXPECT_THROW(a(0.0, 1.5), std::invalid_argument);

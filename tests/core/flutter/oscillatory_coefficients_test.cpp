@@ -24,7 +24,7 @@ TEST(IncompressibleCoefficients, SeedTransferFormulasReproduceTheodorsenLoadsAbo
   //   M = pi (a h'' - (1/2 - a) alpha' - (1/8 + a^2) alpha'') + 2 pi (a + 1/2) C (h' + alpha + (1/2 - a) alpha'),
   // against seed eqs. 26-32: P = -L = pi k^2 (L_hh h + L_halpha alpha), M = pi k^2 (M_alphah h + M_alphaalpha alpha).
   for (double k : {0.05, 0.3, 1.0, 4.0}) {
-    const auto c = oscillatory_coefficients(AerodynamicTheory::theodorsen, k, 0.0);
+    const auto c = oscillatory_coefficients(AerodynamicTheory::Theodorsen, k, 0.0);
     const cd C = theodorsen_function(k);
     const cd iw = I * k, w2 = -k * k;  // d/dt and d2/dt2 of e^{i k t}
     for (double a : {-0.5, -0.2, 0.0, 0.4}) {
@@ -42,7 +42,7 @@ TEST(IncompressibleCoefficients, SeedTransferFormulasReproduceTheodorsenLoadsAbo
 }
 
 TEST(IncompressibleCoefficients, QuasiSteadyLiftSlopeIsTwoPi) {
-  const auto c = oscillatory_coefficients(AerodynamicTheory::theodorsen, 1e-5, 0.0);
+  const auto c = oscillatory_coefficients(AerodynamicTheory::Theodorsen, 1e-5, 0.0);
   EXPECT_NEAR(-kPi * 1e-10 * c.L_alpha.real(), 2.0 * kPi, 1e-3);
 }
 
@@ -51,7 +51,7 @@ TEST(SupersonicCoefficients, QuasiSteadyLiftSlopeIsFourOverBeta) {
   // midchord: k^2 M_alpha about the quarter chord -> -2/(pi beta).
   for (double mach : {1.2, 1.5, 2.0, 3.0, 6.0}) {
     const double k = 1e-4;
-    const auto c = oscillatory_coefficients(AerodynamicTheory::supersonic, k, mach);
+    const auto c = oscillatory_coefficients(AerodynamicTheory::Supersonic, k, mach);
     EXPECT_NEAR(-kPi * k * k * c.L_alpha.real(), 4.0 / beta(mach), 1e-5 * 4.0 / beta(mach)) << mach;
     EXPECT_NEAR(k * k * c.M_alpha.real(), -2.0 / (kPi * beta(mach)), 1e-5) << mach;
     // A plunge velocity h' is an angle of attack h'/U: k L_h -> -4i/(pi beta).
@@ -68,7 +68,7 @@ TEST(SupersonicCoefficients, MatchLowFrequencyExpansionToFirstOrderInK) {
     const double slope = -(4.0 / (kPi * beta(mach))) * ((mach * mach - 2.0) / (beta(mach) * beta(mach)) - 0.5);
     double previous_error = 1e300;
     for (double k : {0.04, 0.02, 0.01}) {
-      const auto c = oscillatory_coefficients(AerodynamicTheory::supersonic, k, mach);
+      const auto c = oscillatory_coefficients(AerodynamicTheory::Supersonic, k, mach);
       const double error = std::abs((k * k * c.L_alpha).imag() / k - slope);
       // The remainder is O(k^2) in k^2 L_alpha, so O(k) here: it must halve with k.
       EXPECT_LT(error, previous_error * 0.6) << "M = " << mach << " k = " << k;
@@ -84,8 +84,8 @@ TEST(SupersonicCoefficients, ApproachPistonTheoryAsMachGrows) {
   for (double k : {0.1, 0.5}) {
     double previous = 1e300;
     for (double mach : {2.0, 3.0, 5.0, 10.0}) {
-      const auto exact = oscillatory_coefficients(AerodynamicTheory::supersonic, k, mach);
-      const auto piston = oscillatory_coefficients(AerodynamicTheory::piston_first_order, k, mach);
+      const auto exact = oscillatory_coefficients(AerodynamicTheory::Supersonic, k, mach);
+      const auto piston = oscillatory_coefficients(AerodynamicTheory::PistonFirstOrder, k, mach);
       const double d = std::max({std::abs(exact.L_h - piston.L_h) / std::abs(exact.L_h),
                                  std::abs(exact.L_alpha - piston.L_alpha) / std::abs(exact.L_alpha),
                                  std::abs(exact.M_h - piston.M_h) / std::abs(exact.M_h),
@@ -121,7 +121,7 @@ std::pair<cd, cd> supersonic_by_nested_quadrature(cd c0, cd c1, double k, double
 
 void expect_agreement_with_nested_quadrature(const std::vector<std::pair<double, double>>& cases) {
   for (auto [k, mach] : cases) {
-    const auto c = oscillatory_coefficients(AerodynamicTheory::supersonic, k, mach);
+    const auto c = oscillatory_coefficients(AerodynamicTheory::Supersonic, k, mach);
     const auto plunge = supersonic_by_nested_quadrature(-I * k, 0.0, k, mach);
     const auto pitch = supersonic_by_nested_quadrature(-(1.0 - 0.5 * I * k), -I * k, k, mach);
     EXPECT_LT(std::abs(c.L_h - plunge.first), 1e-8 * std::abs(c.L_h)) << k << " " << mach;
@@ -143,7 +143,7 @@ TEST(SupersonicCoefficients, SlowAgreeWithNestedQuadratureNearMachOneAtHighK) {
 TEST(PistonTheory, SteadyLiftSlopeIsFourOverMachWithCentreOfPressureAtMidchord) {
   for (double mach : {2.0, 5.0}) {
     const double k = 1e-4;
-    const auto c = oscillatory_coefficients(AerodynamicTheory::piston_first_order, k, mach);
+    const auto c = oscillatory_coefficients(AerodynamicTheory::PistonFirstOrder, k, mach);
     EXPECT_NEAR(-kPi * k * k * c.L_alpha.real(), 4.0 / mach, 1e-9);
     // Moment about the quarter chord = lift x (b/2): M_alpha / L_alpha = 1/2 (steady part).
     EXPECT_NEAR(c.M_alpha.real() / c.L_alpha.real(), 0.5, 1e-9);
@@ -153,8 +153,8 @@ TEST(PistonTheory, SteadyLiftSlopeIsFourOverMachWithCentreOfPressureAtMidchord) 
 TEST(PistonTheory, SecondOrderWithoutThicknessIsFirstOrder) {
   AirfoilSection flat;
   flat.thickness_ratio = 0.0;
-  const auto first = oscillatory_coefficients(AerodynamicTheory::piston_first_order, 0.3, 3.0);
-  const auto second = oscillatory_coefficients(AerodynamicTheory::piston_second_order, 0.3, 3.0, flat);
+  const auto first = oscillatory_coefficients(AerodynamicTheory::PistonFirstOrder, 0.3, 3.0);
+  const auto second = oscillatory_coefficients(AerodynamicTheory::PistonSecondOrder, 0.3, 3.0, flat);
   EXPECT_LT(std::abs(first.M_alpha - second.M_alpha), 1e-14);
   EXPECT_LT(std::abs(first.L_alpha - second.L_alpha), 1e-14);
 }
@@ -165,14 +165,14 @@ TEST(PistonTheory, ThicknessMovesTheSteadyCentreOfPressureForward) {
   // kappa tau / 2 semichords for a double wedge and 2 kappa tau / 3 for a biconvex section
   // (from J1 = Int (xi - 1/2)(1 + kappa dz_t/dx) dxi).
   const double mach = 3.0, k = 1e-4, tau = 0.06, gamma = 1.4, kappa = 0.5 * (gamma + 1.0) * mach;
-  const auto flat = oscillatory_coefficients(AerodynamicTheory::piston_first_order, k, mach);
-  for (auto [shape, shift] : {std::pair{ThicknessShape::double_wedge, kappa * tau / 2.0},
-                              std::pair{ThicknessShape::biconvex, 2.0 * kappa * tau / 3.0}}) {
+  const auto flat = oscillatory_coefficients(AerodynamicTheory::PistonFirstOrder, k, mach);
+  for (auto [shape, shift] : {std::pair{ThicknessShape::DoubleWedge, kappa * tau / 2.0},
+                              std::pair{ThicknessShape::Biconvex, 2.0 * kappa * tau / 3.0}}) {
     AirfoilSection s;
     s.thickness_ratio = tau;
     s.thickness_shape = shape;
     s.ratio_of_specific_heats = gamma;
-    const auto thick = oscillatory_coefficients(AerodynamicTheory::piston_second_order, k, mach, s);
+    const auto thick = oscillatory_coefficients(AerodynamicTheory::PistonSecondOrder, k, mach, s);
     EXPECT_NEAR(thick.L_alpha.real() / flat.L_alpha.real(), 1.0, 1e-12);
     const double cp_from_quarter_chord = thick.M_alpha.real() / thick.L_alpha.real();  // semichords
     EXPECT_NEAR(0.5 - cp_from_quarter_chord, shift, 1e-12);
@@ -180,12 +180,12 @@ TEST(PistonTheory, ThicknessMovesTheSteadyCentreOfPressureForward) {
 }
 
 TEST(OscillatoryCoefficients, RejectInvalidInputs) {
-  EXPECT_THROW(oscillatory_coefficients(AerodynamicTheory::theodorsen, 0.0, 0.0), std::invalid_argument);
-  EXPECT_THROW(oscillatory_coefficients(AerodynamicTheory::supersonic, 0.2, 0.9), std::invalid_argument);
-  EXPECT_THROW(oscillatory_coefficients(AerodynamicTheory::piston_first_order, 0.2, 1.0), std::invalid_argument);
+  EXPECT_THROW(oscillatory_coefficients(AerodynamicTheory::Theodorsen, 0.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(oscillatory_coefficients(AerodynamicTheory::Supersonic, 0.2, 0.9), std::invalid_argument);
+  EXPECT_THROW(oscillatory_coefficients(AerodynamicTheory::PistonFirstOrder, 0.2, 1.0), std::invalid_argument);
   AirfoilSection bad;
   bad.thickness_ratio = -0.1;
-  EXPECT_THROW(oscillatory_coefficients(AerodynamicTheory::piston_second_order, 0.2, 2.0, bad), std::invalid_argument);
+  EXPECT_THROW(oscillatory_coefficients(AerodynamicTheory::PistonSecondOrder, 0.2, 2.0, bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -77,7 +77,7 @@ TEST(PkNewtonTracking, FourModeSurfaceGivesTheEigenSolveBranchesWithoutEigenSolv
     AerodynamicTheory theory;
     double mach, minimum_tracked_fraction, maximum_eigen_solve_ratio;
   };
-  for (const Case& c : {Case{AerodynamicTheory::supersonic, 2.0, 0.95, 0.05}, Case{AerodynamicTheory::theodorsen, 0.0, 0.75, 0.4}}) {
+  for (const Case& c : {Case{AerodynamicTheory::Supersonic, 2.0, 0.95, 0.05}, Case{AerodynamicTheory::Theodorsen, 0.0, 0.75, 0.4}}) {
     const AerodynamicTheory theory = c.theory;
     const double mach = c.mach;
     SCOPED_TRACE(static_cast<int>(theory));
@@ -121,7 +121,7 @@ TEST(PkNewtonTracking, SupersonicTypicalSectionGivesTheEigenSolveBranches) {
   s.radius_of_gyration_squared = 0.25;
   s.mass_ratio_mu = 30.0;
   s.frequency_ratio_sigma = 0.8;
-  s.theory = AerodynamicTheory::supersonic;
+  s.theory = AerodynamicTheory::Supersonic;
   const double scale = s.semichord_m * s.pitch_frequency_rad_s;
   const std::vector<double> us = speeds(0.5 * scale, 12.0 * scale, 200);
   const FlutterSolution tracked = solve_pk(typical_section_model(s), s.condition(2.0), us);
@@ -183,7 +183,7 @@ TEST(PkNewtonTracking, RejectedTrackingRedoesTheSpeedAsTheEigenSolveOnlyPath) {
   // A correlation threshold no shape change can meet rejects every tracked root: each such
   // speed is redone by the eigen-solve from the same start, so the sweep is the eigen-solve
   // sweep exactly (nothing of the rejected attempt is kept).
-  const FlutterModel model = sws1_four_mode_model(AerodynamicTheory::supersonic);
+  const FlutterModel model = sws1_four_mode_model(AerodynamicTheory::Supersonic);
   const std::vector<double> us = speeds(150.0, 900.0, 60);
   PkOptions strict;
   strict.tracking_minimum_mac = 1.0;

@@ -40,7 +40,7 @@ TEST(SweptSurface, SlopeTermsReduceToTheSeedsEqs29And33ForTheodorsen) {
   const double a = -0.2, tan_sweep = std::tan(0.7);
   const cd i(0.0, 1.0);
   for (const double k : {0.05, 0.3, 1.2, 4.0}) {
-    const OscillatoryCoefficients c = oscillatory_coefficients(AerodynamicTheory::theodorsen, k, 0.0);
+    const OscillatoryCoefficients c = oscillatory_coefficients(AerodynamicTheory::Theodorsen, k, 0.0);
     const SweptStripCoefficients s = swept_strip_coefficients(c, a, tan_sweep, k);
     const cd factor = -i * tan_sweep / k;
     EXPECT_LT(relative(s.L_halpha_slope, factor * (-0.5 + c.L_h * (0.5 - a))), 1e-12) << k;
@@ -53,12 +53,12 @@ TEST(SweptSurface, SlopeTermsReduceToTheSeedsEqs29And33ForTheodorsen) {
 TEST(SweptSurface, ZeroSweepVelocityComponentMethodIsStripTheory) {
   // Unswept, strips normal to the elastic axis are streamwise strips: the two code paths
   // (slope terms, cross-flow Mach, strip pitch dw/dx) must agree; swept, they must not.
-  for (const AerodynamicChord chord : {AerodynamicChord::reference, AerodynamicChord::local}) {
+  for (const AerodynamicChord chord : {AerodynamicChord::Reference, AerodynamicChord::Local}) {
     const SweptSurface unswept = tapered_surface(0.0);
     const AssumedModes modes(unswept.elastic_axis_length_m(), {2, 1, false});
     SurfaceAerodynamicsOptions normal, stream;
     normal.chord = stream.chord = chord;
-    stream.strips = StripMethod::strip_theory;
+    stream.strips = StripMethod::StripTheory;
     const Eigen::MatrixXcd a_normal = SurfaceAerodynamics(unswept, modes, normal)(0.35, 0.0);
     const Eigen::MatrixXcd a_stream = SurfaceAerodynamics(unswept, modes, stream)(0.35, 0.0);
     EXPECT_LT((a_normal - a_stream).norm(), 1e-13 * a_stream.norm());
@@ -77,11 +77,11 @@ TEST(SweptSurface, UniformUnsweptSurfaceIsTheTypicalSectionStripTimesShapeIntegr
   s.tip_chord_m = s.root_chord_m;
   const AssumedModes modes(s.semispan_m, {1, 1, false});
   SurfaceAerodynamicsOptions options;
-  options.chord = AerodynamicChord::local;
+  options.chord = AerodynamicChord::Local;
   const double k = 0.6;
   const Eigen::MatrixXcd a = SurfaceAerodynamics(s, modes, options)(k, 0.0);
   const Eigen::Matrix2cd strip = plunge_pitch_aerodynamic_matrix(
-      oscillatory_coefficients(AerodynamicTheory::theodorsen, k, 0.0), s.elastic_axis_a(), 0.5 * s.root_chord_m);
+      oscillatory_coefficients(AerodynamicTheory::Theodorsen, k, 0.0), s.elastic_axis_a(), 0.5 * s.root_chord_m);
   // Tip-normalized clamped-free mode: int phi^2 = l/4; shaft mode: int sin^2 = l/2;
   // int phi_1 sin(pi eta/2) d eta by quadrature of the modes themselves.
   double hh = 0.0, ha = 0.0, aa = 0.0;
@@ -122,13 +122,13 @@ struct SeedModel {
 
 TEST(SweptSurface, AerodynamicIntegralsReproduceSeedEqs43To58) {
   const SeedModel seed;
-  const AssumedModes modes(seed.length(), {1, 1, true, ShapeFamily::seed_polynomials},
+  const AssumedModes modes(seed.length(), {1, 1, true, ShapeFamily::SeedPolynomials},
                            RigidPitch{seed.sweep, 0.66798, 0.0, 0.0});
   const double k = 0.4;
   // Normalized as the seed's eqs. (rows h1/b0, alpha, phi): A_ij / (l b0^(2+p_i+p_j)), b0 = 1.
   const Eigen::MatrixXcd a = SurfaceAerodynamics(seed.surface, modes, {})(k, 0.0) / seed.length();
   const SweptStripCoefficients c = swept_strip_coefficients(
-      oscillatory_coefficients(AerodynamicTheory::theodorsen, k, 0.0), -0.2, std::tan(seed.sweep), k);
+      oscillatory_coefficients(AerodynamicTheory::Theodorsen, k, 0.0), -0.2, std::tan(seed.sweep), k);
   const double tol = 3e-4;
   EXPECT_LT(relative(a(0, 0), 0.078125 * c.L_hh + 0.025919 * c.L_hh_slope), tol) << "eq. 43 (A)";
   EXPECT_LT(relative(a(0, 1), 0.061035 * c.L_halpha + 0.010799 * c.L_halpha_slope), tol) << "eq. 45 (C)";
@@ -154,7 +154,7 @@ TEST(SweptSurface, CrossFlowMachNumberIsMCosLambdaForNormalStrips) {
   const SweptSurface s = tapered_surface(40.0);
   const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, false});
   SurfaceAerodynamicsOptions normal, stream;
-  stream.strips = StripMethod::strip_theory;
+  stream.strips = StripMethod::StripTheory;
   EXPECT_DOUBLE_EQ(SurfaceAerodynamics(s, modes, normal).section_mach(2.0), 2.0 * std::cos(40.0 * kPi / 180.0));
   EXPECT_DOUBLE_EQ(SurfaceAerodynamics(s, modes, stream).section_mach(2.0), 2.0);
 }

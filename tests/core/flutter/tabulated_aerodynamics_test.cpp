@@ -23,7 +23,7 @@ TypicalSection seed_section(AerodynamicTheory theory) {
 }
 
 TEST(TabulatedAerodynamics, InterpolatesTheExactMatrixClosely) {
-  for (auto [theory, mach] : {std::pair{AerodynamicTheory::supersonic, 1.5}, std::pair{AerodynamicTheory::theodorsen, 0.0}}) {
+  for (auto [theory, mach] : {std::pair{AerodynamicTheory::Supersonic, 1.5}, std::pair{AerodynamicTheory::Theodorsen, 0.0}}) {
     const FlutterModel model = typical_section_model(seed_section(theory));
     const TabulatedAerodynamics table(model.aerodynamic_matrix, {mach}, 1e-3, 10.0);
     std::mt19937 rng(7);
@@ -37,7 +37,7 @@ TEST(TabulatedAerodynamics, InterpolatesTheExactMatrixClosely) {
 }
 
 TEST(TabulatedAerodynamics, FallsBackToTheExactFunctionOutsideTheTable) {
-  const FlutterModel model = typical_section_model(seed_section(AerodynamicTheory::supersonic));
+  const FlutterModel model = typical_section_model(seed_section(AerodynamicTheory::Supersonic));
   const TabulatedAerodynamics table(model.aerodynamic_matrix, {2.0}, 0.01, 1.0);
   EXPECT_EQ(table(5.0, 2.0), model.aerodynamic_matrix(5.0, 2.0));   // above the grid
   EXPECT_EQ(table(0.5, 1.7), model.aerodynamic_matrix(0.5, 1.7));   // Mach not tabulated
@@ -45,7 +45,7 @@ TEST(TabulatedAerodynamics, FallsBackToTheExactFunctionOutsideTheTable) {
 }
 
 TEST(TabulatedAerodynamics, PkFlutterSpeedIsUnchangedByTabulation) {
-  const TypicalSection s = seed_section(AerodynamicTheory::supersonic);
+  const TypicalSection s = seed_section(AerodynamicTheory::Supersonic);
   FlutterModel model = typical_section_model(s);
   std::vector<double> us;
   for (int i = 0; i < 120; ++i) us.push_back(0.1 + 6.0 * i / 119.0);

@@ -91,11 +91,11 @@ TEST(TypicalSectionFlap, KAndPkMethodsAgreeAtTheFlapFlutterPoint) {
     AerodynamicTheory theory;
     double mach;
   };
-  for (const Case c : {Case{AerodynamicTheory::theodorsen, 0.0}, Case{AerodynamicTheory::supersonic, 2.0},
-                       Case{AerodynamicTheory::piston_first_order, 2.0}}) {
+  for (const Case c : {Case{AerodynamicTheory::Theodorsen, 0.0}, Case{AerodynamicTheory::Supersonic, 2.0},
+                       Case{AerodynamicTheory::PistonFirstOrder, 2.0}}) {
     TypicalSection s = flapped_section(0.01, 0.6);
     s.theory = c.theory;
-    if (c.theory != AerodynamicTheory::theodorsen) s.mass_ratio_mu = 60.0;
+    if (c.theory != AerodynamicTheory::Theodorsen) s.mass_ratio_mu = 60.0;
     const FlutterModel model = typical_section_model(s);
     const FlutterCrossing vg = first_onset(solve_vg(model, s.condition(c.mach), descending_k(4.0, 0.01)));
     const FlutterCrossing pk = first_onset(solve_pk(model, s.condition(c.mach), speed_grid(s, 0.02, 1.5 * vg.speed_ratio, 400)));

@@ -55,11 +55,11 @@ TEST(TypicalSectionFlutter, HodgesPierceSectionAgreesWithAPublishedPMethodSoluti
 }
 
 TEST(TypicalSectionFlutter, KAndPkMethodsAgreeAtTheFlutterPoint) {
-  for (const AerodynamicTheory theory : {AerodynamicTheory::theodorsen, AerodynamicTheory::supersonic}) {
+  for (const AerodynamicTheory theory : {AerodynamicTheory::Theodorsen, AerodynamicTheory::Supersonic}) {
     TypicalSection s = hodges_pierce_section();
     s.theory = theory;
     double mach = 0.0;
-    if (theory == AerodynamicTheory::supersonic) {
+    if (theory == AerodynamicTheory::Supersonic) {
       // The seed's section (App. I: a = -0.2, x_alpha = 0.2, r^2 = 0.25, mu = 30) with
       // sigma = 0.8, which flutters at M = 2 (the Hodges & Pierce section does not).
       s.center_of_gravity_x_alpha = 0.2;
