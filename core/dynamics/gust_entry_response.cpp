@@ -111,6 +111,14 @@ Eigen::VectorXd input_delta_weights(const SecondOrderModel& model, const aero::G
   return w;
 }
 
+void GustEntryOptions::set_hold(ForcingHold h) {
+  const bool first_order = h == ForcingHold::FirstOrder;
+  hold = h;
+  fine_dt_s = first_order ? 0.0005 : 0.002;
+  onset_step_fraction = first_order ? 0.25 : 0.5;
+  onset_window = first_order ? 40.0 : 20.0;
+}
+
 double GustEntryOptions::integration_steps() const {
   if (integrator == Integrator::Exact) {
     // The forcing lasts at most the body's transit plus the lift growth: well under 2 s.

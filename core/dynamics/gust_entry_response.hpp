@@ -52,6 +52,10 @@ struct GustEntryOptions {
   // kMaxIntegrationSteps steps; at "/output_dt_s" for a coarse step that is not > 0 (the api sets
   // it from output_dt_s); at "/rk4_refinement" unless it is 1..1000.
   void validate() const;
+  // The hold and the steps it needs: a straight-line hold takes Table I's first step (0.5 ms)
+  // through the forcing and quarter-scale steps for 40 scales after each lift-growth onset,
+  // where the quadratic hold's defaults (2 ms; half scales for 20) suffice.
+  void set_hold(ForcingHold h);
 };
 
 // 2e7 steps: about a minute of work per representation (and 2e7 x 2n doubles of trajectory).

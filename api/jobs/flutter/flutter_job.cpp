@@ -15,6 +15,7 @@
 #include "core/flutter/flutter_solution.hpp"
 #include "core/flutter/lifting_surface_aerodynamics.hpp"
 #include "core/flutter/pk_method.hpp"
+#include "core/flutter/solution_diagnostics.hpp"
 #include "core/flutter/swept_surface.hpp"
 #include "core/flutter/tabulated_aerodynamics.hpp"
 #include "core/flutter/typical_section.hpp"
@@ -317,56 +318,23 @@ SpeedRange parse_speed_range(const json& job, const fl::FlutterModel& model) {
   return r;
 }
 
-// Reduced frequencies for the k method, descending (ascending speed), spanning the speed range
-// for frequencies from a quarter of the lowest to 1.5 times the highest natural frequency.
-std::vector<double> reduced_frequencies_for(const fl::FlutterModel& model, const SpeedRange& r) {
-  const Eigen::VectorXd natural = fl::natural_frequencies_rad_s(model.mass, model.stiffness);
-  const double omega_max = natural.maxCoeff();
-  double omega_min = omega_max;
-  for (int i = 0; i < natural.size(); ++i) {
-    if (natural(i) > 1e-6 * omega_max) omega_min = std::min(omega_min, natural(i));
-  }
-  const double b = model.reference_semichord_m;
-  const double k_high = 1.5 * omega_max * b / r.from, k_low = 0.25 * omega_min * b / r.to;
-  const int n = static_cast<int>(std::clamp(2 * r.count, 50LL, 4000LL));
-  std::vector<double> ks(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) ks[i] = k_high * std::pow(k_low / k_high, static_cast<double>(i) / (n - 1));
-  return ks;
-}
-
 struct Encoder {
   bool dimensional;
   double frequency(double omega_rad_s, double ratio) const { return dimensional ? omega_rad_s / (2.0 * std::numbers::pi) : ratio; }
   double speed(double speed_mps, double ratio) const { return dimensional ? speed_mps : ratio; }
 };
 
-// What a reader of a p-k solution should be told: branches that have collapsed onto the same
-// root (a lost mode: its crossings are missing) and points whose k iteration did not converge.
+// The p-k solution's diagnostics (flutter::diagnose_pk) in words.
 void add_pk_warnings(const fl::FlutterSolution& solution, double mach, json& warnings) {
-  const auto& branches = solution.branches;
-  for (std::size_t i = 0; i < branches.size(); ++i) {
-    for (std::size_t j = i + 1; j < branches.size(); ++j) {
-      const std::size_t n = std::min(branches[i].points.size(), branches[j].points.size());
-      for (std::size_t p = 0; p < n; ++p) {
-        const fl::FlutterPoint& a = branches[i].points[p];
-        const fl::FlutterPoint& b = branches[j].points[p];
-        if (std::abs(a.frequency_rad_s - b.frequency_rad_s) <= 1e-9 * std::abs(a.frequency_rad_s) &&
-            std::abs(a.damping_g - b.damping_g) <= 1e-9 * std::max(1.0, std::abs(a.damping_g))) {
-          warnings.push_back("Mach " + std::to_string(mach) + ": p-k branches " + std::to_string(branches[i].mode + 1) +
-                             " and " + std::to_string(branches[j].mode + 1) + " coincide from speed " +
-                             std::to_string(a.speed_mps) +
-                             " m/s on (one mode was lost; its crossings are missing): compare with method k");
-          break;
-        }
-      }
-    }
+  const fl::PkDiagnostics d = fl::diagnose_pk(solution);
+  for (const fl::CollapsedBranches& c : d.collapsed) {
+    warnings.push_back("Mach " + std::to_string(mach) + ": p-k branches " + std::to_string(c.first_mode + 1) +
+                       " and " + std::to_string(c.second_mode + 1) + " coincide from speed " +
+                       std::to_string(c.from_speed_mps) +
+                       " m/s on (one mode was lost; its crossings are missing): compare with method k");
   }
-  int unconverged = 0;
-  for (const fl::FlutterBranch& branch : branches) {
-    for (const fl::FlutterPoint& point : branch.points) unconverged += point.converged ? 0 : 1;
-  }
-  if (unconverged > 0) {
-    warnings.push_back("Mach " + std::to_string(mach) + ": " + std::to_string(unconverged) +
+  if (d.unconverged_points > 0) {
+    warnings.push_back("Mach " + std::to_string(mach) + ": " + std::to_string(d.unconverged_points) +
                        " p-k points did not converge in k (kept, but not used for crossings)");
   }
 }
@@ -531,7 +499,7 @@ json run_flutter_job(const json& job, JobContext& context) {
     const fl::FlightCondition condition{prepared.density_kg_m3, machs[i]};
     fl::FlutterSolution solution;
     if (method == "k") {
-      solution = fl::solve_vg(prepared.model, condition, reduced_frequencies_for(prepared.model, range));
+      solution = fl::solve_vg(prepared.model, condition, fl::k_method_reduced_frequencies(prepared.model, range));
     } else {
       std::vector<double> speeds_mps = speeds;
       for (double& u : speeds_mps) u *= speed_scale;

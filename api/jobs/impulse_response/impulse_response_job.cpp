@@ -79,12 +79,7 @@ ImpulseSetup setup_impulse_response(const json& job) {
   settings.integrator =
       job.value("integrator", std::string("exact")) == "rk4-paper" ? dynamics::Integrator::Rk4Paper : dynamics::Integrator::Exact;
   settings.schedule = band.rk4_schedule;
-  if (job.value("hold", std::string("quadratic")) == "first_order") {
-    settings.hold = dynamics::ForcingHold::FirstOrder;
-    settings.fine_dt_s = 0.0005;  // a straight-line hold needs Table I's first step
-    settings.onset_step_fraction = 0.25;
-    settings.onset_window = 40.0;
-  }
+  if (job.value("hold", std::string("quadratic")) == "first_order") settings.set_hold(dynamics::ForcingHold::FirstOrder);
   settings.rk4_refinement = static_cast<int>(FieldReader(job).integer_or("rk4_refinement", 1, 1, 1000));
   settings.coarse_dt_s = std::min(0.004, output_dt);
   with_parameter_pointer("", [&] { settings.validate(); });

@@ -180,10 +180,8 @@ namespace {
 TEST(GustEntryResponse, FirstOrderHoldAgreesWithThePaperRungeKutta) {
   const auto& b = band70();
   GustEntryOptions foh;
-  foh.hold = ForcingHold::FirstOrder;
-  foh.fine_dt_s = 0.0005;
-  foh.onset_step_fraction = 0.25;
-  foh.onset_window = 40.0;
+  foh.set_hold(ForcingHold::FirstOrder);  // with the steps a straight-line hold needs
+  EXPECT_EQ(foh.fine_dt_s, 0.0005);
   const auto exact = gust_entry_response(b.model, b.sys, b.growth, kPWLG, WindInput::Impulse, foh).trajectory;
   const auto paper = b.run(kPWLG, WindInput::Impulse, Integrator::Rk4Paper).trajectory;
   for (Eigen::Index i = 1; i < 7; ++i) {
@@ -191,6 +189,12 @@ TEST(GustEntryResponse, FirstOrderHoldAgreesWithThePaperRungeKutta) {
     for (double t = 0.0; t < 20.0; t += 0.0137) d = std::max(d, std::abs(at(exact, i, t) - at(paper, i, t)));
     EXPECT_LT(d, 1e-4 * peak(exact, i)) << b.model.coordinates[i];
   }
+  // Back to the quadratic hold: its defaults again.
+  foh.set_hold(ForcingHold::Quadratic);
+  const GustEntryOptions defaults;
+  EXPECT_EQ(foh.fine_dt_s, defaults.fine_dt_s);
+  EXPECT_EQ(foh.onset_step_fraction, defaults.onset_step_fraction);
+  EXPECT_EQ(foh.onset_window, defaults.onset_window);
 }
 
 }  // namespace
