@@ -22,6 +22,16 @@ std::vector<double> k_method_reduced_frequencies(const FlutterModel& model, cons
   return ks;
 }
 
+std::pair<double, double> pk_reduced_frequency_span(const FlutterModel& model, const SpeedRange& range, double k_cap) {
+  const Eigen::VectorXd natural = natural_frequencies_rad_s(model.mass, model.stiffness);
+  const double b = model.reference_semichord_m, top = natural.maxCoeff();
+  double low = top;
+  for (int i = 0; i < natural.size(); ++i) {
+    if (natural(i) > 1e-6 * top) low = std::min(low, natural(i));
+  }
+  return {0.1 * low * b / range.to, std::min(2.0 * top * b / range.from, k_cap)};
+}
+
 PkDiagnostics diagnose_pk(const FlutterSolution& solution) {
   PkDiagnostics out;
   const auto& branches = solution.branches;

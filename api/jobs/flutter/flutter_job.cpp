@@ -140,9 +140,8 @@ std::vector<double> numbers_at(const json& j, const char* key) {
   return out;
 }
 
-PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::AerodynamicTheory theory,
-                                    double density_kg_m3, const std::string& density_pointer,
-                                    const LiftingSurfaceChoice& lifting_surface) {
+// The planform, mass, inertia and stiffness laws of a swept surface, checked.
+fl::SweptSurface parse_swept_surface(const json& s, const std::string& p) {
   fl::SweptSurface surface;
   surface.semispan_m = s.at("semispan_m").get<double>();
   surface.root_chord_m = s.at("root_chord_m").get<double>();
@@ -172,8 +171,10 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
     invalid("inertia_kgm2_per_m about the elastic axis must exceed m (x_alpha b)^2 of the c.g. offset",
             at(p, "inertia_kgm2_per_m"));
   }
-  require_positive(density_kg_m3, density_pointer, "density_kgpm3");  // the range: FlightCondition::validate
+  return surface;
+}
 
+fl::ModeSelection parse_mode_selection(const json& s, const std::string& p) {
   const json modes_json = s.value("modes", json::object());
   fl::ModeSelection selection;
   selection.bending = modes_json.value("bending", 1);
@@ -185,7 +186,20 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
   if (selection.bending > max_bending) invalid("at most " + std::to_string(max_bending) + " bending modes", at(p, "modes/bending"));
   if (selection.torsion > max_torsion) invalid("at most " + std::to_string(max_torsion) + " torsion modes", at(p, "modes/torsion"));
   if (selection.bending + selection.torsion + (selection.pitch ? 1 : 0) == 0) invalid("at least one mode is needed", at(p, "modes"));
+  return selection;
+}
 
+// The assumed modes (with the rigid pitch about its root axis when selected) and their
+// generalized mass.
+struct SurfaceModes {
+  fl::AssumedModes modes;
+  Eigen::MatrixXd mass;
+  std::optional<fl::RigidPitch> pitch;
+  int pitch_index = -1;
+};
+
+SurfaceModes surface_modes(const json& s, const std::string& p, const fl::SweptSurface& surface,
+                           const fl::CantileverBeam& beam, const fl::ModeSelection& selection) {
   const std::string pitch_p = at(p, "pitch");
   const json pitch_json = s.value("pitch", json::object());
   std::optional<fl::RigidPitch> pitch;
@@ -209,7 +223,21 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
     modes = fl::AssumedModes(surface.elastic_axis_length_m(), selection, pitch);
     mass = fl::generalized_mass(beam, modes);
   }
+  return {std::move(modes), std::move(mass), pitch, pitch_index};
+}
 
+// The stiffness matrix: from the uncoupled frequencies when given, else Rayleigh-Ritz on the
+// stiffness laws; and which of the two it came from.
+std::pair<Eigen::MatrixXd, std::string> surface_stiffness(const json& s, const std::string& p,
+                                                          const fl::SweptSurface& surface,
+                                                          const fl::ModeSelection& selection,
+                                                          const SurfaceModes& sm) {
+  const fl::AssumedModes& modes = sm.modes;
+  const Eigen::MatrixXd& mass = sm.mass;
+  const int pitch_index = sm.pitch_index;
+  const std::optional<fl::RigidPitch>& pitch = sm.pitch;
+  const std::string pitch_p = at(p, "pitch");
+  const fl::CantileverBeam beam = surface.beam();
   Eigen::MatrixXd stiffness;
   std::string stiffness_source;
   if (s.contains("frequencies_hz")) {
@@ -244,22 +272,29 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
     stiffness = fl::rayleigh_ritz_stiffness(beam, modes);
     stiffness_source = "rayleigh_ritz";
   }
+  return {std::move(stiffness), std::move(stiffness_source)};
+}
 
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(modes.size());
+// Structural damping g per mode: one number for all, or one per mode.
+Eigen::VectorXd structural_damping(const json& s, const std::string& p, int mode_count) {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(mode_count);
   if (s.contains("g")) {
     const json& gj = s.at("g");
     if (gj.is_number()) {
       g.setConstant(gj.get<double>());
       if (!(g(0) >= 0.0)) invalid("structural damping g must be >= 0", at(p, "g"));
     } else {
-      if (static_cast<int>(gj.size()) != modes.size()) invalid("g needs one value per mode (" + std::to_string(modes.size()) + ")", at(p, "g"));
-      for (int i = 0; i < modes.size(); ++i) {
+      if (static_cast<int>(gj.size()) != mode_count) invalid("g needs one value per mode (" + std::to_string(mode_count) + ")", at(p, "g"));
+      for (int i = 0; i < mode_count; ++i) {
         g(i) = gj.at(i).get<double>();
         if (!(g(i) >= 0.0)) invalid("structural damping g must be >= 0", at(at(p, "g"), std::to_string(i)));
       }
     }
   }
+  return g;
+}
 
+fl::SurfaceAerodynamicsOptions surface_aerodynamics(const json& s, fl::AerodynamicTheory theory) {
   fl::SurfaceAerodynamicsOptions options;
   options.theory = theory;
   options.section.thickness_ratio = number_or(s, "thickness_ratio", 0.0);
@@ -268,6 +303,21 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
                        : fl::StripMethod::VelocityComponent;
   options.chord = s.value("aero_chord", std::string("reference")) == "local" ? fl::AerodynamicChord::Local
                                                                                : fl::AerodynamicChord::Reference;
+  return options;
+}
+
+PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::AerodynamicTheory theory,
+                                    double density_kg_m3, const std::string& density_pointer,
+                                    const LiftingSurfaceChoice& lifting_surface) {
+  const fl::SweptSurface surface = parse_swept_surface(s, p);
+  require_positive(density_kg_m3, density_pointer, "density_kgpm3");  // the range: FlightCondition::validate
+  const fl::ModeSelection selection = parse_mode_selection(s, p);
+  const SurfaceModes sm = surface_modes(s, p, surface, surface.beam(), selection);
+  const fl::AssumedModes& modes = sm.modes;
+  const Eigen::MatrixXd& mass = sm.mass;
+  const auto [stiffness, stiffness_source] = surface_stiffness(s, p, surface, selection, sm);
+  const Eigen::VectorXd g = structural_damping(s, p, modes.size());
+  const fl::SurfaceAerodynamicsOptions options = surface_aerodynamics(s, theory);
   // The seed normalizes by the first torsion frequency omega_alpha1; without torsion, by the
   // lowest natural frequency.
   const Eigen::VectorXd natural = fl::natural_frequencies_rad_s(mass, stiffness);
@@ -459,38 +509,92 @@ JobEstimate estimate_flutter_job(const json& job) {
   return e;
 }
 
+namespace {
+
+// The Mach box march costs milliseconds per call: for p-k, Q(k) tabulated once per Mach number
+// over the k the speed range can reach and interpolated in k (tabulated_aerodynamics.hpp). The
+// table stops at k = 4 (beyond it the exact march is called): 16 boxes resolve a reduced
+// frequency of about 2 on the SWS planform (w = Omega dx ~ 1 per box), and an extreme stiffness
+// (a torsion frequency of MHz) would otherwise ask for a table of millions of points.
+void tabulate_lifting_surface(PreparedModel& prepared, const std::vector<double>& machs, const SpeedRange& range) {
+  const auto [k_min, k_max] = fl::pk_reduced_frequency_span(prepared.model, range, kLiftingSurfaceTableTopK);
+  if (k_max > k_min) {
+    prepared.model.aerodynamic_matrix =
+        fl::TabulatedAerodynamics(prepared.model.aerodynamic_matrix, machs, k_min, k_max,
+                                  fl::kLiftingSurfaceTablePointsPerDecade, fl::kLiftingSurfaceTableMaxKStep)
+            .as_function();
+  }
+}
+
+// One Mach number's branches, crossings and boundary point, inside the speed range.
+struct MachResult {
+  json branches = json::array(), crossings = json::array(), boundary;
+};
+
+MachResult encode_mach(const PreparedModel& prepared, const fl::FlutterSolution& solution, double mach,
+                       const SpeedRange& range, double speed_scale) {
+  const Encoder encode{prepared.dimensional};
+  const auto in_range = [&](double speed_mps) {
+    const double u = speed_mps / speed_scale;
+    return u >= range.from * (1.0 - 1e-12) && u <= range.to * (1.0 + 1e-12);
+  };
+  MachResult out;
+  for (const fl::FlutterBranch& branch : solution.branches) {
+    json points = json::array();
+    std::string dominant;
+    for (const fl::FlutterPoint& point : branch.points) {
+      if (!in_range(point.speed_mps)) continue;
+      if (dominant.empty()) dominant = dominant_coordinate(prepared.model, point.mode_shape);
+      points.push_back({{"speed", encode.speed(point.speed_mps, point.speed_ratio)},
+                        {"damping", point.damping_g},
+                        {"frequency", encode.frequency(point.frequency_rad_s, point.frequency_ratio)},
+                        {"reduced_frequency", point.reduced_frequency}});
+    }
+    out.branches.push_back({{"mach", mach}, {"mode", branch.mode + 1}, {"dominant_coordinate", dominant},
+                            {"points", std::move(points)}});
+  }
+  json first = nullptr;
+  for (const fl::FlutterCrossing& c : solution.crossings) {
+    if (!in_range(c.speed_mps)) continue;
+    json entry = {{"mach", mach},
+                  {"speed", encode.speed(c.speed_mps, c.speed_ratio)},
+                  {"frequency", encode.frequency(c.frequency_rad_s, c.frequency_ratio)},
+                  {"reduced_frequency", c.reduced_frequency},
+                  {"mode", c.mode + 1},
+                  {"onset", c.becomes_unstable},
+                  {"speed_index", c.speed_ratio},
+                  {"frequency_ratio", c.frequency_ratio}};
+    if (c.becomes_unstable && first.is_null()) first = entry;
+    out.crossings.push_back(std::move(entry));
+  }
+  out.boundary = first.is_null() ? json{{"mach", mach}, {"speed", nullptr}} : first;
+  return out;
+}
+
+// The computed onset at the measured point's Mach number over the measured one.
+json computed_vs_measured(const json& measured, const json& boundary) {
+  const json& point = measured.at("flutter");
+  if (!point.is_object()) return nullptr;
+  for (const json& b : boundary) {
+    if (b.at("speed").is_null() || std::abs(b.at("mach").get<double>() - point.at("mach").get<double>()) > 1e-9) continue;
+    return {{"mach", point.at("mach")},
+            {"speed_ratio", b.at("speed").get<double>() / point.at("speed_mps").get<double>()},
+            {"frequency_ratio", b.at("frequency").get<double>() / point.at("frequency_hz").get<double>()}};
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 json run_flutter_job(const json& job, JobContext& context) {
   FlutterSetup setup = setup_flutter(job);
   const LiftingSurfaceChoice& lifting_surface = setup.lifting_surface;
   const std::string& method = setup.method;
   const std::vector<double>& machs = setup.machs;
-  const json* catalog = setup.catalog;
   PreparedModel& prepared = setup.prepared;
-  const std::string& catalog_name = setup.catalog_name;
   const SpeedRange& range = setup.range;
-  if (lifting_surface.enabled && method != "k") {
-    // The Mach box march costs milliseconds per call: Q(k) tabulated once per Mach number over
-    // the k the speed range can reach and interpolated in k (tabulated_aerodynamics.hpp).
-    const Eigen::VectorXd natural = fl::natural_frequencies_rad_s(prepared.model.mass, prepared.model.stiffness);
-    const double b = prepared.model.reference_semichord_m, top = natural.maxCoeff();
-    double low = top;
-    for (int i = 0; i < natural.size(); ++i) {
-      if (natural(i) > 1e-6 * top) low = std::min(low, natural(i));
-    }
-    // The table stops at k = 4 (beyond it the exact march is called): 16 boxes resolve a
-    // reduced frequency of about 2 on the SWS planform (w = Omega dx ~ 1 per box), and an
-    // extreme stiffness (a torsion frequency of MHz) would otherwise ask for a table of
-    // millions of points.
-    const double k_min = 0.1 * low * b / range.to, k_max = std::min(2.0 * top * b / range.from, kLiftingSurfaceTableTopK);
-    if (k_max > k_min) {
-      prepared.model.aerodynamic_matrix =
-          fl::TabulatedAerodynamics(prepared.model.aerodynamic_matrix, machs, k_min, k_max,
-                                    fl::kLiftingSurfaceTablePointsPerDecade, fl::kLiftingSurfaceTableMaxKStep)
-              .as_function();
-    }
-  }
+  if (lifting_surface.enabled && method != "k") tabulate_lifting_surface(prepared, machs, range);
 
-  const Encoder encode{prepared.dimensional};
   json branches = json::array(), crossings = json::array(), boundary = json::array(), warnings = json::array();
   const std::vector<double> speeds = range.speeds();
   const double speed_scale = prepared.dimensional ? 1.0 : prepared.model.reference_semichord_m *
@@ -506,39 +610,10 @@ json run_flutter_job(const json& job, JobContext& context) {
       solution = fl::solve_pk(prepared.model, condition, speeds_mps);
       add_pk_warnings(solution, machs[i], warnings);
     }
-    const auto in_range = [&](double speed_mps) {
-      const double u = speed_mps / speed_scale;
-      return u >= range.from * (1.0 - 1e-12) && u <= range.to * (1.0 + 1e-12);
-    };
-    for (const fl::FlutterBranch& branch : solution.branches) {
-      json points = json::array();
-      std::string dominant;
-      for (const fl::FlutterPoint& point : branch.points) {
-        if (!in_range(point.speed_mps)) continue;
-        if (dominant.empty()) dominant = dominant_coordinate(prepared.model, point.mode_shape);
-        points.push_back({{"speed", encode.speed(point.speed_mps, point.speed_ratio)},
-                          {"damping", point.damping_g},
-                          {"frequency", encode.frequency(point.frequency_rad_s, point.frequency_ratio)},
-                          {"reduced_frequency", point.reduced_frequency}});
-      }
-      branches.push_back({{"mach", machs[i]}, {"mode", branch.mode + 1}, {"dominant_coordinate", dominant},
-                          {"points", std::move(points)}});
-    }
-    json first = nullptr;
-    for (const fl::FlutterCrossing& c : solution.crossings) {
-      if (!in_range(c.speed_mps)) continue;
-      json entry = {{"mach", machs[i]},
-                    {"speed", encode.speed(c.speed_mps, c.speed_ratio)},
-                    {"frequency", encode.frequency(c.frequency_rad_s, c.frequency_ratio)},
-                    {"reduced_frequency", c.reduced_frequency},
-                    {"mode", c.mode + 1},
-                    {"onset", c.becomes_unstable},
-                    {"speed_index", c.speed_ratio},
-                    {"frequency_ratio", c.frequency_ratio}};
-      if (c.becomes_unstable && first.is_null()) first = entry;
-      crossings.push_back(std::move(entry));
-    }
-    boundary.push_back(first.is_null() ? json{{"mach", machs[i]}, {"speed", nullptr}} : first);
+    MachResult m = encode_mach(prepared, solution, machs[i], range, speed_scale);
+    for (auto& b : m.branches) branches.push_back(std::move(b));
+    for (auto& c : m.crossings) crossings.push_back(std::move(c));
+    boundary.push_back(std::move(m.boundary));
     context.progress(static_cast<double>(i + 1) / static_cast<double>(machs.size()));
   }
 
@@ -554,22 +629,10 @@ json run_flutter_job(const json& job, JobContext& context) {
                  {"flutter", std::move(crossings)},
                  {"boundary", boundary},
                  {"warnings", std::move(warnings)}};
-  if (catalog != nullptr) {
-    result["catalog"] = catalog_name;
-    const json& measured = catalog->at("measured");
-    result["measured"] = measured;
-    json ratios = nullptr;
-    const json& point = measured.at("flutter");
-    if (point.is_object()) {
-      for (const json& b : boundary) {
-        if (b.at("speed").is_null() || std::abs(b.at("mach").get<double>() - point.at("mach").get<double>()) > 1e-9) continue;
-        ratios = {{"mach", point.at("mach")},
-                  {"speed_ratio", b.at("speed").get<double>() / point.at("speed_mps").get<double>()},
-                  {"frequency_ratio", b.at("frequency").get<double>() / point.at("frequency_hz").get<double>()}};
-        break;
-      }
-    }
-    result["computed_vs_measured"] = ratios;
+  if (setup.catalog != nullptr) {
+    result["catalog"] = setup.catalog_name;
+    result["measured"] = setup.catalog->at("measured");
+    result["computed_vs_measured"] = computed_vs_measured(setup.catalog->at("measured"), boundary);
   }
   return result;
 }

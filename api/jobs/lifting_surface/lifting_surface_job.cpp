@@ -236,49 +236,45 @@ JobEstimate estimate_lifting_surface_job(const json& job) {
   return e;
 }
 
-json run_lifting_surface_job(const json& job, JobContext& context) {
-  const LiftingSurfaceSetup setup = setup_lifting_surface(job);
-  const Described& described = setup.described;
-  const double mach = setup.mach;
-  const int boxes = setup.boxes;
-  const std::string& modes_kind = setup.modes_kind;
-  const std::vector<double>& ks = setup.ks;
-  const fl::TrapezoidalPlanform& planform = described.planform;
-  const double b_ref = setup.b_ref;
-  const double pitch_axis = setup.pitch_axis;
-  const fl::MachBoxLiftingSurface surface(planform, mach, boxes);
-  const fl::MachBoxGrid& grid = surface.grid();
+namespace {
 
-  // Steady coefficients, and their convergence on grids of N/4, N/2 and N boxes.
-  const std::vector<fl::PlanformMode> rigid = fl::rigid_plunge_and_pitch(pitch_axis);
-  json convergence = json::array();
+// The steady coefficients on grids of N/4, N/2 and N boxes, and the 1/N extrapolation.
+struct SteadyResult {
+  SteadyCoefficients steady;
+  fl::LiftingSurfaceSolution solution;  // of the rigid motions, on the job's grid
+  json convergence = json::array(), extrapolated = nullptr;
+};
+
+SteadyResult steady_result(const LiftingSurfaceSetup& setup, const fl::MachBoxLiftingSurface& surface,
+                           const fl::SampledModes& rigid_samples, const std::vector<fl::PlanformMode>& rigid) {
+  const fl::TrapezoidalPlanform& planform = setup.described.planform;
+  SteadyResult out;
   std::vector<SteadyCoefficients> levels;
-  for (const int n : {boxes / 4, boxes / 2}) {
+  for (const int n : {setup.boxes / 4, setup.boxes / 2}) {
     if (n < 2) continue;
-    const fl::MachBoxLiftingSurface coarse(planform, mach, n);
+    const fl::MachBoxLiftingSurface coarse(planform, setup.mach, n);
     const Eigen::MatrixXcd q = coarse.solve(coarse.sample(rigid), 0.0).Q;
-    levels.push_back(steady_coefficients(planform, q, pitch_axis));
+    levels.push_back(steady_coefficients(planform, q, setup.pitch_axis));
     json entry = steady_json(levels.back());
     entry["spanwise_boxes"] = n;
-    convergence.push_back(entry);
+    out.convergence.push_back(entry);
   }
-  const fl::SampledModes rigid_samples = surface.sample(rigid);
-  const fl::LiftingSurfaceSolution steady_solution = surface.solve(rigid_samples, 0.0);
-  const SteadyCoefficients steady = steady_coefficients(planform, steady_solution.Q, pitch_axis);
-  {
-    json entry = steady_json(steady);
-    entry["spanwise_boxes"] = boxes;
-    convergence.push_back(entry);
-  }
-  json extrapolated = nullptr;
-  if (boxes % 2 == 0 && !levels.empty()) {
+  out.solution = surface.solve(rigid_samples, 0.0);
+  out.steady = steady_coefficients(planform, out.solution.Q, setup.pitch_axis);
+  json entry = steady_json(out.steady);
+  entry["spanwise_boxes"] = setup.boxes;
+  out.convergence.push_back(entry);
+  if (setup.boxes % 2 == 0 && !levels.empty()) {
     // The method converges like 1/N (docs/physics/lifting-surface.md): 2 C(N) - C(N/2).
     const SteadyCoefficients& half = levels.back();
-    extrapolated = steady_json({2.0 * steady.cl_alpha - half.cl_alpha, 2.0 * steady.cm_alpha - half.cm_alpha,
-                                2.0 * steady.x_cp - half.x_cp});
+    out.extrapolated = steady_json({2.0 * out.steady.cl_alpha - half.cl_alpha, 2.0 * out.steady.cm_alpha - half.cm_alpha,
+                                    2.0 * out.steady.x_cp - half.x_cp});
   }
+  return out;
+}
 
-  // Span load of the steady pitch: c c_l per rad = (lift per span)/(q alpha) = -Q_strip,ha / dy.
+// Span load of the steady pitch: c c_l per rad = (lift per span)/(q alpha) = -Q_strip,ha / dy.
+json span_load_json(const fl::MachBoxGrid& grid, const fl::LiftingSurfaceSolution& steady_solution) {
   json span_load = json::array();
   for (std::size_t s = 0; s < grid.strips.size(); ++s) {
     const fl::MachBoxStrip& strip = grid.strips[s];
@@ -287,16 +283,85 @@ json run_lifting_surface_job(const json& job, JobContext& context) {
     span_load.push_back({{"y_m", strip.y_m}, {"chord_m", chord}, {"ccl_per_rad", ccl},
                          {"cl_per_rad", chord > 0.0 ? ccl / chord : 0.0}});
   }
+  return span_load;
+}
 
-  // Generalized forces at each k.
+// The pressure jump of one motion along the chosen strips.
+json pressure_strips_json(const fl::MachBoxLiftingSurface& surface, const Eigen::VectorXcd& dcp,
+                          const std::vector<int>& stations) {
+  const fl::MachBoxGrid& grid = surface.grid();
+  json strips = json::array();
+  for (const int s : stations) {
+    const fl::MachBoxStrip& strip = grid.strips[static_cast<std::size_t>(s)];
+    json x = json::array(), re = json::array(), im = json::array();
+    if (strip.first_row >= 0) {
+      for (int row = strip.first_row; row <= strip.last_row; ++row) {
+        const int box = grid.index(row, s);
+        const auto slot = std::find(surface.wing_boxes().begin(), surface.wing_boxes().end(), box) - surface.wing_boxes().begin();
+        x.push_back(grid.x_center_m(row));
+        re.push_back(dcp(slot).real());
+        im.push_back(dcp(slot).imag());
+      }
+    }
+    strips.push_back({{"y_m", strip.y_m}, {"leading_edge_x_m", strip.leading_edge_x_m},
+                      {"trailing_edge_x_m", strip.trailing_edge_x_m}, {"x_m", x}, {"dcp_real", re}, {"dcp_imag", im}});
+  }
+  return strips;
+}
+
+json planform_json(const fl::TrapezoidalPlanform& planform, double beta) {
+  return {{"root_chord_m", planform.root_chord_m},
+          {"tip_chord_m", planform.tip_chord_m},
+          {"semispan_m", planform.semispan_m},
+          {"sweep_le_deg", planform.sweep_le_rad / kDegree},
+          {"sweep_te_deg", std::atan(planform.tan_sweep_te()) / kDegree},
+          {"aspect_ratio", planform.aspect_ratio()},
+          {"area_m2", 2.0 * planform.half_area_m2()},
+          {"mean_aerodynamic_chord_m", planform.mean_aerodynamic_chord_m()},
+          {"leading_edge", edge_kind(planform.tan_sweep_le(), beta)},
+          {"trailing_edge", edge_kind(planform.tan_sweep_te(), beta)}};
+}
+
+json grid_json(const fl::MachBoxGrid& grid, int boxes) {
+  int diaphragm = 0, wake = 0;
+  for (const fl::BoxRegion r : grid.region) {
+    diaphragm += r == fl::BoxRegion::Diaphragm ? 1 : 0;
+    wake += r == fl::BoxRegion::Wake ? 1 : 0;
+  }
+  return {{"spanwise_boxes", boxes},
+          {"dx_m", grid.dx_m},
+          {"dy_m", grid.dy_m},
+          {"rows", grid.rows},
+          {"columns", grid.columns},
+          {"wing_boxes", grid.wing_box_count()},
+          {"diaphragm_boxes", diaphragm},
+          {"wake_boxes", wake}};
+}
+
+}  // namespace
+
+json run_lifting_surface_job(const json& job, JobContext& context) {
+  const LiftingSurfaceSetup setup = setup_lifting_surface(job);
+  const Described& described = setup.described;
+  const std::vector<double>& ks = setup.ks;
+  const fl::TrapezoidalPlanform& planform = described.planform;
+  const double b_ref = setup.b_ref;
+  const fl::MachBoxLiftingSurface surface(planform, setup.mach, setup.boxes);
+  const fl::MachBoxGrid& grid = surface.grid();
+
+  const std::vector<fl::PlanformMode> rigid = fl::rigid_plunge_and_pitch(setup.pitch_axis);
+  const fl::SampledModes rigid_samples = surface.sample(rigid);
+  const SteadyResult steady = steady_result(setup, surface, rigid_samples, rigid);
+
+  // Generalized forces and pressure jumps at each k.
   std::vector<fl::PlanformMode> modes = rigid;
   std::vector<std::string> names = {"plunge", "pitch"};
-  if (modes_kind == "model") {
+  if (setup.modes_kind == "model") {
     modes = fl::planform_modes(*described.surface, *described.modes);
     names.clear();
     for (const fl::AssumedMode& m : described.modes->modes()) names.push_back(m.name());
   }
-  const fl::SampledModes samples = modes_kind == "model" ? surface.sample(modes) : rigid_samples;
+  const fl::SampledModes samples = setup.modes_kind == "model" ? surface.sample(modes) : rigid_samples;
   const std::vector<int> stations = pressure_stations(static_cast<int>(grid.strips.size()));
   json forces = json::array(), pressure = json::array();
   for (std::size_t i = 0; i < ks.size(); ++i) {
@@ -312,66 +377,26 @@ json run_lifting_surface_job(const json& job, JobContext& context) {
     forces.push_back(std::move(entry));
     for (int motion = 0; motion < samples.count; ++motion) {
       const Eigen::VectorXcd dcp = surface.pressure_jump(solution, motion, omega_over_u);
-      json strips = json::array();
-      for (const int s : stations) {
-        const fl::MachBoxStrip& strip = grid.strips[static_cast<std::size_t>(s)];
-        json x = json::array(), re = json::array(), im = json::array();
-        if (strip.first_row >= 0) {
-          for (int row = strip.first_row; row <= strip.last_row; ++row) {
-            const int box = grid.index(row, s);
-            const auto slot = std::find(surface.wing_boxes().begin(), surface.wing_boxes().end(), box) - surface.wing_boxes().begin();
-            x.push_back(grid.x_center_m(row));
-            re.push_back(dcp(slot).real());
-            im.push_back(dcp(slot).imag());
-          }
-        }
-        strips.push_back({{"y_m", strip.y_m}, {"leading_edge_x_m", strip.leading_edge_x_m},
-                          {"trailing_edge_x_m", strip.trailing_edge_x_m}, {"x_m", x}, {"dcp_real", re}, {"dcp_imag", im}});
-      }
       pressure.push_back({{"reduced_frequency", ks[i]}, {"motion", names[static_cast<std::size_t>(motion)]},
-                          {"strips", std::move(strips)}});
+                          {"strips", pressure_strips_json(surface, dcp, stations)}});
     }
     context.progress(static_cast<double>(i + 1) / static_cast<double>(ks.size()));
   }
 
-  int diaphragm = 0, wake = 0;
-  for (const fl::BoxRegion r : grid.region) {
-    diaphragm += r == fl::BoxRegion::Diaphragm ? 1 : 0;
-    wake += r == fl::BoxRegion::Wake ? 1 : 0;
-  }
-  const double beta = grid.beta;
   return {{"kind", "lifting_surface"},
           {"method", "mach_box"},
           {"source", described.source},
-          {"mach", mach},
-          {"beta", beta},
-          {"planform",
-           {{"root_chord_m", planform.root_chord_m},
-            {"tip_chord_m", planform.tip_chord_m},
-            {"semispan_m", planform.semispan_m},
-            {"sweep_le_deg", planform.sweep_le_rad / kDegree},
-            {"sweep_te_deg", std::atan(planform.tan_sweep_te()) / kDegree},
-            {"aspect_ratio", planform.aspect_ratio()},
-            {"area_m2", 2.0 * planform.half_area_m2()},
-            {"mean_aerodynamic_chord_m", planform.mean_aerodynamic_chord_m()},
-            {"leading_edge", edge_kind(planform.tan_sweep_le(), beta)},
-            {"trailing_edge", edge_kind(planform.tan_sweep_te(), beta)}}},
-          {"grid",
-           {{"spanwise_boxes", boxes},
-            {"dx_m", grid.dx_m},
-            {"dy_m", grid.dy_m},
-            {"rows", grid.rows},
-            {"columns", grid.columns},
-            {"wing_boxes", grid.wing_box_count()},
-            {"diaphragm_boxes", diaphragm},
-            {"wake_boxes", wake}}},
+          {"mach", setup.mach},
+          {"beta", grid.beta},
+          {"planform", planform_json(planform, grid.beta)},
+          {"grid", grid_json(grid, setup.boxes)},
           {"reference_semichord_m", b_ref},
-          {"pitch_axis_m", pitch_axis},
-          {"steady", steady_json(steady)},
+          {"pitch_axis_m", setup.pitch_axis},
+          {"steady", steady_json(steady.steady)},
           {"steady_reference", {{"area_m2", 2.0 * planform.half_area_m2()}, {"chord_m", planform.mean_aerodynamic_chord_m()},
-                                {"moment_axis_m", pitch_axis}}},
-          {"convergence", {{"levels", convergence}, {"extrapolated", extrapolated}}},
-          {"span_load", span_load},
+                                {"moment_axis_m", setup.pitch_axis}}},
+          {"convergence", {{"levels", steady.convergence}, {"extrapolated", steady.extrapolated}}},
+          {"span_load", span_load_json(grid, steady.solution)},
           {"modes", names},
           {"generalized_forces", forces},
           {"pressure_jump", pressure}};
