@@ -140,6 +140,111 @@ using Channels = std::map<std::string, std::map<std::string, std::map<std::strin
 
 }  // namespace
 
+namespace {
+
+// The first reason each ratio was missing, per band, coordinate and representation.
+using Reasons = std::map<std::string, std::map<std::string, std::map<std::string, std::string>>>;
+
+// The kernels, one set per band for the longest record any profile needs (so every shard of a
+// job uses the same kernels).
+std::vector<response::ImpulseResponses> ensemble_kernels(const json& job, const Plan& plan, const EnsembleWinds& winds,
+                                                         const response::WindResponseOptions& options,
+                                                         JobContext& context) {
+  const std::vector<double> starts = winds.start_altitudes_m();
+  std::vector<response::ImpulseResponses> kernels;
+  for (std::size_t b = 0; b < plan.bands.size(); ++b) {
+    const auto* band = plan.bands[b];
+    const auto grid = response::convolution_grid(*band, response::band_window(*band), starts.front(), options.max_step_s);
+    const double needed_s = static_cast<double>(grid.samples - 1) * grid.step_s;
+    kernels.push_back(cached_band_impulse_responses(context, job, *plan.vehicle, *band, plan.reps, needed_s,
+                                                    options.kernel));
+    context.progress(0.2 * static_cast<double>(b + 1) / static_cast<double>(plan.bands.size()));
+  }
+  return kernels;
+}
+
+// A bank of the kernels' transforms per band and distinct start altitude; a profile set with
+// many starts keeps a few (memory stays bounded).
+class EnsembleBanks {
+ public:
+  EnsembleBanks(const Plan& plan, const response::WindResponseOptions& options,
+                const std::vector<response::ImpulseResponses>& kernels)
+      : plan_(plan), options_(options), kernels_(kernels), banks_(plan.bands.size()) {}
+
+  response::BandKernelBank& bank_for(std::size_t b, double start) {
+    auto& m = banks_[b];
+    auto it = m.find(start);
+    if (it != m.end()) return it->second;
+    if (m.size() >= 8) m.clear();
+    return m.try_emplace(start, *plan_.vehicle, *plan_.bands[b], plan_.reps, plan_.coordinates, options_, kernels_[b], start)
+        .first->second;
+  }
+
+ private:
+  const Plan& plan_;
+  const response::WindResponseOptions& options_;
+  const std::vector<response::ImpulseResponses>& kernels_;
+  std::vector<std::map<double, response::BandKernelBank>> banks_;
+};
+
+// One profile's summaries and ratios appended to the band's channels.
+void record_profile(const statistics::BandAnalysis& analysis, const std::string& id, Channels& channels, Reasons& reasons) {
+  for (const auto& row : analysis.rows) {
+    auto& ch = channels[row.coordinate][row.representation];
+    const auto& s = analysis.coordinates.at(row.coordinate).summaries.at(row.representation);
+    ch["local_average"].push_back(s.local_average);
+    ch["observed_max"].push_back(s.observed_max);
+    ch["expected_max"].push_back(s.expected_max);
+    ch["matched_points"].push_back(static_cast<double>(row.matched_points));
+    if (row.is_reference) continue;
+    const double values[] = {row.average_ratio, row.observed_max_ratio, row.expected_max_ratio};
+    const std::string* why[] = {&row.average_reason, &row.observed_max_reason, &row.expected_max_reason};
+    for (int k = 0; k < 3; ++k) {
+      ch[kRatios[k]].push_back(values[k]);
+      auto& first_reason = reasons[row.coordinate][row.representation][kRatios[k]];
+      if (std::isnan(values[k]) && first_reason.empty()) first_reason = "profile '" + id + "': " + *why[k];
+    }
+  }
+}
+
+// A part's band: the channels' per-profile values in profile order, and the first reasons.
+json part_band_json(const Plan& plan, std::size_t b, Channels& channels, const Reasons& reasons, bool converged,
+                    std::size_t count) {
+  const auto* band = plan.bands[b];
+  const auto w = response::band_window(*band);
+  json coords = json::object();
+  for (const auto& c : plan.coordinates) {
+    for (const auto& rep : plan.codes) {
+      json values = json::object();
+      for (const auto& [name, v] : channels[c][rep]) {
+        json a = json::array();
+        for (double x : v) a.push_back(number_or_null(x));
+        values[name] = std::move(a);
+      }
+      json first_reasons = json::object();
+      const auto found_c = reasons.find(c);
+      if (found_c != reasons.end()) {
+        const auto found_rep = found_c->second.find(rep);
+        if (found_rep != found_c->second.end()) {
+          for (const auto& [name, text] : found_rep->second) {
+            if (!text.empty()) first_reasons[name] = text;
+          }
+        }
+      }
+      if (!first_reasons.empty()) values["reasons"] = std::move(first_reasons);
+      coords[c][rep] = std::move(values);
+    }
+  }
+  return {{"flight_time_s", band->flight_time_s},
+          {"window_m", {w.from_m, w.to_m}},
+          {"response_increment_m", w.response_increment_m},
+          {"velocity_mps", band->velocity_mps},
+          {"converged", count == 0 ? json(nullptr) : json(converged)},
+          {"coordinates", std::move(coords)}};
+}
+
+}  // namespace
+
 json run_wind_ensemble_profiles(const json& job, std::size_t first, std::size_t count, JobContext& context) {
   const Plan plan = make_plan(job);
   const EnsembleWinds winds(job.at("winds"), "/winds");
@@ -148,33 +253,12 @@ json run_wind_ensemble_profiles(const json& job, std::size_t first, std::size_t 
   }
   check_coverage(winds, plan);
   const std::set<std::string> keep = kept_ids(job, winds);
-  const response::WindResponseOptions settings;
-
-  // The kernels, one set per band for the longest record any profile needs (so every shard of
-  // a job uses the same kernels), and a bank of their transforms per distinct start altitude.
-  const std::vector<double> starts = winds.start_altitudes_m();
-  std::vector<response::ImpulseResponses> kernels;
-  for (std::size_t b = 0; b < plan.bands.size(); ++b) {
-    const auto* band = plan.bands[b];
-    const auto grid = response::convolution_grid(*band, response::band_window(*band), starts.front(), settings.max_step_s);
-    const double needed_s = static_cast<double>(grid.samples - 1) * grid.step_s;
-    kernels.push_back(cached_band_impulse_responses(context, job, *plan.vehicle, *band, plan.reps, needed_s,
-                                                    settings.kernel));
-    context.progress(0.2 * static_cast<double>(b + 1) / static_cast<double>(plan.bands.size()));
-  }
-  // Banks by start altitude; a profile set with many starts keeps a few (memory stays bounded).
-  std::vector<std::map<double, response::BandKernelBank>> banks(plan.bands.size());
-  const auto bank_for = [&](std::size_t b, double start) -> response::BandKernelBank& {
-    auto& m = banks[b];
-    auto it = m.find(start);
-    if (it != m.end()) return it->second;
-    if (m.size() >= 8) m.clear();
-    return m.try_emplace(start, *plan.vehicle, *plan.bands[b], plan.reps, plan.coordinates, settings, kernels[b], start)
-        .first->second;
-  };
+  const response::WindResponseOptions options;
+  const std::vector<response::ImpulseResponses> kernels = ensemble_kernels(job, plan, winds, options, context);
+  EnsembleBanks banks(plan, options, kernels);
 
   std::vector<Channels> channels(plan.bands.size());
-  std::vector<std::map<std::string, std::map<std::string, std::map<std::string, std::string>>>> reasons(plan.bands.size());
+  std::vector<Reasons> reasons(plan.bands.size());
   std::vector<bool> converged(plan.bands.size(), true);
   json histories = json::array();
   for (std::size_t i = first; i < first + count; ++i) {
@@ -182,27 +266,11 @@ json run_wind_ensemble_profiles(const json& job, std::size_t first, std::size_t 
     const bool kept = keep.contains(winds.id(i));
     json kept_bands = json::array();
     for (std::size_t b = 0; b < plan.bands.size(); ++b) {
-      auto& bank = bank_for(b, profile->min_altitude_m());
-      const response::BandWindResponse r = bank.respond(*profile);
+      const response::BandWindResponse r = banks.bank_for(b, profile->min_altitude_m()).respond(*profile);
       converged[b] = converged[b] && r.converged;
       const auto analysis = statistics::analyze_band(r.altitude_m, r.responses, plan.codes, plan.coordinates,
                                                      plan.reference, plan.bands[b]->flight_time_s, plan.pairing);
-      for (const auto& row : analysis.rows) {
-        auto& ch = channels[b][row.coordinate][row.representation];
-        const auto& s = analysis.coordinates.at(row.coordinate).summaries.at(row.representation);
-        ch["local_average"].push_back(s.local_average);
-        ch["observed_max"].push_back(s.observed_max);
-        ch["expected_max"].push_back(s.expected_max);
-        ch["matched_points"].push_back(static_cast<double>(row.matched_points));
-        if (row.is_reference) continue;
-        const double values[] = {row.average_ratio, row.observed_max_ratio, row.expected_max_ratio};
-        const std::string* why[] = {&row.average_reason, &row.observed_max_reason, &row.expected_max_reason};
-        for (int k = 0; k < 3; ++k) {
-          ch[kRatios[k]].push_back(values[k]);
-          auto& first_reason = reasons[b][row.coordinate][row.representation][kRatios[k]];
-          if (std::isnan(values[k]) && first_reason.empty()) first_reason = "profile '" + winds.id(i) + "': " + *why[k];
-        }
-      }
+      record_profile(analysis, winds.id(i), channels[b], reasons[b]);
       if (kept) {
         kept_bands.push_back({{"flight_time_s", plan.bands[b]->flight_time_s},
                               {"altitude_m", r.altitude_m},
@@ -216,32 +284,7 @@ json run_wind_ensemble_profiles(const json& job, std::size_t first, std::size_t 
 
   json bands = json::array();
   for (std::size_t b = 0; b < plan.bands.size(); ++b) {
-    const auto* band = plan.bands[b];
-    const auto w = response::band_window(*band);
-    json coords = json::object();
-    for (const auto& c : plan.coordinates) {
-      for (const auto& rep : plan.codes) {
-        json values = json::object();
-        for (const auto& [name, v] : channels[b][c][rep]) {
-          json a = json::array();
-          for (double x : v) a.push_back(number_or_null(x));
-          values[name] = std::move(a);
-        }
-        const auto& why = reasons[b][c][rep];
-        json first_reasons = json::object();
-        for (const auto& [name, text] : why) {
-          if (!text.empty()) first_reasons[name] = text;
-        }
-        if (!first_reasons.empty()) values["reasons"] = std::move(first_reasons);
-        coords[c][rep] = std::move(values);
-      }
-    }
-    bands.push_back({{"flight_time_s", band->flight_time_s},
-                     {"window_m", {w.from_m, w.to_m}},
-                     {"response_increment_m", w.response_increment_m},
-                     {"velocity_mps", band->velocity_mps},
-                     {"converged", count == 0 ? json(nullptr) : json(bool(converged[b]))},
-                     {"coordinates", std::move(coords)}});
+    bands.push_back(part_band_json(plan, b, channels[b], reasons[b], converged[b], count));
   }
   json ids = json::array();
   for (std::size_t i = first; i < first + count; ++i) ids.push_back(winds.id(i));
