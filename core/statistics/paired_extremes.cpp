@@ -65,44 +65,38 @@ std::optional<ExtremePoint> match_in(const std::vector<double>& altitude_m, cons
 
 }  // namespace
 
-PairedSelection select_paired_extremes(const std::vector<double>& altitude_m,
-                                       const std::map<std::string, std::vector<double>>& series,
-                                       const std::string& reference, const PairingOptions& settings) {
+namespace {
+
+// Row k of a paired selection: the reference's point and each representation's match (or why
+// there is none).
+struct PairedRow {
+  std::map<std::string, ExtremePoint> points;
+  std::string unmatched;  // the reason, empty when every representation matched
+};
+
+void check_series(const std::vector<double>& altitude_m, const std::map<std::string, std::vector<double>>& series,
+                  const std::string& reference, const PairingOptions& settings) {
   if (!(std::isfinite(settings.match_tolerance_m) && settings.match_tolerance_m >= 0.0)) {
     throw std::invalid_argument("match_tolerance_m must be finite and >= 0");
   }
-  const auto ref = series.find(reference);
-  if (ref == series.end()) throw std::invalid_argument("reference representation '" + reference + "' is absent");
+  if (series.find(reference) == series.end()) {
+    throw std::invalid_argument("reference representation '" + reference + "' is absent");
+  }
   for (const auto& [rep, values] : series) {
     if (values.size() != altitude_m.size()) {
       throw std::invalid_argument("representation '" + rep + "' has " + std::to_string(values.size()) +
                                   " samples but altitude_m has " + std::to_string(altitude_m.size()));
     }
   }
+}
 
-  PairedSelection out;
-  out.reference = reference;
-  const auto candidates = local_extremes(altitude_m, ref->second, settings.selection.include_record_ends);
-  out.reference_candidates = candidates.size();
-  const std::vector<ExtremePoint> envelope = filter_envelope_extremes(candidates, settings.selection);
-  for (const auto& [rep, values] : series) {
-    // local_extremes has checked altitudes and the reference's values; the others here.
-    double d = 0.0;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (!std::isfinite(values[i])) {
-        throw std::invalid_argument("value of sample " + std::to_string(i) + " of '" + rep + "' is not finite");
-      }
-      d = std::max(d, std::abs(values[i] - ref->second[i]));
-    }
-    out.max_difference[rep] = d;
-  }
-
-  // Row k: the reference point and each representation's match (or why there is none).
-  struct Row {
-    std::map<std::string, ExtremePoint> points;
-    std::string unmatched;  // the reason, empty when every representation matched
-  };
-  std::vector<Row> rows(envelope.size());
+// Each representation's turning point of the reference point's type at the matching altitude.
+std::vector<PairedRow> match_rows(const std::vector<double>& altitude_m,
+                                  const std::map<std::string, std::vector<double>>& series,
+                                  const std::string& reference, const PairingOptions& settings,
+                                  const std::vector<ExtremePoint>& envelope) {
+  const std::vector<double>& reference_values = series.at(reference);
+  std::vector<PairedRow> rows(envelope.size());
   std::map<std::string, std::vector<ExtremePoint>> rep_candidates;
   for (const auto& [rep, values] : series) {
     if (rep != reference) rep_candidates[rep] = local_extremes(altitude_m, values, settings.selection.include_record_ends);
@@ -122,7 +116,7 @@ PairedSelection select_paired_extremes(const std::vector<double>& altitude_m,
         rows[k].points[rep] = p;
         continue;
       }
-      const auto match = match_in(altitude_m, ref->second, values, rep_candidates.at(rep), p, lo, hi);
+      const auto match = match_in(altitude_m, reference_values, values, rep_candidates.at(rep), p, lo, hi);
       if (!match) {
         if (rows[k].unmatched.empty()) {
           rows[k].unmatched = std::string("no ") + type_name(p.type) + " of " + rep + " within " + metres(lo) +
@@ -134,8 +128,11 @@ PairedSelection select_paired_extremes(const std::vector<double>& altitude_m,
       rows[k].points[rep] = *match;
     }
   }
+  return rows;
+}
 
-  // Matches must keep the reference's order (windows of neighbours of opposite type overlap).
+// Matches must keep the reference's order (windows of neighbours of opposite type overlap).
+void require_ascending_matches(std::vector<PairedRow>& rows) {
   for (std::size_t k = 1; k < rows.size(); ++k) {
     for (const auto& [rep, q] : rows[k].points) {
       const auto prev = rows[k - 1].points.find(rep);
@@ -144,15 +141,17 @@ PairedSelection select_paired_extremes(const std::vector<double>& altitude_m,
       }
     }
   }
+}
 
-  // Drop the unmatched points, each with the neighbour of smaller excursion, from all
-  // representations alike (alternation is kept; the reference decides which neighbour).
+// Drops the unmatched points, each with the neighbour of smaller excursion, from all
+// representations alike (alternation is kept; the reference decides which neighbour).
+void drop_unmatched(std::vector<PairedRow>& rows, const std::string& reference, std::vector<PairedSelection::Dropped>& dropped) {
   for (;;) {
-    const auto it = std::find_if(rows.begin(), rows.end(), [](const Row& r) { return !r.unmatched.empty(); });
+    const auto it = std::find_if(rows.begin(), rows.end(), [](const PairedRow& r) { return !r.unmatched.empty(); });
     if (it == rows.end()) break;
     const auto k = static_cast<std::size_t>(it - rows.begin());
     const auto drop = [&](std::size_t j, const std::string& reason) {
-      out.dropped.push_back({rows[j].points.at(reference), reason});
+      dropped.push_back({rows[j].points.at(reference), reason});
     };
     drop(k, rows[k].unmatched);
     if (k == 0 || k + 1 == rows.size()) {
@@ -197,10 +196,38 @@ PairedSelection select_paired_extremes(const std::vector<double>& altitude_m,
     const std::size_t from = std::min(j, k);
     rows.erase(rows.begin() + static_cast<std::ptrdiff_t>(from), rows.begin() + static_cast<std::ptrdiff_t>(from + 2));
   }
+}
+
+}  // namespace
+
+PairedSelection select_paired_extremes(const std::vector<double>& altitude_m,
+                                       const std::map<std::string, std::vector<double>>& series,
+                                       const std::string& reference, const PairingOptions& settings) {
+  check_series(altitude_m, series, reference, settings);
+  const std::vector<double>& reference_values = series.at(reference);
+  PairedSelection out;
+  out.reference = reference;
+  const auto candidates = local_extremes(altitude_m, reference_values, settings.selection.include_record_ends);
+  out.reference_candidates = candidates.size();
+  const std::vector<ExtremePoint> envelope = filter_envelope_extremes(candidates, settings.selection);
+  for (const auto& [rep, values] : series) {
+    // local_extremes has checked altitudes and the reference's values; the others here.
+    double d = 0.0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!std::isfinite(values[i])) {
+        throw std::invalid_argument("value of sample " + std::to_string(i) + " of '" + rep + "' is not finite");
+      }
+      d = std::max(d, std::abs(values[i] - reference_values[i]));
+    }
+    out.max_difference[rep] = d;
+  }
+  std::vector<PairedRow> rows = match_rows(altitude_m, series, reference, settings, envelope);
+  require_ascending_matches(rows);
+  drop_unmatched(rows, reference, out.dropped);
   for (const auto& [rep, values] : series) {
     std::vector<ExtremePoint>& points = out.points[rep];
     points.reserve(rows.size());
-    for (const Row& r : rows) points.push_back(r.points.at(rep));
+    for (const PairedRow& r : rows) points.push_back(r.points.at(rep));
   }
   return out;
 }
