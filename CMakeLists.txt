@@ -11,10 +11,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-endif()
+# ccache, unity batches and precompiled headers (issue 15 item 7).
+include(cmake/build_speed.cmake)
 
 option(AERORESP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AERORESP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

@@ -10,7 +10,7 @@ namespace {
 
 constexpr std::string_view kSurfaceCatalogPrefix = "api/catalog/surfaces/";
 
-const std::map<std::string, nlohmann::json, std::less<>>& catalog() {
+const std::map<std::string, nlohmann::json, std::less<>>& surface_entries() {
   static const auto entries = [] {
     std::map<std::string, nlohmann::json, std::less<>> out;
     for (const std::string_view resource_name : resource_names(kSurfaceCatalogPrefix)) {
@@ -29,13 +29,13 @@ const std::map<std::string, nlohmann::json, std::less<>>& catalog() {
 
 std::vector<std::string> surface_catalog_names() {
   std::vector<std::string> names;
-  for (const auto& [name, document] : catalog()) names.push_back(name);
+  for (const auto& [name, document] : surface_entries()) names.push_back(name);
   return names;
 }
 
 const nlohmann::json* surface_catalog_document(std::string_view name) {
-  const auto it = catalog().find(name);
-  return it == catalog().end() ? nullptr : &it->second;
+  const auto it = surface_entries().find(name);
+  return it == surface_entries().end() ? nullptr : &it->second;
 }
 
 }  // namespace aeroresp::api

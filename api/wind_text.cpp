@@ -11,7 +11,7 @@
 namespace aeroresp::api {
 namespace {
 
-[[noreturn]] void invalid(const std::string& pointer, const std::string& detail) {
+[[noreturn]] void invalid_wind_text(const std::string& pointer, const std::string& detail) {
   throw_problem(422, "invalid-value", "Invalid value", detail, pointer);
 }
 
@@ -99,12 +99,12 @@ std::vector<Field> split_csv(std::string_view line, std::size_t line_number, con
         value += line[i++];
       }
       if (!closed) {
-        invalid(where, "line " + std::to_string(line_number) + ", column " + std::to_string(start) +
+        invalid_wind_text(where, "line " + std::to_string(line_number) + ", column " + std::to_string(start) +
                            ": a quoted field is not closed on its line");
       }
       while (i < line.size() && is_blank(line[i])) ++i;
       if (i < line.size() && line[i] != ',') {
-        invalid(where, "line " + std::to_string(line_number) + ", column " + std::to_string(i + 1) +
+        invalid_wind_text(where, "line " + std::to_string(line_number) + ", column " + std::to_string(i + 1) +
                            ": unexpected text after a quoted field");
       }
     } else {
@@ -229,24 +229,24 @@ WindTextOptions wind_text_options(const nlohmann::json& spec, const std::string&
   options.heading_pointer = at(pointer, "heading_deg");
   options.max_gap_pointer = at(pointer, "max_gap_m");
   if (const auto h = spec.find("heading_deg"); h != spec.end()) {
-    if (!h->is_number() || !std::isfinite(h->get<double>())) invalid(options.heading_pointer, "'heading_deg' must be a finite number");
+    if (!h->is_number() || !std::isfinite(h->get<double>())) invalid_wind_text(options.heading_pointer, "'heading_deg' must be a finite number");
     options.heading_deg = h->get<double>();
   }
   if (const auto c = spec.find("component"); c != spec.end()) {
-    if (!c->is_string() || c->get<std::string>().empty()) invalid(at(pointer, "component"), "'component' must be a non-empty string");
+    if (!c->is_string() || c->get<std::string>().empty()) invalid_wind_text(at(pointer, "component"), "'component' must be a non-empty string");
     options.component = c->get<std::string>();
   }
   if (const auto g = spec.find("max_gap_m"); g != spec.end()) {
-    if (!g->is_number() || !(g->get<double>() > 0.0)) invalid(options.max_gap_pointer, "'max_gap_m' must be > 0");
+    if (!g->is_number() || !(g->get<double>() > 0.0)) invalid_wind_text(options.max_gap_pointer, "'max_gap_m' must be > 0");
     options.max_gap_m = g->get<double>();
   }
   if (const auto u = spec.find("altitude_unit"); u != spec.end()) {
     options.altitude_unit = u->is_string() ? parse_altitude_unit(u->get<std::string>()) : std::nullopt;
-    if (!options.altitude_unit) invalid(at(pointer, "altitude_unit"), "'altitude_unit' must be \"m\" or \"ft\"");
+    if (!options.altitude_unit) invalid_wind_text(at(pointer, "altitude_unit"), "'altitude_unit' must be \"m\" or \"ft\"");
   }
   if (const auto u = spec.find("speed_unit"); u != spec.end()) {
     options.speed_unit = u->is_string() ? parse_speed_unit(u->get<std::string>()) : std::nullopt;
-    if (!options.speed_unit) invalid(at(pointer, "speed_unit"), "'speed_unit' must be \"m/s\", \"kt\" or \"ft/s\"");
+    if (!options.speed_unit) invalid_wind_text(at(pointer, "speed_unit"), "'speed_unit' must be \"m/s\", \"kt\" or \"ft/s\"");
   }
   return options;
 }
@@ -269,7 +269,7 @@ WindTextTable read_wind_csv_text(std::string_view text, const std::string& where
       return;
     }
     if (fields.size() != table.header.size()) {
-      invalid(where, "line " + std::to_string(number) + ": expected " + std::to_string(table.header.size()) +
+      invalid_wind_text(where, "line " + std::to_string(number) + ": expected " + std::to_string(table.header.size()) +
                          " comma-separated fields (as the header on line " + std::to_string(table.header.front().line) +
                          "), got " + std::to_string(fields.size()) + ": '" + std::string(trim(line)) + "'");
     }
@@ -277,7 +277,7 @@ WindTextTable read_wind_csv_text(std::string_view text, const std::string& where
     for (const Field& f : fields) row.cells.push_back(cell(f, number));
     table.rows.push_back(std::move(row));
   });
-  if (!header_seen) invalid(where, "the CSV is empty: expected a header naming the columns (e.g. altitude_m,wind_mps) and data rows");
+  if (!header_seen) invalid_wind_text(where, "the CSV is empty: expected a header naming the columns (e.g. altitude_m,wind_mps) and data rows");
   return table;
 }
 
@@ -304,7 +304,7 @@ WindTextTable read_wind_sounding_text(std::string_view text, const std::string& 
     // Field -> header column: in order when complete, else by where the field ends.
     std::vector<std::optional<WindTextCell>> cells(header_fields.size());
     if (fields.size() > header_fields.size()) {
-      invalid(where, "line " + std::to_string(number) + ": " + std::to_string(fields.size()) +
+      invalid_wind_text(where, "line " + std::to_string(number) + ": " + std::to_string(fields.size()) +
                          " fields but the header on line " + std::to_string(table.header.front().line) + " names " +
                          std::to_string(header_fields.size()) + " columns");
     }
@@ -320,7 +320,7 @@ WindTextTable read_wind_sounding_text(std::string_view text, const std::string& 
           }
         }
         if (column == header_fields.size() || cells[column]) {
-          invalid(where, "line " + std::to_string(number) + ", column " + std::to_string(fields[k].start) +
+          invalid_wind_text(where, "line " + std::to_string(number) + ", column " + std::to_string(fields[k].start) +
                              ": cannot tell which header column '" + fields[k].text +
                              "' belongs to (the row has fewer fields than the header and is not aligned under it; "
                              "write missing values as -9999 or //)");
@@ -341,7 +341,7 @@ WindTextTable read_wind_sounding_text(std::string_view text, const std::string& 
     table.rows.push_back({number, std::move(cells)});
   });
   if (table.header.empty()) {
-    invalid(where, "no header line naming a height column (HGHT, height, altitude, altitude_ft, ...) was found");
+    invalid_wind_text(where, "no header line naming a height column (HGHT, height, altitude, altitude_ft, ...) was found");
   }
   return table;
 }
@@ -357,7 +357,7 @@ WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions&
     auto& slot = by_role[static_cast<std::size_t>(name.role)];
     const WindTextCell& h = table.header[c];
     if (slot) {
-      invalid(where, "line " + std::to_string(h.line) + ", column " + std::to_string(h.column) + " (" + h.text +
+      invalid_wind_text(where, "line " + std::to_string(h.line) + ", column " + std::to_string(h.column) + " (" + h.text +
                          "): a second " + role_name(name.role) + " column (the first is '" +
                          table.header[*slot].text + "')");
     }
@@ -371,7 +371,7 @@ WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions&
             (parse_altitude_unit(*unit) && parse_altitude_unit(*unit) == parse_altitude_unit(u.text)) ||
             (parse_speed_unit(*unit) && parse_speed_unit(*unit) == parse_speed_unit(u.text));
         if (!same) {
-          invalid(where, describe_cell(table, c, u) + "the units row says '" + u.text + "' but the name says '" +
+          invalid_wind_text(where, describe_cell(table, c, u) + "the units row says '" + u.text + "' but the name says '" +
                              *unit + "'");
         }
       }
@@ -388,28 +388,28 @@ WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions&
 
   WindColumns columns;
   if (!role(Role::Altitude)) {
-    invalid(where, header_line + "no altitude column in the header (altitude_m, altitude_ft, height, HGHT, ...)");
+    invalid_wind_text(where, header_line + "no altitude column in the header (altitude_m, altitude_ft, height, HGHT, ...)");
   }
   columns.altitude = *role(Role::Altitude);
   if (with_profile) {
-    if (!role(Role::Profile)) invalid(where, header_line + "no 'profile' column in the header (it names each row's profile)");
+    if (!role(Role::Profile)) invalid_wind_text(where, header_line + "no 'profile' column in the header (it names each row's profile)");
     columns.profile = role(Role::Profile);
   }
   if (role(Role::Speed) || role(Role::Direction)) {
     if (!role(Role::Speed) || !role(Role::Direction)) {
-      invalid(where, header_line + "a " + std::string(role(Role::Speed) ? "speed" : "direction") +
+      invalid_wind_text(where, header_line + "a " + std::string(role(Role::Speed) ? "speed" : "direction") +
                          " column needs a " + (role(Role::Speed) ? "direction" : "speed") + " column too");
     }
     columns.speed = role(Role::Speed);
     columns.direction = role(Role::Direction);
   } else if (role(Role::U) || role(Role::V)) {
-    if (!role(Role::U) || !role(Role::V)) invalid(where, header_line + "u and v columns come together");
+    if (!role(Role::U) || !role(Role::V)) invalid_wind_text(where, header_line + "u and v columns come together");
     columns.u = role(Role::U);
     columns.v = role(Role::V);
   } else if (role(Role::Wind)) {
     columns.wind = role(Role::Wind);
   } else {
-    invalid(where, header_line + "no wind columns in the header: expected speed and direction (speed_kt, "
+    invalid_wind_text(where, header_line + "no wind columns in the header: expected speed and direction (speed_kt, "
                                  "direction_deg; SKNT, DRCT), u and v (u_mps, v_mps), or one component (wind_mps)");
   }
 
@@ -420,16 +420,16 @@ WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions&
     std::optional<wind::AltitudeUnit> unit;
     if (text_unit) {
       unit = parse_altitude_unit(*text_unit);
-      if (!unit) invalid(where, header_at(columns.altitude) + "unknown altitude unit '" + *text_unit + "' (m or ft)");
+      if (!unit) invalid_wind_text(where, header_at(columns.altitude) + "unknown altitude unit '" + *text_unit + "' (m or ft)");
       if (options.altitude_unit && *options.altitude_unit != *unit) {
-        invalid(where, header_at(columns.altitude) + "the text gives altitudes in '" + *text_unit +
+        invalid_wind_text(where, header_at(columns.altitude) + "the text gives altitudes in '" + *text_unit +
                            "' but altitude_unit says otherwise");
       }
     } else {
       unit = options.altitude_unit;
     }
     if (!unit) {
-      invalid(where, header_at(columns.altitude) + "the altitude unit is not given: name the column altitude_m or "
+      invalid_wind_text(where, header_at(columns.altitude) + "the altitude unit is not given: name the column altitude_m or "
                                                    "altitude_ft, add a units row, or set altitude_unit");
     }
     columns.metres_per_altitude_unit = wind::metres_per(*unit);
@@ -444,34 +444,34 @@ WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions&
     std::optional<wind::SpeedUnit> unit;
     if (text_unit) {
       unit = parse_speed_unit(*text_unit);
-      if (!unit) invalid(where, header_at(c) + "unknown speed unit '" + *text_unit + "' (mps or m/s, kt, fts or ft/s)");
+      if (!unit) invalid_wind_text(where, header_at(c) + "unknown speed unit '" + *text_unit + "' (mps or m/s, kt, fts or ft/s)");
       if (options.speed_unit && *options.speed_unit != *unit) {
-        invalid(where, header_at(c) + "the text gives speeds in '" + *text_unit + "' but speed_unit says otherwise");
+        invalid_wind_text(where, header_at(c) + "the text gives speeds in '" + *text_unit + "' but speed_unit says otherwise");
       }
     } else {
       unit = options.speed_unit;
     }
     if (!unit) {
-      invalid(where, header_at(c) + "the speed unit is not given: name the column with it (speed_kt, wind_mps, "
+      invalid_wind_text(where, header_at(c) + "the speed unit is not given: name the column with it (speed_kt, wind_mps, "
                                     "u_fts), add a units row, or set speed_unit");
     }
-    if (speed_unit && *speed_unit != *unit) invalid(where, header_at(c) + "u and v in different units");
+    if (speed_unit && *speed_unit != *unit) invalid_wind_text(where, header_at(c) + "u and v in different units");
     speed_unit = unit;
   }
   columns.metres_per_second_per_speed_unit = wind::metres_per_second_per(*speed_unit);
   if (columns.direction) {
     const std::optional<std::string> text_unit = unit_text(*columns.direction);
     if (text_unit && lower(*text_unit) != "deg" && lower(*text_unit) != "degrees") {
-      invalid(where, header_at(*columns.direction) + "directions are in degrees (deg), not '" + *text_unit + "'");
+      invalid_wind_text(where, header_at(*columns.direction) + "directions are in degrees (deg), not '" + *text_unit + "'");
     }
   }
   if ((columns.speed || columns.u) && !options.heading_deg) {
-    invalid(options.heading_pointer, "'heading_deg' is required with " +
+    invalid_wind_text(options.heading_pointer, "'heading_deg' is required with " +
                                          std::string(columns.speed ? "speed and direction" : "u and v") +
                                          " columns: the profile is the component toward that azimuth");
   }
   if (columns.wind && options.heading_deg) {
-    invalid(options.heading_pointer, "'heading_deg' applies to speed/direction or u/v columns; '" +
+    invalid_wind_text(options.heading_pointer, "'heading_deg' applies to speed/direction or u/v columns; '" +
                                          table.header[*columns.wind].text + "' is already a component");
   }
   return columns;
@@ -500,20 +500,20 @@ wind::WindProfile wind_profile_from_rows(const WindTextTable& table, const WindC
           complete = false;
           break;
         }
-        invalid(where, context + "line " + std::to_string(row.line) + " (" + table.header[c].text +
+        invalid_wind_text(where, context + "line " + std::to_string(row.line) + " (" + table.header[c].text +
                            "): the value is missing");
       }
       if (!parse_number(value->text, point[k]) || !std::isfinite(point[k])) {
-        invalid(where, context + describe_cell(table, c, *value) + "expected a number, got '" + value->text + "'");
+        invalid_wind_text(where, context + describe_cell(table, c, *value) + "expected a number, got '" + value->text + "'");
       }
     }
     if (!complete) continue;
     for (std::size_t k = 0; k < needed.size(); ++k) values[k].push_back(point[k]);
     used_rows.push_back(r);
   }
-  if (row_indices.empty()) invalid(where, context + "no data rows: the text is empty after its header");
+  if (row_indices.empty()) invalid_wind_text(where, context + "no data rows: the text is empty after its header");
   if (used_rows.size() < 2) {
-    invalid(where, context + "at least two data rows with an altitude and a wind are needed, got " +
+    invalid_wind_text(where, context + "at least two data rows with an altitude and a wind are needed, got " +
                        std::to_string(used_rows.size()));
   }
   std::vector<double> altitude_m = values[0];
@@ -542,15 +542,15 @@ wind::WindProfile wind_profile_from_rows(const WindTextTable& table, const WindC
     if (columns.u) return wind::from_components(std::move(altitude_m), scaled(1), scaled(2), *options.heading_deg, options.max_gap_m);
     return wind::WindProfile(std::move(altitude_m), scaled(1), options.component.value_or("W-E"), options.max_gap_m);
   } catch (const wind::WindProfileError& e) {
-    if (e.field() == "max_gap_m") invalid(options.max_gap_pointer, e.what());
+    if (e.field() == "max_gap_m") invalid_wind_text(options.max_gap_pointer, e.what());
     const std::optional<std::size_t> column = column_of_field(e.field());
     if (e.has_index() && column) {
       const WindTextRow& row = table.rows[used_rows[e.index()]];
-      if (row.cells[*column]) invalid(where, context + describe_cell(table, *column, *row.cells[*column]) + e.what());
+      if (row.cells[*column]) invalid_wind_text(where, context + describe_cell(table, *column, *row.cells[*column]) + e.what());
     }
-    invalid(where, context + e.what());
+    invalid_wind_text(where, context + e.what());
   } catch (const std::invalid_argument& e) {
-    invalid(options.heading_pointer, e.what());
+    invalid_wind_text(options.heading_pointer, e.what());
   }
 }
 

@@ -18,6 +18,8 @@ if(AERORESP_SERVER_SOURCES)
                              CPPHTTPLIB_ZLIB_SUPPORT CPPHTTPLIB_BROTLI_SUPPORT)
   target_link_libraries(aeroresp_server PUBLIC aeroresp_api SQLite::SQLite3 Threads::Threads
                         ${HTTPLIB_LIBRARY} yaml-cpp PkgConfig::LIBPQ)
+  aeroresp_speed_up(aeroresp_server PCH <httplib.h> <nlohmann/json.hpp> <chrono> <memory> <mutex>
+                    <optional> <string> <string_view> <thread> <vector>)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/aeroresp_server_main.cpp)
     add_executable(aeroresp-server ${CMAKE_CURRENT_SOURCE_DIR}/aeroresp_server_main.cpp)
     target_link_libraries(aeroresp-server PRIVATE aeroresp_server)

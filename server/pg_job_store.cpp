@@ -23,7 +23,7 @@ namespace {
 // ones; never edit a released one. They mirror the SQLite file's (server/sqlite_job_store.cpp),
 // version for version, with PostgreSQL's types: results are bytea stored uncompressed out of line (STORAGE EXTERNAL)
 // so a streamed read of a slice fetches only that slice.
-constexpr std::array<const char*, 4> kMigrations = {
+constexpr std::array<const char*, 4> kPgMigrations = {
     // v1. The jobs table. The queue index is partial and matches claim_next's ORDER BY, so a
     // claim is an index seek whatever the history.
     R"sql(
@@ -86,16 +86,16 @@ CREATE INDEX jobs_sharded ON jobs (status) WHERE shards_total > 0;
 // An arbitrary constant: the advisory lock that serializes migrations of nodes starting at once.
 constexpr const char* kMigrationLock = "7262551017";
 
-constexpr const char* kColumns =
+constexpr const char* kPgColumns =
     "id, kind, status, progress, submitted_at, started_at, finished_at, priority, request, "
     "idempotency_key, attempts, cancel_requested, error, node, parent, shard, shards_total, shards_pending";
 
-std::string select_sql(bool with_result, const std::string& rest) {
-  return std::string("SELECT ") + kColumns + (with_result ? ", convert_from(result, 'UTF8')" : ", NULL") +
+std::string pg_select_sql(bool with_result, const std::string& rest) {
+  return std::string("SELECT ") + kPgColumns + (with_result ? ", convert_from(result, 'UTF8')" : ", NULL") +
          " FROM jobs " + rest;
 }
 
-JobRecord read_record(const PgResult& rows, int r) {
+JobRecord read_pg_record(const PgResult& rows, int r) {
   JobRecord job;
   job.id = rows.text(r, 0);
   job.kind = rows.text(r, 1);
@@ -225,12 +225,12 @@ void PgJobStore::migrate() {
   connection->exec("CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)");
   const auto version =
       static_cast<std::size_t>(connection->exec("SELECT COALESCE(MAX(version), 0) FROM schema_version").int64(0, 0));
-  if (version > kMigrations.size()) {
+  if (version > kPgMigrations.size()) {
     throw std::runtime_error("database " + location_ + " has schema version " + std::to_string(version) +
-                             ", newer than this build's " + std::to_string(kMigrations.size()));
+                             ", newer than this build's " + std::to_string(kPgMigrations.size()));
   }
-  for (std::size_t v = version; v < kMigrations.size(); ++v) {
-    connection->exec_script(kMigrations[v]);
+  for (std::size_t v = version; v < kPgMigrations.size(); ++v) {
+    connection->exec_script(kPgMigrations[v]);
     connection->exec("INSERT INTO schema_version (version) VALUES ($1::int)", {static_cast<std::int64_t>(v + 1)});
   }
   transaction.commit();
@@ -293,9 +293,9 @@ void PgJobStore::notify(const std::string& payload) {
 }
 
 std::optional<JobRecord> PgJobStore::load(const std::string& id, bool with_result) const {
-  const PgResult rows = pool_.exec(select_sql(with_result, "WHERE id = $1"), {id});
+  const PgResult rows = pool_.exec(pg_select_sql(with_result, "WHERE id = $1"), {id});
   if (rows.rows() == 0) return std::nullopt;
-  return read_record(rows, 0);
+  return read_pg_record(rows, 0);
 }
 
 JobStore::SubmitOutcome PgJobStore::submit(const std::string& kind, const nlohmann::json& request, int priority,
@@ -308,9 +308,9 @@ JobStore::SubmitOutcome PgJobStore::submit(const std::string& kind, const nlohma
     if (queued.rows() == 1 && static_cast<std::size_t>(queued.int64(0, 0)) >= *max_queued) {
       // A replay of an accepted key still gets its job.
       if (idempotency_key) {
-        const PgResult existing = pool_.exec(select_sql(false, "WHERE idempotency_key = $1"), {idempotency_key});
+        const PgResult existing = pool_.exec(pg_select_sql(false, "WHERE idempotency_key = $1"), {idempotency_key});
         if (existing.rows() == 1) {
-          outcome.job = read_record(existing, 0);
+          outcome.job = read_pg_record(existing, 0);
           outcome.conflict = outcome.job.kind != kind || existing.text(0, 8) != canonical;
           return outcome;
         }
@@ -326,18 +326,18 @@ JobStore::SubmitOutcome PgJobStore::submit(const std::string& kind, const nlohma
       std::string("WITH ins AS (INSERT INTO jobs (id, kind, status, priority, submitted_at, request, idempotency_key) "
                   "VALUES ($1, $2, 'queued', $3::int, $4, $5, $6) "
                   "ON CONFLICT (idempotency_key) WHERE idempotency_key IS NOT NULL DO NOTHING RETURNING ") +
-          kColumns + ", NULL::text AS result) SELECT ins.*, pg_notify($7, 'q') FROM ins",
+          kPgColumns + ", NULL::text AS result) SELECT ins.*, pg_notify($7, 'q') FROM ins",
       {new_id(), kind, priority, utc_now_rfc3339(), canonical, idempotency_key, channel_});
   if (inserted.rows() == 1) {
-    outcome.job = read_record(inserted, 0);
+    outcome.job = read_pg_record(inserted, 0);
     outcome.created = true;
     return outcome;
   }
-  const PgResult existing = pool_.exec(select_sql(false, "WHERE idempotency_key = $1"), {idempotency_key});
+  const PgResult existing = pool_.exec(pg_select_sql(false, "WHERE idempotency_key = $1"), {idempotency_key});
   if (existing.rows() == 0) {
     throw std::runtime_error("job with Idempotency-Key '" + idempotency_key.value_or("") + "' vanished");
   }
-  outcome.job = read_record(existing, 0);
+  outcome.job = read_pg_record(existing, 0);
   outcome.conflict = outcome.job.kind != kind || existing.text(0, 8) != canonical;
   return outcome;
 }
@@ -353,9 +353,9 @@ JobStore::SubmitOutcome PgJobStore::submit_sharded(const std::string& kind, cons
   if (idempotency_key) {
     // Concurrent submits of one key: the second waits on this lock, then finds the first's job.
     connection->exec("SELECT pg_advisory_xact_lock(hashtext('aeroresp-key'), hashtext($1))", {idempotency_key});
-    const PgResult existing = connection->exec(select_sql(false, "WHERE idempotency_key = $1"), {idempotency_key});
+    const PgResult existing = connection->exec(pg_select_sql(false, "WHERE idempotency_key = $1"), {idempotency_key});
     if (existing.rows() == 1) {
-      outcome.job = read_record(existing, 0);
+      outcome.job = read_pg_record(existing, 0);
       outcome.conflict = outcome.job.kind != kind || existing.text(0, 8) != canonical;
       return outcome;
     }
@@ -378,9 +378,9 @@ JobStore::SubmitOutcome PgJobStore::submit_sharded(const std::string& kind, cons
                      {new_id(), kind, priority, now, shards[static_cast<std::size_t>(i)].dump(), id, i});
   }
   connection->exec("SELECT pg_notify($1, 'q')", {channel_});
-  const PgResult inserted = connection->exec(select_sql(false, "WHERE id = $1"), {id});
+  const PgResult inserted = connection->exec(pg_select_sql(false, "WHERE id = $1"), {id});
   transaction.commit();
-  outcome.job = read_record(inserted, 0);
+  outcome.job = read_pg_record(inserted, 0);
   outcome.created = true;
   return outcome;
 }
@@ -462,12 +462,12 @@ std::vector<JobRecord> PgJobStore::list(std::optional<std::string> status, std::
     throw std::invalid_argument("unknown job status '" + *status + "'");
   }
   const PgResult rows = pool_.exec(
-      select_sql(false, "WHERE ($1::text IS NULL OR status = $1) AND ($2::text IS NULL OR kind = $2) "
+      pg_select_sql(false, "WHERE ($1::text IS NULL OR status = $1) AND ($2::text IS NULL OR kind = $2) "
                         "ORDER BY seq DESC LIMIT $3::int"),
       {status, kind, limit});
   std::vector<JobRecord> jobs;
   jobs.reserve(static_cast<std::size_t>(rows.rows()));
-  for (int r = 0; r < rows.rows(); ++r) jobs.push_back(read_record(rows, r));
+  for (int r = 0; r < rows.rows(); ++r) jobs.push_back(read_pg_record(rows, r));
   return jobs;
 }
 
@@ -480,10 +480,10 @@ std::optional<JobRecord> PgJobStore::claim_next() {
                   "WHERE status = 'queued' AND shards_pending = 0 AND seq = (SELECT seq FROM jobs "
                   "WHERE status = 'queued' AND shards_pending = 0 "
                   "ORDER BY priority DESC, seq LIMIT 1 FOR UPDATE SKIP LOCKED) RETURNING ") +
-          kColumns + ", NULL::text",
+          kPgColumns + ", NULL::text",
       {utc_now_rfc3339(), node_, lease_seconds(lease_)});
   if (rows.rows() == 0) return std::nullopt;
-  JobRecord job = read_record(rows, 0);
+  JobRecord job = read_pg_record(rows, 0);
   std::lock_guard lock(cancel_mutex_);
   cancel_seen_[job.id] = {std::chrono::steady_clock::now(), job.cancel_requested};
   return job;

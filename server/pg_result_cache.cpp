@@ -9,7 +9,7 @@
 namespace aeroresp::server {
 namespace {
 
-std::int64_t now_ms() {
+std::int64_t pg_cache_now_ms() {
   using namespace std::chrono;
   return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
@@ -59,7 +59,7 @@ void PgResultCache::forget_all() {
 
 std::optional<std::string> PgResultCache::find(std::string_view kind, std::string_view key_material) {
   const std::string key = cache_key(kind, key_material);
-  const std::int64_t now = now_ms();
+  const std::int64_t now = pg_cache_now_ms();
   bool touch = false;
   {
     std::lock_guard lock(mutex_);
@@ -106,7 +106,7 @@ void PgResultCache::store(std::string_view kind, std::string_view key_material, 
   const auto size = static_cast<std::int64_t>(bytes.size() + key_material.size());
   if (size > limit_bytes_) return;
   const std::string key = cache_key(kind, key_material);
-  const std::int64_t now = now_ms();
+  const std::int64_t now = pg_cache_now_ms();
   try {
     store_.pool().exec(
         "INSERT INTO cache_entries (key, kind, material, bytes, size, created_at, last_used) "

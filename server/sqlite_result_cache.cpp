@@ -8,7 +8,7 @@
 namespace aeroresp::server {
 namespace {
 
-std::int64_t now_ms() {
+std::int64_t sqlite_cache_now_ms() {
   using namespace std::chrono;
   return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
@@ -37,7 +37,7 @@ std::optional<std::string> SqliteResultCache::find(std::string_view kind, std::s
     std::string bytes = query.column_blob(1);
     query.reset();
     Statement touch(db_, "UPDATE cache_entries SET last_used = ?, hits = hits + 1 WHERE key = ?");
-    touch.bind(1, now_ms()).bind(2, key).run();
+    touch.bind(1, sqlite_cache_now_ms()).bind(2, key).run();
     ++hits_;
     return bytes;
   } catch (const std::exception&) {
@@ -61,7 +61,7 @@ void SqliteResultCache::store(std::string_view kind, std::string_view key_materi
                      "INSERT OR REPLACE INTO cache_entries (key, kind, material, bytes, size, created_at, last_used) "
                      "VALUES (?, ?, ?, ?, ?, ?, ?)");
     insert.bind(1, key).bind(2, kind).bind(3, key_material).bind_blob(4, bytes).bind(5, size);
-    insert.bind(6, utc_now_rfc3339()).bind(7, now_ms()).run();
+    insert.bind(6, utc_now_rfc3339()).bind(7, sqlite_cache_now_ms()).run();
     transaction.commit();
     total_bytes_ += size - replaced;
     ++stores_;

@@ -9,7 +9,23 @@ if(TARGET aeroresp_server)
   list(APPEND AERORESP_TEST_SOURCES ${AERORESP_SERVER_TEST_SOURCES})
 endif()
 add_executable(aeroresp_tests ${AERORESP_TEST_SOURCES})
+if(TARGET aeroresp_server)
+  set(AERORESP_TEST_PCH_HTTPLIB <httplib.h>)
+endif()
+aeroresp_speed_up(aeroresp_tests PCH <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
+                  ${AERORESP_TEST_PCH_HTTPLIB} <cmath> <map> <string> <vector>)
 target_link_libraries(aeroresp_tests PRIVATE aeroresp_api GTest::gtest_main GTest::gmock)
+# Unity batches put several files in one translation unit, so helpers in anonymous namespaces must
+# have file-unique names. These files share helper names (kPi, speeds, example, MapCache, c5,
+# kFig25Value, ...) with others and compile alone until they are renamed.
+foreach(f core/flutter/flap_coefficients_test.cpp core/flutter/lifting_surface_aerodynamics_test.cpp
+          core/flutter/mach_box_lifting_surface_test.cpp core/flutter/oscillatory_coefficients_test.cpp
+          core/flutter/swept_surface_test.cpp core/flutter/pk_method_test.cpp
+          core/flutter/typical_section_flap_test.cpp api/jobs/flutter/flutter_job_test.cpp
+          api/jobs/wind_ensemble/wind_ensemble_job_test.cpp api/wind_response_pairing_test.cpp
+          core/response/load_indicators_test.cpp core/statistics/paired_extremes_test.cpp)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${f} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endforeach()
 if(TARGET aeroresp_server)
   target_link_libraries(aeroresp_tests PRIVATE aeroresp_server)
   add_dependencies(aeroresp_tests aeroresp-server)

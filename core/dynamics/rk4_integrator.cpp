@@ -21,7 +21,7 @@ void append_segment(std::vector<double>& times, double start, double end, double
   times.push_back(end);  // exactly on the boundary
 }
 
-void require_grid(const LinearSystem& sys, const Eigen::VectorXd& x0, const std::vector<double>& times) {
+void require_rk4_grid(const LinearSystem& sys, const Eigen::VectorXd& x0, const std::vector<double>& times) {
   require_consistent(sys);
   if (x0.size() != sys.F.rows()) throw std::invalid_argument("integrate_rk4: x0 must have one entry per state");
   if (times.empty()) throw std::invalid_argument("integrate_rk4: at least one time is needed");
@@ -106,7 +106,7 @@ std::vector<double> schedule_times(const StepSchedule& s, double t_end, int refi
 
 Trajectory integrate_rk4(const LinearSystem& sys, const Eigen::VectorXd& x0, const std::vector<double>& times,
                          const InputFunction& input) {
-  require_grid(sys, x0, times);
+  require_rk4_grid(sys, x0, times);
   if (sys.G.cols() > 0 && !input) throw std::invalid_argument("integrate_rk4: an input function is needed");
   const Eigen::Index m = sys.G.cols();
   return rk4(sys, x0, times, [&](Eigen::Index, double t, Eigen::VectorXd& u) {
@@ -118,7 +118,7 @@ Trajectory integrate_rk4(const LinearSystem& sys, const Eigen::VectorXd& x0, con
 
 Trajectory integrate_rk4_sampled(const LinearSystem& sys, const Eigen::VectorXd& x0, const std::vector<double>& times,
                                  const Eigen::MatrixXd& half_step_inputs) {
-  require_grid(sys, x0, times);
+  require_rk4_grid(sys, x0, times);
   const Eigen::Index m = sys.G.cols();
   const Eigen::Index samples = 2 * static_cast<Eigen::Index>(times.size()) - 1;
   if (half_step_inputs.rows() != m || half_step_inputs.cols() != samples) {

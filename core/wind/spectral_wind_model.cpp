@@ -11,25 +11,25 @@
 namespace aeroresp::wind {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kTwoPiSpectral = 2.0 * std::numbers::pi;
 
 // The job's model object is flat: "spectrum.rms_mps" is its "/rms_mps".
 std::string path_of(const std::string& name) { return "/" + name.substr(name.find('.') + 1); }
 
-void require_positive(double value, const std::string& name) {
+void require_positive_field(double value, const std::string& name) {
   if (!std::isfinite(value) || !(value > 0.0)) throw ParameterError(path_of(name), name + " must be a finite number > 0");
 }
 
-void require_finite(double value, const std::string& name) {
+void require_finite_field(double value, const std::string& name) {
   if (!std::isfinite(value)) throw ParameterError(path_of(name), name + " must be a finite number");
 }
 
 void validate(const SpectralWindModel& m) {
   const auto& s = m.spectrum;
-  require_positive(s.rms_mps, "spectrum.rms_mps");
-  require_positive(s.longest_wavelength_m, "spectrum.longest_wavelength_m");
-  require_positive(s.transition_wavelength_m, "spectrum.transition_wavelength_m");
-  require_positive(s.shortest_wavelength_m, "spectrum.shortest_wavelength_m");
+  require_positive_field(s.rms_mps, "spectrum.rms_mps");
+  require_positive_field(s.longest_wavelength_m, "spectrum.longest_wavelength_m");
+  require_positive_field(s.transition_wavelength_m, "spectrum.transition_wavelength_m");
+  require_positive_field(s.shortest_wavelength_m, "spectrum.shortest_wavelength_m");
   if (!(s.shortest_wavelength_m < s.longest_wavelength_m)) {
     throw ParameterError("/shortest_wavelength_m", "spectrum.shortest_wavelength_m must be below spectrum.longest_wavelength_m");
   }
@@ -40,11 +40,11 @@ void validate(const SpectralWindModel& m) {
     throw ParameterError("/components", "spectrum.components must be between 1 and 100000");
   }
   const auto& j = m.jet;
-  require_finite(j.peak_mps, "jet.peak_mps");
-  require_finite(j.peak_altitude_m, "jet.peak_altitude_m");
-  require_finite(j.background_mps, "jet.background_mps");
-  require_positive(j.width_below_m, "jet.width_below_m");
-  require_positive(j.width_above_m, "jet.width_above_m");
+  require_finite_field(j.peak_mps, "jet.peak_mps");
+  require_finite_field(j.peak_altitude_m, "jet.peak_altitude_m");
+  require_finite_field(j.background_mps, "jet.background_mps");
+  require_positive_field(j.width_below_m, "jet.width_below_m");
+  require_positive_field(j.width_above_m, "jet.width_above_m");
   if (!(j.peak_mps > j.background_mps)) throw ParameterError("/peak_mps", "jet.peak_mps must exceed jet.background_mps");
   if (!(j.peak_altitude_m >= m.grid.from_m && j.peak_altitude_m <= m.grid.to_m)) {
     throw ParameterError("/peak_altitude_m", "jet.peak_altitude_m must lie within the grid (from_m to to_m)");
@@ -85,7 +85,7 @@ std::vector<double> random_field(const SpectralWindModel& m, std::size_t count) 
     const double sigma = std::sqrt(variance[i] * scale);
     const double ca = sigma * a[i];
     const double cb = sigma * b[i];
-    const double omega = kTwoPi * k[i] * m.grid.step_m;
+    const double omega = kTwoPiSpectral * k[i] * m.grid.step_m;
     // cos and sin of omega j by rotation, re-anchored on the exact values every kAnchor points:
     // an ensemble's generator spent three quarters of its time in sincos; the rounding of the
     // rotation stays below 1e-14 between anchors.
@@ -127,7 +127,7 @@ NormalPair box_muller(SplitMix64& rng) {
   const double u1 = 1.0 - rng.uniform();  // (0, 1]: the logarithm stays finite
   const double u2 = rng.uniform();
   const double r = std::sqrt(-2.0 * std::log(u1));
-  return {r * std::cos(kTwoPi * u2), r * std::sin(kTwoPi * u2)};
+  return {r * std::cos(kTwoPiSpectral * u2), r * std::sin(kTwoPiSpectral * u2)};
 }
 
 double ShearSpectrum::unscaled_density(double k_per_m) const {

@@ -12,7 +12,7 @@
 namespace aeroresp::api {
 namespace {
 
-Problem problem_of(std::string_view text, const JsonReadLimits& limits = {}) {
+Problem reader_problem_of(std::string_view text, const JsonReadLimits& limits = {}) {
   try {
     read_json(text, limits);
   } catch (const ProblemError& e) {
@@ -34,7 +34,7 @@ TEST(JsonReader, ReadsADocument) {
 
 TEST(JsonReader, NestingUpToTheLimitIsRead) {
   EXPECT_NO_THROW(read_json(nested_arrays(64)));
-  const Problem p = problem_of(nested_arrays(65));
+  const Problem p = reader_problem_of(nested_arrays(65));
   EXPECT_EQ(p.status, 400);
   EXPECT_EQ(p.type, problem_type("json-too-deep"));
   // The 65th array is element 0 of the 64th: its pointer has 64 tokens.
@@ -44,7 +44,7 @@ TEST(JsonReader, NestingUpToTheLimitIsRead) {
 }
 
 TEST(JsonReader, DeepObjectNamesItsKeys) {
-  const Problem p = problem_of(R"({"a":{"b":[0,{"c":[]}]}})", JsonReadLimits{3, 1000});
+  const Problem p = reader_problem_of(R"({"a":{"b":[0,{"c":[]}]}})", JsonReadLimits{3, 1000});
   EXPECT_EQ(p.type, problem_type("json-too-deep"));
   EXPECT_EQ(p.pointer, "/a/b/1");
 }
@@ -52,43 +52,43 @@ TEST(JsonReader, DeepObjectNamesItsKeys) {
 // Reproducer 5 of issue 14: 8 MiB of '[' took 3.7 s and 661 MB; it now stops at level 65.
 TEST(JsonReader, EightMebibytesOfOpenBracketsStopAtTheDepthLimit) {
   const std::string brackets(8u << 20, '[');
-  EXPECT_EQ(problem_of(brackets).type, problem_type("json-too-deep"));
+  EXPECT_EQ(reader_problem_of(brackets).type, problem_type("json-too-deep"));
 }
 
 TEST(JsonReader, ValueCountIsBounded) {
   EXPECT_NO_THROW(read_json("[1,2,3]", JsonReadLimits{64, 4}));  // the array and its three numbers
-  const Problem p = problem_of("[1,2,3,4]", JsonReadLimits{64, 4});
+  const Problem p = reader_problem_of("[1,2,3,4]", JsonReadLimits{64, 4});
   EXPECT_EQ(p.status, 400);
   EXPECT_EQ(p.type, problem_type("json-too-many-values"));
   EXPECT_EQ(p.pointer, "/3");
   std::string zeros = "[0";
   for (int i = 0; i < 300000; ++i) zeros += ",0";
   zeros += "]";
-  EXPECT_EQ(problem_of(zeros).type, problem_type("json-too-many-values"));
+  EXPECT_EQ(reader_problem_of(zeros).type, problem_type("json-too-many-values"));
 }
 
 TEST(JsonReader, InvalidUtf8IsRefusedWithItsByte) {
-  const Problem p = problem_of("{\"kind\":\"\xFF\"}");  // the issue's body
+  const Problem p = reader_problem_of("{\"kind\":\"\xFF\"}");  // the issue's body
   EXPECT_EQ(p.status, 400);
   EXPECT_EQ(p.type, problem_type("malformed-json"));
   EXPECT_NE(p.detail.find("UTF-8 at byte 10"), std::string::npos) << p.detail;
 }
 
 TEST(JsonReader, SyntaxErrorsNameTheByteNotTheLibrary) {
-  const Problem p = problem_of(R"({"kind": "growth_functions",})");
+  const Problem p = reader_problem_of(R"({"kind": "growth_functions",})");
   EXPECT_EQ(p.type, problem_type("malformed-json"));
   EXPECT_NE(p.detail.find("byte 29"), std::string::npos) << p.detail;
   EXPECT_EQ(p.detail.find("json.exception"), std::string::npos) << p.detail;
-  EXPECT_EQ(problem_of("").type, problem_type("malformed-json"));
-  EXPECT_EQ(problem_of("{} trailing").type, problem_type("malformed-json"));
-  const Problem overflow = problem_of(R"({"t":1e999})");
+  EXPECT_EQ(reader_problem_of("").type, problem_type("malformed-json"));
+  EXPECT_EQ(reader_problem_of("{} trailing").type, problem_type("malformed-json"));
+  const Problem overflow = reader_problem_of(R"({"t":1e999})");
   EXPECT_NE(overflow.detail.find("beyond the range of a double"), std::string::npos) << overflow.detail;
   EXPECT_EQ(overflow.detail.find("json.exception"), std::string::npos) << overflow.detail;
 }
 
 TEST(JsonReader, ProblemsOfHugeKeysStayShort) {
   const std::string key(1 << 20, 'k');
-  const Problem p = problem_of("{\"" + key + "\":[[]]}", JsonReadLimits{2, 100});
+  const Problem p = reader_problem_of("{\"" + key + "\":[[]]}", JsonReadLimits{2, 100});
   EXPECT_LE(p.to_json().dump().size(), 2000u);
 }
 

@@ -23,7 +23,7 @@ namespace {
 using nlohmann::json;
 using testing::problem_from;
 
-void expect_invalid(const json& spec, const std::string& pointer, const std::string& detail_part = "") {
+void expect_invalid_format(const json& spec, const std::string& pointer, const std::string& detail_part = "") {
   const Problem p = problem_from([&] { parse_wind(spec, "/wind"); });
   EXPECT_EQ(p.status, 422) << spec.dump();
   EXPECT_EQ(p.pointer, pointer) << p.detail;
@@ -75,22 +75,22 @@ TEST(WindFormats, JsonErrorsPointAtTheElement) {
                      {"heading_deg", 90}};
   json bad = base;
   bad["speed"][1] = -2;
-  expect_invalid(bad, "/wind/speed/1", "speed");
+  expect_invalid_format(bad, "/wind/speed/1", "speed");
   bad = base;
   bad["direction_deg"][2] = 400;
-  expect_invalid(bad, "/wind/direction_deg/2", "0..360");
+  expect_invalid_format(bad, "/wind/direction_deg/2", "0..360");
   bad = base;
   bad.erase("heading_deg");
-  expect_invalid(bad, "/wind/heading_deg", "missing");
+  expect_invalid_format(bad, "/wind/heading_deg", "missing");
   bad = base;
   bad["speed_unit"] = "mph";
-  expect_invalid(bad, "/wind/speed_unit", "kt");
+  expect_invalid_format(bad, "/wind/speed_unit", "kt");
   bad = {{"altitude", {0, 1000, 900}}, {"altitude_unit", "ft"}, {"wind", {1, 2, 3}}};
-  expect_invalid(bad, "/wind/altitude/2");
+  expect_invalid_format(bad, "/wind/altitude/2");
   bad = {{"altitude_m", {0, 100}}, {"altitude_unit", "ft"}, {"wind_mps", {1, 2}}};
-  expect_invalid(bad, "/wind/altitude_unit", "metres");
+  expect_invalid_format(bad, "/wind/altitude_unit", "metres");
   bad = {{"altitude_m", {0, 100}}, {"wind_mps", {1, 2}}, {"speed_unit", "kt"}};
-  expect_invalid(bad, "/wind/speed_unit", "m/s already");
+  expect_invalid_format(bad, "/wind/speed_unit", "m/s already");
 }
 
 // --- CSV with named columns ----------------------------------------------------------------------
@@ -109,20 +109,20 @@ TEST(WindFormats, CsvColumnsCarryTheirUnits) {
 
 TEST(WindFormats, CsvErrorsNameLineAndColumn) {
   const std::string head = "altitude_ft,speed_kt,direction_deg\n1000,20,270\n";
-  expect_invalid(json{{"csv", head + "1100,2O,270\n"}, {"heading_deg", 90}}, "/wind/csv",
+  expect_invalid_format(json{{"csv", head + "1100,2O,270\n"}, {"heading_deg", 90}}, "/wind/csv",
                  "line 3, column 6 (speed_kt): expected a number, got '2O'");
-  expect_invalid(json{{"csv", head + "1100,20,-5\n"}, {"heading_deg", 90}}, "/wind/csv",
+  expect_invalid_format(json{{"csv", head + "1100,20,-5\n"}, {"heading_deg", 90}}, "/wind/csv",
                  "line 3, column 9 (direction_deg)");
-  expect_invalid(json{{"csv", head + "1100,20,\n"}, {"heading_deg", 90}}, "/wind/csv", "line 3 (direction_deg): the value is missing");
-  expect_invalid(json{{"csv", head + "1100,20,270\n"}}, "/wind/heading_deg", "required");
-  expect_invalid(json{{"csv", "height,speed,direction\n0,1,2\n"}, {"heading_deg", 90}}, "/wind/csv",
+  expect_invalid_format(json{{"csv", head + "1100,20,\n"}, {"heading_deg", 90}}, "/wind/csv", "line 3 (direction_deg): the value is missing");
+  expect_invalid_format(json{{"csv", head + "1100,20,270\n"}}, "/wind/heading_deg", "required");
+  expect_invalid_format(json{{"csv", "height,speed,direction\n0,1,2\n"}, {"heading_deg", 90}}, "/wind/csv",
                  "line 1, column 1 (height): the altitude unit is not given");
-  expect_invalid(json{{"csv", "altitude_m,speed_mph,direction_deg\n0,1,2\n"}, {"heading_deg", 90}}, "/wind/csv",
+  expect_invalid_format(json{{"csv", "altitude_m,speed_mph,direction_deg\n0,1,2\n"}, {"heading_deg", 90}}, "/wind/csv",
                  "column 12 (speed_mph): unknown speed unit 'mph'");
-  expect_invalid(json{{"csv", "altitude_m,speed_kt\n0,1\n"}, {"heading_deg", 90}}, "/wind/csv", "direction column");
-  expect_invalid(json{{"csv", "altitude_m,wind_mps\n0,1\n1,2\n"}, {"heading_deg", 90}}, "/wind/heading_deg",
+  expect_invalid_format(json{{"csv", "altitude_m,speed_kt\n0,1\n"}, {"heading_deg", 90}}, "/wind/csv", "direction column");
+  expect_invalid_format(json{{"csv", "altitude_m,wind_mps\n0,1\n1,2\n"}, {"heading_deg", 90}}, "/wind/heading_deg",
                  "already a component");
-  expect_invalid(json{{"csv", "altitude_m,wind_mps\n\"0,1\n"}}, "/wind/csv", "line 2, column 1: a quoted field");
+  expect_invalid_format(json{{"csv", "altitude_m,wind_mps\n\"0,1\n"}}, "/wind/csv", "line 2, column 1: a quoted field");
 }
 
 // --- radiosonde-style tables ---------------------------------------------------------------------
@@ -164,20 +164,20 @@ TEST(WindFormats, PlainWhitespaceTableWithUnitsInTheNames) {
 TEST(WindFormats, RadiosondeErrorsNameLineAndColumn) {
   std::string bad_number = kWyoming;
   bad_number.replace(bad_number.find("    250 "), 8, "    2S0 ");
-  expect_invalid(json{{"sounding", bad_number}, {"heading_deg", 90}, {"max_gap_m", 1000}}, "/wind/sounding",
+  expect_invalid_format(json{{"sounding", bad_number}, {"heading_deg", 90}, {"max_gap_m", 1000}}, "/wind/sounding",
                  "line 8, column 47 (DRCT): expected a number, got '2S0'");
   // The units row says m, the spec says ft.
-  expect_invalid(json{{"sounding", kWyoming}, {"heading_deg", 90}, {"altitude_unit", "ft"}}, "/wind/sounding",
+  expect_invalid_format(json{{"sounding", kWyoming}, {"heading_deg", 90}, {"altitude_unit", "ft"}}, "/wind/sounding",
                  "line 3, column 11 (HGHT): the text gives altitudes in 'm'");
   // The default 500 m gap rule still holds: 789 -> 1486 m is a hole in the data.
-  expect_invalid(json{{"sounding", kWyoming}, {"heading_deg", 90}}, "/wind/sounding", "line 10, column 11 (HGHT)");
-  expect_invalid(json{{"sounding", "height direction speed\n0 1 2\n"}, {"heading_deg", 90}}, "/wind/sounding",
+  expect_invalid_format(json{{"sounding", kWyoming}, {"heading_deg", 90}}, "/wind/sounding", "line 10, column 11 (HGHT)");
+  expect_invalid_format(json{{"sounding", "height direction speed\n0 1 2\n"}, {"heading_deg", 90}}, "/wind/sounding",
                  "line 1, column 1 (height): the altitude unit is not given");
-  expect_invalid(json{{"sounding", "PRES TEMP\n1000 5\n"}, {"heading_deg", 90}}, "/wind/sounding", "no header line");
-  expect_invalid(json{{"sounding", "   HGHT   DRCT   SKNT\n      m    deg   knot\n      0    270\n   100  270  5 6\n"},
+  expect_invalid_format(json{{"sounding", "PRES TEMP\n1000 5\n"}, {"heading_deg", 90}}, "/wind/sounding", "no header line");
+  expect_invalid_format(json{{"sounding", "   HGHT   DRCT   SKNT\n      m    deg   knot\n      0    270\n   100  270  5 6\n"},
                       {"heading_deg", 90}},
                  "/wind/sounding", "line 4: 4 fields");
-  expect_invalid(json{{"sounding", "   HGHT   DRCT   SKNT\n      m    deg   knot\n      0                5\n"},
+  expect_invalid_format(json{{"sounding", "   HGHT   DRCT   SKNT\n      m    deg   knot\n      0                5\n"},
                       {"heading_deg", 90}},
                  "/wind/sounding", "line 3, column 24: cannot tell which header column '5'");
 }

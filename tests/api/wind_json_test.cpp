@@ -30,7 +30,7 @@ Problem wind_problem(const json& spec) {
   return problem_from([&] { parse_wind(spec, "/wind"); });
 }
 
-void expect_invalid(const json& spec, const std::string& pointer, const std::string& detail_part = "") {
+void expect_invalid_wind(const json& spec, const std::string& pointer, const std::string& detail_part = "") {
   const Problem p = wind_problem(spec);
   EXPECT_EQ(p.status, 422) << spec.dump();
   EXPECT_EQ(p.type, problem_type("invalid-value"));
@@ -170,38 +170,38 @@ TEST(WindJsonTable, ParsesAndInterpolates) {
 TEST(WindJsonTable, EveryBadProfileNamesItsElement) {
   auto non_increasing = table(30);
   non_increasing["altitude_m"][17] = 1000.0;
-  expect_invalid(non_increasing, "/wind/altitude_m/17", "increase");
+  expect_invalid_wind(non_increasing, "/wind/altitude_m/17", "increase");
 
   auto nan_wind = table(30);
   nan_wind["wind_mps"][4] = std::numeric_limits<double>::quiet_NaN();  // possible in a document built in code
-  expect_invalid(nan_wind, "/wind/wind_mps/4", "finite");
+  expect_invalid_wind(nan_wind, "/wind/wind_mps/4", "finite");
   auto inf_altitude = table(30);
   inf_altitude["altitude_m"][29] = std::numeric_limits<double>::infinity();
-  expect_invalid(inf_altitude, "/wind/altitude_m/29", "finite");
+  expect_invalid_wind(inf_altitude, "/wind/altitude_m/29", "finite");
   auto null_wind = table(5);
   null_wind["wind_mps"][2] = nullptr;  // what NaN becomes when serialized
-  expect_invalid(null_wind, "/wind/wind_mps/2", "number");
+  expect_invalid_wind(null_wind, "/wind/wind_mps/2", "number");
 
-  expect_invalid(json{{"altitude_m", json::array()}, {"wind_mps", json::array()}}, "/wind/altitude_m", "empty");
-  expect_invalid(table(1), "/wind/altitude_m", "two");
+  expect_invalid_wind(json{{"altitude_m", json::array()}, {"wind_mps", json::array()}}, "/wind/altitude_m", "empty");
+  expect_invalid_wind(table(1), "/wind/altitude_m", "two");
   auto short_wind = table(5);
   short_wind["wind_mps"].erase(4);
-  expect_invalid(short_wind, "/wind/wind_mps", "4 values");
+  expect_invalid_wind(short_wind, "/wind/wind_mps", "4 values");
 
   auto gap = table(10);
   gap["altitude_m"][9] = 2000.0;
-  expect_invalid(gap, "/wind/altitude_m/9", "500 m");
+  expect_invalid_wind(gap, "/wind/altitude_m/9", "500 m");
   gap["max_gap_m"] = 1000.0;
   EXPECT_NO_THROW(parse_wind(gap, "/wind"));
   gap["max_gap_m"] = -1.0;
-  expect_invalid(gap, "/wind/max_gap_m");
+  expect_invalid_wind(gap, "/wind/max_gap_m");
 
   auto extra = table(5);
   extra["winds_mps"] = 1;
-  expect_invalid(extra, "/wind/winds_mps", "unknown field");
-  expect_invalid(json{{"altitude_m", table(5)["altitude_m"]}}, "/wind/wind_mps", "missing");
-  expect_invalid(json::array(), "/wind");
-  expect_invalid(json::object(), "/wind", "needs one of");
+  expect_invalid_wind(extra, "/wind/winds_mps", "unknown field");
+  expect_invalid_wind(json{{"altitude_m", table(5)["altitude_m"]}}, "/wind/wind_mps", "missing");
+  expect_invalid_wind(json::array(), "/wind");
+  expect_invalid_wind(json::object(), "/wind", "needs one of");
 }
 
 TEST(WindJsonComponents, ProjectsOnTheHeading) {
@@ -214,13 +214,13 @@ TEST(WindJsonComponents, ProjectsOnTheHeading) {
   EXPECT_EQ(parse_wind(north, "/wind").winds_mps(), (std::vector<double>{5, 5, 5}));
   auto bad = spec;
   bad["u_mps"][1] = std::numeric_limits<double>::quiet_NaN();
-  expect_invalid(bad, "/wind/u_mps/1");
+  expect_invalid_wind(bad, "/wind/u_mps/1");
   bad = spec;
   bad.erase("heading_deg");
-  expect_invalid(bad, "/wind/heading_deg", "missing");
+  expect_invalid_wind(bad, "/wind/heading_deg", "missing");
   bad = spec;
   bad["altitude_m"][2] = 10;
-  expect_invalid(bad, "/wind/altitude_m/2");
+  expect_invalid_wind(bad, "/wind/altitude_m/2");
 }
 
 // --- CSV -------------------------------------------------------------------------------------
@@ -235,17 +235,17 @@ TEST(WindJsonCsv, ParsesWithCommentsBlankLinesAndCrlf) {
 
 TEST(WindJsonCsv, ErrorsNameTheLine) {
   const std::string head = "altitude_m,wind_mps\n2350,3.1\n";
-  expect_invalid(json{{"csv", head + "2375,abc\n"}}, "/wind/csv", "line 3");
-  expect_invalid(json{{"csv", head + "# note\n2375\n"}}, "/wind/csv", "line 4");
-  expect_invalid(json{{"csv", head + "2375,1,2\n"}}, "/wind/csv", "line 3");
-  expect_invalid(json{{"csv", head + "2375,nan\n"}}, "/wind/csv", "line 3");
-  expect_invalid(json{{"csv", head + "2375,1\n2360,2\n"}}, "/wind/csv", "line 4");
-  expect_invalid(json{{"csv", head + "3000,1\n"}}, "/wind/csv", "line 3");  // 625 m gap
-  expect_invalid(json{{"csv", "altitude,wind\n1,2\n"}}, "/wind/csv", "line 1");
-  expect_invalid(json{{"csv", "# only a comment\n"}}, "/wind/csv", "empty");
-  expect_invalid(json{{"csv", "altitude_m,wind_mps\n"}}, "/wind/csv", "empty");
-  expect_invalid(json{{"csv", head}}, "/wind/csv", "two");
-  expect_invalid(json{{"csv", 5}}, "/wind/csv");
+  expect_invalid_wind(json{{"csv", head + "2375,abc\n"}}, "/wind/csv", "line 3");
+  expect_invalid_wind(json{{"csv", head + "# note\n2375\n"}}, "/wind/csv", "line 4");
+  expect_invalid_wind(json{{"csv", head + "2375,1,2\n"}}, "/wind/csv", "line 3");
+  expect_invalid_wind(json{{"csv", head + "2375,nan\n"}}, "/wind/csv", "line 3");
+  expect_invalid_wind(json{{"csv", head + "2375,1\n2360,2\n"}}, "/wind/csv", "line 4");
+  expect_invalid_wind(json{{"csv", head + "3000,1\n"}}, "/wind/csv", "line 3");  // 625 m gap
+  expect_invalid_wind(json{{"csv", "altitude,wind\n1,2\n"}}, "/wind/csv", "line 1");
+  expect_invalid_wind(json{{"csv", "# only a comment\n"}}, "/wind/csv", "empty");
+  expect_invalid_wind(json{{"csv", "altitude_m,wind_mps\n"}}, "/wind/csv", "empty");
+  expect_invalid_wind(json{{"csv", head}}, "/wind/csv", "two");
+  expect_invalid_wind(json{{"csv", 5}}, "/wind/csv");
 }
 
 // --- builders and the model ------------------------------------------------------------------
@@ -276,41 +276,41 @@ TEST(WindJsonBuilders, BadParametersPointAtTheirField) {
                      {"from_m", 1000}, {"to_m", 3000}};
   auto bad = base;
   bad["wavelength_m"] = -1;
-  expect_invalid(bad, "/wind/wavelength_m", "wavelength_m");
+  expect_invalid_wind(bad, "/wind/wavelength_m", "wavelength_m");
   bad = base;
   bad["cycles"] = 1.5;
-  expect_invalid(bad, "/wind/cycles", "integer");
+  expect_invalid_wind(bad, "/wind/cycles", "integer");
   bad = base;
   bad["cycles"] = 0;
-  expect_invalid(bad, "/wind/cycles", "cycles");
+  expect_invalid_wind(bad, "/wind/cycles", "cycles");
   bad = base;
   bad["step_m"] = 0;
-  expect_invalid(bad, "/wind/step_m", "step_m");
+  expect_invalid_wind(bad, "/wind/step_m", "step_m");
   bad = base;
   bad["to_m"] = 500;
-  expect_invalid(bad, "/wind/to_m");
+  expect_invalid_wind(bad, "/wind/to_m");
   bad = base;
   bad["ramp_fraction"] = 0.1;  // not a sinusoidal parameter
-  expect_invalid(bad, "/wind/ramp_fraction", "unknown field");
+  expect_invalid_wind(bad, "/wind/ramp_fraction", "unknown field");
   bad = base;
   bad["builder"] = "triangle";
-  expect_invalid(bad, "/wind/builder", "quasi_square_wave");
+  expect_invalid_wind(bad, "/wind/builder", "quasi_square_wave");
   bad = base;
   bad.erase("amplitude_mps");
-  expect_invalid(bad, "/wind/amplitude_mps", "missing");
+  expect_invalid_wind(bad, "/wind/amplitude_mps", "missing");
 }
 
 TEST(WindJsonModel, InlineModelMatchesTheCatalogAndPointsAtBadParameters) {
   json spec = {{"model", catalog_wind_document("profile-2-like")->at("model")}};
   EXPECT_EQ(parse_wind(spec, "/wind").winds_mps(), catalog_wind("profile-2-like")->winds_mps());
   spec["model"]["rms_mps"] = -1;
-  expect_invalid(spec, "/wind/model/rms_mps", "rms_mps");
+  expect_invalid_wind(spec, "/wind/model/rms_mps", "rms_mps");
   spec["model"]["rms_mps"] = 1.5;
   spec["model"]["seed"] = -3;
-  expect_invalid(spec, "/wind/model/seed");
+  expect_invalid_wind(spec, "/wind/model/seed");
   spec["model"]["seed"] = 3;
   spec["model"]["peak_altitude_m"] = 25000;
-  expect_invalid(spec, "/wind/model/peak_altitude_m");
+  expect_invalid_wind(spec, "/wind/model/peak_altitude_m");
 }
 
 // --- schema ----------------------------------------------------------------------------------

@@ -16,7 +16,7 @@ namespace {
 using nlohmann::json;
 using statistics::ExtremePoint;
 
-[[noreturn]] void invalid(std::string detail, std::string pointer) {
+[[noreturn]] void invalid_extremes(std::string detail, std::string pointer) {
   throw_problem(422, "invalid-value", "Invalid value", std::move(detail), std::move(pointer));
 }
 
@@ -46,7 +46,7 @@ std::vector<ExtremePoint> parse_user_points(const json& list, const std::string&
     } else if (list.size() >= 2) {
       const auto inferred = type_from_neighbours(values, k);
       if (!inferred) {
-        invalid("cannot tell whether point " + std::to_string(k) +
+        invalid_extremes("cannot tell whether point " + std::to_string(k) +
                     " is a MAX or a MIN: it is not above or below all its neighbours; give \"type\"",
                 at);
       }
@@ -57,7 +57,7 @@ std::vector<ExtremePoint> parse_user_points(const json& list, const std::string&
   return points;
 }
 
-std::vector<double> numbers(const json& list) {
+std::vector<double> finite_numbers(const json& list) {
   std::vector<double> out;
   out.reserve(list.size());
   for (const json& x : list) out.push_back(x.get<double>());
@@ -67,17 +67,17 @@ std::vector<double> numbers(const json& list) {
 // Checks the sampled record field by field, so the problem points at the sample.
 void check_record(const std::vector<double>& altitude, const std::vector<double>& values, const std::string& pointer) {
   if (altitude.size() != values.size()) {
-    invalid("values has " + std::to_string(values.size()) + " samples but altitude_m has " +
+    invalid_extremes("values has " + std::to_string(values.size()) + " samples but altitude_m has " +
                 std::to_string(altitude.size()),
             pointer + "/values");
   }
-  if (values.size() < 3) invalid("a sampled response needs at least 3 samples", pointer + "/values");
+  if (values.size() < 3) invalid_extremes("a sampled response needs at least 3 samples", pointer + "/values");
   for (std::size_t k = 0; k < values.size(); ++k) {
     const std::string index = std::to_string(k);
-    if (!std::isfinite(altitude[k])) invalid("altitude_m " + index + " is not finite", pointer + "/altitude_m/" + index);
-    if (!std::isfinite(values[k])) invalid("value " + index + " is not finite", pointer + "/values/" + index);
+    if (!std::isfinite(altitude[k])) invalid_extremes("altitude_m " + index + " is not finite", pointer + "/altitude_m/" + index);
+    if (!std::isfinite(values[k])) invalid_extremes("value " + index + " is not finite", pointer + "/values/" + index);
     if (k > 0 && !(altitude[k] > altitude[k - 1])) {
-      invalid("altitude_m must increase strictly; sample " + index + " does not", pointer + "/altitude_m/" + index);
+      invalid_extremes("altitude_m must increase strictly; sample " + index + " does not", pointer + "/altitude_m/" + index);
     }
   }
 }
@@ -91,7 +91,7 @@ json run_extremes_job(const json& job, JobContext& /*context*/) {
   const std::string reference = job.value("reference", std::string("PWLG"));
   const json& sets = job.at("sets");
   if (reference_given && !sets.contains(reference)) {
-    invalid("reference '" + reference + "' is not one of the sets", "/reference");
+    invalid_extremes("reference '" + reference + "' is not one of the sets", "/reference");
   }
 
   statistics::BandStatistics per_band;
@@ -110,16 +110,16 @@ json run_extremes_job(const json& job, JobContext& /*context*/) {
             at = append_json_pointer(at, std::to_string(issue->index));
             if (!issue->field.empty()) at = append_json_pointer(at, issue->field);
           }
-          invalid(issue->what, at);
+          invalid_extremes(issue->what, at);
         }
         provenance = {{"selected_by", "user"}};
       } else {
-        const std::vector<double> altitude = numbers(entry.at("altitude_m")), values = numbers(entry.at("values"));
+        const std::vector<double> altitude = finite_numbers(entry.at("altitude_m")), values = finite_numbers(entry.at("values"));
         check_record(altitude, values, pointer);
         const auto candidates = statistics::local_extremes(altitude, values, selection.include_record_ends);
         points = statistics::filter_envelope_extremes(candidates, selection);
         if (points.size() < 3) {
-          invalid("the response has " + std::to_string(candidates.size()) +
+          invalid_extremes("the response has " + std::to_string(candidates.size()) +
                       " turning points; the line fit needs at least 3 envelope extremes (2 excursions): "
                       "give a longer window or choose the points",
                   pointer);
@@ -150,7 +150,7 @@ json run_extremes_job(const json& job, JobContext& /*context*/) {
   for (const auto& [rep, coordinates] : per_band) {
     for (const auto& [coordinate, stats] : coordinates) {
       if (!base.contains(coordinate)) {
-        invalid("'" + coordinate + "' of " + rep + " has no counterpart in the reference '" + reference +
+        invalid_extremes("'" + coordinate + "' of " + rep + " has no counterpart in the reference '" + reference +
                     "' to take ratios to",
                 append_json_pointer(append_json_pointer("/sets", rep), coordinate));
       }

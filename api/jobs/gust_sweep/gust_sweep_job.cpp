@@ -25,7 +25,7 @@ using nlohmann::json;
 constexpr std::size_t kMaxCoupledWavelengths = 2000;
 constexpr double kMaxCoupledRecordS = 300.0;
 
-[[noreturn]] void invalid(std::string detail, std::string pointer) {
+[[noreturn]] void invalid_gust_sweep(std::string detail, std::string pointer) {
   throw_problem(422, "invalid-value", "Invalid value", std::move(detail), std::move(pointer));
 }
 
@@ -37,9 +37,9 @@ struct Sweep {
 std::vector<double> evenly_spaced(const json& spec, const std::string& pointer) {
   const double from = spec.at("from").get<double>(), to = spec.at("to").get<double>();
   const auto count = static_cast<std::size_t>(FieldReader(spec, pointer).integer("count", 1, 20000));
-  if (from > to) invalid("sweep 'from' (" + spec.at("from").dump() + ") exceeds 'to' (" + spec.at("to").dump() + ")", pointer + "/from");
-  if (count == 1 && from != to) invalid("a sweep of count 1 needs from = to", pointer + "/count");
-  if (count > 1 && from == to) invalid("a sweep of " + std::to_string(count) + " values needs from < to", pointer + "/to");
+  if (from > to) invalid_gust_sweep("sweep 'from' (" + spec.at("from").dump() + ") exceeds 'to' (" + spec.at("to").dump() + ")", pointer + "/from");
+  if (count == 1 && from != to) invalid_gust_sweep("a sweep of count 1 needs from = to", pointer + "/count");
+  if (count > 1 && from == to) invalid_gust_sweep("a sweep of " + std::to_string(count) + " values needs from < to", pointer + "/to");
   std::vector<double> v(count);
   for (std::size_t i = 0; i < count; ++i) v[i] = count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
   return v;
@@ -170,7 +170,7 @@ GustSweepSetup setup_gust_sweep(const json& job) {
   // Read as a 64-bit integer: 2^31 or 2^53 must not wrap into a valid (or negative) index.
   const std::int64_t mode_asked = FieldReader(job).integer("mode", 1);
   if (mode_asked > static_cast<std::int64_t>(band.bending_modes.size())) {
-    invalid("band " + json(band.flight_time_s).dump() + " s has " + std::to_string(band.bending_modes.size()) +
+    invalid_gust_sweep("band " + json(band.flight_time_s).dump() + " s has " + std::to_string(band.bending_modes.size()) +
                 " bending modes, not " + std::to_string(mode_asked),
             "/mode");
   }
@@ -181,12 +181,12 @@ GustSweepSetup setup_gust_sweep(const json& job) {
   const auto& reps = g.reps;
   if (!coupled) {
     if (reps.size() != 1 || reps[0] == aero::Representation::PenetrationWithLiftGrowth) {
-      invalid("single_mode takes one of PP or II (the report's loads are quasi-steady: no lift growth)", "/aero");
+      invalid_gust_sweep("single_mode takes one of PP or II (the report's loads are quasi-steady: no lift growth)", "/aero");
     }
   } else {
     for (const char* field : {"separated_flow", "fins", "entry_state", "solution"}) {
       if (job.contains(field)) {
-        invalid(std::string(field) + " is part of the single-mode model only; the coupled model's forcing is the "
+        invalid_gust_sweep(std::string(field) + " is part of the single-mode model only; the coupled model's forcing is the "
                                      "attached-flow slender-body growth functions",
                 "/" + std::string(field));
       }
@@ -205,7 +205,7 @@ GustSweepSetup setup_gust_sweep(const json& job) {
   });
   const auto& model = g.model;
   if (!(model.damping.total() > 0.0 && model.damping.total() < 1.0)) {
-    invalid("total damping zeta_T = " + std::to_string(model.damping.total()) + " (structural " +
+    invalid_gust_sweep("total damping zeta_T = " + std::to_string(model.damping.total()) + " (structural " +
                 std::to_string(model.damping.structural) + ", aerodynamic " + std::to_string(model.damping.aerodynamic) +
                 ") is not in (0, 1): the mode is aeroelastically unstable here and has no bounded gust response",
             job.contains("separated_flow") ? "/separated_flow" : "/mode");
@@ -223,7 +223,7 @@ GustSweepSetup setup_gust_sweep(const json& job) {
   }
   if (coupled) {
     if (sweep.wavelengths_m.size() > kMaxCoupledWavelengths) {
-      invalid("the coupled method takes at most " + std::to_string(kMaxCoupledWavelengths) + " wavelengths", sweep.pointer + "/count");
+      invalid_gust_sweep("the coupled method takes at most " + std::to_string(kMaxCoupledWavelengths) + " wavelengths", sweep.pointer + "/count");
     }
     auto& cs = g.cs;
     if (job.contains("coupled")) {
@@ -235,7 +235,7 @@ GustSweepSetup setup_gust_sweep(const json& job) {
       record = std::max(record, gust::coupled_record_s({settings.amplitude_mps, l, settings.cycles, flow.velocity_mps}, cs));
     }
     if (record > kMaxCoupledRecordS) {
-      invalid("the longest wavelength needs a " + std::to_string(record) + " s record (cycles L_g/U + tail); at most " +
+      invalid_gust_sweep("the longest wavelength needs a " + std::to_string(record) + " s record (cycles L_g/U + tail); at most " +
                   std::to_string(kMaxCoupledRecordS) + " s",
               sweep.pointer);
     }
@@ -243,12 +243,12 @@ GustSweepSetup setup_gust_sweep(const json& job) {
     const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle->body);
     if (job.contains("coordinates")) {
       const auto& list = job.at("coordinates");
-      if (!list.is_array() || list.empty()) invalid("'coordinates' must be a non-empty array of names", "/coordinates");
+      if (!list.is_array() || list.empty()) invalid_gust_sweep("'coordinates' must be a non-empty array of names", "/coordinates");
       for (std::size_t c = 0; c < list.size(); ++c) {
         const std::string pointer = "/coordinates/" + std::to_string(c);
-        if (!list[c].is_string()) invalid("a coordinate is a name", pointer);
+        if (!list[c].is_string()) invalid_gust_sweep("a coordinate is a name", pointer);
         const auto name = list[c].get<std::string>();
-        if (const auto problem = response::coordinate_problem(model_eom, band, vehicle->stations, name)) invalid(*problem, pointer);
+        if (const auto problem = response::coordinate_problem(model_eom, band, vehicle->stations, name)) invalid_gust_sweep(*problem, pointer);
         g.coordinates.push_back(name);
       }
     } else {
@@ -257,7 +257,7 @@ GustSweepSetup setup_gust_sweep(const json& job) {
       }
     }
   } else if (job.contains("coordinates")) {
-    invalid("'coordinates' are reported by the coupled method only", "/coordinates");
+    invalid_gust_sweep("'coordinates' are reported by the coupled method only", "/coordinates");
   }
   return g;
 }

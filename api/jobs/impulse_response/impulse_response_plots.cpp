@@ -14,7 +14,7 @@ using nlohmann::json;
 constexpr std::string_view kResponsePrefix = "response_";
 
 // The coordinates in the order the result lists them for its first representation.
-std::vector<std::string> coordinates(const json& result) {
+std::vector<std::string> impulse_coordinates(const json& result) {
   std::vector<std::string> names;
   const json& responses = member(result, "responses");
   const std::vector<std::string> reps = representation_order(responses);
@@ -40,7 +40,7 @@ std::string band_subtitle(const json& result, const char* figures) {
 
 std::vector<PlotInfo> response_plots(const json& result) {
   std::vector<PlotInfo> list;
-  for (const std::string& c : coordinates(result)) {
+  for (const std::string& c : impulse_coordinates(result)) {
     list.push_back({std::string(kResponsePrefix) + c, response_title(result, c), "time_history"});
   }
   return list;

@@ -23,7 +23,7 @@ namespace {
 using nlohmann::json;
 using aero::Representation;
 
-[[noreturn]] void invalid(const std::string& detail, const std::string& pointer) {
+[[noreturn]] void invalid_turbulence(const std::string& detail, const std::string& pointer) {
   throw_problem(422, "invalid-value", "Invalid value", detail, pointer);
 }
 
@@ -33,15 +33,15 @@ double spectrum_parameter(const json& value, double altitude_m, const std::strin
   if (value.is_number()) return value.get<double>();
   const auto h = value.at("altitude_m").get<std::vector<double>>();
   const auto v = value.at("values").get<std::vector<double>>();
-  if (h.size() != v.size()) invalid("altitude_m and values must have the same length", pointer + "/values");
+  if (h.size() != v.size()) invalid_turbulence("altitude_m and values must have the same length", pointer + "/values");
   for (std::size_t i = 1; i < h.size(); ++i) {
-    if (!(h[i] > h[i - 1])) invalid("altitudes must increase strictly", pointer + "/altitude_m/" + std::to_string(i));
+    if (!(h[i] > h[i - 1])) invalid_turbulence("altitudes must increase strictly", pointer + "/altitude_m/" + std::to_string(i));
   }
   for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!(v[i] > 0.0)) invalid("values must be > 0", pointer + "/values/" + std::to_string(i));
+    if (!(v[i] > 0.0)) invalid_turbulence("values must be > 0", pointer + "/values/" + std::to_string(i));
   }
   if (altitude_m < h.front() || altitude_m > h.back()) {
-    invalid("the table covers " + std::to_string(h.front()) + "-" + std::to_string(h.back()) +
+    invalid_turbulence("the table covers " + std::to_string(h.front()) + "-" + std::to_string(h.back()) +
                 " m but a band flies at " + std::to_string(altitude_m) + " m",
             pointer + "/altitude_m");
   }
@@ -60,7 +60,7 @@ std::vector<std::string> default_coordinates(const vehicle::VehicleBand& band) {
   return c;
 }
 
-json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json json_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 // The two-way check of H at a few frequencies: the transform of the
 // time-domain impulsive response and the LU resolvent, each against the modal route; the
@@ -138,7 +138,7 @@ TurbulenceSetup setup_turbulence_response(const json& job) {
   t.reference_code = job.value("reference", std::string("PWLG"));
   t.reference = *aero::parse_representation(t.reference_code);
   if (std::find(t.reps.begin(), t.reps.end(), t.reference) == t.reps.end()) {
-    invalid("the reference representation '" + t.reference_code + "' is not among the representations run (aero)",
+    invalid_turbulence("the reference representation '" + t.reference_code + "' is not among the representations run (aero)",
             "/reference");
   }
   const json& spec = job.at("spectrum");
@@ -146,7 +146,7 @@ TurbulenceSetup setup_turbulence_response(const json& job) {
   const json& fq = job.at("frequency_hz");
   t.f_from = fq.at("from").get<double>();
   t.f_to = fq.at("to").get<double>();
-  if (!(t.f_to > t.f_from)) invalid("frequency_hz.to must exceed frequency_hz.from", "/frequency_hz/to");
+  if (!(t.f_to > t.f_from)) invalid_turbulence("frequency_hz.to must exceed frequency_hz.from", "/frequency_hz/to");
   t.count = fq.value("count", std::size_t{2000});
   t.logarithmic = fq.value("spacing", std::string("log")) == "log";
   t.grid = response::frequency_grid(t.f_from, t.f_to, t.count, t.logarithmic);
@@ -174,7 +174,7 @@ TurbulenceSetup setup_turbulence_response(const json& job) {
       try {
         (void)response::output_map(model, *tb.band, {tb.coordinates[i]}, t.vehicle->stations);
       } catch (const std::invalid_argument& e) {
-        invalid(e.what(), "/coordinates/" + std::to_string(i));
+        invalid_turbulence(e.what(), "/coordinates/" + std::to_string(i));
       }
     }
     tb.spectrum = {t.form, spectrum_parameter(spec.at("sigma_mps"), tb.band->altitude_m, "/spectrum/sigma_mps"),
@@ -225,18 +225,18 @@ SpectralStatisticsJson spectral_statistics_json(const response::BandTurbulenceRe
       const auto& name = r.outputs.names[i];
       const auto& st = spectra.statistics[i];
       const double level = statistics::level_exceeded(st.rms, st.zero_crossing_rate_hz, t.duration_s, t.probability);
-      out.rms[code][name] = finite_or_null(st.rms);
-      out.zero_crossing_rate[code][name] = finite_or_null(st.zero_crossing_rate_hz);
-      out.levels[code][name] = finite_or_null(level);
-      out.statistics[code][name] = {{"rms", finite_or_null(st.rms)},
+      out.rms[code][name] = json_or_null(st.rms);
+      out.zero_crossing_rate[code][name] = json_or_null(st.zero_crossing_rate_hz);
+      out.levels[code][name] = json_or_null(level);
+      out.statistics[code][name] = {{"rms", json_or_null(st.rms)},
                                     {"variance_in_grid", st.m0.in_grid},
                                     {"variance_below_grid", st.m0.below_grid},
-                                    {"variance_above_grid", finite_or_null(st.m0.above_grid)},
+                                    {"variance_above_grid", json_or_null(st.m0.above_grid)},
                                     {"variance_quadrature_error", st.m0.quadrature_error},
-                                    {"tail_exponent", finite_or_null(st.tail_exponent)},
-                                    {"zero_crossing_rate_hz", finite_or_null(st.zero_crossing_rate_hz)},
+                                    {"tail_exponent", json_or_null(st.tail_exponent)},
+                                    {"zero_crossing_rate_hz", json_or_null(st.zero_crossing_rate_hz)},
                                     {"zero_crossing_rate_in_grid_only", st.zero_crossing_rate_in_grid_only},
-                                    {"level_exceeded", finite_or_null(level)}};
+                                    {"level_exceeded", json_or_null(level)}};
       if (!t.with_spectra) continue;
       std::vector<double> mag, phase, psd;
       for (std::size_t k = 0; k < t.grid.size(); k += t.stride) {
@@ -261,10 +261,10 @@ json ratios_json(const response::BandTurbulenceResponse& r, const TurbulenceSetu
     for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
       const auto& name = r.outputs.names[i];
       const double a = spectra.statistics[i].rms, e = ref.statistics[i].rms;
-      ratio_rms[code][name] = finite_or_null(a / e);
+      ratio_rms[code][name] = json_or_null(a / e);
       const double la = statistics::level_exceeded(a, spectra.statistics[i].zero_crossing_rate_hz, t.duration_s, t.probability);
       const double le = statistics::level_exceeded(e, ref.statistics[i].zero_crossing_rate_hz, t.duration_s, t.probability);
-      ratio_level[code][name] = le > 0.0 ? finite_or_null(la / le) : json(nullptr);
+      ratio_level[code][name] = le > 0.0 ? json_or_null(la / le) : json(nullptr);
     }
   }
   return {{"reference", t.reference_code}, {"rms", std::move(ratio_rms)}, {"level_exceeded", std::move(ratio_level)}};
@@ -278,13 +278,13 @@ json adequacy_json(const response::BandTurbulenceResponse& r, const TurbulenceSe
     for (const auto& m : row.modes) {
       mode_rows.push_back({{"mode", m.mode},
                            {"frequency_hz", m.frequency_hz},
-                           {"magnitude_ratio", finite_or_null(m.magnitude_ratio)},
-                           {"phase_difference_deg", finite_or_null(m.phase_difference_deg)},
-                           {"relative_difference", finite_or_null(m.relative_difference)},
+                           {"magnitude_ratio", json_or_null(m.magnitude_ratio)},
+                           {"phase_difference_deg", json_or_null(m.phase_difference_deg)},
+                           {"relative_difference", json_or_null(m.relative_difference)},
                            {"suffices", m.suffices}});
     }
     table.push_back({{"coordinate", row.coordinate},
-                     {"rms_ratio", finite_or_null(row.rms_ratio)},
+                     {"rms_ratio", json_or_null(row.rms_ratio)},
                      {"first_difference_hz", row.first_difference_hz ? json(*row.first_difference_hz) : json(nullptr)},
                      {"suffices", row.suffices},
                      {"modes", std::move(mode_rows)}});

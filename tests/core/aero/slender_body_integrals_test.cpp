@@ -193,7 +193,7 @@ TEST(SlenderBodyIntegrals, MonomialModesMatchClosedFormsIncludingCouplingMatrice
 
 // --- C-5 body, free-free-beam-like shapes (not polynomials) ----------------------------------
 
-std::vector<geometry::ModeShape> beam_like_modes(double length, double gimbal) {
+std::vector<geometry::ModeShape> beam_like_test_modes(double length, double gimbal) {
   std::vector<double> x, y1, y2;
   for (int i = 0;; ++i) {
     const double s = std::min(length, 0.75 * i);
@@ -214,7 +214,7 @@ std::vector<geometry::ModeShape> beam_like_modes(double length, double gimbal) {
 TEST(SlenderBodyIntegrals, C5BodyWithBeamModesSatisfiesIntegrationByPartsIdentities) {
   const auto body = testing::c5_body();
   const double length = body.length_m(), xg = 75.8;
-  const auto modes = beam_like_modes(length, 105.0);
+  const auto modes = beam_like_test_modes(length, 105.0);
   for (double d0 : {0.0, 8.0}) {
     const auto sbi = slender_body_integrals(body, modes, xg, d0);
     const double lam = body.base_diameter_m() / sbi.reference_diameter_m;  // lambda at the base
@@ -272,7 +272,7 @@ void expect_steady_forces_match_integrals(const geometry::BodyOfRevolution& body
 
 TEST(SlenderBodyIntegrals, SteadyGrowthForcesAreTwoQOverUTimesIntegralsOnC5) {
   const auto body = testing::c5_body();
-  const auto modes = beam_like_modes(body.length_m(), 105.0);
+  const auto modes = beam_like_test_modes(body.length_m(), 105.0);
   expect_steady_forces_match_integrals(body, testing::c5_flow_70s(), 75.8, modes, GrowthMethod::Quadrature,
                                        " (C-5, quadrature)");
 }

@@ -14,8 +14,6 @@
 namespace aeroresp::dynamics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 const vehicle::Vehicle& catalog() { return *aeroresp::testing::catalog_vehicle("saturn-c5-like"); }
 
 // A uniform free-free-like band with everything optional switched off.
@@ -41,7 +39,7 @@ geometry::ModeShape half_cosine_mode(const geometry::BodyOfRevolution& body) {
   std::vector<double> x, y;
   for (int i = 0; i <= 40; ++i) {
     x.push_back(i);
-    y.push_back(std::cos(kPi * i / 40.0));
+    y.push_back(std::cos(std::numbers::pi * i / 40.0));
   }
   return geometry::ModeShape(x, y, body.length_m());
 }
@@ -68,7 +66,7 @@ TEST(EquationsOfMotion, ReducedC5CoefficientsFollowI11ToI19) {
   for (const auto& m : band.bending_modes) shapes.push_back(m.shape);
   const auto ai = aero::slender_body_integrals(v.body, shapes, band.cg_station_m);
   const double d0 = ai.reference_diameter_m, u = band.velocity_mps;
-  const double q = 0.5 * kPi * d0 * d0 * band.dynamic_pressure_pa, f = band.thrust_n;
+  const double q = 0.5 * std::numbers::pi * d0 * d0 * band.dynamic_pressure_pa, f = band.thrust_n;
   const int y = 0, phi = 1, eta1 = 2, xi1 = 4, bc = model.index_of("beta_c");
   ASSERT_EQ(bc, 6);
   // (I-11): -[F + 2 Q F0] phi, [F Y1'(xE) + Q E1] eta1, -(4/5) F beta_c; [m + Q J0/U^2] y0''.
@@ -84,7 +82,7 @@ TEST(EquationsOfMotion, ReducedC5CoefficientsFollowI11ToI19) {
   EXPECT_NEAR(model.stiffness(phi, bc), 0.8 * (band.gimbal_station_m - band.cg_station_m) * f, 1e-9 * f * 30);
   // (I-13): [T1 w1^2 - Q A11] eta1, -(4/5) F Y1(xE) beta_c.
   const auto& m1 = band.bending_modes[0];
-  const double w1 = 2 * kPi * m1.frequency_hz;
+  const double w1 = 2 * std::numbers::pi * m1.frequency_hz;
   EXPECT_NEAR(model.stiffness(eta1, eta1), m1.generalized_mass_kg * w1 * w1 - q * ai.A(0, 0),
               1e-9 * m1.generalized_mass_kg * w1 * w1);
   EXPECT_NEAR(model.stiffness(eta1, bc), -0.8 * f, 1e-9 * f);  // Y1(xE) = 1
@@ -104,7 +102,7 @@ TEST(EquationsOfMotion, SingleBendingModeWithoutAerodynamicsIsAnOscillator) {
   const auto model = assemble_equations_of_motion(band, body);
   ASSERT_FALSE(model.has_control);
   const Eigen::EigenSolver<Eigen::MatrixXd> s(model.state_space().F);
-  const double w = 2 * kPi * 1.3, zeta = 0.02;
+  const double w = 2 * std::numbers::pi * 1.3, zeta = 0.02;
   const std::complex<double> expected(-zeta * w, w * std::sqrt(1 - zeta * zeta));
   double best = 1e300;
   for (auto l : s.eigenvalues()) best = std::min(best, std::abs(l - expected));
@@ -119,7 +117,7 @@ TEST(EquationsOfMotion, TranslationWithOneSloshMassHasTheTwoDegreeOfFreedomRoots
   band.slosh_modes.push_back({2.0e4, band.cg_station_m, 0.5, 0.0});
   const auto model = assemble_equations_of_motion(band, body);
   const Eigen::EigenSolver<Eigen::MatrixXd> s(model.state_space().F);
-  const double w = 2 * kPi * 0.5, expected = w * std::sqrt(1.0e5 / (1.0e5 - 2.0e4));
+  const double w = 2 * std::numbers::pi * 0.5, expected = w * std::sqrt(1.0e5 / (1.0e5 - 2.0e4));
   double max_imag = 0;
   for (auto l : s.eigenvalues()) max_imag = std::max(max_imag, l.imag());
   EXPECT_NEAR(max_imag, expected, 1e-9 * expected);
@@ -190,7 +188,7 @@ TEST(EquationsOfMotion, SingleBendingModeImpulseResponseIsTheDampedOscillator) {
   std::vector<double> t;
   for (int k = 0; k <= 400; ++k) t.push_back(0.025 * k);
   const auto tr = integrate_exact(sys, x0, t, Eigen::MatrixXd::Zero(sys.G.cols(), static_cast<Eigen::Index>(t.size())));
-  const double om = 2 * kPi * f, wd = om * std::sqrt(1 - zeta * zeta);
+  const double om = 2 * std::numbers::pi * f, wd = om * std::sqrt(1 - zeta * zeta);
   for (std::size_t k = 0; k < t.size(); ++k) {
     const double expected = std::exp(-zeta * om * t[k]) * std::sin(wd * t[k]) / (t_mass * wd);
     ASSERT_NEAR(tr.states(eta, static_cast<Eigen::Index>(k)), expected, 1e-12 / (t_mass * wd)) << t[k];
@@ -256,8 +254,8 @@ TEST(EquationsOfMotion, FourBendingModesAssembleAndKeepTheirFrequencies) {
   for (double s = 0.0; s <= v.body.length_m() + 1e-9; s += 1.0) x.push_back(std::min(s, v.body.length_m()));
   for (double s : x) {
     const double u = s / v.body.length_m();
-    y3.push_back(std::cos(3.0 * kPi * u));
-    y4.push_back(std::cos(4.0 * kPi * u));
+    y3.push_back(std::cos(3.0 * std::numbers::pi * u));
+    y4.push_back(std::cos(4.0 * std::numbers::pi * u));
   }
   // Generalized mass of a unit-amplitude cosine over the stack: about half the vehicle's mass
   // (it must exceed m_S Y(x_S)^2 of the slosh masses riding on the mode).

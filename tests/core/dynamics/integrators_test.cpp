@@ -16,8 +16,6 @@
 namespace aeroresp::dynamics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // x'' + 2 zeta w x' + w^2 x = u as x = [x; x'].
 LinearSystem oscillator(double w, double zeta) {
   LinearSystem sys;
@@ -87,7 +85,7 @@ TEST(ExactDiscretization, BlocksMatchDirectFormulas) {
 
 TEST(ExactIntegrator, OscillatorImpulseStepAndRampExactForAnyStep) {
   for (const double zeta : {0.0, 0.05, 0.7}) {
-    const double w = 2.0 * kPi;
+    const double w = 2.0 * std::numbers::pi;
     const LinearSystem sys = oscillator(w, zeta);
     const OscillatorClosedForm c{w, zeta};
     for (const double h : {1e-3, 0.01, 0.1, 0.7}) {
@@ -124,7 +122,7 @@ TEST(ExactIntegrator, OscillatorImpulseStepAndRampExactForAnyStep) {
 }
 
 TEST(ExactIntegrator, NonUniformGridSharesDiscretizations) {
-  const double w = 2.0 * kPi, zeta = 0.05;
+  const double w = 2.0 * std::numbers::pi, zeta = 0.05;
   const LinearSystem sys = oscillator(w, zeta);
   const OscillatorClosedForm c{w, zeta};
   // Fine part then coarse part, each built as start + i h (so steps differ by a few ulps).
@@ -194,7 +192,7 @@ double rk4_step_response_error(double w, double zeta, double h, double t_end) {
 }
 
 TEST(Rk4Integrator, FourthOrderConvergence) {
-  const double w = 2.0 * kPi;
+  const double w = 2.0 * std::numbers::pi;
   for (const double zeta : {0.0, 0.05}) {
     const double e1 = rk4_step_response_error(w, zeta, 0.02, 5.0);
     const double e2 = rk4_step_response_error(w, zeta, 0.01, 5.0);
@@ -209,7 +207,7 @@ TEST(Rk4Integrator, FourthOrderConvergence) {
 }
 
 TEST(Rk4Integrator, ImpulseResponseMatchesClosedForm) {
-  const double w = 2.0 * kPi, zeta = 0.05;
+  const double w = 2.0 * std::numbers::pi, zeta = 0.05;
   const auto t = uniform_grid(1e-3, 5000);
   Eigen::VectorXd kick(2);
   kick << 0.0, 1.0;
@@ -223,7 +221,7 @@ TEST(Rk4Integrator, ImpulseResponseMatchesClosedForm) {
 }
 
 TEST(Rk4Integrator, InputCalledOnceAscendingAndSampledFormAgrees) {
-  const LinearSystem sys = oscillator(2.0 * kPi, 0.1);
+  const LinearSystem sys = oscillator(2.0 * std::numbers::pi, 0.1);
   std::vector<double> t = uniform_grid(0.01, 50);
   for (int i = 1; i <= 20; ++i) t.push_back(0.5 + 0.037 * i);  // non-uniform tail
   std::vector<double> calls;
@@ -407,7 +405,7 @@ TEST(StepSchedule, RejectsBadSchedules) {
 }
 
 TEST(StepSchedule, Rk4OnTableIScheduleMatchesExact) {
-  const double w = 2.0 * kPi, zeta = 0.05;
+  const double w = 2.0 * std::numbers::pi, zeta = 0.05;
   const auto t = schedule_times({0.0005, 0.03, 0.001, 0.40, 0.003}, 20.0);
   const Trajectory r =
       integrate_rk4(oscillator(w, zeta), Eigen::VectorXd::Zero(2), t, [](double, Eigen::VectorXd& u) { u[0] = 1.0; });
@@ -433,8 +431,8 @@ void check_damped_sine_events(double w, double a, double dt, double extremum_tol
   }
   std::vector<ResponseEvent> expected;
   const double phase = std::atan2(w, a);
-  for (int j = 0; (phase + j * kPi) / w < 20.0; ++j) {
-    const double te = (phase + j * kPi) / w, tc = (j + 1) * kPi / w;
+  for (int j = 0; (phase + j * std::numbers::pi) / w < 20.0; ++j) {
+    const double te = (phase + j * std::numbers::pi) / w, tc = (j + 1) * std::numbers::pi / w;
     expected.push_back({te, std::sin(w * te) * std::exp(-a * te), j % 2 == 0 ? EventType::Max : EventType::Min});
     if (tc < 20.0) expected.push_back({tc, 0.0, EventType::Cross});
   }
@@ -455,8 +453,8 @@ TEST(ResponseEvents, DampedSineSampledCoarsely) {
   // At 1 Hz the same sampling still finds every event; crossings stay within 1e-6 s (x'''' ~ x
   // vanishes there), extrema within the dt^3 w^2 / 125 bound (4e-5 s, measured 3.7e-5) and
   // their values within the interpolant's (w dt)^4 / 384 (2.5e-5, measured 6e-6).
-  const double wdt = 2.0 * kPi * 0.05;
-  check_damped_sine_events(2.0 * kPi, 0.3, 0.05, wdt * wdt * 0.05 / 110.0, 1e-6, wdt * wdt * wdt * wdt / 384.0);
+  const double wdt = 2.0 * std::numbers::pi * 0.05;
+  check_damped_sine_events(2.0 * std::numbers::pi, 0.3, 0.05, wdt * wdt * 0.05 / 110.0, 1e-6, wdt * wdt * wdt * wdt / 384.0);
 }
 
 TEST(ResponseEvents, CubicReproducedExactlyWithSeveralEventsInOneInterval) {
@@ -492,8 +490,8 @@ TEST(ResponseEvents, RestAndNoiseGiveNoSpuriousEvents) {
       vs.push_back(s >= 2.0 ? ((k % 2) ? -1e-15 : 1e-15) : 0.0);  // +1e-15 at 2 s: no true crossing
       rs.push_back(s >= 2.0 ? ((k % 2) ? -1e-13 : 1e-13) : 0.0);
     } else {
-      vs.push_back(std::pow(std::sin(kPi * (s - 1.0)), 2));
-      rs.push_back(kPi * std::sin(2.0 * kPi * (s - 1.0)));
+      vs.push_back(std::pow(std::sin(std::numbers::pi * (s - 1.0)), 2));
+      rs.push_back(std::numbers::pi * std::sin(2.0 * std::numbers::pi * (s - 1.0)));
     }
   }
   const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(vs.data(), static_cast<Eigen::Index>(vs.size()));

@@ -13,8 +13,6 @@
 namespace aeroresp::gust {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 TEST(AerodynamicDamping, AttachedFlowTelescopesToBaseAreaTermOfTheCoupledEquations) {
   // Momentum theory: sum of the section terms -(2/S)[A phi^2] = -(2/S) A_base phi(L)^2, and
   // the generalized damping q S (-D)/U must equal the aerodynamic part of the bending row of
@@ -28,10 +26,10 @@ TEST(AerodynamicDamping, AttachedFlowTelescopesToBaseAreaTermOfTheCoupledEquatio
   for (std::size_t m = 0; m < band.bending_modes.size(); ++m) {
     const auto& mode = band.bending_modes[m];
     const auto d = damping_coefficients(vehicle->body, mode.shape, c);
-    const double base = kPi * 5.029 * 5.029, phi_l = mode.shape.value(vehicle->body.length_m());
+    const double base = std::numbers::pi * 5.029 * 5.029, phi_l = mode.shape.value(vehicle->body.length_m());
     EXPECT_NEAR(d.attached, -2.0 / 20.0 * base * phi_l * phi_l, 1e-9 * std::abs(d.attached));
     const int r = model.index_of("eta" + std::to_string(m + 1));
-    const double w = 2 * kPi * mode.frequency_hz;
+    const double w = 2 * std::numbers::pi * mode.frequency_hz;
     const double aero_eom = model.damping(r, r) - 2.0 * mode.damping_ratio * w * mode.generalized_mass_kg;
     const double aero_here = -band.dynamic_pressure_pa * c.reference_area_m2 * d.total() / band.velocity_mps;
     EXPECT_NEAR(aero_here, aero_eom, 1e-6 * std::abs(aero_eom)) << "mode " << m + 1;
@@ -55,7 +53,7 @@ TEST(AerodynamicStiffness, AttachedFlowIsTheSlenderBodyStiffnessOfTheCoupledEqua
   for (std::size_t m = 0; m < band.bending_modes.size(); ++m) {
     const auto& mode = band.bending_modes[m];
     const int r = model.index_of("eta" + std::to_string(m + 1));
-    const double w = 2 * kPi * mode.frequency_hz;
+    const double w = 2 * std::numbers::pi * mode.frequency_hz;
     const double aero_eom = model.stiffness(r, r) - w * w * mode.generalized_mass_kg;
     const double aero_here = -band.dynamic_pressure_pa * 20.0 * stiffness_coefficients(vehicle->body, mode.shape, c).total();
     EXPECT_NEAR(aero_here, aero_eom, 1e-4 * std::abs(aero_eom)) << "mode " << m + 1;
@@ -71,7 +69,7 @@ TEST(AerodynamicDamping, SeparatedRegionTermsFollowTheQuasiSteadyLag) {
   const auto body = testing::cone_cylinder();
   const auto mode = testing::uniform_beam_mode(1, 100.0);
   GustAeroConfiguration c;
-  c.reference_area_m2 = kPi * 25.0;
+  c.reference_area_m2 = std::numbers::pi * 25.0;
   c.reference_length_m = 10.0;
   const double attached = damping_coefficients(body, mode, c).attached;
   SeparatedFlowRegion r;
@@ -91,7 +89,7 @@ TEST(AerodynamicDamping, SeparatedRegionTermsFollowTheQuasiSteadyLag) {
 
 TEST(AerodynamicDamping, FinsDampAsAnEquivalentSectionAtTheTrailingEdge) {
   GustAeroConfiguration c;
-  c.reference_area_m2 = kPi * 25.0;
+  c.reference_area_m2 = std::numbers::pi * 25.0;
   c.reference_length_m = 10.0;
   c.fins = EquivalentFins{3.0, 95.0};
   const auto mode = testing::uniform_beam_mode(1, 100.0);

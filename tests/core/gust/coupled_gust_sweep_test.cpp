@@ -11,8 +11,6 @@
 namespace aeroresp::gust {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Impulsive response of q'' + 2 zeta w q' + w^2 q = delta(t): e^{-zeta w t} sin(w_d t)/w_d,
 // sampled like an integrator's trajectory (non-uniform steps, values and rates).
 dynamics::Trajectory oscillator_impulse_response(double w, double zeta, double duration) {
@@ -31,7 +29,7 @@ dynamics::Trajectory oscillator_impulse_response(double w, double zeta, double d
 TEST(CoupledGustSweep, RunningConvolutionOfOscillatorKernelIsTheSingleModeClosedForm) {
   // A one-coordinate "coupled model" whose impulsive response is a damped oscillator must give
   // the exact sinusoidal response of that oscillator (one load at zero delay).
-  const double w = 2 * kPi * 1.3, zeta = 0.03;
+  const double w = 2 * std::numbers::pi * 1.3, zeta = 0.03;
   const auto tr = oscillator_impulse_response(w, zeta, 20.0);
   for (double lg : {150.0, 400.0, 1500.0}) {
     const SinusoidalGust gust{4.0, lg, 3, 500.0};
@@ -51,7 +49,7 @@ TEST(CoupledGustSweep, RunningConvolutionOfOscillatorKernelIsTheSingleModeClosed
 }
 
 TEST(CoupledGustSweep, AgreesWithSimpsonDuhamelOfTheWholeRecord) {
-  const double w = 2 * kPi * 0.9, zeta = 0.05;
+  const double w = 2 * std::numbers::pi * 0.9, zeta = 0.05;
   const auto tr = oscillator_impulse_response(w, zeta, 20.0);
   const SinusoidalGust gust{2.0, 700.0, 2, 500.0};
   const CoupledSweepOptions settings{3.0, 0.002};

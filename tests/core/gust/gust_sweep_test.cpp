@@ -11,8 +11,6 @@
 namespace aeroresp::gust {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Fig. 13's simple geometry: a cone-cylinder with fins at the base, the fins made as strong as
 // the nose so both ends load alike; a uniform free-free beam mode.
 constexpr double kLoadSpacing = 100.0 - 20.0 / 3.0;  // nose-cone centroid to fins: L_b* of eq. 5.3
@@ -26,7 +24,7 @@ SingleModeGustModel cone_cylinder_model(int mode_number, double structural_zeta 
   mode.generalized_mass_kg = 2.0e5;
   mode.shape = testing::uniform_beam_mode(mode_number, 100.0);
   GustAeroConfiguration c;
-  c.reference_area_m2 = kPi * 25.0;
+  c.reference_area_m2 = std::numbers::pi * 25.0;
   c.reference_length_m = 10.0;
   const double nose = std::abs(mode.shape.value(20.0 / 3.0));
   c.fins = EquivalentFins{2.0 * nose, 100.0};  // C_N_alpha phi(L) = 2 (A/S) phi(x_nose)
@@ -127,14 +125,14 @@ TEST(GustSweep, StructuralDampingMattersAtResonanceAndHardlyOffIt) {
 }
 
 TEST(GustSweep, StrouhalNumbersOfEqs5_5And5_6) {
-  const auto odd = strouhal_numbers(1, 2 * kPi * 2.0, 100.0, 400.0);
+  const auto odd = strouhal_numbers(1, 2 * std::numbers::pi * 2.0, 100.0, 400.0);
   EXPECT_DOUBLE_EQ(odd.actual, 0.5);
   EXPECT_EQ(odd.critical, (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(odd.optimum, (std::vector<double>{1.5, 2.5, 3.5}));
-  const auto even = strouhal_numbers(2, 2 * kPi * 2.0, 100.0, 400.0);
+  const auto even = strouhal_numbers(2, 2 * std::numbers::pi * 2.0, 100.0, 400.0);
   EXPECT_EQ(even.critical, (std::vector<double>{1.5, 2.5, 3.5}));
   // At resonance L_b*/L_g is the actual Strouhal number (5.2).
-  EXPECT_NEAR(100.0 / resonance_wavelength_m(2 * kPi * 2.0, 400.0), odd.actual, 1e-12);
+  EXPECT_NEAR(100.0 / resonance_wavelength_m(2 * std::numbers::pi * 2.0, 400.0), odd.actual, 1e-12);
 }
 
 TEST(GustSweep, MaximumForceIsTheLargestOfADenseSampling) {

@@ -13,8 +13,6 @@
 namespace aeroresp::gust {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 double total(const std::vector<LumpedGustForce>& f) {
   double s = 0.0;
   for (const auto& x : f) s += x.coefficient_n;
@@ -26,7 +24,7 @@ TEST(LumpedGustForces, ConeCylinderHasOneAttachedLumpAtTheConeCentroid) {
   const auto mode = testing::uniform_beam_mode(1, 100.0);
   const FlowState flow{500.0, 30000.0};
   GustAeroConfiguration c;
-  c.reference_area_m2 = kPi * 25.0;
+  c.reference_area_m2 = std::numbers::pi * 25.0;
   c.reference_length_m = 10.0;
   const auto f = lumped_gust_forces(body, mode, flow, c);
   ASSERT_EQ(f.size(), 1u);  // the cylinder carries no gust load (D W_g/Dt = 0, eq. 4.12)
@@ -34,7 +32,7 @@ TEST(LumpedGustForces, ConeCylinderHasOneAttachedLumpAtTheConeCentroid) {
   EXPECT_NEAR(f[0].station_m, 10.0 * 2.0 / 3.0, 1e-12);
   EXPECT_NEAR(f[0].delay_s, f[0].station_m / 500.0, 1e-15);
   // (4.26-1): 2 q [A] phi(x_bar).
-  EXPECT_NEAR(f[0].coefficient_n, 2.0 * 30000.0 * kPi * 25.0 * mode.value(f[0].station_m), 1e-6);
+  EXPECT_NEAR(f[0].coefficient_n, 2.0 * 30000.0 * std::numbers::pi * 25.0 * mode.value(f[0].station_m), 1e-6);
 }
 
 TEST(LumpedGustForces, SteadyLoadMatchesTheSlenderBodyGrowthFunctionsAndConvergesWithLumpLength) {
@@ -49,7 +47,7 @@ TEST(LumpedGustForces, SteadyLoadMatchesTheSlenderBodyGrowthFunctionsAndConverge
   const FlowState flow{band->velocity_mps, band->dynamic_pressure_pa};
   for (std::size_t m = 0; m < band->bending_modes.size(); ++m) {
     GustAeroConfiguration c;
-    c.reference_area_m2 = kPi * 5.029 * 5.029;
+    c.reference_area_m2 = std::numbers::pi * 5.029 * 5.029;
     c.reference_length_m = 10.058;
     double previous_error = 1e300;
     for (double lump : {0.0, 4.0, 1.0, 0.25}) {
@@ -73,7 +71,7 @@ TEST(LumpedGustForces, SeparatedRegionAddsLocalAndLaggedLoadsAndScalesItsSection
   const auto mode = testing::uniform_beam_mode(1, 100.0);
   const FlowState flow{400.0, 20000.0};
   GustAeroConfiguration c;
-  c.reference_area_m2 = kPi * 25.0;
+  c.reference_area_m2 = std::numbers::pi * 25.0;
   c.reference_length_m = 10.0;
   const auto attached = lumped_gust_forces(body, mode, flow, c);
   ASSERT_EQ(attached.size(), 2u);  // nose cone and flare
@@ -102,7 +100,7 @@ TEST(LumpedGustForces, SeparatedRegionAddsLocalAndLaggedLoadsAndScalesItsSection
 TEST(LumpedGustForces, InstantaneousImmersionHasNoDelays) {
   const auto body = testing::cone_cylinder();
   GustAeroConfiguration c;
-  c.reference_area_m2 = kPi * 25.0;
+  c.reference_area_m2 = std::numbers::pi * 25.0;
   c.reference_length_m = 10.0;
   c.fins = EquivalentFins{2.0, 100.0};
   c.penetration = GustPenetration::InstantaneousImmersion;

@@ -12,14 +12,12 @@
 namespace aeroresp::gust {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Three stations in the gust at staggered delays, like a nose, an interstage and fins.
 std::vector<ModalGustLoad> loads() { return {{0.01, 0.8}, {0.05, -0.3}, {0.2, 0.6}}; }
 
 SinusoidalGust gust_at(double omega_g, double cycles) {
   const double u = 500.0;
-  return {5.0, 2.0 * kPi * u / omega_g, cycles, u};
+  return {5.0, 2.0 * std::numbers::pi * u / omega_g, cycles, u};
 }
 
 double peak_of(const ModalHistory& h) {
@@ -29,7 +27,7 @@ double peak_of(const ModalHistory& h) {
 }
 
 void expect_closed_form_matches_time_domain(double omega_g, double zeta, EntryState entry) {
-  const SingleModeOscillator osc{2.0 * kPi * 1.2, zeta};
+  const SingleModeOscillator osc{2.0 * std::numbers::pi * 1.2, zeta};
   const auto gust = gust_at(omega_g, 3);
   const SinusoidalGustResponse exact(osc, loads(), gust, entry);
   const double end = exact.last_event_s() + 2.0;
@@ -50,17 +48,17 @@ void expect_closed_form_matches_time_domain(double omega_g, double zeta, EntrySt
 }
 
 TEST(SinusoidalGustResponse, ClosedFormAgreesWithTimeDomainOffResonance) {
-  expect_closed_form_matches_time_domain(0.6 * 2 * kPi * 1.2, 0.02, {});
-  expect_closed_form_matches_time_domain(2.5 * 2 * kPi * 1.2, 0.01, {});
+  expect_closed_form_matches_time_domain(0.6 * 2 * std::numbers::pi * 1.2, 0.02, {});
+  expect_closed_form_matches_time_domain(2.5 * 2 * std::numbers::pi * 1.2, 0.01, {});
 }
 
 TEST(SinusoidalGustResponse, ClosedFormAgreesWithTimeDomainAtResonance) {
-  expect_closed_form_matches_time_domain(2 * kPi * 1.2, 0.01, {});
+  expect_closed_form_matches_time_domain(2 * std::numbers::pi * 1.2, 0.01, {});
 }
 
 TEST(SinusoidalGustResponse, EntryStateIsSuperposed) {
   // Linear: the response with a state at entry is the gust response plus the free one (4.48).
-  const SingleModeOscillator osc{2 * kPi * 1.2, 0.02};
+  const SingleModeOscillator osc{2 * std::numbers::pi * 1.2, 0.02};
   const auto gust = gust_at(0.7 * osc.omega_rad_s, 2);
   const EntryState entry{0.01, -0.05};
   const SinusoidalGustResponse both(osc, loads(), gust, entry), gust_only(osc, loads(), gust),
@@ -79,7 +77,7 @@ TEST(SinusoidalGustResponse, EntryStateIsSuperposed) {
 TEST(SinusoidalGustResponse, PaperOffResonanceFormHoldsToOrderZetaWhileAllStationsAreInTheGust) {
   // (4.45)/(4.50) drop zeta^2 against 1: agreement to a few zeta of the amplitude.
   for (double zeta : {0.005, 0.02}) {
-    const SingleModeOscillator osc{2 * kPi * 1.2, zeta};
+    const SingleModeOscillator osc{2 * std::numbers::pi * 1.2, zeta};
     for (double r : {0.4, 0.6, 1.8}) {
       const auto gust = gust_at(r * osc.omega_rad_s, 6);
       const SinusoidalGustResponse exact(osc, loads(), gust);
@@ -95,7 +93,7 @@ TEST(SinusoidalGustResponse, PaperOffResonanceFormHoldsToOrderZetaWhileAllStatio
 
 TEST(SinusoidalGustResponse, PaperNearResonanceFormHoldsAtResonance) {
   // (4.46)/(4.51) at epsilon = 0: growth as 1 - e^{-zeta omega t} toward |sum a e^{-i omega dt}|/(2 zeta omega^2).
-  const SingleModeOscillator osc{2 * kPi * 1.2, 0.01};
+  const SingleModeOscillator osc{2 * std::numbers::pi * 1.2, 0.01};
   const auto gust = gust_at(osc.omega_rad_s, 60);
   const SinusoidalGustResponse exact(osc, loads(), gust);
   double worst = 0.0, steady = 0.0;

@@ -38,7 +38,7 @@ json small_job() {
   return j;
 }
 
-Problem problem_of(const json& j) {
+Problem extremes_problem_of(const json& j) {
   try {
     run_job(j);
   } catch (const ProblemError& e) {
@@ -49,7 +49,7 @@ Problem problem_of(const json& j) {
 }
 
 void expect_invalid(const json& j, const std::string& pointer, const std::string& slug = "invalid-value") {
-  const Problem p = problem_of(j);
+  const Problem p = extremes_problem_of(j);
   EXPECT_EQ(p.status, 422) << p.to_json().dump();
   EXPECT_EQ(p.type, problem_type(slug)) << p.to_json().dump();
   EXPECT_EQ(p.pointer, pointer) << p.to_json().dump();
@@ -178,7 +178,7 @@ TEST(ExtremesJob, BadInputPointsAtTheField) {
   expect_invalid(job, "/selection/min_excursion_fraction", "schema-violation");
   job = small_job();
   job["sets"]["II"]["eta1"]["points"][0]["type"] = "PEAK";
-  const Problem p = problem_of(job);
+  const Problem p = extremes_problem_of(job);
   EXPECT_EQ(p.type, problem_type("schema-violation"));
   job = small_job();
   job["sets"] = json::object();

@@ -16,10 +16,10 @@ namespace {
 using nlohmann::json;
 using testing::problem_of;
 
-json example(const char* name = "api/examples/gust_sweep.json") { return json::parse(*resource(name)); }
+json gust_sweep_example(const char* name = "api/examples/gust_sweep.json") { return json::parse(*resource(name)); }
 
 TEST(GustSweepJob, ExampleRunsAndMatchesTheResultSchema) {
-  const json r = run_job(example());
+  const json r = run_job(gust_sweep_example());
   EXPECT_NO_THROW(validate_against_schema(r, "schemas/gust_sweep.result.schema.json"));
   ASSERT_EQ(r.at("rows").size(), 197u);
   // The inputs that set the answer are reported and consistent.
@@ -64,11 +64,11 @@ TEST(GustSweepJob, ExampleRunsAndMatchesTheResultSchema) {
 }
 
 TEST(GustSweepJob, LbOverLgSweepGivesTheSameRowsAsWavelengths) {
-  json by_ratio = example();
+  json by_ratio = gust_sweep_example();
   by_ratio.erase("wavelength_m");
   const double lb = 105.6067;
   by_ratio["lb_over_lg"] = {{"from", lb / 1000.0}, {"to", lb / 500.0}, {"count", 2}};
-  json by_length = example();
+  json by_length = gust_sweep_example();
   by_length["wavelength_m"] = {{"from", 500.0}, {"to", 1000.0}, {"count", 2}};
   const json a = run_job(by_ratio), b = run_job(by_length);
   EXPECT_NEAR(a["rows"][0]["max_response"].get<double>(), b["rows"][1]["max_response"].get<double>(), 1e-12);
@@ -76,7 +76,7 @@ TEST(GustSweepJob, LbOverLgSweepGivesTheSameRowsAsWavelengths) {
 }
 
 TEST(GustSweepJob, TimeDomainSolutionAgreesWithTheClosedForm) {
-  json j = example();
+  json j = gust_sweep_example();
   j["wavelength_m"] = {{"from", 60.0}, {"to", 1500.0}, {"count", 9}};
   const json closed = run_job(j);
   j["solution"] = "time_domain";
@@ -91,7 +91,7 @@ TEST(GustSweepJob, TimeDomainSolutionAgreesWithTheClosedForm) {
 
 TEST(GustSweepJob, SeparatedFlowAtFreeStreamConvectionKeepsTheAttachedDelays) {
   // kappa = 1 (U_bar = U): every separated load answers the gust at its station's x/U.
-  json j = example();
+  json j = gust_sweep_example();
   for (auto& region : j["separated_flow"]) region["convection_velocity_ratio"] = 1.0;
   const json r = run_job(j);
   for (const auto& l : r.at("loads")) {
@@ -100,7 +100,7 @@ TEST(GustSweepJob, SeparatedFlowAtFreeStreamConvectionKeepsTheAttachedDelays) {
 }
 
 TEST(GustSweepJob, CoupledSweepReportsEveryCoordinateAndPeaksNearTheModeResonance) {
-  json j = example("api/examples/gust_sweep_coupled.json");
+  json j = gust_sweep_example("api/examples/gust_sweep_coupled.json");
   j["aero"] = "PP";
   j["wavelength_m"] = {{"from", 300.0}, {"to", 650.0}, {"count", 36}};
   const json r = run_job(j);
@@ -171,7 +171,7 @@ TEST(GustSweepJob, TheAutopilotDampsTheCoupledBendingResonance) {
 }
 
 TEST(GustSweepJob, CoupledExampleRunsAndMatchesTheResultSchema) {
-  const json r = run_job(example("api/examples/gust_sweep_coupled.json"));
+  const json r = run_job(gust_sweep_example("api/examples/gust_sweep_coupled.json"));
   EXPECT_NO_THROW(validate_against_schema(r, "schemas/gust_sweep.result.schema.json"));
   EXPECT_TRUE(r["rows"][0]["coordinates"].contains("PWLG"));
 }
@@ -180,7 +180,7 @@ TEST(GustSweepJob, ReportsProgressAboutEveryFivePercentAndStopsWhenCancelled) {
   for (const char* name : {"api/examples/gust_sweep.json", "api/examples/gust_sweep_coupled.json"}) {
     std::vector<double> seen;
     JobContext context([&](double f) { seen.push_back(f); return true; }, nullptr);
-    run_job(example(name), context);
+    run_job(gust_sweep_example(name), context);
     ASSERT_GE(seen.size(), 15u) << name;
     EXPECT_LE(seen.size(), 25u) << name;
     EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end())) << name;
@@ -188,19 +188,19 @@ TEST(GustSweepJob, ReportsProgressAboutEveryFivePercentAndStopsWhenCancelled) {
 
     int calls = 0;
     JobContext cancelling([&](double) { return ++calls < 3; }, nullptr);
-    EXPECT_THROW(run_job(example(name), cancelling), JobCancelled) << name;
+    EXPECT_THROW(run_job(gust_sweep_example(name), cancelling), JobCancelled) << name;
     EXPECT_EQ(calls, 3) << name;
   }
 }
 
 TEST(GustSweepJob, BadSweepsAreRejectedWithTheFieldsPointer) {
-  json j = example();
+  json j = gust_sweep_example();
   j["wavelength_m"]["count"] = 0;
   auto p = problem_of(j);
   EXPECT_EQ(p.status, 422);
   EXPECT_EQ(p.pointer, "/wavelength_m/count");
 
-  j = example();
+  j = gust_sweep_example();
   j["wavelength_m"] = {{"from", 900.0}, {"to", 100.0}, {"count", 10}};
   p = problem_of(j);
   EXPECT_EQ(p.status, 422);
@@ -208,47 +208,47 @@ TEST(GustSweepJob, BadSweepsAreRejectedWithTheFieldsPointer) {
   EXPECT_EQ(p.pointer, "/wavelength_m/from");
   EXPECT_NE(p.detail.find("exceeds"), std::string::npos);
 
-  j = example();
+  j = gust_sweep_example();
   j["amplitude_mps"] = -2.0;
   p = problem_of(j);
   EXPECT_EQ(p.status, 422);
   EXPECT_EQ(p.pointer, "/amplitude_mps");
 
-  j = example();
+  j = gust_sweep_example();
   j["lb_over_lg"] = {{"from", 0.1}, {"to", 1.0}, {"count", 10}};  // both sweeps
   EXPECT_EQ(problem_of(j).status, 422);
 
-  j = example();
+  j = gust_sweep_example();
   j["wavelength_m"] = {{"from", 100.0}, {"to", 200.0}, {"count", 1}};
   EXPECT_EQ(problem_of(j).pointer, "/wavelength_m/count");
 }
 
 TEST(GustSweepJob, BadModelInputsAreRejectedWithTheFieldsPointer) {
-  json j = example();
+  json j = gust_sweep_example();
   j["mode"] = 3;
   EXPECT_EQ(problem_of(j).pointer, "/mode");
 
-  j = example();
+  j = gust_sweep_example();
   j["aero"] = "PWLG";
   EXPECT_EQ(problem_of(j).pointer, "/aero");
 
-  j = example();
+  j = gust_sweep_example();
   j["separated_flow"][1]["load_station_m"] = 20.0;  // ahead of its separation point
   auto p = problem_of(j);
   EXPECT_EQ(p.status, 422);
   EXPECT_EQ(p.pointer, "/separated_flow/1/load_station_m");
 
-  j = example("api/examples/gust_sweep_coupled.json");
-  j["separated_flow"] = example()["separated_flow"];
+  j = gust_sweep_example("api/examples/gust_sweep_coupled.json");
+  j["separated_flow"] = gust_sweep_example()["separated_flow"];
   EXPECT_EQ(problem_of(j).pointer, "/separated_flow");
 
-  j = example();
+  j = gust_sweep_example();
   j["vehicle"] = "no-such-vehicle";
   EXPECT_EQ(problem_of(j).status, 404);
 
   // A load that falls as the local angle grows damps negatively (eq. 4.31, D = -dCN/dalpha_s phi^2):
   // strong enough, the mode is unstable and has no bounded response.
-  j = example();
+  j = gust_sweep_example();
   j["separated_flow"][0]["dcn_dalpha_s"] = -400.0;
   p = problem_of(j);
   EXPECT_EQ(p.status, 422);
@@ -258,7 +258,7 @@ TEST(GustSweepJob, BadModelInputsAreRejectedWithTheFieldsPointer) {
 
 // Issue 18 item 5: the coupled sweep reports the coordinates asked for, load indicators among them.
 TEST(GustSweepJob, CoupledSweepTakesLoadIndicators) {
-  json j = example("api/examples/gust_sweep_coupled.json");
+  json j = gust_sweep_example("api/examples/gust_sweep_coupled.json");
   j["aero"] = "PP";
   j["wavelength_m"] = {{"from", 300.0}, {"to", 650.0}, {"count", 4}};
   j["coordinates"] = {"eta1", "lateral_acceleration@instrument_unit", "bending_moment@sic_sii_interstage"};
@@ -275,7 +275,7 @@ TEST(GustSweepJob, CoupledSweepTakesLoadIndicators) {
   json bad = j;
   bad["coordinates"] = {"eta1", "bending_moment@nowhere"};
   EXPECT_EQ(testing::problem_of(bad).pointer, "/coordinates/1");
-  json single = example("api/examples/gust_sweep.json");
+  json single = gust_sweep_example("api/examples/gust_sweep.json");
   single["coordinates"] = {"eta1"};
   EXPECT_EQ(testing::problem_of(single).pointer, "/coordinates");
 }

@@ -16,7 +16,7 @@ namespace {
 using nlohmann::json;
 using testing::problem_of;
 
-json small_job() {
+json small_turbulence_job() {
   return {{"kind", "turbulence_response"},
           {"vehicle", "saturn-c5-like"},
           {"flight_times_s", {70}},
@@ -27,7 +27,7 @@ json small_job() {
 }
 
 TEST(TurbulenceResponseJob, ReportsRmsAndZeroCrossingsPerRepresentationAndCoordinate) {
-  const json r = run_job(small_job());
+  const json r = run_job(small_turbulence_job());
   validate_against_schema(r, "schemas/turbulence_response.result.schema.json");
   const json& band = r.at("bands").at(0);
   for (const char* code : {"II", "PP", "PWLG"}) {
@@ -55,11 +55,11 @@ TEST(TurbulenceResponseJob, ReportsRmsAndZeroCrossingsPerRepresentationAndCoordi
 
 TEST(TurbulenceResponseJob, SigmaAndScaleAsTablesAgainstAltitude) {
   // A table evaluated at the band's altitude (10.2 km at 70 s) equals the constant there.
-  json table = small_job();
+  json table = small_turbulence_job();
   table["spectrum"]["sigma_mps"] = {{"altitude_m", {0, 10200, 20000}}, {"values", {1.0, 2.0, 3.0}}};
   table["spectrum"]["scale_m"] = {{"altitude_m", {0, 20400}}, {"values", {200, 400}}};
   table["verify"] = false;
-  json constant = small_job();
+  json constant = small_turbulence_job();
   constant["verify"] = false;
   const json a = run_job(table), b = run_job(constant);
   EXPECT_DOUBLE_EQ(a.at("bands")[0].at("spectrum").at("sigma_mps").get<double>(), 2.0);
@@ -68,7 +68,7 @@ TEST(TurbulenceResponseJob, SigmaAndScaleAsTablesAgainstAltitude) {
 }
 
 TEST(TurbulenceResponseJob, PlotsAndCsvTables) {
-  json job = small_job();
+  json job = small_turbulence_job();
   job["verify"] = false;
   job["output_stride"] = 5;
   const json r = run_job(job);
@@ -90,38 +90,38 @@ TEST(TurbulenceResponseJob, PlotsAndCsvTables) {
 }
 
 TEST(TurbulenceResponseJob, BadInputNamesTheField) {
-  json j = small_job();
+  json j = small_turbulence_job();
   j["coordinates"] = {"eta1", "eta7"};
   auto p = problem_of(j);
   EXPECT_EQ(p.status, 422);
   EXPECT_EQ(p.pointer, "/coordinates/1");
 
-  j = small_job();
+  j = small_turbulence_job();
   j["spectrum"]["sigma_mps"] = {{"altitude_m", {0, 5000}}, {"values", {1.0, 2.0}}};
   p = problem_of(j);
   EXPECT_EQ(p.status, 422);
   EXPECT_EQ(p.pointer, "/spectrum/sigma_mps/altitude_m");
 
-  j = small_job();
+  j = small_turbulence_job();
   j["aero"] = {"II", "PP"};
   EXPECT_EQ(problem_of(j).pointer, "/reference");
 
-  j = small_job();
+  j = small_turbulence_job();
   j["frequency_hz"]["to"] = 0.001;
   EXPECT_EQ(problem_of(j).pointer, "/frequency_hz/to");
 
-  j = small_job();
+  j = small_turbulence_job();
   j["flight_times_s"] = {65};
   p = problem_of(j);
   EXPECT_EQ(p.status, 404);
   EXPECT_EQ(p.pointer, "/flight_times_s/0");
 
-  j = small_job();
+  j = small_turbulence_job();
   j["spectrum"]["form"] = "kaimal";
   p = problem_of(j);  // the schema's
   EXPECT_EQ(p.status, 422);
   EXPECT_EQ(p.pointer.rfind("/spectrum", 0), 0u) << p.pointer;
-  j = small_job();
+  j = small_turbulence_job();
   j["spectrum"]["scale_m"] = -3;
   p = problem_of(j);
   EXPECT_EQ(p.status, 422);
