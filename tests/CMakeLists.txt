@@ -15,6 +15,9 @@ endif()
 aeroresp_speed_up(aeroresp_tests PCH <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
                   ${AERORESP_TEST_PCH_HTTPLIB} <cmath> <map> <string> <vector>)
 target_link_libraries(aeroresp_tests PRIVATE aeroresp_api GTest::gtest_main GTest::gmock)
+# GoogleTest's macros put __FILE__ into every test. A unity batch includes its sources by absolute
+# path, so without this map each checkout's batches would differ and miss the shared ccache.
+target_compile_options(aeroresp_tests PRIVATE -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
 # Unity batches put several files in one translation unit, so helpers in anonymous namespaces must
 # have file-unique names. These files share helper names (kPi, speeds, example, MapCache, c5,
 # kFig25Value, ...) with others and compile alone until they are renamed.

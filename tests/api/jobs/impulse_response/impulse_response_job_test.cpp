@@ -13,7 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-json impulse_job(json extra = json::object()) {
+json impulse_example_job(json extra = json::object()) {
   json j = {{"kind", "impulse_response"}, {"vehicle", "saturn-c5-like"}, {"flight_time_s", 70},
             {"aero", {"II", "PP", "PWLG"}}, {"input", "impulse"},          {"duration_s", 20},
             {"integrator", "exact"},      {"output_dt_s", 0.01}};
@@ -24,7 +24,7 @@ json impulse_job(json extra = json::object()) {
 using testing::problem_of;
 
 TEST(ImpulseResponseJob, ResultHasEveryCoordinateRepresentationAndSection) {
-  const json r = run_job(impulse_job());
+  const json r = run_job(impulse_example_job());
   EXPECT_EQ(r.at("kind"), "impulse_response");
   EXPECT_EQ(r.at("time_s").size(), 2001u);
   for (const char* rep : {"II", "PP", "PWLG"}) {
@@ -62,7 +62,7 @@ TEST(ImpulseResponseJob, ResultHasEveryCoordinateRepresentationAndSection) {
 }
 
 TEST(ImpulseResponseJob, StateSpaceExportReproducesTheModel) {
-  const json r = run_job(impulse_job({{"include_state_space", true}, {"aero", {"II"}}, {"duration_s", 0.1}}));
+  const json r = run_job(impulse_example_job({{"include_state_space", true}, {"aero", {"II"}}, {"duration_s", 0.1}}));
   const auto& ss = r.at("state_space");
   ASSERT_EQ(ss.at("states").size(), 18u);
   EXPECT_EQ(ss.at("inputs"), json({"N", "M", "Q1", "Q2", "alpha_w"}));
@@ -75,24 +75,24 @@ TEST(ImpulseResponseJob, StateSpaceExportReproducesTheModel) {
 }
 
 TEST(ImpulseResponseJob, IndicialStepHasSteadyStateAndPaperIntegratorRuns) {
-  const json r = run_job(impulse_job({{"input", "step"}, {"integrator", "rk4-paper"}, {"aero", {"PWLG"}}, {"output_dt_s", 0.1}}));
+  const json r = run_job(impulse_example_job({{"input", "step"}, {"integrator", "rk4-paper"}, {"aero", {"PWLG"}}, {"output_dt_s", 0.1}}));
   EXPECT_EQ(r.at("integrator"), "rk4-paper");
   EXPECT_TRUE(r.at("steady_state").at("y0_dot").is_number());
   EXPECT_GT(std::abs(r["steady_state"]["phi"].get<double>()), 0.0);
 }
 
 TEST(ImpulseResponseJob, BadInputNamesTheField) {
-  auto p = problem_of(impulse_job({{"integrator", "euler"}}));
+  auto p = problem_of(impulse_example_job({{"integrator", "euler"}}));
   EXPECT_EQ(p.status, 422);
   EXPECT_EQ(p.pointer, "/integrator");
-  p = problem_of(impulse_job({{"output_dt_s", 0}}));
+  p = problem_of(impulse_example_job({{"output_dt_s", 0}}));
   EXPECT_EQ(p.pointer, "/output_dt_s");
-  p = problem_of(impulse_job({{"duration_s", -1}}));
+  p = problem_of(impulse_example_job({{"duration_s", -1}}));
   EXPECT_EQ(p.pointer, "/duration_s");
-  p = problem_of(impulse_job({{"flight_time_s", 75}}));
+  p = problem_of(impulse_example_job({{"flight_time_s", 75}}));
   EXPECT_EQ(p.status, 404);
   EXPECT_EQ(p.pointer, "/flight_time_s");
-  p = problem_of(impulse_job({{"output_dt_s", 1e-6}}));
+  p = problem_of(impulse_example_job({{"output_dt_s", 1e-6}}));
   EXPECT_EQ(p.pointer, "/output_dt_s");
 }
 
@@ -100,7 +100,7 @@ TEST(ImpulseResponseJob, BadInputNamesTheField) {
 // Issue 18 item 5: load indicators beside the model's coordinates. The acceleration at a station
 // is the second derivative of the displacement there; the deltas of an impulse are apart.
 TEST(ImpulseResponseJob, LoadIndicatorsBesideTheCoordinates) {
-  const json r = run_job(impulse_job({{"aero", {"PWLG"}}, {"duration_s", 6}, {"output_dt_s", 0.002}, {"include_events", false},
+  const json r = run_job(impulse_example_job({{"aero", {"PWLG"}}, {"duration_s", 6}, {"output_dt_s", 0.002}, {"include_events", false},
                               {"load_indicators", {"lateral_displacement@instrument_unit", "lateral_acceleration@instrument_unit",
                                                    "bending_moment@sic_sii_interstage", "alpha"}}}));
   const auto& y = r.at("responses").at("PWLG").at("lateral_displacement@instrument_unit");
@@ -122,10 +122,10 @@ TEST(ImpulseResponseJob, LoadIndicatorsBesideTheCoordinates) {
   EXPECT_EQ(r.at("load_indicator_deltas").at("PWLG").at("bending_moment@sic_sii_interstage").get<double>(), 0.0);
   EXPECT_EQ(r.at("responses").at("PWLG").at("bending_moment@sic_sii_interstage").at(0).get<double>(), 0.0);
 
-  auto p = problem_of(impulse_job({{"load_indicators", {"alpha", "bending_moment@nowhere"}}}));
+  auto p = problem_of(impulse_example_job({{"load_indicators", {"alpha", "bending_moment@nowhere"}}}));
   EXPECT_EQ(p.status, 422);
   EXPECT_EQ(p.pointer, "/load_indicators/1");
-  p = problem_of(impulse_job({{"load_indicators", {"eta1"}}}));
+  p = problem_of(impulse_example_job({{"load_indicators", {"eta1"}}}));
   EXPECT_EQ(p.pointer, "/load_indicators/0");
 }
 
