@@ -1,12 +1,13 @@
 # Build speed (issue 15 item 7; docs/performance.md "Build time"): unity batches and precompiled
 # third-party headers, both optional, and ccache configured so that precompiled headers still hit.
-#   -DAERORESP_UNITY_BUILD=OFF           one translation unit per source file (as before)
+#   -DAERORESP_UNITY_BUILD=ON            the libraries' and the test binary's sources in batches
 #   -DAERORESP_UNITY_BATCH_SIZE=N        sources per unity batch (default 6)
-#   -DAERORESP_PRECOMPILED_HEADERS=OFF   no precompiled headers (every file must then include
-#                                        what it uses: a missing include shows here)
-option(AERORESP_UNITY_BUILD "Compile the libraries' and the test binary's sources in unity batches" ON)
+#   -DAERORESP_PRECOMPILED_HEADERS=ON    Eigen, nlohmann-json, httplib and GoogleTest precompiled
+# Both are OFF by default until a full build and test run of the current main with them ON has
+# passed (they were measured on an earlier main: docs/performance.md, "Build time").
+option(AERORESP_UNITY_BUILD "Compile the libraries' and the test binary's sources in unity batches" OFF)
 set(AERORESP_UNITY_BATCH_SIZE 6 CACHE STRING "Sources per unity batch (AERORESP_UNITY_BUILD)")
-option(AERORESP_PRECOMPILED_HEADERS "Precompile the Eigen, nlohmann-json, httplib and GoogleTest headers" ON)
+option(AERORESP_PRECOMPILED_HEADERS "Precompile the Eigen, nlohmann-json, httplib and GoogleTest headers" OFF)
 
 # ccache and precompiled headers (ccache manual, "Precompiled headers"): the sloppiness below, and
 # CMake's -include of the precompiled header (GCC) or -include-pch with -fno-pch-timestamp (clang).

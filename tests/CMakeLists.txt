@@ -17,7 +17,9 @@ aeroresp_speed_up(aeroresp_tests PCH <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/
 target_link_libraries(aeroresp_tests PRIVATE aeroresp_api GTest::gtest_main GTest::gmock)
 # GoogleTest's macros put __FILE__ into every test. A unity batch includes its sources by absolute
 # path, so without this map each checkout's batches would differ and miss the shared ccache.
-target_compile_options(aeroresp_tests PRIVATE -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
+if(AERORESP_UNITY_BUILD)
+  target_compile_options(aeroresp_tests PRIVATE -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
+endif()
 # Unity batches put several files in one translation unit, so helpers in anonymous namespaces must
 # have file-unique names. These files share helper names (kPi, speeds, example, MapCache, c5,
 # kFig25Value, ...) with others and compile alone until they are renamed.
