@@ -1546,7 +1546,7 @@ components:
             type: "string"
             pattern: "^(alpha|alpha_sensor|alpha_wind|q_alpha|lateral_displacement@[A-Za-z0-9_.+-]+|lateral_acceleration@[A-Za-z0-9_.+-]+|bending_moment@[A-Za-z0-9_.+-]+)$"
             description: "A load indicator (docs/physics/load-indicators.md): alpha, alpha_sensor, alpha_wind, q_alpha, lateral_displacement@S, lateral_acceleration@S or bending_moment@S with S a station the vehicle names (its 'stations') or metres from the nose."
-          description: "Load indicators reported beside every model coordinate in `responses` (issue 18 item 5); an impulse input's deltas at t = 0 go to `load_indicator_deltas`."
+          description: "Load indicators reported beside every model coordinate in `responses`; an impulse input's deltas at t = 0 go to `load_indicator_deltas`."
     ImpulseResponseResult:
       title: "impulse_response result"
       description: "Indicial or impulsive responses of the coupled model per representation and coordinate (CR-326 Figs. 7-24), their events, jumps (Tables IX, X), steady states (Tables XI, XII), decay and the system's roots."
@@ -1869,7 +1869,7 @@ components:
         items: {type: "number"}
     TurbulenceResponseJob:
       title: "turbulence_response job"
-      description: "Responses of each band to continuous lateral turbulence (von Karman or Dryden, one-sided, frozen and convected at the band velocity) with penetration and lift growth exact through the Fourier transforms of the impulsive growth functions: H(f), PSDs, rms, zero-crossing rates, Rice's exceedance, the level exceeded with a probability in a duration, ratios against the reference representation and the adequacy-of-immersion table (issue 18; docs/physics/turbulence.md)."
+      description: "Responses of each band to continuous lateral turbulence (von Karman or Dryden, one-sided, frozen and convected at the band velocity) with penetration and lift growth exact through the Fourier transforms of the impulsive growth functions: H(f), PSDs, rms, zero-crossing rates, Rice's exceedance, the level exceeded with a probability in a duration, ratios against the reference representation and the adequacy-of-immersion table (docs/physics/turbulence.md)."
       type: "object"
       required: ["kind", "vehicle", "flight_times_s", "spectrum", "frequency_hz"]
       additionalProperties: false
@@ -2397,7 +2397,7 @@ components:
           minItems: 1
           uniqueItems: true
         selection:
-          description: "Automatic envelope-extreme selection (docs/physics/extremes.md): a MAX/MIN pair is dropped while its excursion is below max(min_excursion_fraction * median excursion, min_range_fraction * record range). For wind responses min_range_fraction defaults to 0: they ride on a trend that follows the mean wind, so the record's range says little about the swings. The envelope is selected on the reference representation only and each other representation contributes its turning point of the same type at the matching altitude (paired selection, issue 16)."
+          description: "Automatic envelope-extreme selection (docs/physics/extremes.md): a MAX/MIN pair is dropped while its excursion is below max(min_excursion_fraction * median excursion, min_range_fraction * record range). For wind responses min_range_fraction defaults to 0: they ride on a trend that follows the mean wind, so the record's range says little about the swings. The envelope is selected on the reference representation only and each other representation contributes its turning point of the same type at the matching altitude (paired selection)."
           type: "object"
           additionalProperties: false
           properties:
@@ -2852,7 +2852,7 @@ components:
           enum: ["II", "PP", "PWLG"]
           default: "PWLG"
         selection:
-          description: "Automatic envelope-extreme selection (docs/physics/extremes.md): a MAX/MIN pair is dropped while its excursion is below max(min_excursion_fraction * median excursion, min_range_fraction * record range). For wind responses min_range_fraction defaults to 0: they ride on a trend that follows the mean wind, so the record's range says little about the swings. The envelope is selected on the reference representation only and each other representation contributes its turning point of the same type at the matching altitude (paired selection, issue 16)."
+          description: "Automatic envelope-extreme selection (docs/physics/extremes.md): a MAX/MIN pair is dropped while its excursion is below max(min_excursion_fraction * median excursion, min_range_fraction * record range). For wind responses min_range_fraction defaults to 0: they ride on a trend that follows the mean wind, so the record's range says little about the swings. The envelope is selected on the reference representation only and each other representation contributes its turning point of the same type at the matching altitude (paired selection)."
           type: "object"
           additionalProperties: false
           properties:
