@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# ccache, unity batches and precompiled headers (issue 15 item 7).
+# ccache, unity batches and precompiled headers (cmake/build_speed.cmake).
 include(cmake/build_speed.cmake)
 
 option(AERORESP_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -20,7 +20,7 @@ option(AERORESP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(valijson REQUIRED)
-# The service (issue 5) builds on these; found now so a missing package fails at configure time.
+# The service builds on these; found now so a missing package fails at configure time.
 find_package(SQLite3 REQUIRED)
 find_path(HTTPLIB_INCLUDE_DIR httplib.h REQUIRED)
 

@@ -1,4 +1,4 @@
-# Build speed (issue 15 item 7; docs/performance.md "Build time"): unity batches and precompiled
+# Build speed (docs/performance.md "Build time"): unity batches and precompiled
 # third-party headers, both optional, and ccache configured so that precompiled headers still hit.
 #   -DAERORESP_UNITY_BUILD=ON            the libraries' and the test binary's sources in batches
 #   -DAERORESP_UNITY_BATCH_SIZE=N        sources per unity batch (default 6)

@@ -1,4 +1,4 @@
-# Installation and the Debian package (issue 19 item 2).
+# Installation and the Debian package.
 #   cmake --install build --prefix /usr [DESTDIR=...]     or   cpack --config build/CPackConfig.cmake
 # Layout (prefix /usr for the .deb):
 #   bin/aeroresp, bin/aeroresp-server

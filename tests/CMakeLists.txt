@@ -5,15 +5,10 @@ file(GLOB_RECURSE AERORESP_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 file(GLOB_RECURSE AERORESP_SERVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp)
-if(TARGET aeroresp_server)
-  list(APPEND AERORESP_TEST_SOURCES ${AERORESP_SERVER_TEST_SOURCES})
-endif()
+list(APPEND AERORESP_TEST_SOURCES ${AERORESP_SERVER_TEST_SOURCES})
 add_executable(aeroresp_tests ${AERORESP_TEST_SOURCES})
-if(TARGET aeroresp_server)
-  set(AERORESP_TEST_PCH_HTTPLIB <httplib.h>)
-endif()
 aeroresp_speed_up(aeroresp_tests PCH <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
-                  ${AERORESP_TEST_PCH_HTTPLIB} <cmath> <map> <string> <vector>)
+                  <httplib.h> <cmath> <map> <string> <vector>)
 target_link_libraries(aeroresp_tests PRIVATE aeroresp_api GTest::gtest_main GTest::gmock)
 # GoogleTest's macros put __FILE__ into every test. A unity batch includes its sources by absolute
 # path, so without this map each checkout's batches would differ and miss the shared ccache.
@@ -31,10 +26,8 @@ foreach(f core/flutter/flap_coefficients_test.cpp core/flutter/lifting_surface_a
           core/response/load_indicators_test.cpp core/statistics/paired_extremes_test.cpp)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${f} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endforeach()
-if(TARGET aeroresp_server)
-  target_link_libraries(aeroresp_tests PRIVATE aeroresp_server)
-  add_dependencies(aeroresp_tests aeroresp-server)
-endif()
+target_link_libraries(aeroresp_tests PRIVATE aeroresp_server)
+add_dependencies(aeroresp_tests aeroresp-server)
 # The checkout's paths only in the files that use them: every other test file then compiles to
 # the same ccache entry in any clone or worktree.
 set_source_files_properties(
@@ -43,14 +36,12 @@ set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_test.cpp
   PROPERTIES COMPILE_DEFINITIONS
   "AERORESP_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";AERORESP_CLI_PATH=\"$<TARGET_FILE:aeroresp>\"")
-if(TARGET aeroresp_server)
-  set_source_files_properties(
-    ${CMAKE_CURRENT_SOURCE_DIR}/server/server_options_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/server/openapi_document_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/server/worker_pool_test.cpp
-    PROPERTIES COMPILE_DEFINITIONS
-    "AERORESP_SERVER_PATH=\"$<TARGET_FILE:aeroresp-server>\";AERORESP_CLI_PATH=\"$<TARGET_FILE:aeroresp>\"")
-endif()
+set_source_files_properties(
+  ${CMAKE_CURRENT_SOURCE_DIR}/server/server_options_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/server/openapi_document_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/server/worker_pool_test.cpp
+  PROPERTIES COMPILE_DEFINITIONS
+  "AERORESP_SERVER_PATH=\"$<TARGET_FILE:aeroresp-server>\";AERORESP_CLI_PATH=\"$<TARGET_FILE:aeroresp>\"")
 add_dependencies(aeroresp_tests aeroresp)
 include(GoogleTest)
 # Tests whose name contains "Slow" are labelled slow; `ctest -LE slow` skips them.
@@ -73,7 +64,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME dashboard_vendored_uplot_is_current
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/vendor-dashboard --check)
 endif()
-# The server-side tests again against PostgreSQL (issue 17): AERORESP_TEST_STORE=postgresql makes
+# The server-side tests again against PostgreSQL: AERORESP_TEST_STORE=postgresql makes
 # their fixtures open a fresh schema of the cluster at AERORESP_TEST_PG_URL (scripts/test starts
 # one with scripts/pg-test-cluster); without it they skip.
 gtest_discover_tests(aeroresp_tests

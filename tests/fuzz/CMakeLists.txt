@@ -6,13 +6,13 @@ target_link_libraries(job_fuzzer PRIVATE aeroresp_api)
 target_compile_options(job_fuzzer PRIVATE -fsanitize=fuzzer)
 target_link_options(job_fuzzer PRIVATE -fsanitize=fuzzer)
 
-# Raw HTTP bytes against an in-process server on loopback (issue 14).
+# Raw HTTP bytes against an in-process server on loopback.
 add_executable(http_fuzzer http_fuzzer.cpp)
 target_link_libraries(http_fuzzer PRIVATE aeroresp_server)
 target_compile_options(http_fuzzer PRIVATE -fsanitize=fuzzer)
 target_link_options(http_fuzzer PRIVATE -fsanitize=fuzzer)
 
-# Validates under small cost limits, then runs the job (issue 14 item 7).
+# Validates under small cost limits, then runs the job.
 add_executable(run_job_fuzzer run_job_fuzzer.cpp)
 target_link_libraries(run_job_fuzzer PRIVATE aeroresp_api)
 target_compile_options(run_job_fuzzer PRIVATE -fsanitize=fuzzer)
