@@ -76,20 +76,25 @@ void BM_ReferenceBandKernelsOnly(benchmark::State& state) {
   }
 }
 
+// The band's kernels for the record of `wind`, computed outside the timed loop.
+response::ImpulseResponses reference_kernels(const vehicle::Vehicle& v, const vehicle::VehicleBand& band,
+                                             const wind::WindProfile& wind, const response::WindResponseOptions& settings) {
+  return response::band_impulse_responses(v, band, kReps, response::record_duration_s(band, wind) + 1e-9, settings);
+}
+
 void BM_ReferenceBandConvolutionCachedKernels(benchmark::State& state) {
   const auto& v = *api::catalog_vehicle("saturn-c5-like");
   const auto& band = *v.band_at(kFlightTime);
   const auto wind = reference_wind();
   const response::WindResponseOptions settings;
-  const auto kernels =
-      response::band_impulse_responses(v, band, kReps, response::record_duration_s(band, wind) + 1e-9, settings);
+  const auto kernels = reference_kernels(v, band, wind, settings);
   for (auto _ : state) {
     const auto r = response::band_wind_response(v, band, wind, kReps, kCoordinates, settings, &kernels);
     benchmark::DoNotOptimize(r.responses.size());
   }
 }
 
-// One more profile of an ensemble (issue 16 item 6): the band's kernels computed once and
+// One more profile of an ensemble: the band's kernels computed once and
 // prepared as a bank (core/response/band_kernel_bank.hpp); what each further wind costs, the
 // same 21 convolutions at the window's samples. The reference's --ensemble route times the same.
 void BM_ReferenceBandEnsembleProfile(benchmark::State& state) {
@@ -98,8 +103,7 @@ void BM_ReferenceBandEnsembleProfile(benchmark::State& state) {
   const auto& band = *v.band_at(kFlightTime);
   const auto wind = reference_wind();
   const response::WindResponseOptions settings;
-  const auto kernels =
-      response::band_impulse_responses(v, band, kReps, response::record_duration_s(band, wind) + 1e-9, settings);
+  const auto kernels = reference_kernels(v, band, wind, settings);
   response::BandKernelBank bank(v, band, kReps, kCoordinates, settings, kernels, wind.min_altitude_m());
   for (auto _ : state) {
     const auto r = bank.respond(wind);
