@@ -566,6 +566,14 @@ std::optional<JobRecord> PgJobStore::cancel(const std::string& id) {
     std::lock_guard lock(cancel_mutex_);
     cancel_seen_[id] = {std::chrono::steady_clock::now(), true};
   }
+  if (job && job->shards_total > 0) {
+    // The parent's running shards were asked to stop by settle_shards: this node knows it now,
+    // not only when its NOTIFY comes back (cancel_requested answers from what it has seen).
+    const PgResult running = pool_.exec(
+        "SELECT id FROM jobs WHERE parent = $1 AND status = 'running' AND cancel_requested", {id});
+    std::lock_guard lock(cancel_mutex_);
+    for (int r = 0; r < running.rows(); ++r) cancel_seen_[running.text(r, 0)] = {std::chrono::steady_clock::now(), true};
+  }
   return job;
 }
 
