@@ -30,16 +30,6 @@ target_compile_definitions(aeroresp_api PUBLIC VALIJSON_USE_EXCEPTIONS=1)
 target_link_libraries(aeroresp_api PUBLIC aeroresp_core nlohmann_json::nlohmann_json valijson)
 aeroresp_speed_up(aeroresp_api PCH <nlohmann/json.hpp> <Eigen/Core> <algorithm> <cmath> <optional>
                   <string> <string_view> <vector>)
-# Unity batches put several files in one translation unit, so helpers in anonymous namespaces must
-# have file-unique names. These files share helper names (invalid, number_or, require_positive,
-# find_band, ...) with others and compile alone until they are renamed.
-foreach(f jobs/flutter/flutter_job.cpp jobs/flutter/flutter_plots.cpp
-          jobs/lifting_surface/lifting_surface_job.cpp jobs/lifting_surface/lifting_surface_plots.cpp
-          jobs/wind_ensemble/ensemble_winds.cpp jobs/wind_ensemble/wind_ensemble_job.cpp
-          jobs/wind_ensemble/wind_ensemble_plots.cpp jobs/wind_response/wind_response_plots.cpp
-          wind_json.cpp)
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${f} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-endforeach()
 # 3.8 MB of string literals, rebuilt whenever a schema, example or dashboard file changes: alone.
 set_source_files_properties(${EMBED_OUT} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
                             SKIP_PRECOMPILE_HEADERS ON)

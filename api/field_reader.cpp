@@ -54,6 +54,12 @@ void invalid_value(std::string pointer, std::string detail) {
   throw_problem("invalid-value", std::move(detail), std::move(pointer));
 }
 
+void require_positive(double value, const std::string& pointer, const std::string& what) {
+  if (!std::isfinite(value) || !(value > 0.0)) {
+    invalid_value(pointer, what + " must be positive (got " + std::to_string(value) + ")");
+  }
+}
+
 void rethrow_parameter_error(const ParameterError& e, const std::string& prefix) {
   invalid_value(prefix + e.path(), e.what());
 }

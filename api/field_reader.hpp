@@ -31,6 +31,10 @@ namespace aeroresp::api {
 // 422 "invalid-value" at `pointer`: the one signature (pointer first, like the problem it makes).
 [[noreturn]] void invalid_value(std::string pointer, std::string detail);
 
+// 422 "invalid-value" at `pointer` unless `value` is finite and greater than zero; `what` names the
+// value in the detail.
+void require_positive(double value, const std::string& pointer, const std::string& what);
+
 // 422 "invalid-value" at `prefix` + e.path(), the core's message as the detail.
 [[noreturn]] void rethrow_parameter_error(const ParameterError& e, const std::string& prefix);
 

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "api/field_reader.hpp"
 #include "api/problem.hpp"
 #include "api/resources.hpp"
 #include "core/atmosphere/us_standard_atmosphere_1976.hpp"
@@ -17,23 +18,19 @@ namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void invalid(const std::string& pointer, const std::string& detail) {
-  throw_problem(422, "invalid-value", "Invalid value", detail, pointer);
-}
-
 const json& member(const json& obj, const std::string& pointer, std::string_view key) {
-  if (!obj.is_object()) invalid(pointer, "expected an object");
+  if (!obj.is_object()) invalid_value(pointer, "expected an object");
   const auto it = obj.find(std::string(key));
-  if (it == obj.end()) invalid(append_json_pointer(pointer, key), "required field '" + std::string(key) + "' is missing");
+  if (it == obj.end()) invalid_value(append_json_pointer(pointer, key), "required field '" + std::string(key) + "' is missing");
   return *it;
 }
 
 double number(const json& obj, const std::string& pointer, std::string_view key) {
   const auto& v = member(obj, pointer, key);
   const auto where = append_json_pointer(pointer, key);
-  if (!v.is_number()) invalid(where, "'" + std::string(key) + "' must be a number");
+  if (!v.is_number()) invalid_value(where, "'" + std::string(key) + "' must be a number");
   const double d = v.get<double>();
-  if (!std::isfinite(d)) invalid(where, "'" + std::string(key) + "' must be finite");
+  if (!std::isfinite(d)) invalid_value(where, "'" + std::string(key) + "' must be finite");
   return d;
 }
 
@@ -43,24 +40,24 @@ double number_or(const json& obj, const std::string& pointer, std::string_view k
 
 double positive(const json& obj, const std::string& pointer, std::string_view key) {
   const double d = number(obj, pointer, key);
-  if (!(d > 0.0)) invalid(append_json_pointer(pointer, key), "'" + std::string(key) + "' must be > 0");
+  if (!(d > 0.0)) invalid_value(append_json_pointer(pointer, key), "'" + std::string(key) + "' must be > 0");
   return d;
 }
 
 double non_negative(const json& obj, const std::string& pointer, std::string_view key, double fallback) {
   const double d = number_or(obj, pointer, key, fallback);
-  if (d < 0.0) invalid(append_json_pointer(pointer, key), "'" + std::string(key) + "' must be >= 0");
+  if (d < 0.0) invalid_value(append_json_pointer(pointer, key), "'" + std::string(key) + "' must be >= 0");
   return d;
 }
 
 std::vector<double> numbers(const json& obj, const std::string& pointer, std::string_view key) {
   const auto& v = member(obj, pointer, key);
   const auto where = append_json_pointer(pointer, key);
-  if (!v.is_array()) invalid(where, "'" + std::string(key) + "' must be an array of numbers");
+  if (!v.is_array()) invalid_value(where, "'" + std::string(key) + "' must be an array of numbers");
   std::vector<double> out;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
-      invalid(append_json_pointer(where, std::to_string(i)), "expected a finite number");
+      invalid_value(append_json_pointer(where, std::to_string(i)), "expected a finite number");
     }
     out.push_back(v[i].get<double>());
   }
@@ -69,12 +66,12 @@ std::vector<double> numbers(const json& obj, const std::string& pointer, std::st
 
 // Inline vehicles are typed by hand: a misspelt optional field must not fall back silently.
 void check_known_fields(const json& obj, const std::string& pointer, std::initializer_list<std::string_view> known) {
-  if (!obj.is_object()) invalid(pointer, "expected an object");
+  if (!obj.is_object()) invalid_value(pointer, "expected an object");
   for (const auto& [key, value] : obj.items()) {
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       std::string list;
       for (auto k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      invalid(append_json_pointer(pointer, key), "unknown field '" + key + "' (known: " + list + ")");
+      invalid_value(append_json_pointer(pointer, key), "unknown field '" + key + "' (known: " + list + ")");
     }
   }
 }
@@ -85,7 +82,7 @@ auto with_pointer(const std::string& pointer, F&& build) {
   try {
     return build();
   } catch (const std::invalid_argument& e) {
-    invalid(pointer, e.what());
+    invalid_value(pointer, e.what());
   }
 }
 
@@ -105,7 +102,7 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
   // Velocity and dynamic pressure follow from altitude and Mach (US 1976) when not given.
   if (!j.contains("velocity_mps") || !j.contains("dynamic_pressure_pa")) {
     if (!j.contains("altitude_m")) {
-      invalid(append_json_pointer(p, "altitude_m"), "give altitude_m, or both velocity_mps and dynamic_pressure_pa");
+      invalid_value(append_json_pointer(p, "altitude_m"), "give altitude_m, or both velocity_mps and dynamic_pressure_pa");
     }
     const auto air = with_pointer(append_json_pointer(p, "altitude_m"), [&] {
       try {
@@ -128,16 +125,16 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
   b.gimbal_station_m = number(j, p, "gimbal_station_m");
   b.gravity_mps2 = number_or(j, p, "gravity_mps2", 9.80665);
   if (b.cg_station_m < 0.0 || b.cg_station_m > body.length_m()) {
-    invalid(append_json_pointer(p, "cg_station_m"), "the c.g. must lie on the body (0 to L)");
+    invalid_value(append_json_pointer(p, "cg_station_m"), "the c.g. must lie on the body (0 to L)");
   }
   if (b.gimbal_station_m < 0.0 || b.gimbal_station_m > body.length_m()) {
-    invalid(append_json_pointer(p, "gimbal_station_m"), "the gimbal must lie on the body (0 to L)");
+    invalid_value(append_json_pointer(p, "gimbal_station_m"), "the gimbal must lie on the body (0 to L)");
   }
 
   const std::string bp = append_json_pointer(p, "bending_modes");
   const json empty = json::array();
   const json& modes = j.contains("bending_modes") ? j.at("bending_modes") : empty;
-  if (!modes.is_array()) invalid(bp, "'bending_modes' must be an array");
+  if (!modes.is_array()) invalid_value(bp, "'bending_modes' must be an array");
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const std::string mp = append_json_pointer(bp, std::to_string(i));
     check_known_fields(modes[i], mp, {"frequency_hz", "damping_ratio", "generalized_mass_kg", "shape", "bending_moment"});
@@ -156,14 +153,14 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
       check_known_fields(moment, mmp, {"stations_m", "moment_nm"});
       auto mx = numbers(moment, mmp, "stations_m");
       auto my = numbers(moment, mmp, "moment_nm");
-      if (mx.size() != my.size()) invalid(append_json_pointer(mmp, "moment_nm"), "needs one moment per station");
+      if (mx.size() != my.size()) invalid_value(append_json_pointer(mmp, "moment_nm"), "needs one moment per station");
       m.bending_moment_nm = with_pointer(mmp, [&] { return numerics::CubicSpline(mx, my); });
     }
     b.bending_modes.push_back(std::move(m));
   }
   const std::string slp = append_json_pointer(p, "slosh_modes");
   const json& slosh = j.contains("slosh_modes") ? j.at("slosh_modes") : empty;
-  if (!slosh.is_array()) invalid(slp, "'slosh_modes' must be an array");
+  if (!slosh.is_array()) invalid_value(slp, "'slosh_modes' must be an array");
   for (std::size_t i = 0; i < slosh.size(); ++i) {
     const std::string sp = append_json_pointer(slp, std::to_string(i));
     check_known_fields(slosh[i], sp, {"mass_kg", "station_m", "frequency_hz", "damping_ratio", "tank"});
@@ -178,7 +175,7 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
     b.control.a1 = number(c, cp, "a1_s");
     b.control.b0 = number_or(c, cp, "b0", 0.0);
     const auto abar = numbers(c, cp, "abar");
-    if (abar.size() != 7) invalid(append_json_pointer(cp, "abar"), "'abar' holds the seven coefficients abar_0..abar_6");
+    if (abar.size() != 7) invalid_value(append_json_pointer(cp, "abar"), "'abar' holds the seven coefficients abar_0..abar_6");
     std::copy(abar.begin(), abar.end(), b.control.abar.begin());
     b.control.attitude_sensor_station_m = number(c, cp, "attitude_sensor_station_m");
     b.control.flow_sensor_station_m = number(c, cp, "flow_sensor_station_m");
@@ -233,12 +230,12 @@ const std::map<std::string, CatalogEntry, std::less<>>& catalog() {
 }  // namespace
 
 vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
-  if (!j.is_object()) invalid(p, "a vehicle is a catalog name or an object");
+  if (!j.is_object()) invalid_value(p, "a vehicle is a catalog name or an object");
   check_known_fields(j, p, {"name", "description", "sources", "body", "bands", "notes", "stations"});
   vehicle::Vehicle v;
   // json::value would throw a type_error (a 500) for a number here: say which field instead.
   for (const char* field : {"name", "description"}) {
-    if (j.contains(field) && !j.at(field).is_string()) invalid(append_json_pointer(p, field), "must be a string");
+    if (j.contains(field) && !j.at(field).is_string()) invalid_value(append_json_pointer(p, field), "must be a string");
   }
   v.name = j.value("name", std::string("inline"));
   v.description = j.value("description", std::string());
@@ -249,7 +246,7 @@ vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
   v.body = with_pointer(body_p, [&] { return geometry::BodyOfRevolution(stations, radii); });
   const std::string bands_p = append_json_pointer(p, "bands");
   const auto& bands = member(j, p, "bands");
-  if (!bands.is_array() || bands.empty()) invalid(bands_p, "'bands' must be a non-empty array");
+  if (!bands.is_array() || bands.empty()) invalid_value(bands_p, "'bands' must be a non-empty array");
   for (std::size_t i = 0; i < bands.size(); ++i) {
     v.bands.push_back(parse_band(bands[i], append_json_pointer(bands_p, std::to_string(i)), v.body));
   }
@@ -257,27 +254,27 @@ vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
   const std::string st_p = append_json_pointer(p, "stations");
   const json empty = json::array();
   const json& named = j.contains("stations") ? j.at("stations") : empty;
-  if (!named.is_array()) invalid(st_p, "'stations' must be an array");
+  if (!named.is_array()) invalid_value(st_p, "'stations' must be an array");
   for (std::size_t i = 0; i < named.size(); ++i) {
     const std::string sp = append_json_pointer(st_p, std::to_string(i));
-    if (!named[i].is_object()) invalid(sp, "a station is an object {name, station_m}");
+    if (!named[i].is_object()) invalid_value(sp, "a station is an object {name, station_m}");
     check_known_fields(named[i], sp, {"name", "station_m", "description", "source"});
     const auto& name = member(named[i], sp, "name");
     const std::string np = append_json_pointer(sp, "name");
     if (!name.is_string() || name.get<std::string>().empty() || name.get<std::string>().size() > 64) {
-      invalid(np, "a station's name is a string of 1-64 characters");
+      invalid_value(np, "a station's name is a string of 1-64 characters");
     }
     const std::string text = name.get<std::string>();
     for (const char c : text) {
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) {
-        invalid(np, "a station's name holds letters, digits, '_' and '-' only");
+        invalid_value(np, "a station's name holds letters, digits, '_' and '-' only");
       }
     }
     for (const auto& other : v.stations) {
-      if (other.name == text) invalid(np, "two stations are named '" + text + "'");
+      if (other.name == text) invalid_value(np, "two stations are named '" + text + "'");
     }
     const double x = number(named[i], sp, "station_m");
-    if (x < 0.0 || x > v.body.length_m()) invalid(append_json_pointer(sp, "station_m"), "the station must lie on the body (0 to L)");
+    if (x < 0.0 || x > v.body.length_m()) invalid_value(append_json_pointer(sp, "station_m"), "the station must lie on the body (0 to L)");
     v.stations.push_back({text, x});
   }
   return v;

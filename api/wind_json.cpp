@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "api/field_reader.hpp"
 #include "api/problem.hpp"
 #include "api/resources.hpp"
 #include "api/wind_text.hpp"
@@ -25,18 +26,12 @@ using nlohmann::json;
 
 constexpr std::string_view kCatalogPrefix = "api/catalog/winds/";
 
-[[noreturn]] void invalid(const std::string& pointer, const std::string& detail) {
-  throw_problem(422, "invalid-value", "Invalid value", detail, pointer);
-}
-
-std::string at(const std::string& pointer, std::string_view key) { return append_json_pointer(pointer, key); }
-
-std::string at(const std::string& pointer, std::string_view key, std::size_t index) {
+std::string element_pointer(const std::string& pointer, std::string_view key, std::size_t index) {
   return append_json_pointer(append_json_pointer(pointer, key), std::to_string(index));
 }
 
 // 'key', built by appending (GCC 12 warns falsely on "'" + std::string(...), bug 105329).
-std::string quoted(std::string_view key) {
+std::string quoted_key(std::string_view key) {
   std::string out(1, '\'');
   out += key;
   out += '\'';
@@ -50,41 +45,41 @@ std::string join(std::initializer_list<std::string_view> words) {
 }
 
 // Specs are typed by hand: a misspelt optional field must not fall back to its default silently.
-void check_known_fields(const json& obj, const std::string& pointer, std::initializer_list<std::string_view> known) {
+void check_known_wind_fields(const json& obj, const std::string& pointer, std::initializer_list<std::string_view> known) {
   for (const auto& [key, value] : obj.items()) {
     if (key == "name" || key == "description" || key == "source") continue;
     if (std::find(known.begin(), known.end(), key) == known.end()) {
-      invalid(at(pointer, key), "unknown field '" + key + "' (known: " + join(known) + ")");
+      invalid_value(append_json_pointer(pointer, key), "unknown field '" + key + "' (known: " + join(known) + ")");
     }
   }
 }
 
-const json& member(const json& obj, const std::string& pointer, std::string_view key) {
+const json& wind_member(const json& obj, const std::string& pointer, std::string_view key) {
   const auto it = obj.find(std::string(key));
-  if (it == obj.end()) invalid(at(pointer, key), "required field '" + std::string(key) + "' is missing");
+  if (it == obj.end()) invalid_value(append_json_pointer(pointer, key), "required field '" + std::string(key) + "' is missing");
   return *it;
 }
 
-double number(const json& obj, const std::string& pointer, std::string_view key) {
-  const json& v = member(obj, pointer, key);
+double wind_number(const json& obj, const std::string& pointer, std::string_view key) {
+  const json& v = wind_member(obj, pointer, key);
   if (!v.is_number() || !std::isfinite(v.get<double>())) {
-    invalid(at(pointer, key), quoted(key) + " must be a finite number");
+    invalid_value(append_json_pointer(pointer, key), quoted_key(key) + " must be a finite number");
   }
   return v.get<double>();
 }
 
-double number_or(const json& obj, const std::string& pointer, std::string_view key, double fallback) {
-  return obj.contains(std::string(key)) ? number(obj, pointer, key) : fallback;
+double wind_number_or(const json& obj, const std::string& pointer, std::string_view key, double fallback) {
+  return obj.contains(std::string(key)) ? wind_number(obj, pointer, key) : fallback;
 }
 
-int integer_or(const json& obj, const std::string& pointer, std::string_view key, int fallback) {
+int wind_integer_or(const json& obj, const std::string& pointer, std::string_view key, int fallback) {
   if (!obj.contains(std::string(key))) return fallback;
   const json& v = obj.at(std::string(key));
   const bool integral = v.is_number_integer() || (v.is_number_float() && std::isfinite(v.get<double>()) &&
                                                   std::floor(v.get<double>()) == v.get<double>());
   if (!integral || v.get<double>() < std::numeric_limits<int>::min() ||
       v.get<double>() > std::numeric_limits<int>::max()) {
-    invalid(at(pointer, key), quoted(key) + " must be an integer");
+    invalid_value(append_json_pointer(pointer, key), quoted_key(key) + " must be an integer");
   }
   return static_cast<int>(v.get<double>());
 }
@@ -93,28 +88,28 @@ std::string text_or(const json& obj, const std::string& pointer, std::string_vie
   if (!obj.contains(std::string(key))) return fallback;
   const json& v = obj.at(std::string(key));
   if (!v.is_string() || v.get<std::string>().empty()) {
-    invalid(at(pointer, key), quoted(key) + " must be a non-empty string");
+    invalid_value(append_json_pointer(pointer, key), quoted_key(key) + " must be a non-empty string");
   }
   return v.get<std::string>();
 }
 
 // Non-numbers are rejected here; non-finite numbers (possible in a document built in code) are
 // left to WindProfile, which reports them with the same pointer.
-std::vector<double> numbers(const json& obj, const std::string& pointer, std::string_view key) {
-  const json& v = member(obj, pointer, key);
-  if (!v.is_array()) invalid(at(pointer, key), quoted(key) + " must be an array of numbers");
+std::vector<double> wind_numbers(const json& obj, const std::string& pointer, std::string_view key) {
+  const json& v = wind_member(obj, pointer, key);
+  if (!v.is_array()) invalid_value(append_json_pointer(pointer, key), quoted_key(key) + " must be an array of numbers");
   std::vector<double> out;
   out.reserve(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!v[i].is_number()) invalid(at(pointer, key, i), "expected a number, got " + v[i].dump());
+    if (!v[i].is_number()) invalid_value(element_pointer(pointer, key, i), "expected a number, got " + v[i].dump());
     out.push_back(v[i].get<double>());
   }
   return out;
 }
 
 double max_gap(const json& obj, const std::string& pointer) {
-  const double g = number_or(obj, pointer, "max_gap_m", wind::kDefaultMaxGapM);
-  if (!(g > 0.0)) invalid(at(pointer, "max_gap_m"), "'max_gap_m' must be > 0");
+  const double g = wind_number_or(obj, pointer, "max_gap_m", wind::kDefaultMaxGapM);
+  if (!(g > 0.0)) invalid_value(append_json_pointer(pointer, "max_gap_m"), "'max_gap_m' must be > 0");
   return g;
 }
 
@@ -125,12 +120,12 @@ auto with_field_pointer(const json& obj, const std::string& pointer, Build&& bui
   try {
     return build();
   } catch (const wind::WindProfileError& e) {
-    invalid(pointer, e.what());
+    invalid_value(pointer, e.what());
   } catch (const ParameterError& e) {
     const std::string name = e.path().empty() ? std::string() : e.path().substr(1);
-    invalid(!name.empty() && obj.contains(name) ? at(pointer, name) : pointer, e.what());
+    invalid_value(!name.empty() && obj.contains(name) ? append_json_pointer(pointer, name) : pointer, e.what());
   } catch (const std::invalid_argument& e) {
-    invalid(pointer, e.what());
+    invalid_value(pointer, e.what());
   }
 }
 
@@ -145,22 +140,22 @@ struct Altitudes {
 
 Altitudes altitudes(const json& j, const std::string& p) {
   const bool in_metres = j.contains("altitude_m");
-  if (in_metres && j.contains("altitude")) invalid(at(p, "altitude"), "give 'altitude_m' or 'altitude', not both");
+  if (in_metres && j.contains("altitude")) invalid_value(append_json_pointer(p, "altitude"), "give 'altitude_m' or 'altitude', not both");
   if (in_metres) {
     if (j.contains("altitude_unit")) {
-      invalid(at(p, "altitude_unit"), "'altitude_unit' goes with 'altitude'; 'altitude_m' is in metres already");
+      invalid_value(append_json_pointer(p, "altitude_unit"), "'altitude_unit' goes with 'altitude'; 'altitude_m' is in metres already");
     }
-    return {numbers(j, p, "altitude_m"), "altitude_m"};
+    return {wind_numbers(j, p, "altitude_m"), "altitude_m"};
   }
-  if (!j.contains("altitude")) invalid(at(p, "altitude_m"), "required field 'altitude_m' (or 'altitude' with 'altitude_unit') is missing");
+  if (!j.contains("altitude")) invalid_value(append_json_pointer(p, "altitude_m"), "required field 'altitude_m' (or 'altitude' with 'altitude_unit') is missing");
   wind::AltitudeUnit unit = wind::AltitudeUnit::metre;
   if (j.contains("altitude_unit")) {
     const json& u = j.at("altitude_unit");
     const auto parsed = u.is_string() ? parse_altitude_unit(u.get<std::string>()) : std::nullopt;
-    if (!parsed) invalid(at(p, "altitude_unit"), "'altitude_unit' must be \"m\" or \"ft\"");
+    if (!parsed) invalid_value(append_json_pointer(p, "altitude_unit"), "'altitude_unit' must be \"m\" or \"ft\"");
     unit = *parsed;
   }
-  std::vector<double> values = numbers(j, p, "altitude");
+  std::vector<double> values = wind_numbers(j, p, "altitude");
   for (double& h : values) h *= wind::metres_per(unit);
   return {std::move(values), "altitude"};
 }
@@ -174,25 +169,25 @@ struct Speeds {
 
 Speeds speeds(const json& j, const std::string& p, const std::string& key_mps, const std::string& key) {
   const bool in_mps = !key_mps.empty() && j.contains(key_mps);
-  if (in_mps && j.contains(key)) invalid(at(p, key), "give '" + key_mps + "' or '" + key + "', not both");
+  if (in_mps && j.contains(key)) invalid_value(append_json_pointer(p, key), "give '" + key_mps + "' or '" + key + "', not both");
   if (in_mps) {
     if (j.contains("speed_unit")) {
-      invalid(at(p, "speed_unit"), "'speed_unit' goes with '" + key + "'; '" + key_mps + "' is in m/s already");
+      invalid_value(append_json_pointer(p, "speed_unit"), "'speed_unit' goes with '" + key + "'; '" + key_mps + "' is in m/s already");
     }
-    return {numbers(j, p, key_mps), key_mps};
+    return {wind_numbers(j, p, key_mps), key_mps};
   }
   if (!j.contains(key)) {
-    if (key_mps.empty()) invalid(at(p, key), "required field '" + key + "' is missing");
-    invalid(at(p, key_mps), "required field '" + key_mps + "' (or '" + key + "' with 'speed_unit') is missing");
+    if (key_mps.empty()) invalid_value(append_json_pointer(p, key), "required field '" + key + "' is missing");
+    invalid_value(append_json_pointer(p, key_mps), "required field '" + key_mps + "' (or '" + key + "' with 'speed_unit') is missing");
   }
   wind::SpeedUnit unit = wind::SpeedUnit::metre_per_second;
   if (j.contains("speed_unit")) {
     const json& u = j.at("speed_unit");
     const auto parsed = u.is_string() ? parse_speed_unit(u.get<std::string>()) : std::nullopt;
-    if (!parsed) invalid(at(p, "speed_unit"), "'speed_unit' must be \"m/s\", \"kt\" or \"ft/s\"");
+    if (!parsed) invalid_value(append_json_pointer(p, "speed_unit"), "'speed_unit' must be \"m/s\", \"kt\" or \"ft/s\"");
     unit = *parsed;
   }
-  std::vector<double> values = numbers(j, p, key);
+  std::vector<double> values = wind_numbers(j, p, key);
   for (double& x : values) x *= wind::metres_per_second_per(unit);
   return {std::move(values), key};
 }
@@ -207,14 +202,14 @@ wind::WindProfile with_element_pointer(const std::string& pointer, const std::ma
   } catch (const wind::WindProfileError& e) {
     const auto it = keys.find(e.field());
     const std::string key = it == keys.end() ? e.field() : it->second;
-    invalid(e.has_index() ? at(pointer, key, e.index()) : at(pointer, key), e.what());
+    invalid_value(e.has_index() ? element_pointer(pointer, key, e.index()) : append_json_pointer(pointer, key), e.what());
   } catch (const std::invalid_argument& e) {
-    invalid(pointer, e.what());
+    invalid_value(pointer, e.what());
   }
 }
 
 wind::WindProfile parse_table(const json& j, const std::string& p) {
-  check_known_fields(j, p, {"altitude_m", "altitude", "altitude_unit", "wind_mps", "wind", "speed_unit", "component",
+  check_known_wind_fields(j, p, {"altitude_m", "altitude", "altitude_unit", "wind_mps", "wind", "speed_unit", "component",
                             "max_gap_m"});
   auto h = altitudes(j, p);
   auto w = speeds(j, p, "wind_mps", "wind");
@@ -226,12 +221,12 @@ wind::WindProfile parse_table(const json& j, const std::string& p) {
 }
 
 wind::WindProfile parse_components(const json& j, const std::string& p) {
-  check_known_fields(j, p, {"altitude_m", "altitude", "altitude_unit", "u_mps", "v_mps", "u", "v", "speed_unit",
+  check_known_wind_fields(j, p, {"altitude_m", "altitude", "altitude_unit", "u_mps", "v_mps", "u", "v", "speed_unit",
                             "heading_deg", "max_gap_m"});
   auto h = altitudes(j, p);
   const auto u = speeds(j, p, "u_mps", "u");
   const auto v = speeds(j, p, "v_mps", "v");
-  const double heading = number(j, p, "heading_deg");
+  const double heading = wind_number(j, p, "heading_deg");
   const double gap = max_gap(j, p);
   return with_element_pointer(p, {{"altitude_m", h.key}, {"u_mps", u.key}, {"v_mps", v.key}}, [&] {
     return wind::from_components(std::move(h.metres), u.mps, v.mps, heading, gap);
@@ -241,12 +236,12 @@ wind::WindProfile parse_components(const json& j, const std::string& p) {
 // {"speed": [...], "direction_deg": [...], "heading_deg": h}: meteorological "from" directions
 // (core/wind/wind_direction.hpp).
 wind::WindProfile parse_speed_direction(const json& j, const std::string& p) {
-  check_known_fields(j, p, {"altitude_m", "altitude", "altitude_unit", "speed", "speed_unit", "direction_deg",
+  check_known_wind_fields(j, p, {"altitude_m", "altitude", "altitude_unit", "speed", "speed_unit", "direction_deg",
                             "heading_deg", "max_gap_m"});
   auto h = altitudes(j, p);
   const auto speed = speeds(j, p, "", "speed");
-  const auto direction = numbers(j, p, "direction_deg");
-  const double heading = number(j, p, "heading_deg");
+  const auto direction = wind_numbers(j, p, "direction_deg");
+  const double heading = wind_number(j, p, "heading_deg");
   const double gap = max_gap(j, p);
   return with_element_pointer(p, {{"altitude_m", h.key}, {"speed", "speed"}, {"direction_deg", "direction_deg"}}, [&] {
     return wind::from_speed_direction(std::move(h.metres), speed.mps, direction, heading, gap);
@@ -254,8 +249,8 @@ wind::WindProfile parse_speed_direction(const json& j, const std::string& p) {
 }
 
 std::string_view text_field(const json& j, const std::string& p, std::string_view key, std::string_view what) {
-  const json& text = member(j, p, key);
-  if (!text.is_string()) invalid(at(p, key), quoted(key) + " must be a string holding the " + std::string(what));
+  const json& text = wind_member(j, p, key);
+  if (!text.is_string()) invalid_value(append_json_pointer(p, key), quoted_key(key) + " must be a string holding the " + std::string(what));
   return text.get_ref<const std::string&>();
 }
 
@@ -269,101 +264,101 @@ wind::WindProfile profile_of_table(const WindTextTable& table, const WindTextOpt
 // A header naming the columns ("altitude_m,wind_mps", "altitude_ft,speed_kt,direction_deg", ...);
 // blank lines and lines starting with '#' anywhere.
 wind::WindProfile parse_csv(const json& j, const std::string& p) {
-  check_known_fields(j, p, {"csv", "component", "max_gap_m", "heading_deg", "altitude_unit", "speed_unit"});
+  check_known_wind_fields(j, p, {"csv", "component", "max_gap_m", "heading_deg", "altitude_unit", "speed_unit"});
   const std::string_view text = text_field(j, p, "csv", "CSV text");
   const WindTextOptions options = wind_text_options(j, p);
-  return profile_of_table(read_wind_csv_text(text, at(p, "csv")), options);
+  return profile_of_table(read_wind_csv_text(text, append_json_pointer(p, "csv")), options);
 }
 
 // Radiosonde-style whitespace table (api/wind_text.hpp).
 wind::WindProfile parse_sounding(const json& j, const std::string& p) {
-  check_known_fields(j, p, {"sounding", "component", "max_gap_m", "heading_deg", "altitude_unit", "speed_unit"});
+  check_known_wind_fields(j, p, {"sounding", "component", "max_gap_m", "heading_deg", "altitude_unit", "speed_unit"});
   const std::string_view text = text_field(j, p, "sounding", "sounding's text table");
   const WindTextOptions options = wind_text_options(j, p);
-  return profile_of_table(read_wind_sounding_text(text, at(p, "sounding")), options);
+  return profile_of_table(read_wind_sounding_text(text, append_json_pointer(p, "sounding")), options);
 }
 
 wind::AltitudeGrid parse_grid(const json& j, const std::string& p) {
-  return {number(j, p, "from_m"), number(j, p, "to_m"), number_or(j, p, "step_m", 25.0)};
+  return {wind_number(j, p, "from_m"), wind_number(j, p, "to_m"), wind_number_or(j, p, "step_m", 25.0)};
 }
 
 wind::WindProfile parse_builder(const json& j, const std::string& p) {
   const std::string kind = text_or(j, p, "builder", "");
   if (kind == "sinusoidal") {
-    check_known_fields(j, p, {"builder", "steady_mps", "amplitude_mps", "wavelength_m", "start_altitude_m", "cycles",
+    check_known_wind_fields(j, p, {"builder", "steady_mps", "amplitude_mps", "wavelength_m", "start_altitude_m", "cycles",
                               "from_m", "to_m", "step_m"});
     const auto grid = parse_grid(j, p);
-    const double steady = number_or(j, p, "steady_mps", 0.0), amplitude = number(j, p, "amplitude_mps");
-    const double wavelength = number(j, p, "wavelength_m"), start = number(j, p, "start_altitude_m");
-    const int cycles = integer_or(j, p, "cycles", 1);
+    const double steady = wind_number_or(j, p, "steady_mps", 0.0), amplitude = wind_number(j, p, "amplitude_mps");
+    const double wavelength = wind_number(j, p, "wavelength_m"), start = wind_number(j, p, "start_altitude_m");
+    const int cycles = wind_integer_or(j, p, "cycles", 1);
     return with_field_pointer(j, p, [&] { return wind::sinusoidal_gust(grid, steady, amplitude, wavelength, start, cycles); });
   }
   if (kind == "one_minus_cosine") {
-    check_known_fields(j, p, {"builder", "peak_mps", "length_m", "start_altitude_m", "from_m", "to_m", "step_m"});
+    check_known_wind_fields(j, p, {"builder", "peak_mps", "length_m", "start_altitude_m", "from_m", "to_m", "step_m"});
     const auto grid = parse_grid(j, p);
-    const double peak = number(j, p, "peak_mps"), length = number(j, p, "length_m");
-    const double start = number(j, p, "start_altitude_m");
+    const double peak = wind_number(j, p, "peak_mps"), length = wind_number(j, p, "length_m");
+    const double start = wind_number(j, p, "start_altitude_m");
     return with_field_pointer(j, p, [&] { return wind::one_minus_cosine_gust(grid, peak, length, start); });
   }
   if (kind == "quasi_square_wave") {
-    check_known_fields(j, p, {"builder", "amplitude_mps", "wavelength_m", "start_altitude_m", "cycles",
+    check_known_wind_fields(j, p, {"builder", "amplitude_mps", "wavelength_m", "start_altitude_m", "cycles",
                               "ramp_fraction", "from_m", "to_m", "step_m"});
     const auto grid = parse_grid(j, p);
-    const double amplitude = number_or(j, p, "amplitude_mps", 9.0), wavelength = number(j, p, "wavelength_m");
-    const double start = number(j, p, "start_altitude_m"), ramp = number_or(j, p, "ramp_fraction", 0.1);
-    const int cycles = integer_or(j, p, "cycles", 1);
+    const double amplitude = wind_number_or(j, p, "amplitude_mps", 9.0), wavelength = wind_number(j, p, "wavelength_m");
+    const double start = wind_number(j, p, "start_altitude_m"), ramp = wind_number_or(j, p, "ramp_fraction", 0.1);
+    const int cycles = wind_integer_or(j, p, "cycles", 1);
     return with_field_pointer(
         j, p, [&] { return wind::quasi_square_wave_gust(grid, amplitude, wavelength, start, cycles, ramp); });
   }
   if (kind == "step") {
-    check_known_fields(j, p, {"builder", "magnitude_mps", "start_altitude_m", "from_m", "to_m", "step_m"});
+    check_known_wind_fields(j, p, {"builder", "magnitude_mps", "start_altitude_m", "from_m", "to_m", "step_m"});
     const auto grid = parse_grid(j, p);
-    const double magnitude = number(j, p, "magnitude_mps"), start = number(j, p, "start_altitude_m");
+    const double magnitude = wind_number(j, p, "magnitude_mps"), start = wind_number(j, p, "start_altitude_m");
     return with_field_pointer(j, p, [&] { return wind::step_wind(grid, magnitude, start); });
   }
-  invalid(at(p, "builder"), "unknown builder '" + kind + "' (known: sinusoidal, one_minus_cosine, quasi_square_wave, step)");
+  invalid_value(append_json_pointer(p, "builder"), "unknown builder '" + kind + "' (known: sinusoidal, one_minus_cosine, quasi_square_wave, step)");
 }
 
 wind::WindProfile parse_model(const json& j, const std::string& p) {
-  check_known_fields(j, p, {"model"});
-  const std::string mp = at(p, "model");
-  const json& m = member(j, p, "model");
-  if (!m.is_object()) invalid(mp, "'model' must be an object of spectral-model parameters");
-  check_known_fields(m, mp, {"seed", "from_m", "to_m", "step_m", "component", "peak_mps", "peak_altitude_m",
+  check_known_wind_fields(j, p, {"model"});
+  const std::string mp = append_json_pointer(p, "model");
+  const json& m = wind_member(j, p, "model");
+  if (!m.is_object()) invalid_value(mp, "'model' must be an object of spectral-model parameters");
+  check_known_wind_fields(m, mp, {"seed", "from_m", "to_m", "step_m", "component", "peak_mps", "peak_altitude_m",
                              "background_mps", "width_below_m", "width_above_m", "rms_mps", "longest_wavelength_m",
                              "transition_wavelength_m", "shortest_wavelength_m", "components",
                              "max_realization_shift_m"});
-  const json& seed = member(m, mp, "seed");
+  const json& seed = wind_member(m, mp, "seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<std::int64_t>() >= 0)) {
-    invalid(at(mp, "seed"), "'seed' must be a non-negative integer");
+    invalid_value(append_json_pointer(mp, "seed"), "'seed' must be a non-negative integer");
   }
   wind::SpectralWindModel model;
   model.seed = seed.get<std::uint64_t>();
   model.grid = parse_grid(m, mp);
   model.component = text_or(m, mp, "component", "W-E");
-  model.jet.peak_mps = number(m, mp, "peak_mps");
-  model.jet.peak_altitude_m = number(m, mp, "peak_altitude_m");
-  model.jet.background_mps = number_or(m, mp, "background_mps", model.jet.background_mps);
-  model.jet.width_below_m = number_or(m, mp, "width_below_m", model.jet.width_below_m);
-  model.jet.width_above_m = number_or(m, mp, "width_above_m", model.jet.width_above_m);
+  model.jet.peak_mps = wind_number(m, mp, "peak_mps");
+  model.jet.peak_altitude_m = wind_number(m, mp, "peak_altitude_m");
+  model.jet.background_mps = wind_number_or(m, mp, "background_mps", model.jet.background_mps);
+  model.jet.width_below_m = wind_number_or(m, mp, "width_below_m", model.jet.width_below_m);
+  model.jet.width_above_m = wind_number_or(m, mp, "width_above_m", model.jet.width_above_m);
   auto& s = model.spectrum;
-  s.rms_mps = number_or(m, mp, "rms_mps", s.rms_mps);
-  s.longest_wavelength_m = number_or(m, mp, "longest_wavelength_m", s.longest_wavelength_m);
-  s.transition_wavelength_m = number_or(m, mp, "transition_wavelength_m", s.transition_wavelength_m);
-  s.shortest_wavelength_m = number_or(m, mp, "shortest_wavelength_m", s.shortest_wavelength_m);
-  s.components = integer_or(m, mp, "components", s.components);
-  model.max_realization_shift_m = number_or(m, mp, "max_realization_shift_m", model.max_realization_shift_m);
+  s.rms_mps = wind_number_or(m, mp, "rms_mps", s.rms_mps);
+  s.longest_wavelength_m = wind_number_or(m, mp, "longest_wavelength_m", s.longest_wavelength_m);
+  s.transition_wavelength_m = wind_number_or(m, mp, "transition_wavelength_m", s.transition_wavelength_m);
+  s.shortest_wavelength_m = wind_number_or(m, mp, "shortest_wavelength_m", s.shortest_wavelength_m);
+  s.components = wind_integer_or(m, mp, "components", s.components);
+  model.max_realization_shift_m = wind_number_or(m, mp, "max_realization_shift_m", model.max_realization_shift_m);
   return with_field_pointer(m, mp, [&] { return wind::spectral_wind_profile(model); });
 }
 
-struct CatalogEntry {
+struct WindCatalogEntry {
   json document;
   std::shared_ptr<const wind::WindProfile> profile;
 };
 
-const std::map<std::string, CatalogEntry, std::less<>>& catalog() {
+const std::map<std::string, WindCatalogEntry, std::less<>>& wind_catalog() {
   static const auto entries = [] {
-    std::map<std::string, CatalogEntry, std::less<>> out;
+    std::map<std::string, WindCatalogEntry, std::less<>> out;
     for (auto resource_name : resource_names(kCatalogPrefix)) {
       auto doc = json::parse(*resource(resource_name));
       std::string name = doc.value("name", std::string());
@@ -373,7 +368,7 @@ const std::map<std::string, CatalogEntry, std::less<>>& catalog() {
         name = name.substr(0, name.rfind(".json"));
       }
       auto profile = std::make_shared<const wind::WindProfile>(parse_wind(doc, ""));
-      out.emplace(std::move(name), CatalogEntry{std::move(doc), std::move(profile)});
+      out.emplace(std::move(name), WindCatalogEntry{std::move(doc), std::move(profile)});
     }
     return out;
   }();
@@ -382,7 +377,7 @@ const std::map<std::string, CatalogEntry, std::less<>>& catalog() {
 
 std::string catalog_list() {
   std::string names;
-  for (const auto& [name, entry] : catalog()) names += (names.empty() ? "" : ", ") + name;
+  for (const auto& [name, entry] : wind_catalog()) names += (names.empty() ? "" : ", ") + name;
   return names;
 }
 
@@ -391,7 +386,7 @@ std::string catalog_list() {
 wind::WindProfile parse_wind(const json& spec, const std::string& pointer) {
   if (spec.is_string()) return *resolve_wind(spec, pointer);
   if (!spec.is_object()) {
-    invalid(pointer,
+    invalid_value(pointer,
             "a wind is a catalog name or an object (a table, speed/direction, u/v components, CSV or sounding text, "
             "a builder or a model)");
   }
@@ -407,7 +402,7 @@ wind::WindProfile parse_wind(const json& spec, const std::string& pointer) {
   if (spec.contains("altitude_m") || spec.contains("wind_mps") || spec.contains("altitude") || spec.contains("wind")) {
     return parse_table(spec, pointer);
   }
-  invalid(pointer,
+  invalid_value(pointer,
           "a wind object needs one of: altitude_m + wind_mps (a table), altitude_m + speed + direction_deg + "
           "heading_deg, altitude_m + u_mps + v_mps + heading_deg, csv, sounding, builder, or model");
 }
@@ -425,18 +420,18 @@ std::shared_ptr<const wind::WindProfile> resolve_wind(const json& spec, const st
 
 std::vector<std::string> catalog_wind_names() {
   std::vector<std::string> names;
-  for (const auto& [name, entry] : catalog()) names.push_back(name);
+  for (const auto& [name, entry] : wind_catalog()) names.push_back(name);
   return names;
 }
 
 const json* catalog_wind_document(std::string_view name) {
-  const auto it = catalog().find(name);
-  return it == catalog().end() ? nullptr : &it->second.document;
+  const auto it = wind_catalog().find(name);
+  return it == wind_catalog().end() ? nullptr : &it->second.document;
 }
 
 std::shared_ptr<const wind::WindProfile> catalog_wind(std::string_view name) {
-  const auto it = catalog().find(name);
-  return it == catalog().end() ? nullptr : it->second.profile;
+  const auto it = wind_catalog().find(name);
+  return it == wind_catalog().end() ? nullptr : it->second.profile;
 }
 
 json wind_profile_json(const wind::WindProfile& profile) {

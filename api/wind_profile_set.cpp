@@ -14,8 +14,6 @@ using nlohmann::json;
   throw_problem(422, "invalid-value", "Invalid value", detail, pointer);
 }
 
-std::string at(const std::string& pointer, std::string_view key) { return append_json_pointer(pointer, key); }
-
 }  // namespace
 
 std::vector<NamedWindProfile> read_wind_profile_set_csv(std::string_view csv, const WindTextOptions& options,
@@ -51,15 +49,15 @@ std::vector<NamedWindProfile> parse_wind_profile_set(const json& spec, const std
                                                 "speed_unit", "name", "description", "source"};
   for (const auto& [key, value] : spec.items()) {
     if (std::find(std::begin(kKnown), std::end(kKnown), key) == std::end(kKnown)) {
-      invalid_profile_set(at(pointer, key), "unknown field '" + key +
+      invalid_profile_set(append_json_pointer(pointer, key), "unknown field '" + key +
                                     "' (known: csv, heading_deg, component, max_gap_m, altitude_unit, speed_unit)");
     }
   }
   const auto csv = spec.find("csv");
-  if (csv == spec.end()) invalid_profile_set(at(pointer, "csv"), "required field 'csv' is missing");
-  if (!csv->is_string()) invalid_profile_set(at(pointer, "csv"), "'csv' must be a string holding the CSV text");
+  if (csv == spec.end()) invalid_profile_set(append_json_pointer(pointer, "csv"), "required field 'csv' is missing");
+  if (!csv->is_string()) invalid_profile_set(append_json_pointer(pointer, "csv"), "'csv' must be a string holding the CSV text");
   const WindTextOptions options = wind_text_options(spec, pointer);
-  return read_wind_profile_set_csv(csv->get_ref<const std::string&>(), options, at(pointer, "csv"));
+  return read_wind_profile_set_csv(csv->get_ref<const std::string&>(), options, append_json_pointer(pointer, "csv"));
 }
 
 }  // namespace aeroresp::api

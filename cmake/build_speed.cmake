@@ -3,11 +3,13 @@
 #   -DAERORESP_UNITY_BUILD=ON            the libraries' and the test binary's sources in batches
 #   -DAERORESP_UNITY_BATCH_SIZE=N        sources per unity batch (default 6)
 #   -DAERORESP_PRECOMPILED_HEADERS=ON    Eigen, nlohmann-json, httplib and GoogleTest precompiled
-# Both are OFF by default until a full build and test run of the current main with them ON has
-# passed (they were measured on an earlier main: docs/performance.md, "Build time").
-option(AERORESP_UNITY_BUILD "Compile the libraries' and the test binary's sources in unity batches" OFF)
+# Both are ON by default (a cold build's CPU time and the measurements: docs/performance.md,
+# "Build time"); OFF compiles every source alone, as a build for a tool that reads one file would.
+# Every target's sources must compile as one translation unit, whatever the batches are:
+# scripts/check-unity-names checks that (scripts/test runs it).
+option(AERORESP_UNITY_BUILD "Compile the libraries' and the test binary's sources in unity batches" ON)
 set(AERORESP_UNITY_BATCH_SIZE 6 CACHE STRING "Sources per unity batch (AERORESP_UNITY_BUILD)")
-option(AERORESP_PRECOMPILED_HEADERS "Precompile the Eigen, nlohmann-json, httplib and GoogleTest headers" OFF)
+option(AERORESP_PRECOMPILED_HEADERS "Precompile the Eigen, nlohmann-json, httplib and GoogleTest headers" ON)
 
 # ccache and precompiled headers (ccache manual, "Precompiled headers"): the sloppiness below, and
 # CMake's -include of the precompiled header (GCC) or -include-pch with -fno-pch-timestamp (clang).

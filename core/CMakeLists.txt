@@ -9,7 +9,3 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_link_libraries(aeroresp_core PRIVATE PkgConfig::FFTW3)
 aeroresp_speed_up(aeroresp_core PCH <Eigen/Dense> <algorithm> <cmath> <complex> <optional> <stdexcept>
                   <string> <vector>)
-# Unity batches put several files in one translation unit, so helpers in anonymous namespaces must
-# have file-unique names; this file's require() is also assumed_modes.cpp's: it compiles alone.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/flutter/swept_surface.cpp
-                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -20,7 +20,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-int milliseconds(time_t sec, time_t usec) {
+int timeout_milliseconds(time_t sec, time_t usec) {
   const long long ms = static_cast<long long>(sec) * 1000 + static_cast<long long>(usec) / 1000;
   return static_cast<int>(std::clamp<long long>(ms, 0, std::numeric_limits<int>::max()));
 }
@@ -256,12 +256,12 @@ void HttpServer::close_connection_after_response() {
 }
 
 bool HttpServer::process_and_close_socket(socket_t sock) {
-  ConnectionStream stream(sock, milliseconds(read_timeout_sec_, read_timeout_usec_),
-                          milliseconds(write_timeout_sec_, write_timeout_usec_));
+  ConnectionStream stream(sock, timeout_milliseconds(read_timeout_sec_, read_timeout_usec_),
+                          timeout_milliseconds(write_timeout_sec_, write_timeout_usec_));
   ConnectionState state;
   state.stream = &stream;
   current_connection = &state;
-  const int idle_ms = milliseconds(keep_alive_timeout_sec_, 0);
+  const int idle_ms = timeout_milliseconds(keep_alive_timeout_sec_, 0);
   const std::size_t max_requests = std::max<std::size_t>(1, keep_alive_max_count_);
 
   bool ok = false;

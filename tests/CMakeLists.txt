@@ -10,22 +10,19 @@ add_executable(aeroresp_tests ${AERORESP_TEST_SOURCES})
 aeroresp_speed_up(aeroresp_tests PCH <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
                   <httplib.h> <cmath> <map> <string> <vector>)
 target_link_libraries(aeroresp_tests PRIVATE aeroresp_api GTest::gtest_main GTest::gmock)
+# The tests' own code is set-up and assertions around calls into the libraries, which keep the
+# configuration's optimization (-O3 in Release): -O1 compiles it in about half the time and runs
+# the suite as fast (docs/performance.md, "Build time"). -O level never changes an IEEE result
+# here (no -ffast-math, no FMA on the x86-64 baseline), so what the libraries compute is the same.
+set(AERORESP_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimization of the test binary's own code in optimized builds ('' keeps the configuration's)")
+if(AERORESP_TEST_OPTIMIZATION AND CMAKE_BUILD_TYPE MATCHES "^(Release|MinSizeRel)$")
+  target_compile_options(aeroresp_tests PRIVATE ${AERORESP_TEST_OPTIMIZATION})
+endif()
 # GoogleTest's macros put __FILE__ into every test. A unity batch includes its sources by absolute
 # path, so without this map each checkout's batches would differ and miss the shared ccache.
 if(AERORESP_UNITY_BUILD)
   target_compile_options(aeroresp_tests PRIVATE -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
 endif()
-# Unity batches put several files in one translation unit, so helpers in anonymous namespaces must
-# have file-unique names. These files share helper names (kPi, speeds, example, MapCache, c5,
-# kFig25Value, ...) with others and compile alone until they are renamed.
-foreach(f core/flutter/flap_coefficients_test.cpp core/flutter/lifting_surface_aerodynamics_test.cpp
-          core/flutter/mach_box_lifting_surface_test.cpp core/flutter/oscillatory_coefficients_test.cpp
-          core/flutter/swept_surface_test.cpp core/flutter/pk_method_test.cpp
-          core/flutter/typical_section_flap_test.cpp api/jobs/flutter/flutter_job_test.cpp
-          api/jobs/wind_ensemble/wind_ensemble_job_test.cpp api/wind_response_pairing_test.cpp
-          core/response/load_indicators_test.cpp core/statistics/paired_extremes_test.cpp)
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${f} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-endforeach()
 target_link_libraries(aeroresp_tests PRIVATE aeroresp_server)
 add_dependencies(aeroresp_tests aeroresp-server)
 # The checkout's paths only in the files that use them: every other test file then compiles to

@@ -28,7 +28,7 @@ double text_width(std::string_view text, double font_size) {
   return 0.62 * font_size * static_cast<double>(glyphs);
 }
 
-std::string number(double v) {
+std::string svg_number(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.1f", std::clamp(v, -kPixelLimit, kPixelLimit));
   return buffer;
@@ -174,25 +174,25 @@ std::string marker_svg(Marker marker, double x, double y, const std::string& col
   const std::string fill = " fill=\"" + color + "\" stroke=\"#ffffff\" stroke-width=\"0.8\"";
   switch (marker) {
     case Marker::Circle:
-      return "<circle cx=\"" + number(x) + "\" cy=\"" + number(y) + "\" r=\"3.6\"" + fill + "/>";
+      return "<circle cx=\"" + svg_number(x) + "\" cy=\"" + svg_number(y) + "\" r=\"3.6\"" + fill + "/>";
     case Marker::Square:
-      return "<rect x=\"" + number(x - 3.3) + "\" y=\"" + number(y - 3.3) +
+      return "<rect x=\"" + svg_number(x - 3.3) + "\" y=\"" + svg_number(y - 3.3) +
              "\" width=\"6.6\" height=\"6.6\"" + fill + "/>";
     case Marker::Triangle:
-      return "<path d=\"M" + number(x) + " " + number(y - 4.4) + "L" + number(x + 4.0) + " " +
-             number(y + 3.0) + "L" + number(x - 4.0) + " " + number(y + 3.0) + "Z\"" + fill + "/>";
+      return "<path d=\"M" + svg_number(x) + " " + svg_number(y - 4.4) + "L" + svg_number(x + 4.0) + " " +
+             svg_number(y + 3.0) + "L" + svg_number(x - 4.0) + " " + svg_number(y + 3.0) + "Z\"" + fill + "/>";
     case Marker::Diamond:
-      return "<path d=\"M" + number(x) + " " + number(y - 4.6) + "L" + number(x + 4.0) + " " +
-             number(y) + "L" + number(x) + " " + number(y + 4.6) + "L" + number(x - 4.0) + " " +
-             number(y) + "Z\"" + fill + "/>";
+      return "<path d=\"M" + svg_number(x) + " " + svg_number(y - 4.6) + "L" + svg_number(x + 4.0) + " " +
+             svg_number(y) + "L" + svg_number(x) + " " + svg_number(y + 4.6) + "L" + svg_number(x - 4.0) + " " +
+             svg_number(y) + "Z\"" + fill + "/>";
   }
   return "";
 }
 
 std::string text_element(double x, double y, std::string_view anchor, double size,
                          const std::string& escaped, std::string_view extra = "") {
-  std::string out = "<text x=\"" + number(x) + "\" y=\"" + number(y) + "\" text-anchor=\"" +
-                    std::string(anchor) + "\" font-size=\"" + number(size) + "\"";
+  std::string out = "<text x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" text-anchor=\"" +
+                    std::string(anchor) + "\" font-size=\"" + svg_number(size) + "\"";
   if (!extra.empty()) out += " " + std::string(extra);
   return out + ">" + escaped + "</text>\n";
 }
@@ -365,17 +365,17 @@ std::string series_color(const Figure& figure, std::size_t i) {
 void draw_header(const Figure& figure, const FigureLayout& l, std::string& svg) {
   const double width = figure.width, height = figure.height;
   svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(width) + "\" height=\"" +
-         number(height) + "\" viewBox=\"0 0 " + number(width) + " " + number(height) +
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(width) + "\" height=\"" +
+         svg_number(height) + "\" viewBox=\"0 0 " + svg_number(width) + " " + svg_number(height) +
          "\" font-family=\"" + std::string(kFont) + "\">\n";
   svg += "<title>" + xml_escape(figure.title) + "</title>\n";
-  svg += "<rect class=\"background\" x=\"0\" y=\"0\" width=\"" + number(width) + "\" height=\"" +
-         number(height) + "\" fill=\"#ffffff\"/>\n";
+  svg += "<rect class=\"background\" x=\"0\" y=\"0\" width=\"" + svg_number(width) + "\" height=\"" +
+         svg_number(height) + "\" fill=\"#ffffff\"/>\n";
   // The clip leaves a marker's width around the frame, so points on the edge show whole.
   constexpr double kMarkerRoom = 6.0;
-  svg += "<defs><clipPath id=\"" + l.clip_id + "\"><rect x=\"" + number(l.plot_left - kMarkerRoom) + "\" y=\"" +
-         number(l.plot_top - kMarkerRoom) + "\" width=\"" + number(l.plot_right - l.plot_left + 2 * kMarkerRoom) +
-         "\" height=\"" + number(l.plot_bottom - l.plot_top + 2 * kMarkerRoom) + "\"/></clipPath></defs>\n";
+  svg += "<defs><clipPath id=\"" + l.clip_id + "\"><rect x=\"" + svg_number(l.plot_left - kMarkerRoom) + "\" y=\"" +
+         svg_number(l.plot_top - kMarkerRoom) + "\" width=\"" + svg_number(l.plot_right - l.plot_left + 2 * kMarkerRoom) +
+         "\" height=\"" + svg_number(l.plot_bottom - l.plot_top + 2 * kMarkerRoom) + "\"/></clipPath></defs>\n";
   // A long title is set smaller rather than cut at the edges (bold glyphs are ~0.66 em wide).
   const double title_glyphs = std::max(1.0, text_width(figure.title, 1.0) / 0.62);
   const double title_size = std::clamp((width - 24.0) / (0.66 * title_glyphs), 11.0, 17.0);
@@ -392,30 +392,30 @@ void draw_grid(const Figure& figure, const FigureLayout& l, std::string& svg) {
   svg += "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">\n";
   for (const double t : xmap.minor) {
     const double px = xmap.to_pixel(t);
-    svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(l.plot_top) + "\" x2=\"" + number(px) +
-           "\" y2=\"" + number(l.plot_bottom) + "\" stroke=\"#f1f1f1\"/>\n";
+    svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(l.plot_top) + "\" x2=\"" + svg_number(px) +
+           "\" y2=\"" + svg_number(l.plot_bottom) + "\" stroke=\"#f1f1f1\"/>\n";
   }
   for (const double t : ymap.minor) {
     const double py = ymap.to_pixel(t);
-    svg += "<line x1=\"" + number(l.plot_left) + "\" y1=\"" + number(py) + "\" x2=\"" +
-           number(l.plot_right) + "\" y2=\"" + number(py) + "\" stroke=\"#f1f1f1\"/>\n";
+    svg += "<line x1=\"" + svg_number(l.plot_left) + "\" y1=\"" + svg_number(py) + "\" x2=\"" +
+           svg_number(l.plot_right) + "\" y2=\"" + svg_number(py) + "\" stroke=\"#f1f1f1\"/>\n";
   }
   for (const auto& [t, label] : xmap.labelled) {
     const double px = xmap.to_pixel(t);
-    svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(l.plot_top) + "\" x2=\"" + number(px) +
-           "\" y2=\"" + number(l.plot_bottom) + "\"/>\n";
+    svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(l.plot_top) + "\" x2=\"" + svg_number(px) +
+           "\" y2=\"" + svg_number(l.plot_bottom) + "\"/>\n";
   }
   for (const auto& [t, label] : ymap.labelled) {
     const double py = ymap.to_pixel(t);
-    svg += "<line x1=\"" + number(l.plot_left) + "\" y1=\"" + number(py) + "\" x2=\"" +
-           number(l.plot_right) + "\" y2=\"" + number(py) + "\"/>\n";
+    svg += "<line x1=\"" + svg_number(l.plot_left) + "\" y1=\"" + svg_number(py) + "\" x2=\"" +
+           svg_number(l.plot_right) + "\" y2=\"" + svg_number(py) + "\"/>\n";
   }
   svg += "</g>\n";
   // A zero line on a linear y axis that crosses zero: the responses swing about it.
   if (figure.y.scale == Scale::Linear && ymap.lo < 0.0 && ymap.hi > 0.0) {
     const double py = ymap.to_pixel(0.0);
-    svg += "<line class=\"zero\" x1=\"" + number(l.plot_left) + "\" y1=\"" + number(py) +
-           "\" x2=\"" + number(l.plot_right) + "\" y2=\"" + number(py) +
+    svg += "<line class=\"zero\" x1=\"" + svg_number(l.plot_left) + "\" y1=\"" + svg_number(py) +
+           "\" x2=\"" + svg_number(l.plot_right) + "\" y2=\"" + svg_number(py) +
            "\" stroke=\"#9a9a9a\" stroke-width=\"1\"/>\n";
   }
 }
@@ -435,15 +435,15 @@ void draw_axes(const Figure& figure, const FigureLayout& l, std::string& svg) {
   }
   const double ymid = (l.plot_top + l.plot_bottom) / 2;
   svg += text_element(18, ymid, "middle", kLabelFont, axis_title(figure.y, ymap.exponent),
-                      "class=\"axis-label\" transform=\"rotate(-90 18 " + number(ymid) + ")\"");
+                      "class=\"axis-label\" transform=\"rotate(-90 18 " + svg_number(ymid) + ")\"");
   svg += "</g>\n";
   if (figure.top_ticks.empty()) return;
   svg += "<g class=\"top-axis\" fill=\"#222222\">\n";
   for (const auto& [t, label] : figure.top_ticks) {
     if (t < std::min(xmap.lo, xmap.hi) || t > std::max(xmap.lo, xmap.hi)) continue;
     const double px = xmap.to_pixel(t);
-    svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(l.plot_top) + "\" x2=\"" +
-           number(px) + "\" y2=\"" + number(l.plot_top - 5) + "\" stroke=\"#222222\"/>\n";
+    svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(l.plot_top) + "\" x2=\"" +
+           svg_number(px) + "\" y2=\"" + svg_number(l.plot_top - 5) + "\" stroke=\"#222222\"/>\n";
     svg += text_element(px, l.plot_top - 8, "middle", 11, xml_escape(label));
   }
   svg += text_element((l.plot_left + l.plot_right) / 2, l.plot_top - 24, "middle", 12,
@@ -458,15 +458,15 @@ void draw_reference_lines(const Figure& figure, const FigureLayout& l, std::stri
     svg += "<g class=\"reference-line\" data-label=\"" + xml_escape(line.label) + "\">";
     if (vertical) {
       const double px = l.xmap.to_pixel(line.at);
-      svg += "<line x1=\"" + number(px) + "\" y1=\"" + number(l.plot_top) + "\" x2=\"" +
-             number(px) + "\" y2=\"" + number(l.plot_bottom) +
+      svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(l.plot_top) + "\" x2=\"" +
+             svg_number(px) + "\" y2=\"" + svg_number(l.plot_bottom) +
              "\" stroke=\"#555555\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"/>";
       svg += text_element(px + 4, l.plot_top + 14, "start", 11.5, xml_escape(line.label),
                           "fill=\"#333333\"");
     } else {
       const double py = l.ymap.to_pixel(line.at);
-      svg += "<line x1=\"" + number(l.plot_left) + "\" y1=\"" + number(py) + "\" x2=\"" +
-             number(l.plot_right) + "\" y2=\"" + number(py) +
+      svg += "<line x1=\"" + svg_number(l.plot_left) + "\" y1=\"" + svg_number(py) + "\" x2=\"" +
+             svg_number(l.plot_right) + "\" y2=\"" + svg_number(py) +
              "\" stroke=\"#555555\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"/>";
       svg += text_element(l.plot_right - 4, py - 5, "end", 11.5, xml_escape(line.label),
                           "fill=\"#333333\"");
@@ -501,7 +501,7 @@ void draw_series(const Figure& figure, const FigureLayout& l, std::size_t i, std
       for (const PixelPoint& p : thin_to_columns(run)) {
         if (!first) svg += ' ';
         first = false;
-        svg += number(p.x) + "," + number(p.y);
+        svg += svg_number(p.x) + "," + svg_number(p.y);
       }
       svg += "\"/>\n";
     }
@@ -517,19 +517,19 @@ void draw_series(const Figure& figure, const FigureLayout& l, std::size_t i, std
 
 void draw_legend_and_notes(const Figure& figure, const FigureLayout& l, std::string& svg) {
   const double legend_top = l.plot_bottom + 46.0;
-  svg += "<g class=\"legend\" font-size=\"" + number(kLegendFont) + "\" fill=\"#222222\">\n";
+  svg += "<g class=\"legend\" font-size=\"" + svg_number(kLegendFont) + "\" fill=\"#222222\">\n";
   for (const LegendEntry& entry : l.legend) {
     const Series& s = figure.series[entry.series];
     const std::string color = series_color(figure, entry.series);
     const double x = l.plot_left + entry.x, y = legend_top + entry.y * kLegendRow + 9.0;
     svg += "<g class=\"legend-entry\">";
     if (s.style != SeriesStyle::Markers) {
-      svg += "<line x1=\"" + number(x) + "\" y1=\"" + number(y) + "\" x2=\"" + number(x + 24) +
-             "\" y2=\"" + number(y) + "\" stroke=\"" + color + "\" stroke-width=\"2.2\"" +
+      svg += "<line x1=\"" + svg_number(x) + "\" y1=\"" + svg_number(y) + "\" x2=\"" + svg_number(x + 24) +
+             "\" y2=\"" + svg_number(y) + "\" stroke=\"" + color + "\" stroke-width=\"2.2\"" +
              (s.dashed ? " stroke-dasharray=\"7 4\"" : "") + "/>";
     }
     if (s.style != SeriesStyle::Line) svg += marker_svg(s.marker, x + 12, y, color);
-    svg += "<text x=\"" + number(x + 30) + "\" y=\"" + number(y + 4) + "\">" +
+    svg += "<text x=\"" + svg_number(x + 30) + "\" y=\"" + svg_number(y + 4) + "\">" +
            xml_escape(s.label) + "</text></g>\n";
   }
   svg += "</g>\n";
@@ -557,9 +557,9 @@ std::string render_svg(const Figure& figure) {
   draw_reference_lines(figure, l, svg);
   for (std::size_t i = 0; i < figure.series.size(); ++i) draw_series(figure, l, i, svg);
   svg += "</g>\n";
-  svg += "<rect class=\"frame\" x=\"" + number(l.plot_left) + "\" y=\"" + number(l.plot_top) +
-         "\" width=\"" + number(l.plot_right - l.plot_left) + "\" height=\"" +
-         number(l.plot_bottom - l.plot_top) + "\" fill=\"none\" stroke=\"#333333\"/>\n";
+  svg += "<rect class=\"frame\" x=\"" + svg_number(l.plot_left) + "\" y=\"" + svg_number(l.plot_top) +
+         "\" width=\"" + svg_number(l.plot_right - l.plot_left) + "\" height=\"" +
+         svg_number(l.plot_bottom - l.plot_top) + "\" fill=\"none\" stroke=\"#333333\"/>\n";
   draw_legend_and_notes(figure, l, svg);
   svg += "</svg>\n";
   return svg;

@@ -12,7 +12,7 @@ int MachBoxGrid::wing_box_count() const {
 
 namespace {
 
-void check(const TrapezoidalPlanform& planform, double mach, int spanwise_boxes) {
+void check_grid_inputs(const TrapezoidalPlanform& planform, double mach, int spanwise_boxes) {
   planform.validate();
   if (!(mach > 1.0) || !std::isfinite(mach)) throw std::invalid_argument("Mach box grid: Mach must be > 1");
   if (spanwise_boxes < 2 || spanwise_boxes > 400) throw std::invalid_argument("Mach box grid: spanwise boxes must be in [2, 400]");
@@ -42,13 +42,13 @@ Layout layout(const TrapezoidalPlanform& planform, double mach, int spanwise_box
 }  // namespace
 
 MachBoxGridSize mach_box_grid_size(const TrapezoidalPlanform& planform, double mach, int spanwise_boxes) {
-  check(planform, mach, spanwise_boxes);
+  check_grid_inputs(planform, mach, spanwise_boxes);
   const Layout l = layout(planform, mach, spanwise_boxes);
   return {l.rows, l.columns};
 }
 
 MachBoxGrid make_mach_box_grid(const TrapezoidalPlanform& planform, double mach, int spanwise_boxes) {
-  check(planform, mach, spanwise_boxes);
+  check_grid_inputs(planform, mach, spanwise_boxes);
   const Layout l = layout(planform, mach, spanwise_boxes);
   if (l.rows * l.columns > 4'000'000) throw std::invalid_argument("Mach box grid: more than 4e6 boxes (Mach too close to 1)");
   MachBoxGrid g;

@@ -12,21 +12,21 @@ namespace {
 
 constexpr double kMaxSweepRad = 80.0 * std::numbers::pi / 180.0;
 
-void require(bool ok, const char* what) {
+void require_surface(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
 }  // namespace
 
 void SweptSurface::validate() const {
-  require(std::isfinite(semispan_m) && semispan_m > 0.0, "semispan must be positive");
-  require(std::isfinite(root_chord_m) && root_chord_m > 0.0, "root chord must be positive");
-  require(std::isfinite(tip_chord_m) && tip_chord_m > 0.0, "tip chord must be positive");
-  require(std::isfinite(sweep_rad) && std::abs(sweep_rad) < kMaxSweepRad, "sweep must be within +-80 deg");
-  require(elastic_axis_chord_fraction >= 0.0 && elastic_axis_chord_fraction <= 1.0,
+  require_surface(std::isfinite(semispan_m) && semispan_m > 0.0, "semispan must be positive");
+  require_surface(std::isfinite(root_chord_m) && root_chord_m > 0.0, "root chord must be positive");
+  require_surface(std::isfinite(tip_chord_m) && tip_chord_m > 0.0, "tip chord must be positive");
+  require_surface(std::isfinite(sweep_rad) && std::abs(sweep_rad) < kMaxSweepRad, "sweep must be within +-80 deg");
+  require_surface(elastic_axis_chord_fraction >= 0.0 && elastic_axis_chord_fraction <= 1.0,
           "elastic axis chord fraction must lie in [0, 1]");
-  require(cg_chord_fraction >= 0.0 && cg_chord_fraction <= 1.0, "c.g. chord fraction must lie in [0, 1]");
-  require(reference_span_fraction >= 0.0 && reference_span_fraction <= 1.0,
+  require_surface(cg_chord_fraction >= 0.0 && cg_chord_fraction <= 1.0, "c.g. chord fraction must lie in [0, 1]");
+  require_surface(reference_span_fraction >= 0.0 && reference_span_fraction <= 1.0,
           "reference span fraction must lie in [0, 1]");
   beam().validate();
 }
@@ -70,7 +70,7 @@ SurfaceAerodynamics::SurfaceAerodynamics(const SweptSurface& surface, const Assu
                                          const SurfaceAerodynamicsOptions& options)
     : options_(options), elastic_axis_a_(surface.elastic_axis_a()) {
   surface.validate();
-  require(options.quadrature_points >= 2 && options.quadrature_points <= 64, "quadrature points must be in [2, 64]");
+  require_surface(options.quadrature_points >= 2 && options.quadrature_points <= 64, "quadrature points must be in [2, 64]");
   const int n = modes.size();
   const double cos_sweep = std::cos(surface.sweep_rad), sin_sweep = std::sin(surface.sweep_rad);
   const bool normal_strips = options.strips == StripMethod::VelocityComponent;

@@ -63,7 +63,7 @@ void filon_weights(double w, double h, cd& w0, cd& w1) {
   w0 = i0 - w1;
 }
 
-void check(const dynamics::Trajectory& tr, Eigen::Index n, Eigen::Index i, const Grid& g) {
+void check_trajectory_grid(const dynamics::Trajectory& tr, Eigen::Index n, Eigen::Index i, const Grid& g) {
   if (i < 0 || i >= n || tr.states.rows() < 2 * n) throw std::invalid_argument("coupled sweep: coordinate index out of range");
   if (tr.time_s.size() < 2 || tr.time_s.back() < static_cast<double>(g.samples - 1) * g.h - 1e-9) {
     throw std::invalid_argument("coupled sweep: impulsive responses cover " + std::to_string(tr.time_s.back()) +
@@ -119,7 +119,7 @@ std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::Trajectory& impuls
   std::vector<Extremum> out;
   out.reserve(indices.size());
   for (const Eigen::Index i : indices) {
-    check(impulse, n, i, g);
+    check_trajectory_grid(impulse, n, i, g);
     out.push_back(largest_response(resample(impulse, n, i, g.h, g.samples), 0.0, {}, gust, g));
   }
   return out;
@@ -131,7 +131,7 @@ std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::GustEntryResponse&
   validate(gust);
   const Grid g = record_grid(gust, settings);
   const Eigen::Index n = impulse.trajectory.states.rows() / 2;
-  check(impulse.trajectory, n, 0, g);
+  check_trajectory_grid(impulse.trajectory, n, 0, g);
   std::vector<Extremum> out;
   out.reserve(outputs.size());
   response::SampledKernel kernel{std::vector<double>(g.samples), {}, 0.0};
@@ -179,7 +179,7 @@ CoupledHistory coupled_sinusoid_response(const dynamics::Trajectory& impulse, Ei
                                          const SinusoidalGust& gust, const CoupledSweepOptions& settings) {
   validate(gust);
   const Grid g = record_grid(gust, settings);
-  check(impulse, n, index, g);
+  check_trajectory_grid(impulse, n, index, g);
   const auto kernel = resample(impulse, n, index, g.h, g.samples);
   CoupledHistory h;
   h.step_s = g.h;

@@ -6,7 +6,7 @@
 namespace aeroresp::response {
 namespace {
 
-void check(std::span<const double> kernel, std::span<const double> wind, double dt) {
+void check_convolution_inputs(std::span<const double> kernel, std::span<const double> wind, double dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("Duhamel convolution: dt must be > 0");
   if (wind.empty()) throw std::invalid_argument("Duhamel convolution: empty wind record");
   if (kernel.size() < wind.size()) {
@@ -27,7 +27,7 @@ std::vector<double> weighted_wind(std::span<const double> wind, double dt) {
 }
 
 std::vector<double> duhamel_direct(std::span<const double> kernel, std::span<const double> wind, double dt) {
-  check(kernel, wind, dt);
+  check_convolution_inputs(kernel, wind, dt);
   const auto w = weighted_wind(wind, dt);
   std::vector<double> out;
   for (std::size_t k = 0; k < wind.size(); k += 2) {
@@ -71,7 +71,7 @@ WindConvolution::WindConvolution(std::span<const double> wind, double dt, Method
 
 std::vector<double> WindConvolution::apply(std::span<const double> kernel) {
   if (size_ == 0) return duhamel_direct(kernel, wind_, dt_);
-  check(kernel, wind_, dt_);
+  check_convolution_inputs(kernel, wind_, dt_);
   const std::size_t n = wind_.size();
   std::fill(padded_.begin(), padded_.end(), 0.0);
   std::copy(kernel.begin(), kernel.begin() + static_cast<std::ptrdiff_t>(n), padded_.begin());

@@ -14,12 +14,12 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kMaxGridPoints = 2.0e6;
 
-void require_finite(double value, const char* name) {
+void require_finite_parameter(double value, const char* name) {
   if (!std::isfinite(value)) throw ParameterError("/" + std::string(name), std::string(name) + " must be a finite number");
 }
 
 void require_positive(double value, const char* name) {
-  require_finite(value, name);
+  require_finite_parameter(value, name);
   if (!(value > 0.0)) throw ParameterError("/" + std::string(name), std::string(name) + " must be > 0");
 }
 
@@ -45,8 +45,8 @@ double half_cosine_ramp(double s) { return s >= 1.0 ? 1.0 : 0.5 * (1.0 - std::co
 }  // namespace
 
 std::vector<double> AltitudeGrid::altitudes_m() const {
-  require_finite(from_m, "from_m");
-  require_finite(to_m, "to_m");
+  require_finite_parameter(from_m, "from_m");
+  require_finite_parameter(to_m, "to_m");
   require_positive(step_m, "step_m");
   if (!(to_m > from_m)) throw ParameterError("/to_m", "to_m must be greater than from_m");
   const double intervals = (to_m - from_m) / step_m;
@@ -69,10 +69,10 @@ std::vector<double> AltitudeGrid::altitudes_m() const {
 
 WindProfile sinusoidal_gust(const AltitudeGrid& grid, double steady_mps, double amplitude_mps, double wavelength_m,
                             double start_altitude_m, int cycles) {
-  require_finite(steady_mps, "steady_mps");
-  require_finite(amplitude_mps, "amplitude_mps");
+  require_finite_parameter(steady_mps, "steady_mps");
+  require_finite_parameter(amplitude_mps, "amplitude_mps");
   require_positive(wavelength_m, "wavelength_m");
-  require_finite(start_altitude_m, "start_altitude_m");
+  require_finite_parameter(start_altitude_m, "start_altitude_m");
   require_cycles(cycles);
   const double end_m = start_altitude_m + cycles * wavelength_m;
   return tabulate(grid, [&](double h) {
@@ -83,9 +83,9 @@ WindProfile sinusoidal_gust(const AltitudeGrid& grid, double steady_mps, double 
 
 WindProfile one_minus_cosine_gust(const AltitudeGrid& grid, double peak_mps, double length_m,
                                   double start_altitude_m) {
-  require_finite(peak_mps, "peak_mps");
+  require_finite_parameter(peak_mps, "peak_mps");
   require_positive(length_m, "length_m");
-  require_finite(start_altitude_m, "start_altitude_m");
+  require_finite_parameter(start_altitude_m, "start_altitude_m");
   return tabulate(grid, [&](double h) {
     const double s = (h - start_altitude_m) / length_m;
     if (s < 0.0 || s > 1.0) return 0.0;
@@ -95,9 +95,9 @@ WindProfile one_minus_cosine_gust(const AltitudeGrid& grid, double peak_mps, dou
 
 WindProfile quasi_square_wave_gust(const AltitudeGrid& grid, double amplitude_mps, double wavelength_m,
                                    double start_altitude_m, int cycles, double ramp_fraction) {
-  require_finite(amplitude_mps, "amplitude_mps");
+  require_finite_parameter(amplitude_mps, "amplitude_mps");
   require_positive(wavelength_m, "wavelength_m");
-  require_finite(start_altitude_m, "start_altitude_m");
+  require_finite_parameter(start_altitude_m, "start_altitude_m");
   require_cycles(cycles);
   require_positive(ramp_fraction, "ramp_fraction");
   if (ramp_fraction > 1.0) throw ParameterError("/ramp_fraction", "ramp_fraction must be <= 1 (a ramp fills at most a half wave)");
@@ -119,8 +119,8 @@ WindProfile quasi_square_wave_gust(const AltitudeGrid& grid, double amplitude_mp
 }
 
 WindProfile step_wind(const AltitudeGrid& grid, double magnitude_mps, double start_altitude_m) {
-  require_finite(magnitude_mps, "magnitude_mps");
-  require_finite(start_altitude_m, "start_altitude_m");
+  require_finite_parameter(magnitude_mps, "magnitude_mps");
+  require_finite_parameter(start_altitude_m, "start_altitude_m");
   return tabulate(grid, [&](double h) { return h >= start_altitude_m ? magnitude_mps : 0.0; });
 }
 

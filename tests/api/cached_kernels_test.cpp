@@ -10,25 +10,12 @@
 
 #include "api/job_runner.hpp"
 #include "api/vehicle_json.hpp"
+#include "tests/support/memory_result_cache.hpp"
 
 namespace aeroresp::api {
 namespace {
 
 using nlohmann::json;
-
-// A cache in memory, for the api layer alone (the SQLite one is tested in tests/server/).
-class MapCache : public ResultCache {
- public:
-  std::optional<std::string> find(std::string_view kind, std::string_view material) override {
-    const auto it = entries.find(std::string(kind) + "|" + std::string(material));
-    if (it == entries.end()) return std::nullopt;
-    return it->second;
-  }
-  void store(std::string_view kind, std::string_view material, std::string_view bytes) override {
-    entries[std::string(kind) + "|" + std::string(material)] = std::string(bytes);
-  }
-  std::map<std::string, std::string> entries;
-};
 
 dynamics::GustEntryResponse sample_response() {
   dynamics::GustEntryResponse r;
@@ -87,7 +74,7 @@ json impulse_job(json vehicle) {
 }
 
 TEST(CachedKernels, SecondIdenticalJobHitsAndGivesTheSameNumbers) {
-  MapCache cache;
+  aeroresp::testing::MemoryResultCache cache;
   JobContext first_context({}, &cache), second_context({}, &cache);
   const json first = run_job(impulse_job("saturn-c5-like"), first_context);
   const json second = run_job(impulse_job("saturn-c5-like"), second_context);
@@ -97,7 +84,7 @@ TEST(CachedKernels, SecondIdenticalJobHitsAndGivesTheSameNumbers) {
 }
 
 TEST(CachedKernels, AChangedBandParameterMissesEvenUnderTheSameName) {
-  MapCache cache;
+  aeroresp::testing::MemoryResultCache cache;
   json vehicle = *catalog_vehicle_document("saturn-c5-like");
   JobContext context({}, &cache);
   run_job(impulse_job(vehicle), context);
@@ -116,7 +103,7 @@ TEST(CachedKernels, AChangedBandParameterMissesEvenUnderTheSameName) {
 }
 
 TEST(CachedKernels, NumericsArePartOfTheKey) {
-  MapCache cache;
+  aeroresp::testing::MemoryResultCache cache;
   JobContext a({}, &cache), b({}, &cache);
   run_job(impulse_job("saturn-c5-like"), a);
   json job = impulse_job("saturn-c5-like");

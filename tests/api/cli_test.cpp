@@ -92,7 +92,7 @@ const json kGoodJob = {{"kind", "growth_functions"}, {"vehicle", "saturn-c5-like
                        {"input", "step"},            {"t_end_s", 0.5},
                        {"dt_s", 0.0005}};
 
-json good_job_with(const std::string& key, const json& value) {
+json good_cli_job_with(const std::string& key, const json& value) {
   json job = kGoodJob;
   job[key] = value;
   return job;
@@ -169,28 +169,28 @@ TEST_F(CliTest, UnknownKind) {
 }
 
 TEST_F(CliTest, NonPositiveTimeStepNamesTheField) {
-  const CliRun r = run({"run", write("job.json", good_job_with("dt_s", 0).dump()).string()});
+  const CliRun r = run({"run", write("job.json", good_cli_job_with("dt_s", 0).dump()).string()});
   expect_cli_problem(r, 422, "schema-violation", "/dt_s");
   EXPECT_NE(r.err.find("dt_s"), std::string::npos) << r.err;
 }
 
 TEST_F(CliTest, UnknownRepresentationNamesTheItem) {
   expect_cli_problem(
-      run({"run", write("job.json", good_job_with("aero", {"PP", "XX"}).dump()).string()}), 422,
+      run({"run", write("job.json", good_cli_job_with("aero", {"PP", "XX"}).dump()).string()}), 422,
       "schema-violation", "/aero/1");
 }
 
 TEST_F(CliTest, WrongInputAndExtraProperty) {
   expect_cli_problem(
-      run({"run", write("job.json", good_job_with("input", "ramp").dump()).string()}), 422,
+      run({"run", write("job.json", good_cli_job_with("input", "ramp").dump()).string()}), 422,
       "schema-violation", "/input");
   expect_cli_problem(
-      run({"run", write("job.json", good_job_with("colour", "red").dump()).string()}), 422,
+      run({"run", write("job.json", good_cli_job_with("colour", "red").dump()).string()}), 422,
       "schema-violation", "/colour");
 }
 
 TEST_F(CliTest, ReadsTheJobFromStdin) {
-  const fs::path job = write("job.json", good_job_with("dt_s", -1).dump());
+  const fs::path job = write("job.json", good_cli_job_with("dt_s", -1).dump());
   expect_cli_problem(run({"run", "-"}, job), 422, "schema-violation", "/dt_s");
 }
 
@@ -247,7 +247,7 @@ TEST_F(CliTest, HelpIsAManualListingOptionsWithVariablesAndDefaults) {
 
 TEST_F(CliTest, UnknownVehicle) {
   expect_cli_problem(
-      run({"run", write("job.json", good_job_with("vehicle", "saturn-c9-imaginary").dump())
+      run({"run", write("job.json", good_cli_job_with("vehicle", "saturn-c9-imaginary").dump())
                       .string()}),
       404, "unknown-vehicle", "/vehicle");
 }

@@ -20,7 +20,7 @@ struct Settings {
   bool verbose = false;
 };
 
-std::vector<CommandLineOption> table(Settings& s) {
+std::vector<CommandLineOption> option_table(Settings& s) {
   return {
       {"port", "N", "TEST_PORT", "8080", "port",
        [&s](std::string_view v) { return aeroresp::api::parse_int_in(v, 0, 65535, s.port); }},
@@ -41,7 +41,7 @@ struct Environment {
 
 Settings parse(const std::vector<std::string>& args, const Environment& env = {}) {
   Settings s;
-  const std::vector<CommandLineOption> options = table(s);
+  const std::vector<CommandLineOption> options = option_table(s);
   parse_command_line(options, args, env);
   return s;
 }
@@ -75,7 +75,7 @@ TEST(CommandLine, EnvironmentIsReadAndTheCommandLineWins) {
 
 TEST(CommandLine, FlagsTakeNoSeparateValue) {
   Settings s;
-  const std::vector<CommandLineOption> options = table(s);
+  const std::vector<CommandLineOption> options = option_table(s);
   const auto parsed = parse_command_line(options, std::vector<std::string>{"--verbose", "job.json"}, Environment{});
   EXPECT_TRUE(s.verbose);
   ASSERT_EQ(parsed.positional.size(), 1u);
@@ -84,7 +84,7 @@ TEST(CommandLine, FlagsTakeNoSeparateValue) {
 
 TEST(CommandLine, PositionalsHelpAndDoubleDash) {
   Settings s;
-  const std::vector<CommandLineOption> options = table(s);
+  const std::vector<CommandLineOption> options = option_table(s);
   const auto parsed =
       parse_command_line(options, std::vector<std::string>{"-", "--help", "--", "--port"}, Environment{});
   EXPECT_TRUE(parsed.help);
@@ -109,7 +109,7 @@ TEST(CommandLine, ErrorsNameTheOptionAndTheVariable) {
 
 TEST(CommandLine, HelpListsEveryOptionWithVariableAndDefault) {
   Settings s;
-  const std::vector<CommandLineOption> options = table(s);
+  const std::vector<CommandLineOption> options = option_table(s);
   const std::string help = aeroresp::api::command_line_help(
       {"prog", "does things", "prog [OPTION]...", "First paragraph.\n\nSecond paragraph.", "EXIT STATUS\n  0 fine\n"},
       options);

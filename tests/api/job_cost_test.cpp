@@ -21,7 +21,7 @@ namespace {
 using nlohmann::json;
 using testing::problem_from;
 
-json example(const std::string& name) {
+json cost_example(const std::string& name) {
   const auto text = resource("api/examples/" + name);
   if (!text) throw std::runtime_error(name + " is not embedded");
   return json::parse(*text);
@@ -47,7 +47,7 @@ TEST(JobCost, EveryExampleIsAdmittedWellInsideTheDefaultLimits) {
   for (const std::string_view name : resource_names("api/examples/")) {
     const std::string file(name.substr(std::string_view("api/examples/").size()));
     SCOPED_TRACE(file);
-    const JobEstimate e = validate_job(example(file), limits);
+    const JobEstimate e = validate_job(cost_example(file), limits);
     EXPECT_GT(e.work, 0.0);
     EXPECT_GT(e.result_bytes, 0.0);
     EXPECT_LT(e.work, limits.max_work / 100.0);
@@ -59,7 +59,7 @@ TEST(JobCost, EveryExampleIsAdmittedWellInsideTheDefaultLimits) {
 // The estimate follows the request's size: twice the speeds, twice the work and (nearly) twice
 // the result; a second Mach number likewise.
 TEST(JobCost, FlutterEstimateScalesWithSpeedsAndMachNumbers) {
-  json job = example("flutter.json");
+  json job = cost_example("flutter.json");
   const JobEstimate one = estimate_job(job);
   job["speed"]["count"] = 2 * job["speed"]["count"].get<int>();
   const JobEstimate speeds = estimate_job(job);
@@ -78,7 +78,7 @@ TEST(JobCost, ResultSizeEstimatesAreWithinAFactorOfTwoOfTheResults) {
   for (const char* name : {"flutter.json", "flutter_surface.json", "growth_functions.json", "gust_sweep.json",
                            "impulse_response.json", "extremes.json"}) {
     SCOPED_TRACE(name);
-    const json job = example(name);
+    const json job = cost_example(name);
     const double actual = static_cast<double>(run_job(job).dump().size());
     const double estimated = estimate_job(job).result_bytes;
     EXPECT_GT(estimated, 0.5 * actual);
@@ -95,7 +95,7 @@ TEST(JobCost, ImpulseResponseWithATinyDurationIsRefusedNotASegfault) {
 
 TEST(JobCost, GustSweepModeBeyondIntIsRefusedNotWrapped) {
   for (const double mode : {k2to31, k2to53}) {
-    json job = example("gust_sweep.json");
+    json job = cost_example("gust_sweep.json");
     job["mode"] = static_cast<std::int64_t>(mode);
     expect_refused(job, 422, "invalid-value", "/mode");
     EXPECT_EQ(problem_from([&] { run_job(job); }).status, 422);
@@ -103,27 +103,27 @@ TEST(JobCost, GustSweepModeBeyondIntIsRefusedNotWrapped) {
 }
 
 TEST(JobCost, GrowthFunctionsOutputEveryOf2To53IsRefused) {
-  json job = example("growth_functions_impulse.json");
+  json job = cost_example("growth_functions_impulse.json");
   job["output_every"] = static_cast<std::int64_t>(k2to53);
   expect_refused(job, 422, "invalid-value", "/output_every");
 }
 
 TEST(JobCost, FlutterSpeedsBeyondThePhysicalRangeAreRefused) {
   for (const double to : {k2to53, 1e308}) {
-    json job = example("flutter_surface.json");
+    json job = cost_example("flutter_surface.json");
     job["speed"]["to"] = to;
     expect_refused(job, 422, "invalid-value", "/speed/to");
   }
 }
 
 TEST(JobCost, LongGustWavelengthsAreTooLargeNamingTheSweepEnd) {
-  json job = example("gust_sweep.json");
+  json job = cost_example("gust_sweep.json");
   job["wavelength_m"]["to"] = k2to31;
   expect_refused(job, 422, "job-too-large", "/wavelength_m/to");
 }
 
 TEST(JobCost, HundredMachNumbersTimesFiveThousandSpeedsIsTooLarge) {
-  json job = example("flutter.json");
+  json job = cost_example("flutter.json");
   job["mach"] = json::array();
   for (int i = 0; i < 100; ++i) job["mach"].push_back(0.0);
   job["speed"]["count"] = 5000;
@@ -137,7 +137,7 @@ TEST(JobCost, HundredMachNumbersTimesFiveThousandSpeedsIsTooLarge) {
 // An ensemble's cost is its profiles': twice the profiles, nearly twice the work (the kernels
 // are shared); 100,000 generated profiles of five bands is refused at the count.
 TEST(JobCost, WindEnsembleEstimateGrowsWithTheProfilesAndRefusesAHundredThousand) {
-  json job = example("wind_ensemble.json");
+  json job = cost_example("wind_ensemble.json");
   job["flight_times_s"] = {70};
   const JobEstimate forty = estimate_job(job);
   job["winds"]["generator"]["count"] = 80;
@@ -149,7 +149,7 @@ TEST(JobCost, WindEnsembleEstimateGrowsWithTheProfilesAndRefusesAHundredThousand
   job["winds"]["generator"]["count"] = 100000;
   expect_refused(job, 422, "job-too-large", "/winds/generator/count");
   // A coordinate the bands' models lack is the request's fault, at its entry (it was a 500).
-  job = example("wind_ensemble.json");
+  job = cost_example("wind_ensemble.json");
   job["coordinates"] = {"eta1", "eta7"};
   expect_refused(job, 422, "invalid-value", "/coordinates/1");
 }
@@ -157,7 +157,7 @@ TEST(JobCost, WindEnsembleEstimateGrowsWithTheProfilesAndRefusesAHundredThousand
 // The Mach box march is quadratic in the grid's boxes: 200 reduced frequencies on the largest
 // grid allowed is refused at the frequencies; the example's estimate grows with them.
 TEST(JobCost, LiftingSurfaceEstimateFollowsBoxesAndFrequencies) {
-  json job = example("lifting_surface.json");
+  json job = cost_example("lifting_surface.json");
   const JobEstimate small = estimate_job(job);
   job["boxes"] = 40;
   const JobEstimate finer = estimate_job(job);
@@ -176,11 +176,11 @@ TEST(JobCost, LiftingSurfaceEstimateFollowsBoxesAndFrequencies) {
 
 TEST(JobCost, ExtremeSectionAndDensityValuesAreInvalidValuesNotInternalErrors) {
   for (const char* key : {"mu", "sigma", "g"}) {
-    json job = example("flutter.json");
+    json job = cost_example("flutter.json");
     job["model"]["typical_section"][key] = 1e308;
     expect_refused(job, 422, "invalid-value", std::string("/model/typical_section/") + key);
   }
-  json job = example("flutter_surface.json");
+  json job = cost_example("flutter_surface.json");
   job["density_kgpm3"] = 1e308;
   expect_refused(job, 422, "invalid-value", "/density_kgpm3");
 }
@@ -188,17 +188,17 @@ TEST(JobCost, ExtremeSectionAndDensityValuesAreInvalidValuesNotInternalErrors) {
 TEST(JobCost, LimitsAreTheCallersAndNameTheField) {
   JobLimits tight;
   tight.max_work = 1.0;
-  expect_refused(example("flutter.json"), 422, "job-too-large", "/speed/count", tight);
+  expect_refused(cost_example("flutter.json"), 422, "job-too-large", "/speed/count", tight);
   JobLimits small_results;
   small_results.max_result_bytes = 1000.0;
-  const Problem p = refusal(example("impulse_response.json"), small_results);
+  const Problem p = refusal(cost_example("impulse_response.json"), small_results);
   EXPECT_EQ(p.pointer, "/output_dt_s");
   EXPECT_NE(p.detail.find("0.001 MB"), std::string::npos) << p.detail;
 }
 
 // Issue 14 item 9: 2^64 - 1 used to read as -1 in the schema validator and pass "maximum".
 TEST(JobCost, TwoToTheSixtyFourMinusOneIsAboveEveryMaximum) {
-  json job = example("gust_sweep.json");
+  json job = cost_example("gust_sweep.json");
   job["wavelength_m"]["count"] = std::numeric_limits<std::uint64_t>::max();
   const Problem p = refusal(job);
   EXPECT_EQ(p.type, problem_type("schema-violation"));

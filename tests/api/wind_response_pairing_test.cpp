@@ -11,26 +11,12 @@
 
 #include "api/job_runner.hpp"
 #include "api/wind_json.hpp"
+#include "tests/support/memory_result_cache.hpp"
 
 namespace aeroresp::api {
 namespace {
 
 using nlohmann::json;
-
-class MapCache : public ResultCache {
- public:
-  std::optional<std::string> find(std::string_view kind, std::string_view key) override {
-    const auto it = entries_.find(std::string(kind) + '\n' + std::string(key));
-    if (it == entries_.end()) return std::nullopt;
-    return it->second;
-  }
-  void store(std::string_view kind, std::string_view key, std::string_view bytes) override {
-    entries_[std::string(kind) + '\n' + std::string(key)] = std::string(bytes);
-  }
-
- private:
-  std::map<std::string, std::string> entries_;
-};
 
 // profile-1-like's spectral model with another seed: a random wind of the same kind.
 json random_wind_model(std::uint64_t seed, double peak_mps = 46.3, double rms_mps = 3.0) {
@@ -66,7 +52,7 @@ class WindResponsePairing : public ::testing::Test {
     JobContext context({}, &cache_);
     return run_job(job, context);
   }
-  MapCache cache_;  // the kernels are computed once for all the winds
+  aeroresp::testing::MemoryResultCache cache_;  // the kernels are computed once for all the winds
 };
 
 // Item 3: every requested (band, coordinate, representation) has a row, and a ratio is either a

@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "core/flutter/assumed_modes.hpp"
@@ -47,7 +48,7 @@ FlutterModel sws1_lifting_surface_model() {
   const AssumedModes modes(s.elastic_axis_length_m(), {2, 1, true, ShapeFamily::SeedPolynomials},
                            RigidPitch{s.sweep_rad, 0.061722, 0.00115, 0.0});
   const Eigen::MatrixXd mass = generalized_mass(s.beam(), modes);
-  const Eigen::Vector4d omega = 2.0 * test_models::kPi * Eigen::Vector4d(64.5, 239.0, 214.0, 98.3);
+  const Eigen::Vector4d omega = 2.0 * std::numbers::pi * Eigen::Vector4d(64.5, 239.0, 214.0, 98.3);
   return lifting_surface_flutter_model(s, modes, stiffness_from_uncoupled_frequencies(mass, omega),
                                        Eigen::VectorXd::Zero(4), omega(2), {16});
 }

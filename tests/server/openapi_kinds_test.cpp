@@ -15,7 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-std::set<std::string> registry_names() {
+std::set<std::string> registry_kind_names() {
   std::set<std::string> names;
   for (const api::JobKind& kind : api::job_kind_registry()) names.emplace(kind.name);
   return names;
@@ -24,8 +24,8 @@ std::set<std::string> registry_names() {
 TEST(OpenApiKinds, KindEnumEqualsRegistry) {
   const json& kind_schema = openapi_document().at("components").at("schemas").at("Kind");
   const auto listed = kind_schema.at("enum").get<std::vector<std::string>>();
-  EXPECT_EQ(std::set<std::string>(listed.begin(), listed.end()), registry_names());
-  EXPECT_EQ(listed.size(), registry_names().size());
+  EXPECT_EQ(std::set<std::string>(listed.begin(), listed.end()), registry_kind_names());
+  EXPECT_EQ(listed.size(), registry_kind_names().size());
 }
 
 // Job and Result are a oneOf over every kind's schema, with a discriminator on `kind` whose
@@ -35,7 +35,7 @@ TEST(OpenApiKinds, JobAndResultMapEveryKindToItsSchema) {
   for (const char* which : {"Job", "Result"}) {
     SCOPED_TRACE(which);
     const json& union_schema = schemas.at(which);
-    EXPECT_EQ(union_schema.at("oneOf").size(), registry_names().size());
+    EXPECT_EQ(union_schema.at("oneOf").size(), registry_kind_names().size());
     const json& mapping = union_schema.at("discriminator").at("mapping");
     std::set<std::string> mapped;
     for (const auto& [kind, ref] : mapping.items()) {
@@ -44,7 +44,7 @@ TEST(OpenApiKinds, JobAndResultMapEveryKindToItsSchema) {
       ASSERT_EQ(ref.get<std::string>().rfind(prefix, 0), 0u) << ref;
       EXPECT_TRUE(schemas.contains(ref.get<std::string>().substr(prefix.size()))) << ref;
     }
-    EXPECT_EQ(mapped, registry_names());
+    EXPECT_EQ(mapped, registry_kind_names());
   }
 }
 

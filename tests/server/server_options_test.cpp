@@ -22,7 +22,7 @@ using aeroresp::api::CommandLineError;
 using aeroresp::server::parse_server_command_line;
 using aeroresp::server::ServerOptions;
 
-struct Environment {
+struct ServerEnvironment {
   std::map<std::string, std::string> values;
   const char* operator()(const char* name) const {
     const auto it = values.find(name);
@@ -30,7 +30,7 @@ struct Environment {
   }
 };
 
-ServerOptions parse(const std::vector<std::string>& args, const Environment& env = {}) {
+ServerOptions parse_server_options(const std::vector<std::string>& args, const ServerEnvironment& env = {}) {
   return parse_server_command_line(args, env).options;
 }
 
@@ -42,7 +42,7 @@ TEST(ServerOptions, BothValueFormsForEveryOption) {
   std::vector<std::string> equals;
   for (std::size_t i = 0; i < separate.size(); i += 2) equals.push_back(separate[i] + "=" + separate[i + 1]);
   for (const auto& args : {separate, equals}) {
-    const ServerOptions o = parse(args);
+    const ServerOptions o = parse_server_options(args);
     EXPECT_EQ(o.port, 9001);
     EXPECT_EQ(o.host, "0.0.0.0");
     EXPECT_EQ(o.db, "/tmp/x.db");
@@ -78,9 +78,9 @@ TEST(ServerOptions, EveryOptionComesFromItsVariable) {
       ADD_FAILURE() << "--" << row.name << " has no sample value in this test: add one";
       continue;
     }
-    const ServerOptions from_env = parse({}, Environment{{{row.env, value->second}}});
-    const ServerOptions from_args = parse({"--" + row.name + "=" + value->second});
-    const ServerOptions defaults = parse({});
+    const ServerOptions from_env = parse_server_options({}, ServerEnvironment{{{row.env, value->second}}});
+    const ServerOptions from_args = parse_server_options({"--" + row.name + "=" + value->second});
+    const ServerOptions defaults = parse_server_options({});
     // The variable and the option land in the same field, and that field differs from the default.
     const auto fields = [](const ServerOptions& o) {
       return std::tuple(o.port, o.host, o.db, o.workers, o.token, o.cache_mb, o.grace_s, o.cors_origin,
@@ -94,17 +94,17 @@ TEST(ServerOptions, EveryOptionComesFromItsVariable) {
 }
 
 TEST(ServerOptions, MetricsPublicIsAFlag) {
-  EXPECT_FALSE(parse({}).metrics_public);
-  EXPECT_TRUE(parse({"--metrics-public"}).metrics_public);
-  EXPECT_FALSE(parse({"--metrics-public=false"}).metrics_public);
+  EXPECT_FALSE(parse_server_options({}).metrics_public);
+  EXPECT_TRUE(parse_server_options({"--metrics-public"}).metrics_public);
+  EXPECT_FALSE(parse_server_options({"--metrics-public=false"}).metrics_public);
 }
 
 TEST(ServerOptions, CommandLineWinsOverEnvironment) {
-  const Environment env{{{"AERORESP_PORT", "7000"}, {"AERORESP_TOKEN", "from-env"}}};
-  EXPECT_EQ(parse({}, env).port, 7000);
-  EXPECT_EQ(parse({}, env).token, "from-env");
-  EXPECT_EQ(parse({"--port=7001"}, env).port, 7001);
-  EXPECT_EQ(parse({"--token", "from-args"}, env).token, "from-args");
+  const ServerEnvironment env{{{"AERORESP_PORT", "7000"}, {"AERORESP_TOKEN", "from-env"}}};
+  EXPECT_EQ(parse_server_options({}, env).port, 7000);
+  EXPECT_EQ(parse_server_options({}, env).token, "from-env");
+  EXPECT_EQ(parse_server_options({"--port=7001"}, env).port, 7001);
+  EXPECT_EQ(parse_server_options({"--token", "from-args"}, env).token, "from-args");
 }
 
 TEST(ServerOptions, BadValuesAreRefused) {
@@ -114,9 +114,9 @@ TEST(ServerOptions, BadValuesAreRefused) {
            {"--max-streams=64"}, {"--port"}, {"--bogus=1"}, {"stray"}, {"--job-memory-mb=-1"}, {"--job-cpu-s=x"},
            {"--job-wall-s=-2"}, {"--max-attempts=0"}, {"--store="}, {"--node=a b"},
            {"--lease-s=0.1"}}) {
-    EXPECT_THROW(parse(args), CommandLineError) << args.front();
+    EXPECT_THROW(parse_server_options(args), CommandLineError) << args.front();
   }
-  EXPECT_THROW(parse({}, Environment{{{"AERORESP_WORKERS", "many"}}}), CommandLineError);
+  EXPECT_THROW(parse_server_options({}, ServerEnvironment{{{"AERORESP_WORKERS", "many"}}}), CommandLineError);
 }
 
 TEST(ServerOptions, HelpListsEveryOptionWithItsVariableAndDefault) {

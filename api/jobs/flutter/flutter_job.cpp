@@ -27,22 +27,7 @@ namespace {
 using nlohmann::json;
 namespace fl = flutter;
 
-
-[[noreturn]] void invalid(std::string detail, std::string pointer) {
-  throw_problem(422, "invalid-value", "Invalid value", std::move(detail), std::move(pointer));
-}
-
-std::string at(const std::string& pointer, std::string_view token) { return append_json_pointer(pointer, token); }
-
 // A finite number at j[key] (the schema has checked the type), or `fallback` when absent.
-double number_or(const json& j, const char* key, double fallback) {
-  return j.contains(key) ? j.at(key).get<double>() : fallback;
-}
-
-void require_positive(double value, const std::string& pointer, const std::string& what) {
-  if (!std::isfinite(value) || !(value > 0.0)) invalid(what + " must be positive (got " + std::to_string(value) + ")", pointer);
-}
-
 fl::AerodynamicTheory parse_theory(const json& job) {
   const std::string name = job.value("aerodynamics", std::string("theodorsen"));
   if (name == "supersonic") return fl::AerodynamicTheory::Supersonic;
@@ -94,7 +79,7 @@ PreparedModel prepare_typical_section(const json& ts_json, const std::string& p,
   s.radius_of_gyration_squared = r_alpha * r_alpha;
   if (ts.has("flap")) {
     const FieldReader f = ts.object("flap");
-    if (!f.value().is_object()) invalid("flap must be an object {c, x_beta, r_beta, frequency_ratio}", f.pointer());
+    if (!f.value().is_object()) invalid_value(f.pointer(), "flap must be an object {c, x_beta, r_beta, frequency_ratio}");
     fl::TrailingEdgeFlap flap;
     flap.hinge_c = f.number("c");
     flap.static_moment_x_beta = f.number_or("x_beta", 0.0);
@@ -119,10 +104,10 @@ PreparedModel prepare_typical_section(const json& ts_json, const std::string& p,
 
 // ---- swept surface ------------------------------------------------------------------------
 
-fl::ChordPowerLaw power_law(const json& s, const char* value_key, const char* exponent_key) {
+fl::ChordPowerLaw power_law(const json& s, const std::string& p, const char* value_key, const char* exponent_key) {
   fl::ChordPowerLaw law;
-  law.root = number_or(s, value_key, 0.0);
-  if (s.contains("taper_exponents")) law.exponent = number_or(s.at("taper_exponents"), exponent_key, 0.0);
+  law.root = FieldReader(s, p).number_or(value_key, 0.0);
+  if (s.contains("taper_exponents")) law.exponent = FieldReader(s.at("taper_exponents"), append_json_pointer(p, "taper_exponents")).number_or(exponent_key, 0.0);
   return law;
 }
 
@@ -149,27 +134,26 @@ fl::SweptSurface parse_swept_surface(const json& s, const std::string& p) {
   surface.sweep_rad = s.at("sweep_deg").get<double>() * std::numbers::pi / 180.0;
   surface.elastic_axis_chord_fraction = s.at("elastic_axis_chord_fraction").get<double>();
   surface.cg_chord_fraction = s.at("cg_chord_fraction").get<double>();
-  surface.mass_kg_per_m = power_law(s, "mass_kg_per_m", "mass");
-  surface.inertia_kgm2_per_m = power_law(s, "inertia_kgm2_per_m", "inertia");
-  surface.bending_stiffness_nm2 = power_law(s, "ei_nm2", "ei");
-  surface.torsion_stiffness_nm2 = power_law(s, "gj_nm2", "gj");
-  surface.reference_span_fraction = number_or(s, "reference_span_fraction", 0.75);
-  require_positive(surface.semispan_m, at(p, "semispan_m"), "semispan_m");
-  require_positive(surface.root_chord_m, at(p, "root_chord_m"), "root_chord_m");
-  require_positive(surface.tip_chord_m, at(p, "tip_chord_m"), "tip_chord_m");
-  if (!(std::abs(s.at("sweep_deg").get<double>()) < 80.0)) invalid("sweep_deg must lie within +-80", at(p, "sweep_deg"));
+  surface.mass_kg_per_m = power_law(s, p, "mass_kg_per_m", "mass");
+  surface.inertia_kgm2_per_m = power_law(s, p, "inertia_kgm2_per_m", "inertia");
+  surface.bending_stiffness_nm2 = power_law(s, p, "ei_nm2", "ei");
+  surface.torsion_stiffness_nm2 = power_law(s, p, "gj_nm2", "gj");
+  surface.reference_span_fraction = FieldReader(s, p).number_or("reference_span_fraction", 0.75);
+  require_positive(surface.semispan_m, append_json_pointer(p, "semispan_m"), "semispan_m");
+  require_positive(surface.root_chord_m, append_json_pointer(p, "root_chord_m"), "root_chord_m");
+  require_positive(surface.tip_chord_m, append_json_pointer(p, "tip_chord_m"), "tip_chord_m");
+  if (!(std::abs(s.at("sweep_deg").get<double>()) < 80.0)) invalid_value(append_json_pointer(p, "sweep_deg"), "sweep_deg must lie within +-80");
   for (const char* key : {"elastic_axis_chord_fraction", "cg_chord_fraction"}) {
     const double f = s.at(key).get<double>();
-    if (!(f >= 0.0 && f <= 1.0)) invalid(std::string(key) + " must lie in [0, 1]", at(p, key));
+    if (!(f >= 0.0 && f <= 1.0)) invalid_value(append_json_pointer(p, key), std::string(key) + " must lie in [0, 1]");
   }
-  require_positive(surface.mass_kg_per_m.root, at(p, "mass_kg_per_m"), "mass_kg_per_m");
-  require_positive(surface.inertia_kgm2_per_m.root, at(p, "inertia_kgm2_per_m"), "inertia_kgm2_per_m");
+  require_positive(surface.mass_kg_per_m.root, append_json_pointer(p, "mass_kg_per_m"), "mass_kg_per_m");
+  require_positive(surface.inertia_kgm2_per_m.root, append_json_pointer(p, "inertia_kgm2_per_m"), "inertia_kgm2_per_m");
   const fl::CantileverBeam beam = surface.beam();
   const double r2 = beam.inertia_kgm2_per_m.root /
                     (beam.mass_kg_per_m.root * beam.root_semichord_m * beam.root_semichord_m);
   if (!(r2 > beam.cg_offset_semichords * beam.cg_offset_semichords)) {
-    invalid("inertia_kgm2_per_m about the elastic axis must exceed m (x_alpha b)^2 of the c.g. offset",
-            at(p, "inertia_kgm2_per_m"));
+    invalid_value(append_json_pointer(p, "inertia_kgm2_per_m"), "inertia_kgm2_per_m about the elastic axis must exceed m (x_alpha b)^2 of the c.g. offset");
   }
   return surface;
 }
@@ -183,9 +167,9 @@ fl::ModeSelection parse_mode_selection(const json& s, const std::string& p) {
   selection.shapes = parse_shapes(modes_json.value("shapes", std::string("beam_eigenfunctions")));
   const int max_bending = selection.shapes == fl::ShapeFamily::SeedPolynomials ? 2 : 4;
   const int max_torsion = selection.shapes == fl::ShapeFamily::SeedPolynomials ? 1 : 4;
-  if (selection.bending > max_bending) invalid("at most " + std::to_string(max_bending) + " bending modes", at(p, "modes/bending"));
-  if (selection.torsion > max_torsion) invalid("at most " + std::to_string(max_torsion) + " torsion modes", at(p, "modes/torsion"));
-  if (selection.bending + selection.torsion + (selection.pitch ? 1 : 0) == 0) invalid("at least one mode is needed", at(p, "modes"));
+  if (selection.bending > max_bending) invalid_value(append_json_pointer(p, "modes/bending"), "at most " + std::to_string(max_bending) + " bending modes");
+  if (selection.torsion > max_torsion) invalid_value(append_json_pointer(p, "modes/torsion"), "at most " + std::to_string(max_torsion) + " torsion modes");
+  if (selection.bending + selection.torsion + (selection.pitch ? 1 : 0) == 0) invalid_value(append_json_pointer(p, "modes"), "at least one mode is needed");
   return selection;
 }
 
@@ -200,13 +184,13 @@ struct SurfaceModes {
 
 SurfaceModes surface_modes(const json& s, const std::string& p, const fl::SweptSurface& surface,
                            const fl::CantileverBeam& beam, const fl::ModeSelection& selection) {
-  const std::string pitch_p = at(p, "pitch");
+  const std::string pitch_p = append_json_pointer(p, "pitch");
   const json pitch_json = s.value("pitch", json::object());
   std::optional<fl::RigidPitch> pitch;
   if (selection.pitch) {
-    if (!s.contains("pitch")) invalid("a pitch mode needs \"pitch\": {\"axis_offset_m\": ...}", p);
+    if (!s.contains("pitch")) invalid_value(p, "a pitch mode needs \"pitch\": {\"axis_offset_m\": ...}");
     pitch = fl::RigidPitch{surface.sweep_rad, pitch_json.at("axis_offset_m").get<double>(), 0.0,
-                           number_or(pitch_json, "stiffness_nm_per_rad", 0.0)};
+                           FieldReader(pitch_json, pitch_p).number_or("stiffness_nm_per_rad", 0.0)};
   }
   fl::AssumedModes modes(surface.elastic_axis_length_m(), selection, pitch);
   Eigen::MatrixXd mass = fl::generalized_mass(beam, modes);
@@ -215,9 +199,8 @@ SurfaceModes surface_modes(const json& s, const std::string& p, const fl::SweptS
     // The measured total (surface and root fitting, seed Table 3) replaces the surface's own.
     const double total = pitch_json.at("inertia_kgm2").get<double>();
     if (!(total >= mass(pitch_index, pitch_index))) {
-      invalid("pitch inertia_kgm2 (" + std::to_string(total) + ") is less than the surface's own pitch inertia " +
-                  std::to_string(mass(pitch_index, pitch_index)) + " kg m^2",
-              at(pitch_p, "inertia_kgm2"));
+      invalid_value(append_json_pointer(pitch_p, "inertia_kgm2"), "pitch inertia_kgm2 (" + std::to_string(total) + ") is less than the surface's own pitch inertia " +
+                  std::to_string(mass(pitch_index, pitch_index)) + " kg m^2");
     }
     pitch->added_inertia_kgm2 = total - mass(pitch_index, pitch_index);
     modes = fl::AssumedModes(surface.elastic_axis_length_m(), selection, pitch);
@@ -236,39 +219,39 @@ std::pair<Eigen::MatrixXd, std::string> surface_stiffness(const json& s, const s
   const Eigen::MatrixXd& mass = sm.mass;
   const int pitch_index = sm.pitch_index;
   const std::optional<fl::RigidPitch>& pitch = sm.pitch;
-  const std::string pitch_p = at(p, "pitch");
+  const std::string pitch_p = append_json_pointer(p, "pitch");
   const fl::CantileverBeam beam = surface.beam();
   Eigen::MatrixXd stiffness;
   std::string stiffness_source;
   if (s.contains("frequencies_hz")) {
     const json& f = s.at("frequencies_hz");
-    const std::string fp = at(p, "frequencies_hz");
+    const std::string fp = append_json_pointer(p, "frequencies_hz");
     const std::vector<double> bending = numbers_at(f, "bending"), torsion = numbers_at(f, "torsion");
     Eigen::VectorXd omega(modes.size());
     for (int i = 0; i < modes.size(); ++i) {
       const fl::AssumedMode& m = modes.modes()[i];
       double hz = 0.0;
       if (m.kind == fl::ModeKind::Bending) {
-        if (static_cast<int>(bending.size()) < m.index) invalid("one bending frequency per bending mode is needed", at(fp, "bending"));
+        if (static_cast<int>(bending.size()) < m.index) invalid_value(append_json_pointer(fp, "bending"), "one bending frequency per bending mode is needed");
         hz = bending[m.index - 1];
-        require_positive(hz, at(at(fp, "bending"), std::to_string(m.index - 1)), "a bending frequency");
+        require_positive(hz, append_json_pointer(append_json_pointer(fp, "bending"), std::to_string(m.index - 1)), "a bending frequency");
       } else if (m.kind == fl::ModeKind::Torsion) {
-        if (static_cast<int>(torsion.size()) < m.index) invalid("one torsion frequency per torsion mode is needed", at(fp, "torsion"));
+        if (static_cast<int>(torsion.size()) < m.index) invalid_value(append_json_pointer(fp, "torsion"), "one torsion frequency per torsion mode is needed");
         hz = torsion[m.index - 1];
-        require_positive(hz, at(at(fp, "torsion"), std::to_string(m.index - 1)), "a torsion frequency");
+        require_positive(hz, append_json_pointer(append_json_pointer(fp, "torsion"), std::to_string(m.index - 1)), "a torsion frequency");
       } else {
-        if (!f.contains("pitch")) invalid("the pitch mode needs frequencies_hz.pitch", fp);
+        if (!f.contains("pitch")) invalid_value(fp, "the pitch mode needs frequencies_hz.pitch");
         hz = f.at("pitch").get<double>();
-        require_positive(hz, at(fp, "pitch"), "the pitch frequency");
+        require_positive(hz, append_json_pointer(fp, "pitch"), "the pitch frequency");
       }
       omega(i) = (2.0 * std::numbers::pi) * hz;
     }
     stiffness = fl::stiffness_from_uncoupled_frequencies(mass, omega);
     stiffness_source = "uncoupled_frequencies";
   } else {
-    if (selection.bending > 0) require_positive(surface.bending_stiffness_nm2.root, at(p, "ei_nm2"), "ei_nm2 (or give frequencies_hz)");
-    if (selection.torsion > 0) require_positive(surface.torsion_stiffness_nm2.root, at(p, "gj_nm2"), "gj_nm2 (or give frequencies_hz)");
-    if (pitch_index >= 0) require_positive(pitch->spring_nm_per_rad, at(pitch_p, "stiffness_nm_per_rad"), "the pitch spring (or give frequencies_hz)");
+    if (selection.bending > 0) require_positive(surface.bending_stiffness_nm2.root, append_json_pointer(p, "ei_nm2"), "ei_nm2 (or give frequencies_hz)");
+    if (selection.torsion > 0) require_positive(surface.torsion_stiffness_nm2.root, append_json_pointer(p, "gj_nm2"), "gj_nm2 (or give frequencies_hz)");
+    if (pitch_index >= 0) require_positive(pitch->spring_nm_per_rad, append_json_pointer(pitch_p, "stiffness_nm_per_rad"), "the pitch spring (or give frequencies_hz)");
     stiffness = fl::rayleigh_ritz_stiffness(beam, modes);
     stiffness_source = "rayleigh_ritz";
   }
@@ -282,22 +265,22 @@ Eigen::VectorXd structural_damping(const json& s, const std::string& p, int mode
     const json& gj = s.at("g");
     if (gj.is_number()) {
       g.setConstant(gj.get<double>());
-      if (!(g(0) >= 0.0)) invalid("structural damping g must be >= 0", at(p, "g"));
+      if (!(g(0) >= 0.0)) invalid_value(append_json_pointer(p, "g"), "structural damping g must be >= 0");
     } else {
-      if (static_cast<int>(gj.size()) != mode_count) invalid("g needs one value per mode (" + std::to_string(mode_count) + ")", at(p, "g"));
+      if (static_cast<int>(gj.size()) != mode_count) invalid_value(append_json_pointer(p, "g"), "g needs one value per mode (" + std::to_string(mode_count) + ")");
       for (int i = 0; i < mode_count; ++i) {
         g(i) = gj.at(i).get<double>();
-        if (!(g(i) >= 0.0)) invalid("structural damping g must be >= 0", at(at(p, "g"), std::to_string(i)));
+        if (!(g(i) >= 0.0)) invalid_value(append_json_pointer(append_json_pointer(p, "g"), std::to_string(i)), "structural damping g must be >= 0");
       }
     }
   }
   return g;
 }
 
-fl::SurfaceAerodynamicsOptions surface_aerodynamics(const json& s, fl::AerodynamicTheory theory) {
+fl::SurfaceAerodynamicsOptions surface_aerodynamics(const json& s, const std::string& p, fl::AerodynamicTheory theory) {
   fl::SurfaceAerodynamicsOptions options;
   options.theory = theory;
-  options.section.thickness_ratio = number_or(s, "thickness_ratio", 0.0);
+  options.section.thickness_ratio = FieldReader(s, p).number_or("thickness_ratio", 0.0);
   options.strips = s.value("strips", std::string("normal_to_elastic_axis")) == "streamwise"
                        ? fl::StripMethod::StripTheory
                        : fl::StripMethod::VelocityComponent;
@@ -317,14 +300,14 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
   const Eigen::MatrixXd& mass = sm.mass;
   const auto [stiffness, stiffness_source] = surface_stiffness(s, p, surface, selection, sm);
   const Eigen::VectorXd g = structural_damping(s, p, modes.size());
-  const fl::SurfaceAerodynamicsOptions options = surface_aerodynamics(s, theory);
+  const fl::SurfaceAerodynamicsOptions options = surface_aerodynamics(s, p, theory);
   // The seed normalizes by the first torsion frequency omega_alpha1; without torsion, by the
   // lowest natural frequency.
   const Eigen::VectorXd natural = fl::natural_frequencies_rad_s(mass, stiffness);
   const int torsion1 = modes.index_of(fl::ModeKind::Torsion, 1);
   double omega_ref = torsion1 >= 0 ? std::sqrt(stiffness(torsion1, torsion1) / mass(torsion1, torsion1)) : 0.0;
   for (int i = 0; i < natural.size() && !(omega_ref > 0.0); ++i) omega_ref = natural(i);  // ascending
-  if (!(omega_ref > 0.0)) invalid("the surface has no stiffness: every natural frequency is zero", p);
+  if (!(omega_ref > 0.0)) invalid_value(p, "the surface has no stiffness: every natural frequency is zero");
 
   PreparedModel prepared;
   if (lifting_surface.enabled) {
@@ -418,7 +401,7 @@ FlutterSetup setup_flutter(const json& job) {
   const LiftingSurfaceChoice lifting_surface = setup.lifting_surface = parse_lifting_surface(job);
   setup.method = job.value("method", std::string("pk"));
   const json& model_json = job.at("model");
-  const double thickness_ratio = number_or(job, "thickness_ratio", 0.0);
+  const double thickness_ratio = FieldReader(job).number_or("thickness_ratio", 0.0);
 
   std::vector<double>& machs = setup.machs;
   if (job.contains("mach")) {
@@ -428,10 +411,10 @@ FlutterSetup setup_flutter(const json& job) {
   PreparedModel& prepared = setup.prepared;
   std::string& catalog_name = setup.catalog_name;
   if (model_json.contains("typical_section")) {
-    if (lifting_surface.enabled) invalid("the lifting surface needs a swept_surface or catalog model", "/aerodynamics");
+    if (lifting_surface.enabled) invalid_value("/aerodynamics", "the lifting surface needs a swept_surface or catalog model");
     prepared = prepare_typical_section(model_json.at("typical_section"), "/model/typical_section", theory, thickness_ratio);
   } else if (model_json.contains("swept_surface")) {
-    if (!job.contains("density_kgpm3")) invalid("a surface job needs density_kgpm3", "/density_kgpm3");
+    if (!job.contains("density_kgpm3")) invalid_value("/density_kgpm3", "a surface job needs density_kgpm3");
     prepared = prepare_swept_surface(model_json.at("swept_surface"), "/model/swept_surface", theory,
                                      job.at("density_kgpm3").get<double>(), "/density_kgpm3", lifting_surface);
   } else {
@@ -451,9 +434,9 @@ FlutterSetup setup_flutter(const json& job) {
     double density = job.contains("density_kgpm3") ? job.at("density_kgpm3").get<double>()
                      : flutter_point.is_object()  ? flutter_point.at("density_kgpm3").get<double>()
                                                   : 0.0;
-    if (!(density > 0.0)) invalid("this surface has no measured flutter point: give density_kgpm3", "/density_kgpm3");
+    if (!(density > 0.0)) invalid_value("/density_kgpm3", "this surface has no measured flutter point: give density_kgpm3");
     if (machs.empty()) {
-      if (!flutter_point.is_object()) invalid("this surface has no measured flutter point: give mach", "/mach");
+      if (!flutter_point.is_object()) invalid_value("/mach", "this surface has no measured flutter point: give mach");
       machs.push_back(flutter_point.at("mach").get<double>());
     }
     prepared = prepare_swept_surface(surface, "/model", theory, density, "/density_kgpm3", lifting_surface);
@@ -468,14 +451,13 @@ FlutterSetup setup_flutter(const json& job) {
     }
     const double section_mach = machs[i] * prepared.mach_factor;
     if (lifting_surface.enabled) {
-      if (!(machs[i] > 1.0)) invalid("the lifting surface needs a supersonic flight Mach number (> 1)", mp);
+      if (!(machs[i] > 1.0)) invalid_value(mp, "the lifting surface needs a supersonic flight Mach number (> 1)");
       continue;
     }
     if (theory != fl::AerodynamicTheory::Theodorsen && !(section_mach > 1.0)) {
-      invalid("supersonic and piston theory need a supersonic section Mach number; M = " + std::to_string(machs[i]) +
+      invalid_value(mp, "supersonic and piston theory need a supersonic section Mach number; M = " + std::to_string(machs[i]) +
                   " gives " + std::to_string(section_mach) +
-                  (prepared.mach_factor < 1.0 ? " normal to the elastic axis (M cos(sweep))" : ""),
-              mp);
+                  (prepared.mach_factor < 1.0 ? " normal to the elastic axis (M cos(sweep))" : ""));
     }
   }
   setup.range = parse_speed_range(job, prepared.model);

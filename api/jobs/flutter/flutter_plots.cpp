@@ -13,7 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string unit_of(const json& result, std::string_view field, std::string fallback) {
+std::string unit_or(const json& result, std::string_view field, std::string fallback) {
   const json& units = member(result, "units");
   const auto it = units.find(field);
   return it != units.end() && it->is_string() ? it->get<std::string>() : fallback;
@@ -62,7 +62,7 @@ std::size_t distinct_machs(const json& points) {
   return machs.size();
 }
 
-std::string subtitle_of(const json& result) {
+std::string flutter_subtitle(const json& result) {
   std::string text;
   const auto add = [&text](const std::string& part) { text += (text.empty() ? "" : ", ") + part; };
   if (result.contains("catalog") && result.at("catalog").is_string()) add(result.at("catalog").get<std::string>());
@@ -85,10 +85,10 @@ std::string subtitle_of(const json& result) {
 Figure branch_figure(const json& result, bool damping) {
   Figure figure;
   figure.title = damping ? "V-g diagram" : "V-f diagram";
-  figure.subtitle = subtitle_of(result);
-  figure.x = {"speed", unit_of(result, "speed", "m/s")};
-  figure.y = damping ? Axis{"structural damping required g", unit_of(result, "damping", "")}
-                     : Axis{"frequency", unit_of(result, "frequency", "Hz")};
+  figure.subtitle = flutter_subtitle(result);
+  figure.x = {"speed", unit_or(result, "speed", "m/s")};
+  figure.y = damping ? Axis{"structural damping required g", unit_or(result, "damping", "")}
+                     : Axis{"frequency", unit_or(result, "frequency", "Hz")};
   const bool with_mach = branch_machs(result).size() > 1;
   std::size_t index = 0;
   for (const json& branch : member(result, "branches")) {
@@ -123,7 +123,7 @@ Figure boundary_figure(const json& result) {
   figure.title = "Flutter speed vs. Mach number";
   figure.subtitle = "the lowest crossing of each Mach number forms the boundary (MIT/WADC report Figs. 9, 12)";
   figure.x = {"Mach number", ""};
-  figure.y = {"flutter speed", unit_of(result, "speed", "m/s")};
+  figure.y = {"flutter speed", unit_or(result, "speed", "m/s")};
   figure.y.include_zero = true;
   // A boundary (one point per Mach number) is a line in Mach order; bare crossings are points.
   const bool boundary = member(result, "boundary").is_array();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "api/field_reader.hpp"
 #include "api/problem.hpp"
 #include "api/surface_catalog.hpp"
 #include "core/flutter/assumed_modes.hpp"
@@ -23,18 +24,6 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 // The march costs about (boxes) x (boxes in a Mach cone); this bounds a job to seconds.
 constexpr int kMaxBoxes = 40000;
 
-[[noreturn]] void invalid(std::string detail, std::string pointer) {
-  throw_problem(422, "invalid-value", "Invalid value", std::move(detail), std::move(pointer));
-}
-
-double number_or(const json& j, const char* key, double fallback) {
-  return j.contains(key) ? j.at(key).get<double>() : fallback;
-}
-
-void require_positive(double v, const std::string& pointer, const std::string& what) {
-  if (!std::isfinite(v) || !(v > 0.0)) invalid(what + " must be positive", pointer);
-}
-
 // What the job describes: a planform, and optionally a swept surface with assumed modes.
 struct Described {
   fl::TrapezoidalPlanform planform;
@@ -50,9 +39,9 @@ fl::TrapezoidalPlanform parse_planform(const json& p) {
   planform.semispan_m = p.at("semispan_m").get<double>();
   planform.sweep_le_rad = p.at("sweep_le_deg").get<double>() * kDegree;
   require_positive(planform.root_chord_m, "/planform/root_chord_m", "root_chord_m");
-  if (!(planform.tip_chord_m >= 0.0)) invalid("tip_chord_m must be >= 0", "/planform/tip_chord_m");
+  if (!(planform.tip_chord_m >= 0.0)) invalid_value("/planform/tip_chord_m", "tip_chord_m must be >= 0");
   require_positive(planform.semispan_m, "/planform/semispan_m", "semispan_m");
-  if (!(std::abs(p.at("sweep_le_deg").get<double>()) < 80.0)) invalid("sweep_le_deg must lie within +-80", "/planform/sweep_le_deg");
+  if (!(std::abs(p.at("sweep_le_deg").get<double>()) < 80.0)) invalid_value("/planform/sweep_le_deg", "sweep_le_deg must lie within +-80");
   return planform;
 }
 
@@ -67,11 +56,11 @@ Described parse_surface(const json& s, const std::string& p) {
   surface.cg_chord_fraction = s.at("cg_chord_fraction").get<double>();
   surface.mass_kg_per_m.root = s.at("mass_kg_per_m").get<double>();
   surface.inertia_kgm2_per_m.root = s.at("inertia_kgm2_per_m").get<double>();
-  surface.reference_span_fraction = number_or(s, "reference_span_fraction", 0.75);
+  surface.reference_span_fraction = FieldReader(s, p).number_or("reference_span_fraction", 0.75);
   try {
     surface.validate();
   } catch (const std::invalid_argument& e) {
-    invalid(std::string("the surface is not physical: ") + e.what(), p);
+    invalid_value(p, std::string("the surface is not physical: ") + e.what());
   }
   const json modes_json = s.value("modes", json::object());
   fl::ModeSelection selection;
@@ -84,21 +73,21 @@ Described parse_surface(const json& s, const std::string& p) {
                                                     : fl::ShapeFamily::BeamEigenfunctions;
   std::optional<fl::RigidPitch> pitch;
   if (selection.pitch) {
-    if (!s.contains("pitch")) invalid("a pitch mode needs \"pitch\": {\"axis_offset_m\": ...}", p);
+    if (!s.contains("pitch")) invalid_value(p, "a pitch mode needs \"pitch\": {\"axis_offset_m\": ...}");
     pitch = fl::RigidPitch{surface.sweep_rad, s.at("pitch").at("axis_offset_m").get<double>(), 0.0, 0.0};
   }
   Described d;
   try {
     d.modes.emplace(surface.elastic_axis_length_m(), selection, pitch);
   } catch (const std::invalid_argument& e) {
-    invalid(e.what(), p + "/modes");
+    invalid_value(p + "/modes", e.what());
   }
   d.planform = fl::planform_of(surface);
   d.surface = surface;
   return d;
 }
 
-Described describe(const json& job) {
+Described describe_surface(const json& job) {
   if (job.contains("planform")) {
     Described d;
     d.planform = parse_planform(job.at("planform"));
@@ -128,7 +117,7 @@ Described describe(const json& job) {
 
 std::string edge_kind(double tan_sweep, double beta) { return std::abs(tan_sweep) < beta ? "supersonic" : "subsonic"; }
 
-json matrix_json(const Eigen::MatrixXd& m) {
+json matrix_rows_json(const Eigen::MatrixXd& m) {
   json rows = json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     json row = json::array();
@@ -163,7 +152,6 @@ std::vector<int> pressure_stations(int strips) {
   return out;
 }
 
-
 // The request read and checked: everything the march needs, and the grid's size, before any box
 // is built. Shared by the run and the estimate, so both refuse the same input.
 struct LiftingSurfaceSetup {
@@ -179,18 +167,18 @@ struct LiftingSurfaceSetup {
 
 LiftingSurfaceSetup setup_lifting_surface(const json& job) {
   LiftingSurfaceSetup setup;
-  setup.described = describe(job);
+  setup.described = describe_surface(job);
   const Described& described = setup.described;
   setup.mach = job.at("mach").get<double>();
   const double mach = setup.mach;
-  if (!std::isfinite(mach) || !(mach > 1.0)) invalid("the lifting-surface method needs a supersonic Mach number (> 1)", "/mach");
+  if (!std::isfinite(mach) || !(mach > 1.0)) invalid_value("/mach", "the lifting-surface method needs a supersonic Mach number (> 1)");
   setup.boxes = job.value("boxes", 20);
   const int boxes = setup.boxes;
   setup.modes_kind = job.value("modes", std::string("rigid"));
-  if (setup.modes_kind == "model" && !described.modes) invalid("\"modes\": \"model\" needs a flutter model (model.swept_surface or model.catalog)", "/modes");
+  if (setup.modes_kind == "model" && !described.modes) invalid_value("/modes", "\"modes\": \"model\" needs a flutter model (model.swept_surface or model.catalog)");
   for (std::size_t i = 0; i < job.at("reduced_frequencies").size(); ++i) {
     const double k = job.at("reduced_frequencies").at(i).get<double>();
-    if (!std::isfinite(k) || k < 0.0) invalid("reduced frequencies must be >= 0", "/reduced_frequencies/" + std::to_string(i));
+    if (!std::isfinite(k) || k < 0.0) invalid_value("/reduced_frequencies/" + std::to_string(i), "reduced frequencies must be >= 0");
     setup.ks.push_back(k);
   }
   const fl::TrapezoidalPlanform& planform = described.planform;
@@ -198,17 +186,16 @@ LiftingSurfaceSetup setup_lifting_surface(const json& job) {
                 : described.surface                  ? described.surface->reference_semichord_m()
                                                       : 0.5 * planform.mean_aerodynamic_chord_m();
   require_positive(setup.b_ref, "/reference_semichord_m", "reference_semichord_m");
-  setup.pitch_axis = number_or(job, "pitch_axis_m", 0.0);
-  if (!std::isfinite(setup.pitch_axis)) invalid("pitch_axis_m must be finite", "/pitch_axis_m");
+  setup.pitch_axis = FieldReader(job).number_or("pitch_axis_m", 0.0);
+  if (!std::isfinite(setup.pitch_axis)) invalid_value("/pitch_axis_m", "pitch_axis_m must be finite");
   try {
     setup.size = fl::mach_box_grid_size(planform, mach, boxes);
   } catch (const std::invalid_argument& e) {
-    invalid(std::string("the planform is not valid: ") + e.what(), job.contains("planform") ? "/planform" : "/model");
+    invalid_value(job.contains("planform") ? "/planform" : "/model", std::string("the planform is not valid: ") + e.what());
   }
   if (setup.size.boxes() > kMaxBoxes) {
-    invalid("the Mach box grid would have " + std::to_string(setup.size.boxes()) + " boxes (at most " +
-                std::to_string(kMaxBoxes) + "): use fewer boxes or a Mach number farther from 1",
-            "/boxes");
+    invalid_value("/boxes", "the Mach box grid would have " + std::to_string(setup.size.boxes()) + " boxes (at most " +
+                std::to_string(kMaxBoxes) + "): use fewer boxes or a Mach number farther from 1");
   }
   return setup;
 }
@@ -367,12 +354,12 @@ json run_lifting_surface_job(const json& job, JobContext& context) {
   for (std::size_t i = 0; i < ks.size(); ++i) {
     const double omega_over_u = ks[i] / b_ref;
     const fl::LiftingSurfaceSolution solution = surface.solve(samples, omega_over_u);
-    json entry = {{"reduced_frequency", ks[i]}, {"Q_real", matrix_json(solution.Q.real())},
-                  {"Q_imag", matrix_json(solution.Q.imag())}};
+    json entry = {{"reduced_frequency", ks[i]}, {"Q_real", matrix_rows_json(solution.Q.real())},
+                  {"Q_imag", matrix_rows_json(solution.Q.imag())}};
     if (ks[i] > 0.0) {
       const Eigen::MatrixXcd a = solution.Q * (b_ref * b_ref / (2.0 * std::numbers::pi * ks[i] * ks[i]));
-      entry["A_real"] = matrix_json(a.real());
-      entry["A_imag"] = matrix_json(a.imag());
+      entry["A_real"] = matrix_rows_json(a.real());
+      entry["A_imag"] = matrix_rows_json(a.imag());
     }
     forces.push_back(std::move(entry));
     for (int motion = 0; motion < samples.count; ++motion) {

@@ -17,7 +17,7 @@ std::string format(const char* pattern, double value) {
   return text;
 }
 
-std::string subtitle_of(const json& result) {
+std::string lifting_surface_subtitle(const json& result) {
   std::string text = "Mach box method";
   if (result.contains("mach") && result.at("mach").is_number()) text += ", M " + format("%g", result.at("mach").get<double>());
   if (result.contains("source") && result.at("source").is_string()) text += ", " + result.at("source").get<std::string>();
@@ -40,7 +40,7 @@ Figure pressure_figure(const json& result, const json& p) {
   const std::string motion = p.value("motion", std::string());
   const double k = p.value("reduced_frequency", 0.0);
   f.title = "Pressure jump, " + motion + (k == 0.0 ? ", steady" : ", k = " + format("%g", k));
-  f.subtitle = subtitle_of(result) + "; per unit motion, lower minus upper surface";
+  f.subtitle = lifting_surface_subtitle(result) + "; per unit motion, lower minus upper surface";
   f.x = {"chordwise position (x - x_le)/c", ""};
   f.y = {"Delta p / q", ""};
   std::size_t index = 0;
@@ -72,7 +72,7 @@ Figure pressure_figure(const json& result, const json& p) {
 Figure span_load_figure(const json& result) {
   Figure f;
   f.title = "Span load, steady pitch";
-  f.subtitle = subtitle_of(result);
+  f.subtitle = lifting_surface_subtitle(result);
   f.x = {"span station y", "m"};
   f.y = {"c c_l per rad", "m"};
   f.y.include_zero = true;
@@ -90,7 +90,7 @@ Figure span_load_figure(const json& result) {
 Figure forces_figure(const json& result) {
   Figure f;
   f.title = "Generalized aerodynamic forces Q_ij(k)";
-  f.subtitle = subtitle_of(result) + "; half wing, F_i = q Sum Q_ij q_j";
+  f.subtitle = lifting_surface_subtitle(result) + "; half wing, F_i = q Sum Q_ij q_j";
   f.x = {"reduced frequency k", ""};
   f.y = {"Q_ij", "m^2 per unit motions"};
   const json& forces = member(result, "generalized_forces");

@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 
+#include "api/field_reader.hpp"
 #include "api/problem.hpp"
 #include "api/wind_json.hpp"
 #include "api/wind_profile_set.hpp"
@@ -15,10 +16,6 @@ namespace aeroresp::api {
 namespace {
 
 using nlohmann::json;
-
-[[noreturn]] void invalid(const std::string& pointer, const std::string& detail) {
-  throw_problem(422, "invalid-value", "Invalid value", detail, pointer);
-}
 
 // The parameters `vary` may draw, and the model field each replaces.
 const char* const kVaried[] = {"peak_mps", "peak_altitude_m", "rms_mps"};
@@ -64,11 +61,11 @@ EnsembleWinds::EnsembleWinds(const json& winds, const std::string& pointer) : po
     for (const auto& [name, dist] : vary_.items()) {
       const std::string vp = gp + "/vary/" + name;
       const double lo = dist.at("min").get<double>(), hi = dist.at("max").get<double>();
-      if (!(lo < hi)) invalid(vp + "/max", "max must exceed min");
+      if (!(lo < hi)) invalid_value(vp + "/max", "max must exceed min");
       if (dist.at("distribution") == "normal") {
         const double mean = dist.at("mean").get<double>(), sd = dist.at("sd").get<double>();
         if (!(lo <= mean + 3.0 * sd && hi >= mean - 3.0 * sd)) {
-          invalid(vp, "[min, max] must overlap mean +- 3 sd (the truncated normal is drawn by rejection)");
+          invalid_value(vp, "[min, max] must overlap mean +- 3 sd (the truncated normal is drawn by rejection)");
         }
       }
     }
@@ -127,7 +124,7 @@ std::shared_ptr<const wind::WindProfile> EnsembleWinds::profile(std::size_t i) c
   try {
     return std::make_shared<const wind::WindProfile>(parse_wind(json{{"model", m}}, pointer_of(i) + "/model"));
   } catch (const ProblemError& e) {
-    invalid(pointer_of(i), "profile " + std::to_string(i) + " (" + ids_[i] + ", model " + m.dump() +
+    invalid_value(pointer_of(i), "profile " + std::to_string(i) + " (" + ids_[i] + ", model " + m.dump() +
                                "): " + e.problem().detail);
   }
 }

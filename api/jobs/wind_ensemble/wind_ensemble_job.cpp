@@ -9,6 +9,7 @@
 
 #include "api/cached_kernels.hpp"
 #include "api/extremes_json.hpp"
+#include "api/field_reader.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/problem.hpp"
 #include "api/vehicle_json.hpp"
@@ -45,10 +46,6 @@ const char* const kRatios[] = {"average_ratio", "observed_max_ratio", "expected_
 const char* const kRatioWords[] = {"average", "observed maximum", "expected maximum"};
 const char* const kMaxima[] = {"observed_max", "expected_max"};
 
-[[noreturn]] void invalid(const std::string& pointer, const std::string& detail) {
-  throw_problem(422, "invalid-value", "Invalid value", detail, pointer);
-}
-
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 double number_or_nan(const json& x) { return x.is_number() ? x.get<double>() : kNaN; }
 
@@ -71,7 +68,7 @@ Plan make_plan(const json& job) {
   }
   p.reference = job.value("reference", std::string("PWLG"));
   if (std::find(p.codes.begin(), p.codes.end(), p.reference) == p.codes.end()) {
-    invalid("/reference", "the reference representation '" + p.reference + "' is not among the representations run (aero)");
+    invalid_value("/reference", "the reference representation '" + p.reference + "' is not among the representations run (aero)");
   }
   const auto& times = job.at("flight_times_s");
   for (std::size_t b = 0; b < times.size(); ++b) {
@@ -91,7 +88,7 @@ Plan make_plan(const json& job) {
     const auto model = dynamics::assemble_equations_of_motion(*band, p.vehicle->body);
     for (std::size_t c = 0; c < p.coordinates.size(); ++c) {
       if (const auto problem = response::coordinate_problem(model, *band, p.vehicle->stations, p.coordinates[c])) {
-        invalid("/coordinates/" + std::to_string(c), *problem + " (band " + std::to_string(band->flight_time_s) + " s)");
+        invalid_value("/coordinates/" + std::to_string(c), *problem + " (band " + std::to_string(band->flight_time_s) + " s)");
       }
     }
   }
@@ -104,7 +101,7 @@ void check_coverage(const EnsembleWinds& winds, const Plan& plan) {
   for (const auto* band : plan.bands) {
     const auto w = response::band_window(*band);
     const auto fail = [&](std::size_t i, const wind::WindProfile& p) {
-      invalid(winds.pointer_of(i), "profile " + std::to_string(i) + " ('" + winds.id(i) + "') covers " +
+      invalid_value(winds.pointer_of(i), "profile " + std::to_string(i) + " ('" + winds.id(i) + "') covers " +
                                        std::to_string(p.min_altitude_m()) + "-" + std::to_string(p.max_altitude_m()) +
                                        " m but band " + std::to_string(band->flight_time_s) + " s needs " +
                                        std::to_string(w.from_m) + "-" + std::to_string(w.to_m) + " m");
@@ -127,7 +124,7 @@ std::set<std::string> kept_ids(const json& job, const EnsembleWinds& winds) {
   for (std::size_t k = 0; k < list.size(); ++k) {
     const std::string id = list[k].get<std::string>();
     if (!known.contains(id)) {
-      invalid("/keep_histories/" + std::to_string(k), "no profile with id '" + id + "' in the ensemble (ids are " +
+      invalid_value("/keep_histories/" + std::to_string(k), "no profile with id '" + id + "' in the ensemble (ids are " +
                                                            winds.id(0) + ", ...)");
     }
     keep.insert(id);

@@ -16,7 +16,7 @@ using nlohmann::json;
 constexpr std::string_view kRatiosPrefix = "ratios_";
 constexpr std::string_view kExceedancePrefix = "exceedance_";
 const char* const kRatioNames[] = {"average_ratio", "observed_max_ratio", "expected_max_ratio"};
-const char* const kRatioWords[] = {"average", "observed max", "expected max"};
+const char* const kRatioLegendWords[] = {"average", "observed max", "expected max"};
 
 std::vector<double> sorted_finite(const json& array) {
   std::vector<double> v;
@@ -33,7 +33,7 @@ std::string band_words(double t) {
   return text;
 }
 
-const json* find_band(const json& result, std::string_view rest, std::string& coordinate) {
+const json* find_ensemble_band(const json& result, std::string_view rest, std::string& coordinate) {
   for (const json& band : member(result, "bands")) {
     const std::string tag = flight_time_tag(band.value("flight_time_s", std::nan(""))) + "_";
     if (rest.substr(0, tag.size()) != tag) continue;
@@ -70,7 +70,7 @@ Figure ratio_figure(const json& result, const json& band, const std::string& coo
       const std::vector<double> v = sorted_finite(member(entry, kRatioNames[k]));
       if (v.empty()) continue;
       Series s;
-      s.label = code + " " + kRatioWords[k] + " (n = " + std::to_string(v.size()) + ")";
+      s.label = code + " " + kRatioLegendWords[k] + " (n = " + std::to_string(v.size()) + ")";
       s.style = SeriesStyle::LineAndMarkers;
       s.marker = static_cast<Marker>(k);
       s.color = representation_color(code, index);
@@ -83,7 +83,7 @@ Figure ratio_figure(const json& result, const json& band, const std::string& coo
       const std::vector<double> ci = numbers(member(d, "ci"));
       if (ci.size() == 2) {
         char note[160];
-        std::snprintf(note, sizeof note, "%s %s: mean %.4f, CI %.4f-%.4f", code.c_str(), kRatioWords[k],
+        std::snprintf(note, sizeof note, "%s %s: mean %.4f, CI %.4f-%.4f", code.c_str(), kRatioLegendWords[k],
                       number_or_nan(d, "mean"), ci[0], ci[1]);
         f.notes.push_back(note);
       }
@@ -167,7 +167,7 @@ std::optional<Figure> wind_ensemble_figure(const json& result, std::string_view 
   for (std::string_view prefix : {kRatiosPrefix, kExceedancePrefix}) {
     if (name.substr(0, prefix.size()) != prefix) continue;
     std::string coordinate;
-    const json* band = find_band(result, name.substr(prefix.size()), coordinate);
+    const json* band = find_ensemble_band(result, name.substr(prefix.size()), coordinate);
     if (band == nullptr) return std::nullopt;
     return prefix == kRatiosPrefix ? ratio_figure(result, *band, coordinate)
                                    : exceedance_figure(result, *band, coordinate);

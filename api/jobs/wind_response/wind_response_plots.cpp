@@ -14,12 +14,12 @@ namespace {
 using nlohmann::json;
 
 constexpr std::string_view kWindPrefix = "wind_";
-constexpr std::string_view kExcursionsPrefix = "excursions_";
+constexpr std::string_view kResponseExcursionsPrefix = "excursions_";
 constexpr std::string_view kAveragesPrefix = "averages_";
 constexpr std::string_view kMaximaPrefix = "maxima_";
 
 // Coordinates of a band's per-representation object, in first-seen order.
-std::vector<std::string> band_coordinates(const json& per_representation) {
+std::vector<std::string> representation_coordinates(const json& per_representation) {
   std::vector<std::string> names;
   for (const std::string& code : representation_order(per_representation)) {
     for (const auto& [name, v] : per_representation.at(code).items()) {
@@ -54,7 +54,7 @@ std::string excursion_title(const std::string& coordinate, const json& band) {
 }
 
 // Splits "<prefix><tag>_<coordinate>" into the band with that tag and the coordinate.
-const json* find_band(const json& result, std::string_view rest, std::string& coordinate) {
+const json* find_response_band(const json& result, std::string_view rest, std::string& coordinate) {
   const std::size_t cut = rest.find('_');
   if (cut == std::string_view::npos) return nullptr;
   const std::string_view tag = rest.substr(0, cut);
@@ -70,7 +70,7 @@ std::vector<std::string> statistics_coordinates(const json& result) {
   std::vector<std::string> names;
   for (const json& band : member(result, "bands")) {
     const json& extremes = member(band, "extremes");
-    for (const std::string& name : band_coordinates(extremes)) {
+    for (const std::string& name : representation_coordinates(extremes)) {
       bool any = false;
       for (const std::string& code : representation_order(extremes)) {
         any = any || has_statistics(member(extremes.at(code), name));
@@ -131,19 +131,19 @@ std::vector<PlotInfo> wind_response_plots(const json& result) {
   std::vector<PlotInfo> list;
   for (const json& band : member(result, "bands")) {
     const std::string tag = flight_time_tag(band.value("flight_time_s", std::nan("")));
-    for (const std::string& c : band_coordinates(member(band, "responses"))) {
+    for (const std::string& c : representation_coordinates(member(band, "responses"))) {
       list.push_back({std::string(kWindPrefix) + tag + "_" + c, wind_title(c, band), "wind_response"});
     }
   }
   for (const json& band : member(result, "bands")) {
     const std::string tag = flight_time_tag(band.value("flight_time_s", std::nan("")));
     const json& extremes = member(band, "extremes");
-    for (const std::string& c : band_coordinates(extremes)) {
+    for (const std::string& c : representation_coordinates(extremes)) {
       bool any = false;
       for (const std::string& code : representation_order(extremes)) {
         any = any || has_statistics(member(extremes.at(code), c));
       }
-      if (any) list.push_back({std::string(kExcursionsPrefix) + tag + "_" + c, excursion_title(c, band), "probability"});
+      if (any) list.push_back({std::string(kResponseExcursionsPrefix) + tag + "_" + c, excursion_title(c, band), "probability"});
     }
   }
   for (const std::string& c : statistics_coordinates(result)) {
@@ -166,9 +166,9 @@ std::optional<Figure> wind_response_figure(const json& result, std::string_view 
     return over_flight_time(result, coordinate, maxima);
   }
   const bool wind = starts(kWindPrefix);
-  if (!wind && !starts(kExcursionsPrefix)) return std::nullopt;
+  if (!wind && !starts(kResponseExcursionsPrefix)) return std::nullopt;
   std::string coordinate;
-  const json* band = find_band(result, name.substr((wind ? kWindPrefix : kExcursionsPrefix).size()), coordinate);
+  const json* band = find_response_band(result, name.substr((wind ? kWindPrefix : kResponseExcursionsPrefix).size()), coordinate);
   if (band == nullptr) return std::nullopt;
   const json& extremes = member(*band, "extremes");
   const std::string unit = coordinate_unit(units, coordinate);

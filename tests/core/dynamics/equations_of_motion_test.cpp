@@ -32,7 +32,7 @@ vehicle::VehicleBand bare_band(const geometry::BodyOfRevolution& body) {
   return b;
 }
 
-geometry::BodyOfRevolution cone_cylinder() { return geometry::BodyOfRevolution({0, 10, 40}, {0, 2, 2}); }
+geometry::BodyOfRevolution cone_on_cylinder() { return geometry::BodyOfRevolution({0, 10, 40}, {0, 2, 2}); }
 
 // cos(pi x / L) tabulated every metre of the 40 m test body, 1 at the base (the gimbal).
 geometry::ModeShape half_cosine_mode(const geometry::BodyOfRevolution& body) {
@@ -96,7 +96,7 @@ TEST(EquationsOfMotion, ReducedC5CoefficientsFollowI11ToI19) {
 }
 
 TEST(EquationsOfMotion, SingleBendingModeWithoutAerodynamicsIsAnOscillator) {
-  const auto body = cone_cylinder();
+  const auto body = cone_on_cylinder();
   auto band = bare_band(body);
   band.bending_modes.push_back({1.3, 0.02, 5.0e4, half_cosine_mode(body)});
   const auto model = assemble_equations_of_motion(band, body);
@@ -112,7 +112,7 @@ TEST(EquationsOfMotion, SingleBendingModeWithoutAerodynamicsIsAnOscillator) {
 TEST(EquationsOfMotion, TranslationWithOneSloshMassHasTheTwoDegreeOfFreedomRoots) {
   // y0 with a spring-mass slosh mode (no rotation coupling at the c.g., no gravity, no aero):
   // [m ms; ms ms] z'' + [0 0; 0 ms w^2] z = 0 gives w_c^2 = w^2 m / (m - ms) and a zero root.
-  const auto body = cone_cylinder();
+  const auto body = cone_on_cylinder();
   auto band = bare_band(body);
   band.slosh_modes.push_back({2.0e4, band.cg_station_m, 0.5, 0.0});
   const auto model = assemble_equations_of_motion(band, body);
@@ -155,7 +155,7 @@ TEST(EquationsOfMotion, RootsAreLabelledByTheirCoordinates) {
 }
 
 TEST(EquationsOfMotion, RejectsIllPosedBands) {
-  const auto body = cone_cylinder();
+  const auto body = cone_on_cylinder();
   auto band = bare_band(body);
   band.control.abar = {1, 0.1, 0.01, 0, 0, 0, 0};
   EXPECT_THROW(assemble_equations_of_motion(band, body), std::invalid_argument);
@@ -174,7 +174,7 @@ namespace {
 
 TEST(EquationsOfMotion, SingleBendingModeImpulseResponseIsTheDampedOscillator) {
   // A unit impulse of generalized force on an isolated mode: eta = exp(-z w t) sin(wd t)/(T wd).
-  const auto body = cone_cylinder();
+  const auto body = cone_on_cylinder();
   auto band = bare_band(body);
   const double f = 1.3, zeta = 0.02, t_mass = 5.0e4;
   band.bending_modes.push_back({f, zeta, t_mass, half_cosine_mode(body)});

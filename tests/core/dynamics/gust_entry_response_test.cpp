@@ -13,9 +13,9 @@ namespace {
 
 using aero::Representation;
 using aero::WindInput;
-constexpr auto kPWLG = Representation::PenetrationWithLiftGrowth;
-constexpr auto kPP = Representation::PurePenetration;
-constexpr auto kII = Representation::InstantaneousImmersion;
+constexpr auto kEntryPWLG = Representation::PenetrationWithLiftGrowth;
+constexpr auto kEntryPP = Representation::PurePenetration;
+constexpr auto kEntryII = Representation::InstantaneousImmersion;
 
 struct Band70 {
   const vehicle::Vehicle& v = *aeroresp::testing::catalog_vehicle("saturn-c5-like");
@@ -65,14 +65,14 @@ TEST(GustEntryResponse, InitialConditionsOfTablesIXAndX) {
   const int p = b.model.index_of("beta_c_4d");
   const double u = b.band.velocity_mps;
   // Table IX: a unit impulse with PWLG or PP moves nothing at 0+ but the control's P' = b0/U (per abar6).
-  for (auto rep : {kPWLG, kPP}) {
+  for (auto rep : {kEntryPWLG, kEntryPP}) {
     const auto r = b.run(rep, WindInput::Impulse);
     Eigen::VectorXd expected = Eigen::VectorXd::Zero(2 * n);
     expected[n + p] = b.band.control.b0 / (u * b.model.mass(p, p));  // T^4 b0/(U abar6)
     EXPECT_LT((r.initial_state - expected).norm(), 1e-12 * expected.norm());
   }
   // (III-6)-(III-7): II's impulse sets the velocities {Z(0)} = [D]^-1 {J}, J = 2Q[F0, -F1, D1, D2]/U.
-  const auto ii = b.run(kII, WindInput::Impulse);
+  const auto ii = b.run(kEntryII, WindInput::Impulse);
   EXPECT_LT(ii.initial_state.head(n).norm(), 1e-15);
   const auto w = b.growth.steady_state();
   Eigen::VectorXd j = Eigen::VectorXd::Zero(n);
@@ -84,14 +84,14 @@ TEST(GustEntryResponse, InitialConditionsOfTablesIXAndX) {
   const Eigen::VectorXd z0 = b.model.mass.partialPivLu().solve(j);
   EXPECT_LT((ii.initial_state.tail(n) - z0).norm(), 1e-10 * z0.norm());
   // Table X: a unit step imposes nothing at 0+.
-  for (auto rep : {kPWLG, kPP, kII}) EXPECT_EQ(b.run(rep, WindInput::Step).initial_state.norm(), 0.0);
+  for (auto rep : {kEntryPWLG, kEntryPP, kEntryII}) EXPECT_EQ(b.run(rep, WindInput::Step).initial_state.norm(), 0.0);
 }
 
 TEST(GustEntryResponse, IndicialIsTheIntegralOfImpulsive) {
   // A unit step wind is the integral of unit impulses (Duhamel with a step input), so
   // R_s(t) = int_0^t R_i(s) ds, to 1e-4 of the indicial peak (CR-326 §III.D).
   const auto& b = band70();
-  for (auto rep : {kPWLG, kII}) {
+  for (auto rep : {kEntryPWLG, kEntryII}) {
     const auto imp = b.run(rep, WindInput::Impulse).trajectory;
     const auto step = b.run(rep, WindInput::Step).trajectory;
     for (Eigen::Index i : {1, 2, 3, 4, 6}) {  // phi, eta1, eta2, xi1, beta_c
@@ -111,8 +111,8 @@ TEST(GustEntryResponse, IndicialIsTheIntegralOfImpulsive) {
 
 TEST(GustEntryResponse, RepresentationsMeetInTheSlowTail) {  // CR-326 §IV
   const auto& b = band70();
-  const auto ii = b.run(kII, WindInput::Step).trajectory;
-  const auto pwlg = b.run(kPWLG, WindInput::Step).trajectory;
+  const auto ii = b.run(kEntryII, WindInput::Step).trajectory;
+  const auto pwlg = b.run(kEntryPWLG, WindInput::Step).trajectory;
   for (Eigen::Index i : {1, 2, 6}) {
     double early = 0.0, late = 0.0;
     for (double t = 0.05; t < 1.0; t += 0.01) early = std::max(early, std::abs(at(ii, i, t) - at(pwlg, i, t)));
@@ -124,7 +124,7 @@ TEST(GustEntryResponse, RepresentationsMeetInTheSlowTail) {  // CR-326 §IV
 
 TEST(GustEntryResponse, ImpulsiveResponsesSettleByTwentySeconds) {  // CR-326 §III.C
   const auto& b = band70();
-  for (auto rep : {kPWLG, kPP, kII}) {
+  for (auto rep : {kEntryPWLG, kEntryPP, kEntryII}) {
     const auto tr = b.run(rep, WindInput::Impulse).trajectory;
     for (Eigen::Index i = 1; i < 7; ++i) {  // all but the translation drift
       const double end = std::abs(tr.states(i, tr.states.cols() - 1));
@@ -140,7 +140,7 @@ TEST(GustEntryResponse, SteadyStateMatchesTheEndOfTheIndicialResponse) {  // Tab
   GustEntryOptions long_run;
   long_run.duration_s = 600.0;
   long_run.coarse_dt_s = 0.02;
-  const auto tr = gust_entry_response(b.model, b.sys, b.growth, kPWLG, WindInput::Step, long_run).trajectory;
+  const auto tr = gust_entry_response(b.model, b.sys, b.growth, kEntryPWLG, WindInput::Step, long_run).trajectory;
   const auto n = static_cast<Eigen::Index>(b.model.size());
   const auto last = tr.states.cols() - 1;
   EXPECT_NEAR(tr.states(n, last), (*s)[0], 1e-3 * std::abs((*s)[0]));  // y0' drift rate
@@ -152,9 +152,9 @@ TEST(GustEntryResponse, SteadyStateMatchesTheEndOfTheIndicialResponse) {  // Tab
 TEST(GustEntryResponse, ExactAndPaperRungeKuttaAgree) {
   const auto& b = band70();
   for (auto input : {WindInput::Step, WindInput::Impulse}) {
-    const auto exact = b.run(kPWLG, input).trajectory;
-    const auto paper = b.run(kPWLG, input, Integrator::Rk4Paper).trajectory;
-    const auto fine = b.run(kPWLG, input, Integrator::Rk4Paper, 10).trajectory;
+    const auto exact = b.run(kEntryPWLG, input).trajectory;
+    const auto paper = b.run(kEntryPWLG, input, Integrator::Rk4Paper).trajectory;
+    const auto fine = b.run(kEntryPWLG, input, Integrator::Rk4Paper, 10).trajectory;
     for (Eigen::Index i = 1; i < 7; ++i) {
       double d_paper = 0.0, d_fine = 0.0, t_worst = 0.0;
       for (double t = 0.0; t < 20.0; t += 0.0137) {
@@ -182,8 +182,8 @@ TEST(GustEntryResponse, FirstOrderHoldAgreesWithThePaperRungeKutta) {
   GustEntryOptions foh;
   foh.set_hold(ForcingHold::FirstOrder);  // with the steps a straight-line hold needs
   EXPECT_EQ(foh.fine_dt_s, 0.0005);
-  const auto exact = gust_entry_response(b.model, b.sys, b.growth, kPWLG, WindInput::Impulse, foh).trajectory;
-  const auto paper = b.run(kPWLG, WindInput::Impulse, Integrator::Rk4Paper).trajectory;
+  const auto exact = gust_entry_response(b.model, b.sys, b.growth, kEntryPWLG, WindInput::Impulse, foh).trajectory;
+  const auto paper = b.run(kEntryPWLG, WindInput::Impulse, Integrator::Rk4Paper).trajectory;
   for (Eigen::Index i = 1; i < 7; ++i) {
     double d = 0.0;
     for (double t = 0.0; t < 20.0; t += 0.0137) d = std::max(d, std::abs(at(exact, i, t) - at(paper, i, t)));
@@ -209,7 +209,7 @@ TEST(GustEntryResponse, DuhamelOfTheImpulsiveResponseWithAUnitStepIsTheIndicialR
   // CR-326 §III.D with v = 1: R_s(t) = int_0^t R_i(t - tau) d tau, to 1e-4 of the peak.
   const auto& b = band70();
   const double dt = 0.004;
-  for (auto rep : {kPWLG, kPP, kII}) {
+  for (auto rep : {kEntryPWLG, kEntryPP, kEntryII}) {
     const auto imp = b.run(rep, WindInput::Impulse).trajectory;
     const auto step = b.run(rep, WindInput::Step).trajectory;
     for (Eigen::Index i : {1, 2, 3, 4, 5, 6}) {

@@ -3,12 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace aeroresp::flutter {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A uniform cantilever: l = 2 m, m = 3 kg/m, I_alpha = 0.4 kg m, EI = 5e4 N m^2, GJ = 2e3 N m^2.
 CantileverBeam uniform_beam() {
@@ -45,7 +44,7 @@ TEST(AssumedModes, UniformCantileverBeamFunctionsGiveTheClosedFormFrequencies) {
   }
   const Eigen::VectorXd torsion = frequencies(beam, {0, 3, false, ShapeFamily::BeamEigenfunctions});
   for (int j = 0; j < 3; ++j) {
-    EXPECT_NEAR(torsion(j) / torsion_scale(beam), (2 * j + 1) * kPi / 2.0, 1e-9) << j;
+    EXPECT_NEAR(torsion(j) / torsion_scale(beam), (2 * j + 1) * std::numbers::pi / 2.0, 1e-9) << j;
   }
 }
 
@@ -82,8 +81,8 @@ TEST(AssumedModes, PowerSeriesRayleighRitzConvergesFromAboveToTheBeamFrequency) 
   // Torsion: one term eta gives sqrt(3) against pi/2; three terms within 0.1 %.
   EXPECT_NEAR(frequencies(beam, {0, 1, false, ShapeFamily::PowerSeries})(0) / torsion_scale(beam), std::sqrt(3.0),
               1e-12);
-  EXPECT_NEAR(frequencies(beam, {0, 3, false, ShapeFamily::PowerSeries})(0) / torsion_scale(beam), kPi / 2.0,
-              1e-3 * kPi / 2.0);
+  EXPECT_NEAR(frequencies(beam, {0, 3, false, ShapeFamily::PowerSeries})(0) / torsion_scale(beam), std::numbers::pi / 2.0,
+              1e-3 * std::numbers::pi / 2.0);
 }
 
 TEST(AssumedModes, TaperedBeamFrequencyConvergesWithMoreModes) {
@@ -125,7 +124,7 @@ TEST(AssumedModes, StabilizerMassIntegralsReproduceSeedEqs43To58) {
   // Omega = 43 deg 14 min, d/b_0 = 0.66798, (l/b_0) sin Omega = 3.22603, b/b_0 = 1 - eta/2,
   // m ~ b^2, I ~ b^4. In the seed's normalization a mass entry is M_ij mu / (m_0 l b_0^(p_i+p_j))
   // with p = 0 for bending and 1 for torsion and pitch; the constants of eqs. 43-58 are:
-  const double sweep = (43.0 + 14.0 / 60.0) * kPi / 180.0;
+  const double sweep = (43.0 + 14.0 / 60.0) * std::numbers::pi / 180.0;
   CantileverBeam beam;
   beam.root_semichord_m = 1.0;
   beam.length_m = 3.22603 / std::sin(sweep);

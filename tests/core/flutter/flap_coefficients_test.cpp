@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -22,7 +23,6 @@ namespace aeroresp::flutter {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
 
 struct TheoryCase {
   AerodynamicTheory theory;
@@ -117,10 +117,10 @@ struct GlauertFlapLoads {
 };
 
 GlauertFlapLoads glauert_flap_loads(double a, double c) {
-  const double th = std::acos(-c), a0 = 1.0 - th / kPi;
+  const double th = std::acos(-c), a0 = 1.0 - th / std::numbers::pi;
   auto dcp = [&](double t) {
     return 4.0 * (a0 * (1.0 + std::cos(t)) / std::sin(t) +
-                  std::log(std::abs(std::sin(0.5 * (t + th)) / std::sin(0.5 * (t - th)))) / kPi);
+                  std::log(std::abs(std::sin(0.5 * (t + th)) / std::sin(0.5 * (t - th)))) / std::numbers::pi);
   };
   // Integral of f over [lo, hi], panels halving towards the singular end (lo or hi); the
   // part left out, 2^-50 of the interval next to a logarithm, is negligible.
@@ -135,13 +135,13 @@ GlauertFlapLoads glauert_flap_loads(double a, double c) {
     return sum;
   };
   const double xa = 1.0 + a, xh = 1.0 + c;
-  auto both_sides = [&](auto&& f) { return graded(f, 0.0, th, false) + graded(f, th, kPi, true); };
+  auto both_sides = [&](auto&& f) { return graded(f, 0.0, th, false) + graded(f, th, std::numbers::pi, true); };
   GlauertFlapLoads loads{};
   // dx = b sin theta dtheta; forces per q = rho U^2 / 2.
   loads.lift = 0.5 * both_sides([&](double t) { return dcp(t) * std::sin(t); });
   loads.moment = -0.5 * both_sides([&](double t) { return dcp(t) * ((1.0 - std::cos(t)) - xa) * std::sin(t); });
   loads.hinge_moment =
-      -0.5 * graded([&](double t) { return dcp(t) * ((1.0 - std::cos(t)) - xh) * std::sin(t); }, th, kPi, true);
+      -0.5 * graded([&](double t) { return dcp(t) * ((1.0 - std::cos(t)) - xh) * std::sin(t); }, th, std::numbers::pi, true);
   return loads;
 }
 
@@ -153,9 +153,9 @@ TEST(TheodorsenFlap, SteadyLoadsAreGlauertsThinAirfoilValues) {
     for (double c : {-0.5, 0.2, 0.6}) {
       const Eigen::Matrix3cd m = plunge_pitch_flap_coefficients(AerodynamicTheory::Theodorsen, k, 0.0, a, c);
       const GlauertFlapLoads g = glauert_flap_loads(a, c);
-      EXPECT_NEAR(-kPi * k * k * m(0, 2).real(), g.lift, 2e-4 * std::abs(g.lift)) << a << " " << c;
-      EXPECT_NEAR(kPi * k * k * m(1, 2).real(), g.moment, 2e-4 * std::abs(g.lift)) << a << " " << c;
-      EXPECT_NEAR(kPi * k * k * m(2, 2).real(), g.hinge_moment, 2e-4 * std::abs(g.hinge_moment)) << a << " " << c;
+      EXPECT_NEAR(-std::numbers::pi * k * k * m(0, 2).real(), g.lift, 2e-4 * std::abs(g.lift)) << a << " " << c;
+      EXPECT_NEAR(std::numbers::pi * k * k * m(1, 2).real(), g.moment, 2e-4 * std::abs(g.lift)) << a << " " << c;
+      EXPECT_NEAR(std::numbers::pi * k * k * m(2, 2).real(), g.hinge_moment, 2e-4 * std::abs(g.hinge_moment)) << a << " " << c;
     }
   }
 }

@@ -4,14 +4,13 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <numbers>
 
 #include "core/flutter/assumed_modes.hpp"
 #include "core/flutter/swept_surface.hpp"
 #include "core/flutter/typical_section.hpp"
 
 namespace aeroresp::flutter::test_models {
-
-inline constexpr double kPi = 3.14159265358979323846;
 
 // Hodges & Pierce, "Introduction to Structural Dynamics and Aeroelasticity" (2nd ed., 2011),
 // sec. 5.5-5.6: a = -1/5, e = -1/10 (so x_theta = e - a = 1/10), mu = 20, r^2 = 6/25,
@@ -33,7 +32,7 @@ inline SweptSurface sws1_planform() {
   s.semispan_m = 0.3175;
   s.root_chord_m = 0.254;
   s.tip_chord_m = 0.127;
-  s.sweep_rad = (43.0 + 14.0 / 60.0) * kPi / 180.0;
+  s.sweep_rad = (43.0 + 14.0 / 60.0) * std::numbers::pi / 180.0;
   s.elastic_axis_chord_fraction = 0.40;
   s.cg_chord_fraction = 0.50;
   s.mass_kg_per_m = {0.74652, 2.0};
@@ -48,7 +47,7 @@ inline FlutterModel sws1_four_mode_model(AerodynamicTheory theory) {
   const AssumedModes modes(s.elastic_axis_length_m(), {2, 1, true, ShapeFamily::SeedPolynomials},
                            RigidPitch{s.sweep_rad, 0.061722, 0.00115, 0.0});
   const Eigen::MatrixXd mass = generalized_mass(s.beam(), modes);
-  const Eigen::Vector4d omega = 2.0 * kPi * Eigen::Vector4d(64.5, 239.0, 214.0, 98.3);
+  const Eigen::Vector4d omega = 2.0 * std::numbers::pi * Eigen::Vector4d(64.5, 239.0, 214.0, 98.3);
   SurfaceAerodynamicsOptions options;
   options.theory = theory;
   return swept_surface_model(s, modes, stiffness_from_uncoupled_frequencies(mass, omega), Eigen::VectorXd::Zero(4),
@@ -62,7 +61,7 @@ inline FlutterModel sws1_two_mode_supersonic_model() {
   const SweptSurface s = sws1_planform();
   const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, false, ShapeFamily::SeedPolynomials});
   const Eigen::MatrixXd mass = generalized_mass(s.beam(), modes);
-  const Eigen::MatrixXd k = stiffness_from_uncoupled_frequencies(mass, 2.0 * kPi * Eigen::Vector2d(53.5, 214.0));
+  const Eigen::MatrixXd k = stiffness_from_uncoupled_frequencies(mass, 2.0 * std::numbers::pi * Eigen::Vector2d(53.5, 214.0));
   SurfaceAerodynamicsOptions options;
   options.theory = AerodynamicTheory::Supersonic;
   options.section.thickness_ratio = 0.06;

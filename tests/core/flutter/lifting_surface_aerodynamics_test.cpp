@@ -13,8 +13,6 @@
 namespace aeroresp::flutter {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // SWS-1 (docs/catalog/sws-stabilizers.md §1): the elastic axis at 40 % runs from 4.0 in at
 // the root to 15.75 in at the tip, so the leading edge is at 13.75 in at the tip (tan 1.1).
 TEST(LiftingSurfaceAerodynamics, PlanformOfTheSwsStabilizer) {

@@ -16,7 +16,6 @@ namespace aeroresp::flutter {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 double beta_of(double mach) { return std::sqrt(mach * mach - 1.0); }
 
@@ -40,7 +39,7 @@ TEST(MachBoxInfluence, SteadyQuadratureEqualsTheClosedForm) {
     }
     EXPECT_NEAR(steady_mach_box_influence(m, m + 1), 0.0, 1e-14);  // outside the Mach cone
   }
-  EXPECT_NEAR(table(0, 0).real(), kPi / 2.0, 1e-14);  // the receiver's own box: pi X over [0, 1/2]
+  EXPECT_NEAR(table(0, 0).real(), std::numbers::pi / 2.0, 1e-14);  // the receiver's own box: pi X over [0, 1/2]
 }
 
 // Summed over a whole row of boxes across the span the kernel is Garrick & Rubinow's
@@ -57,7 +56,7 @@ TEST(MachBoxInfluence, RowSumIsTheTwoDimensionalBesselKernel) {
       const auto& rule = numerics::gauss_legendre(32);
       for (std::size_t g = 0; g < rule.nodes.size(); ++g) {
         const double x = 0.5 * (lo + hi) + 0.5 * (hi - lo) * rule.nodes[g];
-        exact += 0.5 * (hi - lo) * rule.weights[g] * kPi * std::cyl_bessel_j(0.0, w * x / mach) * std::polar(1.0, -w * x);
+        exact += 0.5 * (hi - lo) * rule.weights[g] * std::numbers::pi * std::cyl_bessel_j(0.0, w * x / mach) * std::polar(1.0, -w * x);
       }
       EXPECT_LT(std::abs(row - exact), 1e-7 * std::abs(exact) + 1e-12) << "w " << w << " m " << m;
     }
@@ -112,7 +111,7 @@ TEST(MachBoxLiftingSurface, DeltaWingWithSubsonicLeadingEdgesHasStewartsLiftSlop
   for (const double beta_tan : {0.3, 0.56, 0.8}) {
     const double tan_eps = beta_tan / beta;
     const TrapezoidalPlanform p = delta_wing(tan_eps);
-    const double stewart = 2.0 * kPi * tan_eps / std::comp_ellint_2(std::sqrt(1.0 - beta_tan * beta_tan));
+    const double stewart = 2.0 * std::numbers::pi * tan_eps / std::comp_ellint_2(std::sqrt(1.0 - beta_tan * beta_tan));
     const MachBoxLiftingSurface surface(p, mach, 40);
     const LiftingSurfaceSolution s = surface.solve(surface.sample(rigid_plunge_and_pitch(0.0)), 0.0);
     EXPECT_NEAR(-s.Q(0, 1).real() / p.half_area_m2() / stewart, 1.0, 0.03) << beta_tan;
@@ -151,7 +150,7 @@ TEST(MachBoxLiftingSurface, StripsAwayFromTheTipsApproachTheTwoDimensionalCoeffi
         const MachBoxLiftingSurface surface(p, mach, boxes);
         const LiftingSurfaceSolution s = surface.solve(surface.sample(rigid_plunge_and_pitch(0.5)), k);
         ASSERT_LT(surface.grid().strips[0].y_m + 2.0 / beta_of(mach), 4.0);  // outside the tip's cone
-        const Eigen::Matrix2cd a = s.strip_Q[0] / surface.grid().dy_m / (2.0 * kPi * k * k);
+        const Eigen::Matrix2cd a = s.strip_Q[0] / surface.grid().dy_m / (2.0 * std::numbers::pi * k * k);
         const double error = (a - exact).cwiseAbs().maxCoeff() / exact.cwiseAbs().maxCoeff();
         EXPECT_LT(error, 1.5 * previous) << "M " << mach << " k " << k << " boxes " << boxes;
         previous = std::min(previous, error);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "core/flutter/theodorsen_function.hpp"
@@ -12,7 +13,6 @@ namespace aeroresp::flutter {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
 const cd I(0.0, 1.0);
 
 double beta(double mach) { return std::sqrt(mach * mach - 1.0); }
@@ -28,11 +28,11 @@ TEST(IncompressibleCoefficients, SeedTransferFormulasReproduceTheodorsenLoadsAbo
     const cd C = theodorsen_function(k);
     const cd iw = I * k, w2 = -k * k;  // d/dt and d2/dt2 of e^{i k t}
     for (double a : {-0.5, -0.2, 0.0, 0.4}) {
-      const cd lift_h = kPi * w2 + 2.0 * kPi * C * iw;
-      const cd lift_a = kPi * (iw - a * w2) + 2.0 * kPi * C * (1.0 + (0.5 - a) * iw);
-      const cd mom_h = kPi * a * w2 + 2.0 * kPi * (a + 0.5) * C * iw;
-      const cd mom_a = kPi * (-(0.5 - a) * iw - (0.125 + a * a) * w2) + 2.0 * kPi * (a + 0.5) * C * (1.0 + (0.5 - a) * iw);
-      const double q = kPi * k * k;
+      const cd lift_h = std::numbers::pi * w2 + 2.0 * std::numbers::pi * C * iw;
+      const cd lift_a = std::numbers::pi * (iw - a * w2) + 2.0 * std::numbers::pi * C * (1.0 + (0.5 - a) * iw);
+      const cd mom_h = std::numbers::pi * a * w2 + 2.0 * std::numbers::pi * (a + 0.5) * C * iw;
+      const cd mom_a = std::numbers::pi * (-(0.5 - a) * iw - (0.125 + a * a) * w2) + 2.0 * std::numbers::pi * (a + 0.5) * C * (1.0 + (0.5 - a) * iw);
+      const double q = std::numbers::pi * k * k;
       EXPECT_LT(std::abs(-lift_h / q - c.lift_due_to_plunge()), 1e-12 * std::abs(c.L_h));
       EXPECT_LT(std::abs(-lift_a / q - c.lift_due_to_pitch(a)), 1e-12 * std::abs(c.L_alpha));
       EXPECT_LT(std::abs(mom_h / q - c.moment_due_to_plunge(a)), 1e-12 * std::abs(c.L_h));
@@ -43,7 +43,7 @@ TEST(IncompressibleCoefficients, SeedTransferFormulasReproduceTheodorsenLoadsAbo
 
 TEST(IncompressibleCoefficients, QuasiSteadyLiftSlopeIsTwoPi) {
   const auto c = oscillatory_coefficients(AerodynamicTheory::Theodorsen, 1e-5, 0.0);
-  EXPECT_NEAR(-kPi * 1e-10 * c.L_alpha.real(), 2.0 * kPi, 1e-3);
+  EXPECT_NEAR(-std::numbers::pi * 1e-10 * c.L_alpha.real(), 2.0 * std::numbers::pi, 1e-3);
 }
 
 TEST(SupersonicCoefficients, QuasiSteadyLiftSlopeIsFourOverBeta) {
@@ -52,10 +52,10 @@ TEST(SupersonicCoefficients, QuasiSteadyLiftSlopeIsFourOverBeta) {
   for (double mach : {1.2, 1.5, 2.0, 3.0, 6.0}) {
     const double k = 1e-4;
     const auto c = oscillatory_coefficients(AerodynamicTheory::Supersonic, k, mach);
-    EXPECT_NEAR(-kPi * k * k * c.L_alpha.real(), 4.0 / beta(mach), 1e-5 * 4.0 / beta(mach)) << mach;
-    EXPECT_NEAR(k * k * c.M_alpha.real(), -2.0 / (kPi * beta(mach)), 1e-5) << mach;
+    EXPECT_NEAR(-std::numbers::pi * k * k * c.L_alpha.real(), 4.0 / beta(mach), 1e-5 * 4.0 / beta(mach)) << mach;
+    EXPECT_NEAR(k * k * c.M_alpha.real(), -2.0 / (std::numbers::pi * beta(mach)), 1e-5) << mach;
     // A plunge velocity h' is an angle of attack h'/U: k L_h -> -4i/(pi beta).
-    EXPECT_NEAR((k * c.L_h).imag(), -4.0 / (kPi * beta(mach)), 1e-5) << mach;
+    EXPECT_NEAR((k * c.L_h).imag(), -4.0 / (std::numbers::pi * beta(mach)), 1e-5) << mach;
   }
 }
 
@@ -65,7 +65,7 @@ TEST(SupersonicCoefficients, MatchLowFrequencyExpansionToFirstOrderInK) {
   //   k^2 L_alpha = -(4/(pi beta)) [1 + i k ((M^2 - 2)/beta^2 - 1/2)] + O(k^2),
   // the classical (M^2 - 2)/(M^2 - 1) pitch-rate lift of thin-airfoil supersonic theory.
   for (double mach : {1.3, 2.0, 4.0}) {
-    const double slope = -(4.0 / (kPi * beta(mach))) * ((mach * mach - 2.0) / (beta(mach) * beta(mach)) - 0.5);
+    const double slope = -(4.0 / (std::numbers::pi * beta(mach))) * ((mach * mach - 2.0) / (beta(mach) * beta(mach)) - 0.5);
     double previous_error = 1e300;
     for (double k : {0.04, 0.02, 0.01}) {
       const auto c = oscillatory_coefficients(AerodynamicTheory::Supersonic, k, mach);
@@ -115,7 +115,7 @@ std::pair<cd, cd> supersonic_by_nested_quadrature(cd c0, cd c1, double k, double
   const cd te = phi(2.0);
   const cd i0 = integrate(phi, 0.0, 2.0);
   const cd i1 = integrate([&](double xi) { return phi(xi) * (xi - 0.5); }, 0.0, 2.0);
-  const double q = kPi * k * k;
+  const double q = std::numbers::pi * k * k;
   return {-2.0 * (I * k * i0 + te) / q, -2.0 * (I * k * i1 + 1.5 * te - i0) / q};
 }
 
@@ -144,7 +144,7 @@ TEST(PistonTheory, SteadyLiftSlopeIsFourOverMachWithCentreOfPressureAtMidchord) 
   for (double mach : {2.0, 5.0}) {
     const double k = 1e-4;
     const auto c = oscillatory_coefficients(AerodynamicTheory::PistonFirstOrder, k, mach);
-    EXPECT_NEAR(-kPi * k * k * c.L_alpha.real(), 4.0 / mach, 1e-9);
+    EXPECT_NEAR(-std::numbers::pi * k * k * c.L_alpha.real(), 4.0 / mach, 1e-9);
     // Moment about the quarter chord = lift x (b/2): M_alpha / L_alpha = 1/2 (steady part).
     EXPECT_NEAR(c.M_alpha.real() / c.L_alpha.real(), 0.5, 1e-9);
   }

@@ -22,7 +22,7 @@ namespace {
 using test_models::hodges_pierce_section;
 using test_models::sws1_four_mode_model;
 
-std::vector<double> speeds(double from, double to, int count) {
+std::vector<double> pk_speeds(double from, double to, int count) {
   std::vector<double> u;
   for (int i = 0; i < count; ++i) u.push_back(from + (to - from) * i / (count - 1));
   return u;
@@ -69,7 +69,6 @@ void expect_same_branches(const FlutterSolution& tracked, const FlutterSolution&
   }
 }
 
-
 TEST(PkNewtonTracking, FourModeSurfaceGivesTheEigenSolveBranchesWithoutEigenSolves) {
   // Supersonic, every branch stays oscillatory; Theodorsen, one branch is a heavily damped
   // aperiodic root (Im p = 0) from ~390 m/s on, which is not tracked (see the next test).
@@ -82,7 +81,7 @@ TEST(PkNewtonTracking, FourModeSurfaceGivesTheEigenSolveBranchesWithoutEigenSolv
     const double mach = c.mach;
     SCOPED_TRACE(static_cast<int>(theory));
     const FlutterModel model = sws1_four_mode_model(theory);
-    const std::vector<double> us = speeds(150.0, 900.0, 200);
+    const std::vector<double> us = pk_speeds(150.0, 900.0, 200);
     PkStatistics tracked_stats, reference_stats;
     const FlutterSolution tracked = solve_pk(model, {0.9, mach}, us, {}, tracked_stats);
     const FlutterSolution reference = solve_pk(model, {0.9, mach}, us, eigen_solve_only(), reference_stats);
@@ -102,7 +101,7 @@ TEST(PkNewtonTracking, TypicalSectionFallsBackWhereTheRootTurnsAperiodic) {
   // the root), so those speeds take the eigen-solve, and the divergence onset is the same.
   const TypicalSection s = hodges_pierce_section();
   const double scale = s.semichord_m * s.pitch_frequency_rad_s;
-  const std::vector<double> us = speeds(0.05 * scale, 3.2 * scale, 316);
+  const std::vector<double> us = pk_speeds(0.05 * scale, 3.2 * scale, 316);
   PkStatistics stats;
   const FlutterSolution tracked = solve_pk(typical_section_model(s), s.condition(), us, {}, stats);
   const FlutterSolution reference = solve_pk(typical_section_model(s), s.condition(), us, eigen_solve_only());
@@ -123,7 +122,7 @@ TEST(PkNewtonTracking, SupersonicTypicalSectionGivesTheEigenSolveBranches) {
   s.frequency_ratio_sigma = 0.8;
   s.theory = AerodynamicTheory::Supersonic;
   const double scale = s.semichord_m * s.pitch_frequency_rad_s;
-  const std::vector<double> us = speeds(0.5 * scale, 12.0 * scale, 200);
+  const std::vector<double> us = pk_speeds(0.5 * scale, 12.0 * scale, 200);
   const FlutterSolution tracked = solve_pk(typical_section_model(s), s.condition(2.0), us);
   const FlutterSolution reference = solve_pk(typical_section_model(s), s.condition(2.0), us, eigen_solve_only());
   expect_same_branches(tracked, reference, kSolverTolerance);
@@ -153,7 +152,7 @@ TEST(PkNewtonTracking, ThreeCoordinateSectionGivesTheEigenSolveBranches) {
     return out;
   };
   const double scale = s.semichord_m * s.pitch_frequency_rad_s;
-  const std::vector<double> us = speeds(0.05 * scale, 2.6 * scale, 256);
+  const std::vector<double> us = pk_speeds(0.05 * scale, 2.6 * scale, 256);
   PkStatistics stats;
   const FlutterSolution tracked = solve_pk(model, s.condition(), us, {}, stats);
   const FlutterSolution reference = solve_pk(model, s.condition(), us, eigen_solve_only());
@@ -170,7 +169,7 @@ TEST(PkNewtonTracking, DynamicSizeSixModeWingGivesTheEigenSolveBranches) {
   const FlutterModel model =
       swept_surface_model(w, modes, rayleigh_ritz_stiffness(w.beam(), modes), Eigen::VectorXd::Zero(6), 1.0, {});
   ASSERT_EQ(model.size(), 6);
-  const std::vector<double> us = speeds(60.0, 200.0, 141);
+  const std::vector<double> us = pk_speeds(60.0, 200.0, 141);
   PkStatistics stats;
   const FlutterSolution tracked = solve_pk(model, {1.225, 0.0}, us, {}, stats);
   const FlutterSolution reference = solve_pk(model, {1.225, 0.0}, us, eigen_solve_only());
@@ -184,7 +183,7 @@ TEST(PkNewtonTracking, RejectedTrackingRedoesTheSpeedAsTheEigenSolveOnlyPath) {
   // speed is redone by the eigen-solve from the same start, so the sweep is the eigen-solve
   // sweep exactly (nothing of the rejected attempt is kept).
   const FlutterModel model = sws1_four_mode_model(AerodynamicTheory::Supersonic);
-  const std::vector<double> us = speeds(150.0, 900.0, 60);
+  const std::vector<double> us = pk_speeds(150.0, 900.0, 60);
   PkOptions strict;
   strict.tracking_minimum_mac = 1.0;
   PkStatistics stats;
@@ -200,7 +199,7 @@ TEST(PkNewtonTracking, VeeringRootsOfTwoModeSws1GiveTheEigenSolveBranches) {
   // steps and roots that veer, where tracking must not pick a different root than the
   // eigen-solve does.
   const FlutterModel model = test_models::sws1_two_mode_supersonic_model();
-  const std::vector<double> us = speeds(50.0, 1500.0, 146);
+  const std::vector<double> us = pk_speeds(50.0, 1500.0, 146);
   const FlutterSolution tracked = solve_pk(model, {0.925, 1.6}, us);
   const FlutterSolution reference = solve_pk(model, {0.925, 1.6}, us, eigen_solve_only());
   expect_same_branches(tracked, reference, kSolverTolerance);

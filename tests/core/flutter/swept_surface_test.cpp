@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <complex>
+#include <numbers>
 
 #include "core/flutter/pk_method.hpp"
 #include "core/flutter/typical_section.hpp"
@@ -13,7 +14,6 @@
 namespace aeroresp::flutter {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
 
 double relative(cd a, cd b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
@@ -24,7 +24,7 @@ SweptSurface tapered_surface(double sweep_deg) {
   s.semispan_m = 0.8;
   s.root_chord_m = 0.4;
   s.tip_chord_m = 0.2;
-  s.sweep_rad = sweep_deg * kPi / 180.0;
+  s.sweep_rad = sweep_deg * std::numbers::pi / 180.0;
   s.elastic_axis_chord_fraction = 0.4;
   s.cg_chord_fraction = 0.45;
   s.mass_kg_per_m = {2.0, 2.0};
@@ -105,7 +105,7 @@ TEST(SweptSurface, UniformUnsweptSurfaceIsTheTypicalSectionStripTimesShapeIntegr
 // The seed's App. I analysis model: b_Omega0 = 1, (l/b_0) sin = 3.22603, d/b_0 = 0.66798,
 // a = -0.2, rectangular replacement at b_r = 0.625 b_0 (75 % span of b/b_0 = 1 - eta/2).
 struct SeedModel {
-  double sweep = (43.0 + 14.0 / 60.0) * kPi / 180.0;
+  double sweep = (43.0 + 14.0 / 60.0) * std::numbers::pi / 180.0;
   SweptSurface surface;
   SeedModel() {
     surface.sweep_rad = sweep;
@@ -155,7 +155,7 @@ TEST(SweptSurface, CrossFlowMachNumberIsMCosLambdaForNormalStrips) {
   const AssumedModes modes(s.elastic_axis_length_m(), {1, 1, false});
   SurfaceAerodynamicsOptions normal, stream;
   stream.strips = StripMethod::StripTheory;
-  EXPECT_DOUBLE_EQ(SurfaceAerodynamics(s, modes, normal).section_mach(2.0), 2.0 * std::cos(40.0 * kPi / 180.0));
+  EXPECT_DOUBLE_EQ(SurfaceAerodynamics(s, modes, normal).section_mach(2.0), 2.0 * std::cos(40.0 * std::numbers::pi / 180.0));
   EXPECT_DOUBLE_EQ(SurfaceAerodynamics(s, modes, stream).section_mach(2.0), 2.0);
 }
 
@@ -171,14 +171,14 @@ FlutterModel goland_model(int bending, int torsion) {
   return swept_surface_model(s, modes, k, Eigen::VectorXd::Zero(modes.size()), 1.0, {});
 }
 
-std::vector<double> speeds(double from, double to, int n) {
+std::vector<double> swept_speeds(double from, double to, int n) {
   std::vector<double> u;
   for (int i = 0; i < n; ++i) u.push_back(from + (to - from) * i / (n - 1));
   return u;
 }
 
 TEST(SweptSurface, GolandWingFlutterByStripTheory) {
-  const FlutterSolution pk = solve_pk(goland_model(2, 2), {1.225, 0.0}, speeds(60.0, 200.0, 141));
+  const FlutterSolution pk = solve_pk(goland_model(2, 2), {1.225, 0.0}, swept_speeds(60.0, 200.0, 141));
   const FlutterCrossing* flutter = pk.first_flutter();
   ASSERT_NE(flutter, nullptr);
   EXPECT_NEAR(flutter->speed_mps, 137.0, 0.02 * 137.0);
@@ -187,7 +187,7 @@ TEST(SweptSurface, GolandWingFlutterByStripTheory) {
 
 TEST(SweptSurface, GolandWingKAndPkAgreeAtTheFlutterPoint) {
   const FlutterModel model = goland_model(1, 1);
-  const FlutterSolution pk = solve_pk(model, {1.225, 0.0}, speeds(60.0, 200.0, 281));
+  const FlutterSolution pk = solve_pk(model, {1.225, 0.0}, swept_speeds(60.0, 200.0, 281));
   std::vector<double> ks;
   for (int i = 0; i < 400; ++i) ks.push_back(1.5 * std::pow(0.05 / 1.5, i / 399.0));
   const FlutterSolution vg = solve_vg(model, {1.225, 0.0}, ks);
@@ -202,7 +202,7 @@ TEST(SweptSurface, GolandWingConvergesWithMoreModes) {
   // One bending and one torsion mode are already close; a second of each moves the flutter
   // speed by a few percent at most, a third by less.
   const auto flutter_speed = [](int n) {
-    const FlutterSolution pk = solve_pk(goland_model(n, n), {1.225, 0.0}, speeds(80.0, 200.0, 61));
+    const FlutterSolution pk = solve_pk(goland_model(n, n), {1.225, 0.0}, swept_speeds(80.0, 200.0, 61));
     return pk.first_flutter() ? pk.first_flutter()->speed_mps : 0.0;
   };
   const double u1 = flutter_speed(1), u2 = flutter_speed(2), u3 = flutter_speed(3);
@@ -221,7 +221,7 @@ TEST(SweptSurface, PkKeepsBothModesOfSws1AtCrossFlowMach117) {
   const FlutterModel model = test_models::sws1_two_mode_supersonic_model();
   const FlightCondition air{0.925, 1.6};
 
-  const FlutterSolution pk = solve_pk(model, air, speeds(50.0, 1500.0, 146));
+  const FlutterSolution pk = solve_pk(model, air, swept_speeds(50.0, 1500.0, 146));
   for (std::size_t i = 0; i < pk.branches[0].points.size(); ++i) {
     const FlutterPoint& a = pk.branches[0].points[i];
     const FlutterPoint& b = pk.branches[1].points[i];

@@ -31,13 +31,13 @@ std::vector<double> speed_grid(const TypicalSection& s, double from, double to, 
   return us;
 }
 
-std::vector<double> descending_k(double from, double to) {
+std::vector<double> descending_flap_k(double from, double to) {
   std::vector<double> ks;
   for (double k = from; k > to; k *= 0.995) ks.push_back(k);
   return ks;
 }
 
-FlutterCrossing first_onset(const FlutterSolution& solution) {
+FlutterCrossing first_flap_onset(const FlutterSolution& solution) {
   const FlutterCrossing* c = solution.first_flutter();
   if (!c) throw std::runtime_error("no flutter found");
   return *c;
@@ -61,12 +61,12 @@ TEST(TypicalSectionFlap, AStiffLightFlapLeavesTheTwoDegreeOfFreedomFlutterSpeed)
   // mode moves to ever higher frequency).
   TypicalSection two = flapped_section(0.0, 1.0);
   two.flap.reset();
-  const FlutterCrossing reference = first_onset(solve_pk(typical_section_model(two), two.condition(), speed_grid(two, 0.05, 4.0, 400)));
+  const FlutterCrossing reference = first_flap_onset(solve_pk(typical_section_model(two), two.condition(), speed_grid(two, 0.05, 4.0, 400)));
   double previous = 1e300;
   for (double ratio : {4.0, 16.0, 64.0}) {
     TypicalSection s = flapped_section(0.0, ratio);
     s.flap->radius_of_gyration_squared = 1e-4;
-    const FlutterCrossing f = first_onset(solve_pk(typical_section_model(s), s.condition(), speed_grid(s, 0.05, 4.0, 400)));
+    const FlutterCrossing f = first_flap_onset(solve_pk(typical_section_model(s), s.condition(), speed_grid(s, 0.05, 4.0, 400)));
     const double difference = std::abs(f.speed_ratio - reference.speed_ratio);
     EXPECT_LT(difference, previous) << "omega_beta/omega_alpha = " << ratio;
     previous = difference;
@@ -80,7 +80,7 @@ TEST(TypicalSectionFlap, MassBalancingTheFlapRaisesItsFlutterSpeed) {
   double previous = 0.0;
   for (double x_beta : {0.02, 0.01, 0.0}) {
     const TypicalSection s = flapped_section(x_beta, 0.6);
-    const FlutterCrossing f = first_onset(solve_pk(typical_section_model(s), s.condition(), speed_grid(s, 0.02, 4.0, 400)));
+    const FlutterCrossing f = first_flap_onset(solve_pk(typical_section_model(s), s.condition(), speed_grid(s, 0.02, 4.0, 400)));
     EXPECT_GT(f.speed_ratio, previous) << "x_beta = " << x_beta;
     previous = f.speed_ratio;
   }
@@ -97,8 +97,8 @@ TEST(TypicalSectionFlap, KAndPkMethodsAgreeAtTheFlapFlutterPoint) {
     s.theory = c.theory;
     if (c.theory != AerodynamicTheory::Theodorsen) s.mass_ratio_mu = 60.0;
     const FlutterModel model = typical_section_model(s);
-    const FlutterCrossing vg = first_onset(solve_vg(model, s.condition(c.mach), descending_k(4.0, 0.01)));
-    const FlutterCrossing pk = first_onset(solve_pk(model, s.condition(c.mach), speed_grid(s, 0.02, 1.5 * vg.speed_ratio, 400)));
+    const FlutterCrossing vg = first_flap_onset(solve_vg(model, s.condition(c.mach), descending_flap_k(4.0, 0.01)));
+    const FlutterCrossing pk = first_flap_onset(solve_pk(model, s.condition(c.mach), speed_grid(s, 0.02, 1.5 * vg.speed_ratio, 400)));
     EXPECT_NEAR(pk.speed_ratio, vg.speed_ratio, 0.01 * vg.speed_ratio) << static_cast<int>(c.theory);
     EXPECT_NEAR(pk.frequency_ratio, vg.frequency_ratio, 0.01 * vg.frequency_ratio) << static_cast<int>(c.theory);
   }
@@ -106,12 +106,12 @@ TEST(TypicalSectionFlap, KAndPkMethodsAgreeAtTheFlapFlutterPoint) {
 
 TEST(TypicalSectionFlap, DimensionlessFlutterPointIsInvariantToScale) {
   const TypicalSection unit = flapped_section(0.01, 0.6);
-  const FlutterCrossing f0 = first_onset(solve_pk(typical_section_model(unit), unit.condition(), speed_grid(unit, 0.02, 3.0, 300)));
+  const FlutterCrossing f0 = first_flap_onset(solve_pk(typical_section_model(unit), unit.condition(), speed_grid(unit, 0.02, 3.0, 300)));
   TypicalSection scaled = unit;
   scaled.semichord_m = 0.37;
   scaled.pitch_frequency_rad_s = 93.0;
   scaled.density_kg_m3 = 0.4;
-  const FlutterCrossing f1 = first_onset(solve_pk(typical_section_model(scaled), scaled.condition(), speed_grid(scaled, 0.02, 3.0, 300)));
+  const FlutterCrossing f1 = first_flap_onset(solve_pk(typical_section_model(scaled), scaled.condition(), speed_grid(scaled, 0.02, 3.0, 300)));
   EXPECT_NEAR(f1.speed_ratio, f0.speed_ratio, 1e-6 * f0.speed_ratio);
   EXPECT_NEAR(f1.frequency_ratio, f0.frequency_ratio, 1e-6 * f0.frequency_ratio);
 }

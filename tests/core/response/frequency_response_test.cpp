@@ -19,40 +19,40 @@ namespace aeroresp::response {
 namespace {
 
 using aero::Representation;
-constexpr Representation kReps[] = {Representation::InstantaneousImmersion, Representation::PurePenetration,
+constexpr Representation kEveryRepresentation[] = {Representation::InstantaneousImmersion, Representation::PurePenetration,
                                     Representation::PenetrationWithLiftGrowth};
 
-const vehicle::Vehicle& c5() { return *aeroresp::testing::catalog_vehicle("saturn-c5-like"); }
+const vehicle::Vehicle& c5_like() { return *aeroresp::testing::catalog_vehicle("saturn-c5-like"); }
 
-double max_abs(const Eigen::MatrixXcd& m, Eigen::Index row) { return m.row(row).cwiseAbs().maxCoeff(); }
+double max_abs_in_row(const Eigen::MatrixXcd& m, Eigen::Index row) { return m.row(row).cwiseAbs().maxCoeff(); }
 
 TEST(FrequencyResponse, ModalAndLuResolventRoutesAgree) {
-  const auto& band = *c5().band_at(70.0);
-  const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
+  const auto& band = *c5_like().band_at(70.0);
+  const auto model = dynamics::assemble_equations_of_motion(band, c5_like().body);
   const auto sys = model.state_space();
-  const auto growth = dynamics::band_growth_functions(c5(), band);
+  const auto growth = dynamics::band_growth_functions(c5_like(), band);
   const auto out = output_map(model, band, {"y0", "phi", "eta1", "eta2", "xi1", "beta_c", "alpha", "q_alpha"});
   const auto f = frequency_grid(0.01, 20.0, 300, true);
-  for (const auto rep : kReps) {
+  for (const auto rep : kEveryRepresentation) {
     const auto u = impulsive_forcing_transform(model, growth, rep, f);
     const auto modal = frequency_response(sys, out, u, f);
     const auto lu = resolvent_frequency_response(sys, out, u, f);
     for (Eigen::Index i = 0; i < modal.rows(); ++i) {
-      EXPECT_LT((modal.row(i) - lu.row(i)).cwiseAbs().maxCoeff(), 1e-9 * max_abs(lu, i)) << out.names[i];
+      EXPECT_LT((modal.row(i) - lu.row(i)).cwiseAbs().maxCoeff(), 1e-9 * max_abs_in_row(lu, i)) << out.names[i];
     }
   }
 }
 
 TEST(FrequencyResponse, InterpolatedForcingTransformMatchesTheDirectSums) {
-  const auto& band = *c5().band_at(50.0);
-  const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
-  const auto growth = dynamics::band_growth_functions(c5(), band);
+  const auto& band = *c5_like().band_at(50.0);
+  const auto model = dynamics::assemble_equations_of_motion(band, c5_like().body);
+  const auto growth = dynamics::band_growth_functions(c5_like(), band);
   const auto f = frequency_grid(0.01, 20.0, 600, true);  // enough for the auxiliary-grid path
   for (const auto rep : {Representation::PurePenetration, Representation::PenetrationWithLiftGrowth}) {
     const auto fast = impulsive_forcing_transform(model, growth, rep, f);
     const auto direct = impulsive_forcing_transform_direct(model, growth, rep, f);
     for (Eigen::Index r = 0; r < fast.rows(); ++r) {
-      EXPECT_LT((fast.row(r) - direct.row(r)).cwiseAbs().maxCoeff(), 1e-6 * max_abs(direct, r)) << model.inputs[r];
+      EXPECT_LT((fast.row(r) - direct.row(r)).cwiseAbs().maxCoeff(), 1e-6 * max_abs_in_row(direct, r)) << model.inputs[r];
     }
     // U(0) is the integral of the impulsive forces: the steady step forces (App. III), plus the sensor's 1/U.
     const std::vector<double> zero{0.0};
@@ -68,20 +68,20 @@ TEST(FrequencyResponse, InterpolatedForcingTransformMatchesTheDirectSums) {
 // Issue 18 item 2: the frequency response equals the Fourier transform of the time-domain
 // impulsive response (an independent route: the integrated trajectory, no transformed forcing).
 TEST(FrequencyResponse, EqualsTheTransformOfTheTimeDomainImpulsiveResponse) {
-  const auto& band = *c5().band_at(70.0);
-  const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
+  const auto& band = *c5_like().band_at(70.0);
+  const auto model = dynamics::assemble_equations_of_motion(band, c5_like().body);
   const auto sys = model.state_space();
-  const auto growth = dynamics::band_growth_functions(c5(), band);
+  const auto growth = dynamics::band_growth_functions(c5_like(), band);
   const auto out = output_map(model, band, {"phi", "eta1", "eta2", "beta_c", "alpha", "alpha_sensor"});
   const auto f = frequency_grid(0.02, 12.0, 25, true);
   dynamics::GustEntryOptions settings;
   settings.duration_s = 60.0;
-  for (const auto rep : kReps) {
+  for (const auto rep : kEveryRepresentation) {
     const auto impulse = dynamics::gust_entry_response(model, sys, growth, rep, aero::WindInput::Impulse, settings);
     const auto time_route = impulsive_response_transform(model, sys, growth, rep, impulse, out, f);
     const auto freq_route = frequency_response(sys, out, impulsive_forcing_transform(model, growth, rep, f), f);
     for (Eigen::Index i = 0; i < out.state_rows.rows(); ++i) {
-      const double scale = max_abs(freq_route, i);
+      const double scale = max_abs_in_row(freq_route, i);
       EXPECT_LT((time_route.response.row(i) - freq_route.row(i)).cwiseAbs().maxCoeff(), 2e-5 * scale)
           << aero::representation_code(rep) << " " << out.names[i];
       EXPECT_LT(time_route.tail.row(i).cwiseAbs().maxCoeff(), 0.05 * scale);  // the slow path root leaves a few per cent after 60 s
@@ -93,14 +93,14 @@ TEST(FrequencyResponse, ZeroFrequencyLimitIsTheIndicialSteadyState) {
   // CR-326 Tables XI, XII: y0 has no stiffness, so a step wind ends with the vehicle drifting
   // with the wind (y0' = v) and every other coordinate, the angle of attack with them, back at
   // zero. H(f -> 0) must reach those values: 0 for the outputs, 1 for the drift rate y0'.
-  const auto& band = *c5().band_at(70.0);
+  const auto& band = *c5_like().band_at(70.0);
   // H - H(0) ~ i f (the first moment of the impulsive response): at 1e-7 Hz it is < 1e-5 of the peak.
   const auto grid = frequency_grid(1e-7, 20.0, 400, true);
   const std::vector<std::string> names{"phi", "eta1", "eta2", "beta_c", "alpha", "q_alpha"};
-  const auto r = band_turbulence_response(c5(), band, {}, {kReps[0], kReps[1], kReps[2]}, names, grid);
-  const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
+  const auto r = band_turbulence_response(c5_like(), band, {}, {kEveryRepresentation[0], kEveryRepresentation[1], kEveryRepresentation[2]}, names, grid);
+  const auto model = dynamics::assemble_equations_of_motion(band, c5_like().body);
   const auto sys = model.state_space();
-  const auto growth = dynamics::band_growth_functions(c5(), band);
+  const auto growth = dynamics::band_growth_functions(c5_like(), band);
   OutputMap drift{{"y0_dot"}, {"m/s"}, Eigen::MatrixXd::Zero(1, sys.states()), Eigen::VectorXd::Zero(1)};
   drift.state_rows(0, static_cast<Eigen::Index>(model.size())) = 1.0;
   const auto ss = dynamics::steady_state(model, growth, aero::WindInput::Step);
@@ -110,7 +110,7 @@ TEST(FrequencyResponse, ZeroFrequencyLimitIsTheIndicialSteadyState) {
     for (std::size_t i = 0; i < names.size(); ++i) {
       ASSERT_TRUE(r.steady_state[i].has_value());
       const auto row = static_cast<Eigen::Index>(i);
-      const double peak = max_abs(spectra.frequency_response, row);
+      const double peak = max_abs_in_row(spectra.frequency_response, row);
       EXPECT_LT(std::abs(spectra.frequency_response(row, 0) - *r.steady_state[i]), 1e-4 * peak)
           << aero::representation_code(rep) << " " << names[i];
     }
@@ -128,13 +128,13 @@ TEST(FrequencyResponse, PenetrationTendsToImmersionAsTheBandVelocityGrows) {
   const std::vector<std::string> names{"phi", "eta1", "eta2", "beta_c"};
   double previous_pp = 1e9, previous_pwlg = 1e9;
   for (const double factor : {1.0, 10.0, 100.0}) {
-    auto band = *c5().band_at(70.0);
+    auto band = *c5_like().band_at(70.0);
     band.velocity_mps *= factor;
-    const auto r = band_turbulence_response(c5(), band, {}, {kReps[0], kReps[1], kReps[2]}, names, f);
+    const auto r = band_turbulence_response(c5_like(), band, {}, {kEveryRepresentation[0], kEveryRepresentation[1], kEveryRepresentation[2]}, names, f);
     const auto& ii = r.representations.at(Representation::InstantaneousImmersion).frequency_response;
     double worst_pp = 0.0, worst_pwlg = 0.0;
     for (Eigen::Index i = 0; i < ii.rows(); ++i) {
-      const double scale = max_abs(ii, i);
+      const double scale = max_abs_in_row(ii, i);
       const auto& pp = r.representations.at(Representation::PurePenetration).frequency_response;
       const auto& pwlg = r.representations.at(Representation::PenetrationWithLiftGrowth).frequency_response;
       worst_pp = std::max(worst_pp, (pp.row(i).cwiseAbs() - ii.row(i).cwiseAbs()).cwiseAbs().maxCoeff() / scale);

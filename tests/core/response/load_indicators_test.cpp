@@ -25,15 +25,15 @@ namespace aeroresp::response {
 namespace {
 
 using aero::Representation;
-constexpr Representation kReps[] = {Representation::InstantaneousImmersion, Representation::PurePenetration,
+constexpr Representation kRepresentations[] = {Representation::InstantaneousImmersion, Representation::PurePenetration,
                                     Representation::PenetrationWithLiftGrowth};
 
-const vehicle::Vehicle& c5() { return *aeroresp::testing::catalog_vehicle("saturn-c5-like"); }
+const vehicle::Vehicle& saturn_c5_like() { return *aeroresp::testing::catalog_vehicle("saturn-c5-like"); }
 
 // A vehicle like the catalog's whose every mode carries a made-up bending-moment table, so the
 // moment's plumbing is tested whatever the catalog gives.
 vehicle::Vehicle with_moments() {
-  vehicle::Vehicle v = c5();
+  vehicle::Vehicle v = saturn_c5_like();
   for (auto& band : v.bands) {
     for (std::size_t m = 0; m < band.bending_modes.size(); ++m) {
       const double length = v.body.length_m();
@@ -49,7 +49,7 @@ vehicle::Vehicle with_moments() {
   return v;
 }
 
-double peak(const std::vector<double>& v) {
+double peak_magnitude(const std::vector<double>& v) {
   double p = 0.0;
   for (const double x : v) p = std::max(p, std::abs(x));
   return p;
@@ -62,8 +62,8 @@ TEST(LoadIndicators, StationsAreNamesOrMetres) {
   EXPECT_FALSE(station_of(stations, "nowhere"));
   EXPECT_FALSE(station_of(stations, "12m"));
   EXPECT_FALSE(station_of(stations, "nan"));
-  const auto& band = *c5().band_at(70.0);
-  const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
+  const auto& band = *saturn_c5_like().band_at(70.0);
+  const auto model = dynamics::assemble_equations_of_motion(band, saturn_c5_like().body);
   const auto why = coordinate_problem(model, band, stations, "lateral_acceleration@nowhere");
   ASSERT_TRUE(why);
   EXPECT_NE(why->find("instrument_unit"), std::string::npos) << *why;  // the known stations are listed
@@ -84,8 +84,8 @@ TEST(LoadIndicators, BendingMomentIsTheModeDisplacementSum) {
   }
   EXPECT_EQ(c->state_row.sum(), c->state_row.segment(model.index_of("eta1"), band.bending_modes.size()).sum());
   // Without moment tables the coordinate does not exist, and the reason says so.
-  const auto plain = dynamics::assemble_equations_of_motion(*c5().band_at(70.0), c5().body);
-  vehicle::VehicleBand bare = *c5().band_at(70.0);
+  const auto plain = dynamics::assemble_equations_of_motion(*saturn_c5_like().band_at(70.0), saturn_c5_like().body);
+  vehicle::VehicleBand bare = *saturn_c5_like().band_at(70.0);
   for (auto& m : bare.bending_modes) m.bending_moment_nm = {};
   EXPECT_FALSE(output_coordinate(plain, bare, "bending_moment@30", {}));
   EXPECT_NE(coordinate_problem(plain, bare, {}, "bending_moment@30")->find("bending_moment"), std::string::npos);
@@ -94,15 +94,15 @@ TEST(LoadIndicators, BendingMomentIsTheModeDisplacementSum) {
 // The transform of an acceleration is (i 2 pi f)^2 times the displacement's, on all three
 // frequency-domain routes (modal, LU resolvent, the transform of the time-domain kernel).
 TEST(LoadIndicators, AccelerationTransformIsMinusOmegaSquaredTimesTheDisplacements) {
-  const auto& band = *c5().band_at(70.0);
-  const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
+  const auto& band = *saturn_c5_like().band_at(70.0);
+  const auto model = dynamics::assemble_equations_of_motion(band, saturn_c5_like().body);
   const auto sys = model.state_space();
-  const auto growth = dynamics::band_growth_functions(c5(), band);
+  const auto growth = dynamics::band_growth_functions(saturn_c5_like(), band);
   const auto out = output_map(model, band, {"lateral_displacement@25", "lateral_acceleration@25", "lateral_acceleration@95"});
   const auto f = frequency_grid(0.05, 10.0, 40, true);
   dynamics::GustEntryOptions settings;
   settings.duration_s = 60.0;
-  for (const auto rep : kReps) {
+  for (const auto rep : kRepresentations) {
     const auto u = impulsive_forcing_transform_direct(model, growth, rep, f);
     const auto modal = frequency_response(sys, out, u, f);
     const auto lu = resolvent_frequency_response(sys, out, u, f);
@@ -137,11 +137,11 @@ TEST(LoadIndicators, DuhamelAndDirectRoutesAgreeForEveryIndicator) {
   const std::vector<std::string> coords{"lateral_displacement@25", "lateral_acceleration@25", "lateral_acceleration@mid_body",
                                         "bending_moment@mid_body", "alpha", "alpha_sensor", "q_alpha"};
   WindResponseOptions s;
-  const auto kernels = band_impulse_responses(v, band, {kReps[0], kReps[1], kReps[2]},
+  const auto kernels = band_impulse_responses(v, band, {kRepresentations[0], kRepresentations[1], kRepresentations[2]},
                                               record_duration_s(band, profile) + 1e-9, s);
-  BandKernelBank bank(v, band, {kReps[0], kReps[1], kReps[2]}, coords, s, kernels, profile.min_altitude_m());
+  BandKernelBank bank(v, band, {kRepresentations[0], kRepresentations[1], kRepresentations[2]}, coords, s, kernels, profile.min_altitude_m());
   const auto banked = bank.respond(profile);
-  for (const auto rep : kReps) {
+  for (const auto rep : kRepresentations) {
     const std::string code(aero::representation_code(rep));
     const auto duhamel = band_wind_response(v, band, profile, {rep}, coords, s, &kernels);
     const auto direct = direct_wind_response(v, band, profile, rep, coords, s);
@@ -155,12 +155,12 @@ TEST(LoadIndicators, DuhamelAndDirectRoutesAgreeForEveryIndicator) {
         worst = std::max(worst, std::abs(a[k] - b[k]));
         worst_bank = std::max(worst_bank, std::abs(fft[k] - a[k]));
       }
-      std::printf("%s %s: Duhamel and direct differ by %.2e of peak\n", code.c_str(), c.c_str(), worst / peak(b));
+      std::printf("%s %s: Duhamel and direct differ by %.2e of peak\n", code.c_str(), c.c_str(), worst / peak_magnitude(b));
       // Displacement-like rows as the model coordinates (1e-5); accelerations, convolved by parts
       // against the wind's rate (central differences of the table), to about 1.5e-4.
       const double tolerance = c.starts_with("lateral_acceleration") ? 5e-4 : 1e-5;
-      EXPECT_LT(worst, tolerance * peak(b)) << code << " " << c;
-      EXPECT_LT(worst_bank, 1e-9 * peak(b)) << code << " " << c;  // the ensemble's FFT bank sums the same
+      EXPECT_LT(worst, tolerance * peak_magnitude(b)) << code << " " << c;
+      EXPECT_LT(worst_bank, 1e-9 * peak_magnitude(b)) << code << " " << c;  // the ensemble's FFT bank sums the same
     }
   }
 }
@@ -169,10 +169,10 @@ TEST(LoadIndicators, DuhamelAndDirectRoutesAgreeForEveryIndicator) {
 // index-based route's, and an acceleration's are (2 pi f_g)^2 times the displacement's for a
 // long sinusoid once the transient has died (the steady harmonic response dominates).
 TEST(LoadIndicators, CoupledSweepTakesOutputCoordinates) {
-  const auto& band = *c5().band_at(70.0);
-  const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
+  const auto& band = *saturn_c5_like().band_at(70.0);
+  const auto model = dynamics::assemble_equations_of_motion(band, saturn_c5_like().body);
   const auto sys = model.state_space();
-  const auto growth = dynamics::band_growth_functions(c5(), band);
+  const auto growth = dynamics::band_growth_functions(saturn_c5_like(), band);
   dynamics::GustEntryOptions settings;
   settings.duration_s = 40.0;
   const auto impulse = dynamics::gust_entry_response(model, sys, growth, Representation::PurePenetration,
@@ -210,10 +210,10 @@ TEST(LoadIndicators, CoupledSweepTakesOutputCoordinates) {
 // Accelerations have no steady state (zero at f = 0) and turbulence RMS of an acceleration is
 // the spectral moment of order 4 of the displacement: sigma_a^2 = int (2 pi f)^4 |H_y|^2 S df.
 TEST(LoadIndicators, TurbulenceAccelerationRmsIsTheFourthSpectralMomentOfTheDisplacement) {
-  const auto& band = *c5().band_at(70.0);
+  const auto& band = *saturn_c5_like().band_at(70.0);
   wind::TurbulenceSpectrum spectrum{wind::TurbulenceForm::VonKarman, 2.0, 300.0};
   const auto f = frequency_grid(0.01, 20.0, 2000, true);
-  const auto r = band_turbulence_response(c5(), band, spectrum, {Representation::PenetrationWithLiftGrowth},
+  const auto r = band_turbulence_response(saturn_c5_like(), band, spectrum, {Representation::PenetrationWithLiftGrowth},
                                           {"lateral_displacement@25", "lateral_acceleration@25"}, f);
   const auto& spectra = r.representations.at(Representation::PenetrationWithLiftGrowth);
   double moment4 = 0.0;
@@ -232,7 +232,7 @@ TEST(LoadIndicators, TurbulenceAccelerationRmsIsTheFourthSpectralMomentOfTheDisp
 // An acceleration alone settles as its velocity does: a window that opens while the bending
 // still rings is not called converged because the acceleration's displacement kernel is zero.
 TEST(LoadIndicators, AnAccelerationSettlesWithItsVelocity) {
-  const auto& v = c5();
+  const auto& v = saturn_c5_like();
   const auto& band = *v.band_at(70.0);
   const auto model = dynamics::assemble_equations_of_motion(band, v.body);
   const auto sys = model.state_space();

@@ -13,16 +13,15 @@ namespace aeroresp::statistics {
 namespace {
 
 using Type = ExtremePoint::Type;
-constexpr double kPi = std::numbers::pi;
 
-struct Record {
+struct SampledRecord {
   std::vector<double> altitude_m, values;
 };
 
 // f(h) sampled every `step_m` on [from_m, to_m].
 template <class F>
-Record sampled(double from_m, double to_m, double step_m, F f) {
-  Record r;
+SampledRecord sampled(double from_m, double to_m, double step_m, F f) {
+  SampledRecord r;
   for (long k = 0;; ++k) {
     const double h = from_m + static_cast<double>(k) * step_m;
     if (h > to_m + 1e-9) break;
@@ -66,7 +65,7 @@ TEST(GumbelReducedVariates, ThreeOrderedExcursions) {
 TEST(AnalyzeExtremes, PureSinusoidHasEqualExcursionsAndNoSlope) {
   const double mean = 0.015, amplitude = 0.003, wavelength_m = 1000.0;
   // Peaks at 250 + 1000 k and troughs at 750 + 1000 k fall on samples.
-  const Record r = sampled(0.0, 5000.0, 1.0, [&](double h) { return mean + amplitude * std::sin(2 * kPi * h / wavelength_m); });
+  const SampledRecord r = sampled(0.0, 5000.0, 1.0, [&](double h) { return mean + amplitude * std::sin(2 * std::numbers::pi * h / wavelength_m); });
   const auto points = select_envelope_extremes(r.altitude_m, r.values, {});
   ASSERT_EQ(points.size(), 10u);  // 5 peaks, 5 troughs
   EXPECT_EQ(points.front().type, Type::Max);
@@ -150,8 +149,8 @@ TEST(AnalyzeExtremes, OffsetMovesOnlyTheLevels) {
   EXPECT_NEAR(t.observed_max, s.observed_max + c, 1e-12);
 
   // The automatic selection does not care either.
-  const Record r = sampled(0.0, 3000.0, 5.0, [](double h) { return std::sin(h / 90.0) + 0.3 * std::sin(h / 23.0); });
-  Record r_shifted = r;
+  const SampledRecord r = sampled(0.0, 3000.0, 5.0, [](double h) { return std::sin(h / 90.0) + 0.3 * std::sin(h / 23.0); });
+  SampledRecord r_shifted = r;
   for (double& x : r_shifted.values) x += c;
   const auto a = select_envelope_extremes(r.altitude_m, r.values, {});
   const auto b = select_envelope_extremes(r_shifted.altitude_m, r_shifted.values, {});
@@ -176,8 +175,8 @@ void expect_big_swings_only(const std::vector<ExtremePoint>& points) {
 TEST(SelectEnvelopeExtremes, DropsWigglesNearThePeaks) {
   // A 50 m wiggle of 1 % adds a pair of extra turning points beside each peak and trough,
   // like the MAX/MIN pairs CR-326 left unchecked (e.g. 11713/11763 m in Fig. 27).
-  const Record r = sampled(-250.0, 4750.0, 1.0, [](double h) {
-    return std::sin(2 * kPi * h / 1000.0) + 0.01 * std::sin(2 * kPi * h / 50.0);
+  const SampledRecord r = sampled(-250.0, 4750.0, 1.0, [](double h) {
+    return std::sin(2 * std::numbers::pi * h / 1000.0) + 0.01 * std::sin(2 * std::numbers::pi * h / 50.0);
   });
   const auto candidates = local_extremes(r.altitude_m, r.values);
   EXPECT_EQ(candidates.size(), 30u);
@@ -190,8 +189,8 @@ TEST(SelectEnvelopeExtremes, DropsWigglesNearThePeaks) {
 TEST(SelectEnvelopeExtremes, DropsWigglesEverywhere) {
   // A 20 m wiggle of 3 % turns every flank into a staircase: 500 turning points, whose median
   // excursion is itself a wiggle; the range gate (5 % of the record's range) removes them.
-  const Record r = sampled(-250.0, 4750.0, 1.0, [](double h) {
-    return std::sin(2 * kPi * h / 1000.0) + 0.03 * std::sin(2 * kPi * h / 20.0);
+  const SampledRecord r = sampled(-250.0, 4750.0, 1.0, [](double h) {
+    return std::sin(2 * std::numbers::pi * h / 1000.0) + 0.03 * std::sin(2 * std::numbers::pi * h / 20.0);
   });
   EXPECT_EQ(local_extremes(r.altitude_m, r.values).size(), 500u);
   expect_big_swings_only(select_envelope_extremes(r.altitude_m, r.values, {}));

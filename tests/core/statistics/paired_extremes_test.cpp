@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/wind/spectral_wind_model.hpp"
+#include "tests/core/statistics/cr326_figure_25_27_points.hpp"
 
 namespace aeroresp::statistics {
 namespace {
@@ -19,13 +20,13 @@ using Type = ExtremePoint::Type;
 
 // A record sampled every 12.5 m: a slow trend plus swings of several wavelengths with random
 // phases (splitmix64, so the same everywhere).
-struct Record {
+struct PairedRecord {
   std::vector<double> altitude_m, values;
 };
 
-Record random_record(std::uint64_t seed, double offset, std::size_t n = 430) {
+PairedRecord random_record(std::uint64_t seed, double offset, std::size_t n = 430) {
   wind::SplitMix64 rng(seed);
-  Record r;
+  PairedRecord r;
   const double lengths[] = {180.0, 310.0, 520.0, 900.0, 2600.0};
   double amp[5], phase[5];
   for (int i = 0; i < 5; ++i) {
@@ -44,7 +45,7 @@ Record random_record(std::uint64_t seed, double offset, std::size_t n = 430) {
 
 // Another "representation": the record delayed by `shift` samples, scaled, plus a small
 // perturbation of short wavelength (what penetration and lift growth do to a response).
-std::vector<double> perturbed(const Record& r, std::size_t shift, double scale, double ripple, double length_m) {
+std::vector<double> perturbed(const PairedRecord& r, std::size_t shift, double scale, double ripple, double length_m) {
   std::vector<double> out(r.values.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     const std::size_t j = i >= shift ? i - shift : 0;
@@ -54,7 +55,7 @@ std::vector<double> perturbed(const Record& r, std::size_t shift, double scale, 
 }
 
 TEST(PairedExtremes, IdenticalRepresentationsGiveTheSamePointsAndRatiosOfOne) {
-  const Record r = random_record(1, 10.0);
+  const PairedRecord r = random_record(1, 10.0);
   const auto band = analyze_band(r.altitude_m, {{"II", {{"eta1", r.values}}}, {"PWLG", {{"eta1", r.values}}}},
                                  {"II", "PWLG"}, {"eta1"}, "PWLG", 70.0, PairingOptions{});
   const auto& a = band.coordinates.at("eta1");
@@ -71,7 +72,7 @@ TEST(PairedExtremes, IdenticalRepresentationsGiveTheSamePointsAndRatiosOfOne) {
 }
 
 TEST(PairedExtremes, MatchesShiftedTurningPointsOfTheSameType) {
-  const Record r = random_record(2, 10.0);
+  const PairedRecord r = random_record(2, 10.0);
   const std::vector<double> shifted = perturbed(r, 1, 1.0, 0.0, 100.0);  // one increment later
   const auto sel = select_paired_extremes(r.altitude_m, {{"II", shifted}, {"PWLG", r.values}}, "PWLG", PairingOptions{});
   const auto& ref = sel.points.at("PWLG");
@@ -117,7 +118,7 @@ TEST(PairedExtremes, RatioBoundHoldsOnRandomRecords) {
   int checked = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     wind::SplitMix64 rng(seed * 7919);
-    const Record r = random_record(seed, 3.0 + 8.0 * rng.uniform());
+    const PairedRecord r = random_record(seed, 3.0 + 8.0 * rng.uniform());
     const std::size_t shift = static_cast<std::size_t>(rng.uniform() * 3.0);
     const auto other = perturbed(r, shift, 0.97 + 0.06 * rng.uniform(), 0.05 * rng.uniform(), 60.0 + 200.0 * rng.uniform());
     const auto band = analyze_band(r.altitude_m, {{"II", {{"eta1", other}}}, {"PWLG", {{"eta1", r.values}}}},
@@ -176,7 +177,7 @@ TEST(PairedExtremes, ReferenceNearZeroAgainstItsSwingsGivesNoRatio) {
 TEST(PairedExtremes, NoNegativeOrInfiniteRatiosOnRecordsAboutZero) {
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     wind::SplitMix64 rng(seed);
-    const Record r = random_record(seed, -0.5 + rng.uniform() - 0.0004 * 2700.0);
+    const PairedRecord r = random_record(seed, -0.5 + rng.uniform() - 0.0004 * 2700.0);
     const auto other = perturbed(r, 1, 1.0 + 0.1 * (rng.uniform() - 0.5), 0.2, 90.0);
     const auto band = analyze_band(r.altitude_m, {{"II", {{"eta1", other}}}, {"PWLG", {{"eta1", r.values}}}},
                                    {"II", "PWLG"}, {"eta1"}, "PWLG", 70.0, PairingOptions{});
@@ -225,26 +226,10 @@ std::map<std::string, std::vector<double>> lists_as_records(
 }
 
 // CR-326 Figs. 25 (II) and 27 (PWLG), 1st bending, 70 s, profile 1.
-const std::vector<double> kFig25Altitude = {8650,  9013,  9150,  9338,  9550,  9800,  10100, 10300,
-                                            10413, 10588, 10800, 10975, 11213, 11375, 11488, 11725,
-                                            11763, 12138, 12363, 12625, 12925, 13200, 13575, 13713};
-const std::vector<double> kFig25Value = {
-    1.4404573e-02, 1.6436338e-02, 1.5637597e-02, 1.7740874e-02, 1.4863462e-02, 1.7691638e-02,
-    1.4604546e-02, 1.7447110e-02, 1.6632714e-02, 1.8907347e-02, 1.4053984e-02, 1.6250993e-02,
-    1.3777776e-02, 1.4129932e-02, 1.3703871e-02, 1.5146002e-02, 1.5128871e-02, 2.1379113e-02,
-    1.9267983e-02, 2.2913437e-02, 1.9371118e-02, 2.0593875e-02, 1.9190341e-02, 2.0111562e-02};
-const std::vector<double> kFig27Altitude = {8650,  9013,  9150,  9350,  9550,  9800,  10100, 10300,
-                                            10413, 10588, 10800, 10963, 11213, 11363, 11488, 11713,
-                                            11763, 12138, 12363, 12625, 12925, 13200, 13575, 13725};
-const std::vector<double> kFig27Value = {
-    1.4236685e-02, 1.6253431e-02, 1.5516338e-02, 1.7583695e-02, 1.4879114e-02, 1.7586579e-02,
-    1.4719502e-02, 1.7422382e-02, 1.6598139e-02, 1.8822923e-02, 1.4252848e-02, 1.6313982e-02,
-    1.3918215e-02, 1.4252233e-02, 1.3826443e-02, 1.5162708e-02, 1.5131807e-02, 2.1063884e-02,
-    1.9139434e-02, 2.2622252e-02, 1.9387416e-02, 2.0582911e-02, 1.9290858e-02, 2.0205618e-02};
 
 TEST(PairedExtremes, ReproducesCR326TableIIIFirstBending70sFromFigs25And27) {
   std::vector<double> grid;
-  const auto records = lists_as_records({{"II", {kFig25Altitude, kFig25Value}}, {"PWLG", {kFig27Altitude, kFig27Value}}}, grid);
+  const auto records = lists_as_records({{"II", {aeroresp::testing::kFig25Altitude, aeroresp::testing::kFig25Value}}, {"PWLG", {aeroresp::testing::kFig27Altitude, aeroresp::testing::kFig27Value}}}, grid);
   PairingOptions settings;
   settings.selection.include_record_ends = true;  // CR-326's lists start and end with the window
   settings.selection.min_range_fraction = 0.05;   // as the extremes job's calibration on Fig. 27

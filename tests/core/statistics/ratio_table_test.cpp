@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/statistics/extreme_excursions.hpp"
+#include "tests/core/statistics/cr326_figure_25_27_points.hpp"
 
 namespace aeroresp::statistics {
 namespace {
@@ -86,29 +87,13 @@ TEST(RatioTable, MissingReferenceOrCoordinateThrows) {
 // max), 1.0110 (expected max), from the responses of Fig. 25 (II) and Fig. 27 (PWLG). The
 // printed MAX/MIN lists go through the automatic selection (the OCR of Fig. 25's check marks is
 // too garbled to read; on Fig. 27 the selection gives exactly the checked rows).
-const std::vector<double> kFig25Altitude = {8650,  9013,  9150,  9338,  9550,  9800,  10100, 10300,
-                                            10413, 10588, 10800, 10975, 11213, 11375, 11488, 11725,
-                                            11763, 12138, 12363, 12625, 12925, 13200, 13575, 13713};
-const std::vector<double> kFig25Value = {
-    1.4404573e-02, 1.6436338e-02, 1.5637597e-02, 1.7740874e-02, 1.4863462e-02, 1.7691638e-02,
-    1.4604546e-02, 1.7447110e-02, 1.6632714e-02, 1.8907347e-02, 1.4053984e-02, 1.6250993e-02,
-    1.3777776e-02, 1.4129932e-02, 1.3703871e-02, 1.5146002e-02, 1.5128871e-02, 2.1379113e-02,
-    1.9267983e-02, 2.2913437e-02, 1.9371118e-02, 2.0593875e-02, 1.9190341e-02, 2.0111562e-02};
-const std::vector<double> kFig27Altitude = {8650,  9013,  9150,  9350,  9550,  9800,  10100, 10300,
-                                            10413, 10588, 10800, 10963, 11213, 11363, 11488, 11713,
-                                            11763, 12138, 12363, 12625, 12925, 13200, 13575, 13725};
-const std::vector<double> kFig27Value = {
-    1.4236685e-02, 1.6253431e-02, 1.5516338e-02, 1.7583695e-02, 1.4879114e-02, 1.7586579e-02,
-    1.4719502e-02, 1.7422382e-02, 1.6598139e-02, 1.8822923e-02, 1.4252848e-02, 1.6313982e-02,
-    1.3918215e-02, 1.4252233e-02, 1.3826443e-02, 1.5162708e-02, 1.5131807e-02, 2.1063884e-02,
-    1.9139434e-02, 2.2622252e-02, 1.9387416e-02, 2.0582911e-02, 1.9290858e-02, 2.0205618e-02};
 
 TEST(RatioTable, ReproducesCR326TableIIIFirstBending70s) {
   EnvelopeSelection selection;
   selection.include_record_ends = true;  // CR-326's lists start and end with the window
   BandStatistics band;
-  band["II"]["eta1"] = analyze_extremes(select_envelope_extremes(kFig25Altitude, kFig25Value, selection));
-  band["PWLG"]["eta1"] = analyze_extremes(select_envelope_extremes(kFig27Altitude, kFig27Value, selection));
+  band["II"]["eta1"] = analyze_extremes(select_envelope_extremes(aeroresp::testing::kFig25Altitude, aeroresp::testing::kFig25Value, selection));
+  band["PWLG"]["eta1"] = analyze_extremes(select_envelope_extremes(aeroresp::testing::kFig27Altitude, aeroresp::testing::kFig27Value, selection));
   EXPECT_EQ(band["II"]["eta1"].points.size(), 20u);  // the same four wiggle rows dropped
   EXPECT_EQ(band["PWLG"]["eta1"].points.size(), 20u);
   const auto rows = ratio_table(band, 70.0, "PWLG");

@@ -19,7 +19,7 @@ namespace {
 using nlohmann::json;
 using testing::problem_of;
 
-json example(const char* name) {
+json flutter_example(const char* name) {
   const auto text = resource(std::string("api/examples/") + name);
   if (!text) throw std::runtime_error(std::string(name) + " is not embedded");
   return json::parse(*text);
@@ -29,7 +29,7 @@ void expect_valid_result(const json& result) {
   EXPECT_NO_THROW(validate_against_schema(result, "schemas/flutter.result.schema.json")) << result.dump().substr(0, 400);
 }
 
-void expect_invalid(const json& job, const std::string& pointer, int status = 422) {
+void expect_flutter_invalid(const json& job, const std::string& pointer, int status = 422) {
   const Problem p = problem_of(job);
   EXPECT_EQ(p.status, status) << p.to_json().dump();
   EXPECT_EQ(p.pointer, pointer) << p.to_json().dump();
@@ -42,7 +42,7 @@ double boundary_speed(const json& result, std::size_t mach_index = 0) {
 }
 
 TEST(FlutterJob, TypicalSectionExampleRunsAndMatchesTheResultSchema) {
-  const json result = run_job(example("flutter.json"));
+  const json result = run_job(flutter_example("flutter.json"));
   expect_valid_result(result);
   EXPECT_EQ(result.at("units").at("speed"), "U/(b omega_alpha)");
   ASSERT_EQ(result.at("branches").size(), 2u);
@@ -59,7 +59,7 @@ TEST(FlutterJob, TypicalSectionExampleRunsAndMatchesTheResultSchema) {
 }
 
 TEST(FlutterJob, KAndPkAgreeAtTheTypicalSectionFlutterPoint) {
-  json job = example("flutter.json");
+  json job = flutter_example("flutter.json");
   job["speed"]["count"] = 351;
   const json pk = run_job(job);
   job["method"] = "k";
@@ -71,7 +71,7 @@ TEST(FlutterJob, KAndPkAgreeAtTheTypicalSectionFlutterPoint) {
 }
 
 TEST(FlutterJob, CatalogSurfaceExampleReportsComputedAgainstMeasured) {
-  const json result = run_job(example("flutter_surface.json"));
+  const json result = run_job(flutter_example("flutter_surface.json"));
   expect_valid_result(result);
   EXPECT_EQ(result.at("catalog"), "sws-3d-87");
   EXPECT_EQ(result.at("units").at("speed"), "m/s");
@@ -93,7 +93,7 @@ TEST(FlutterJob, CatalogSurfaceExampleReportsComputedAgainstMeasured) {
 }
 
 TEST(FlutterJob, KAndPkAgreeOnEveryOnsetOfTheCatalogSurface) {
-  json job = example("flutter_surface.json");
+  json job = flutter_example("flutter_surface.json");
   const json pk = run_job(job);
   job["method"] = "k";
   const json k = run_job(job);
@@ -114,12 +114,12 @@ TEST(FlutterJob, KAndPkAgreeOnEveryOnsetOfTheCatalogSurface) {
 TEST(FlutterJob, InlineSurfaceEqualsTheCatalogEntry) {
   const json* document = surface_catalog_document("sws-3d-87");
   ASSERT_NE(document, nullptr);
-  json inline_job = example("flutter_surface.json");
+  json inline_job = flutter_example("flutter_surface.json");
   inline_job["model"] = {{"swept_surface", document->at("surface")}};
   inline_job["mach"] = {1.935};
   inline_job["density_kgpm3"] = document->at("measured").at("flutter").at("density_kgpm3");
   const json inline_result = run_job(inline_job);
-  const json catalog_result = run_job(example("flutter_surface.json"));
+  const json catalog_result = run_job(flutter_example("flutter_surface.json"));
   EXPECT_DOUBLE_EQ(boundary_speed(inline_result), boundary_speed(catalog_result));
   EXPECT_FALSE(inline_result.contains("measured"));
 }
@@ -176,7 +176,7 @@ TEST(FlutterJob, RectangularReplacementChordChangesTheSwsFlutterSpeedLittle) {
   // App. I: with b_r at 75 % span the aerodynamic integrals differ "very little" from the
   // tapered wing's; the flutter speeds by the two chords agree within a few percent.
   for (const char* aerodynamics : {"theodorsen", "supersonic"}) {
-    json job = example("flutter_surface.json");
+    json job = flutter_example("flutter_surface.json");
     job["aerodynamics"] = aerodynamics;
     job["speed"] = {{"from", 150}, {"to", 900}, {"count", 76}};
     const double reference = boundary_speed(run_job(job));
@@ -214,7 +214,7 @@ TEST(FlutterJob, PitchFreedomLowersTheSeedsFlutterBoundary) {
 }
 
 TEST(FlutterJob, ReportsProgressPerMachNumberAndStopsWhenCancelled) {
-  json job = example("flutter.json");
+  json job = flutter_example("flutter.json");
   job["mach"] = {0.0, 0.0, 0.0};
   std::vector<double> fractions;
   JobContext context([&](double f) { fractions.push_back(f); return true; }, nullptr);
@@ -226,22 +226,22 @@ TEST(FlutterJob, ReportsProgressPerMachNumberAndStopsWhenCancelled) {
 }
 
 TEST(FlutterJob, RejectsBadTypicalSectionsWithTheirPointers) {
-  json job = example("flutter.json");
+  json job = flutter_example("flutter.json");
   job["model"]["typical_section"]["mu"] = -5;
-  expect_invalid(job, "/model/typical_section/mu");
-  job = example("flutter.json");
+  expect_flutter_invalid(job, "/model/typical_section/mu");
+  job = flutter_example("flutter.json");
   job["model"]["typical_section"]["r_alpha"] = 0;
-  expect_invalid(job, "/model/typical_section/r_alpha");
+  expect_flutter_invalid(job, "/model/typical_section/r_alpha");
   job["model"]["typical_section"]["r_alpha"] = 0.1;  // r_alpha^2 < x_alpha^2 = 0.04
-  expect_invalid(job, "/model/typical_section/r_alpha");
-  job = example("flutter.json");
+  expect_flutter_invalid(job, "/model/typical_section/r_alpha");
+  job = flutter_example("flutter.json");
   job["model"]["typical_section"]["sigma"] = -0.1;
-  expect_invalid(job, "/model/typical_section/sigma");
+  expect_flutter_invalid(job, "/model/typical_section/sigma");
   // Issue 14: extreme values are the request's fault, with the field's pointer.
   for (const char* key : {"mu", "sigma", "g"}) {
-    job = example("flutter.json");
+    job = flutter_example("flutter.json");
     job["model"]["typical_section"][key] = 1e308;
-    expect_invalid(job, std::string("/model/typical_section/") + key);
+    expect_flutter_invalid(job, std::string("/model/typical_section/") + key);
   }
 }
 
@@ -249,7 +249,7 @@ TEST(FlutterJob, RejectsBadTypicalSectionsWithTheirPointers) {
 // the api and the core now share): its flutter speed is the limit of sigma -> 0, which enters
 // only as sigma^2 through the plunge stiffness.
 TEST(FlutterJob, FreePlungeIsTheLimitOfASofterAndSofterPlungeSpring) {
-  json job = example("flutter.json");
+  json job = flutter_example("flutter.json");
   job["model"]["typical_section"]["sigma"] = 0.0;
   const double free = boundary_speed(run_job(job));
   job["model"]["typical_section"]["sigma"] = 0.01;
@@ -262,7 +262,7 @@ TEST(FlutterJob, FreePlungeIsTheLimitOfASofterAndSofterPlungeSpring) {
 }
 
 TEST(FlutterJob, TypicalSectionWithAFlapHasThreeCoordinatesAndFluttersEarlierUnbalanced) {
-  json job = example("flutter_flap.json");
+  json job = flutter_example("flutter_flap.json");
   const json balanced_job = [&] {
     json j = job;
     j["model"]["typical_section"]["flap"]["x_beta"] = 0.0;
@@ -280,66 +280,66 @@ TEST(FlutterJob, TypicalSectionWithAFlapHasThreeCoordinatesAndFluttersEarlierUnb
 }
 
 TEST(FlutterJob, RejectsBadFlapsWithTheirPointers) {
-  json job = example("flutter_flap.json");
+  json job = flutter_example("flutter_flap.json");
   job["model"]["typical_section"]["flap"]["c"] = 1.0;
-  expect_invalid(job, "/model/typical_section/flap/c");
-  job = example("flutter_flap.json");
+  expect_flutter_invalid(job, "/model/typical_section/flap/c");
+  job = flutter_example("flutter_flap.json");
   job["model"]["typical_section"]["flap"]["r_beta"] = -0.1;
-  expect_invalid(job, "/model/typical_section/flap/r_beta");
-  job = example("flutter_flap.json");
+  expect_flutter_invalid(job, "/model/typical_section/flap/r_beta");
+  job = flutter_example("flutter_flap.json");
   job["model"]["typical_section"]["flap"]["x_beta"] = 0.3;  // no flap has S_beta^2 > m I_beta
-  expect_invalid(job, "/model/typical_section/flap/r_beta");
-  job = example("flutter_flap.json");
+  expect_flutter_invalid(job, "/model/typical_section/flap/r_beta");
+  job = flutter_example("flutter_flap.json");
   job["model"]["typical_section"]["flap"]["frequency_ratio"] = -0.5;
-  expect_invalid(job, "/model/typical_section/flap/frequency_ratio");
-  job = example("flutter_flap.json");
+  expect_flutter_invalid(job, "/model/typical_section/flap/frequency_ratio");
+  job = flutter_example("flutter_flap.json");
   job["model"]["typical_section"]["flap"]["frequency_ratio"] = 1e6;  // beyond 100: a locked flap
-  expect_invalid(job, "/model/typical_section/flap/frequency_ratio");
-  job = example("flutter_flap.json");
+  expect_flutter_invalid(job, "/model/typical_section/flap/frequency_ratio");
+  job = flutter_example("flutter_flap.json");
   job["model"]["typical_section"]["flap"] = 3;
-  expect_invalid(job, "/model/typical_section/flap");
+  expect_flutter_invalid(job, "/model/typical_section/flap");
 }
 
 TEST(FlutterJob, RejectsEmptyAndReversedSpeedRanges) {
-  json job = example("flutter.json");
+  json job = flutter_example("flutter.json");
   job["speed"] = {{"from", 2.0}, {"to", 2.0}, {"count", 10}};
-  expect_invalid(job, "/speed/to");
+  expect_flutter_invalid(job, "/speed/to");
   job["speed"] = {{"from", 3.0}, {"to", 1.0}, {"count", 10}};
-  expect_invalid(job, "/speed/to");
+  expect_flutter_invalid(job, "/speed/to");
   job["speed"] = {{"from", 1.0}, {"to", 3.0}, {"count", 1}};
-  expect_invalid(job, "/speed/count");
+  expect_flutter_invalid(job, "/speed/count");
   job["speed"] = {{"from", 0.0}, {"to", 3.0}, {"count", 10}};
-  expect_invalid(job, "/speed/from");
+  expect_flutter_invalid(job, "/speed/from");
 }
 
 TEST(FlutterJob, RejectsBadSurfacesAndConditions) {
-  json job = example("flutter_surface.json");
+  json job = flutter_example("flutter_surface.json");
   job["model"]["catalog"] = "sws-9z";
-  expect_invalid(job, "/model/catalog", 404);
+  expect_flutter_invalid(job, "/model/catalog", 404);
   // SWS-1-98 fluttered at M = 1.35: M cos(43.2 deg) = 0.98 is subsonic normal to the elastic axis.
-  job = example("flutter_surface.json");
+  job = flutter_example("flutter_surface.json");
   job["model"]["catalog"] = "sws-1-98";
-  expect_invalid(job, "/mach/0");
-  job = example("flutter_surface.json");
+  expect_flutter_invalid(job, "/mach/0");
+  job = flutter_example("flutter_surface.json");
   job["mach"] = {2.0, 0.8};
-  expect_invalid(job, "/mach/1");
+  expect_flutter_invalid(job, "/mach/1");
   json surface = surface_catalog_document("sws-3d-87")->at("surface");
-  job = example("flutter_surface.json");
+  job = flutter_example("flutter_surface.json");
   job["model"] = {{"swept_surface", surface}};
   job["mach"] = {1.935};
-  expect_invalid(job, "/density_kgpm3");
+  expect_flutter_invalid(job, "/density_kgpm3");
   job["density_kgpm3"] = 1.0;
   job["model"]["swept_surface"]["mass_kg_per_m"] = -1.0;
-  expect_invalid(job, "/model/swept_surface/mass_kg_per_m");
+  expect_flutter_invalid(job, "/model/swept_surface/mass_kg_per_m");
   job["model"]["swept_surface"] = surface;
   job["model"]["swept_surface"]["frequencies_hz"].erase("pitch");
-  expect_invalid(job, "/model/swept_surface/frequencies_hz");
+  expect_flutter_invalid(job, "/model/swept_surface/frequencies_hz");
   job["model"]["swept_surface"] = surface;
   job["model"]["swept_surface"]["pitch"]["inertia_kgm2"] = 1e-6;  // less than the surface's own
-  expect_invalid(job, "/model/swept_surface/pitch/inertia_kgm2");
+  expect_flutter_invalid(job, "/model/swept_surface/pitch/inertia_kgm2");
   job["model"]["swept_surface"] = surface;
   job["model"]["swept_surface"].erase("frequencies_hz");  // Rayleigh-Ritz needs the pitch spring
-  expect_invalid(job, "/model/swept_surface/pitch/stiffness_nm_per_rad");
+  expect_flutter_invalid(job, "/model/swept_surface/pitch/stiffness_nm_per_rad");
 }
 
 }  // namespace

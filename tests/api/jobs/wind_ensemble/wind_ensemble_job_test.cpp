@@ -12,27 +12,13 @@
 #include "api/schema_validation.hpp"
 #include "api/wind_json.hpp"
 #include "tests/api/problem_testing.hpp"
+#include "tests/support/memory_result_cache.hpp"
 
 namespace aeroresp::api {
 namespace {
 
 using nlohmann::json;
 using testing::problem_of;
-
-class MapCache : public ResultCache {
- public:
-  std::optional<std::string> find(std::string_view kind, std::string_view key) override {
-    const auto it = entries_.find(std::string(kind) + '\n' + std::string(key));
-    if (it == entries_.end()) return std::nullopt;
-    return it->second;
-  }
-  void store(std::string_view kind, std::string_view key, std::string_view bytes) override {
-    entries_[std::string(kind) + '\n' + std::string(key)] = std::string(bytes);
-  }
-
- private:
-  std::map<std::string, std::string> entries_;
-};
 
 json ensemble_job(json extra = json::object()) {
   json j = {{"kind", "wind_ensemble"},
@@ -56,7 +42,7 @@ class WindEnsembleJob : public ::testing::Test {
     JobContext context({}, &cache_);
     return run_job(job, context);
   }
-  MapCache cache_;
+  aeroresp::testing::MemoryResultCache cache_;
 };
 
 TEST_F(WindEnsembleJob, SummariesInProfileOrderAndDistributions) {
@@ -213,7 +199,6 @@ TEST_F(WindEnsembleJob, BadInputNamesTheProfile) {
   p = problem_of(ensemble_job({{"winds", {{"generator", {{"count", 2}, {"model", "no-such-wind"}}}}}}));
   EXPECT_EQ(p.status, 404);
 }
-
 
 // Issue 16 item 5: the shard requests the service makes, run through run_job as a worker runs
 // them, give the unsplit result; a user cannot send the service's own members.
