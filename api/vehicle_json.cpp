@@ -86,14 +86,9 @@ auto with_pointer(const std::string& pointer, F&& build) {
   }
 }
 
-vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geometry::BodyOfRevolution& body) {
-  check_known_fields(j, p,
-                     {"flight_time_s", "valid_from_s", "valid_to_s", "altitude_m", "mach", "velocity_mps",
-                      "dynamic_pressure_pa", "density_kgpm3", "speed_of_sound_mps", "mass_kg", "pitch_inertia_kgm2",
-                      "cg_station_m", "thrust_n", "swivel_thrust_fraction", "gimbal_station_m", "gravity_mps2",
-                      "axial_acceleration_mps2", "bending_modes", "slosh_modes", "control", "engine", "rk4_schedule",
-                      "wind_window", "notes"});
-  vehicle::VehicleBand b;
+// Time, flight condition, mass properties, thrust and stations of a band.
+void parse_flight_state(const json& j, const std::string& p, const geometry::BodyOfRevolution& body,
+                        vehicle::VehicleBand& b) {
   b.flight_time_s = number(j, p, "flight_time_s");
   b.valid_from_s = number_or(j, p, "valid_from_s", b.flight_time_s - 5.0);
   b.valid_to_s = number_or(j, p, "valid_to_s", b.flight_time_s + 5.0);
@@ -130,7 +125,12 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
   if (b.gimbal_station_m < 0.0 || b.gimbal_station_m > body.length_m()) {
     invalid_value(append_json_pointer(p, "gimbal_station_m"), "the gimbal must lie on the body (0 to L)");
   }
+}
 
+// The band's bending modes: frequency, damping, generalized mass, shape and, optionally, the
+// bending moment per unit of generalized coordinate.
+std::vector<vehicle::BendingMode> parse_bending_modes(const json& j, const std::string& p, double gimbal_station_m) {
+  std::vector<vehicle::BendingMode> out;
   const std::string bp = append_json_pointer(p, "bending_modes");
   const json empty = json::array();
   const json& modes = j.contains("bending_modes") ? j.at("bending_modes") : empty;
@@ -146,7 +146,7 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
     const auto& shape = member(modes[i], mp, "shape");
     auto xs = numbers(shape, sp, "stations_m");
     auto ys = numbers(shape, sp, "deflections");
-    m.shape = with_pointer(sp, [&] { return geometry::ModeShape(xs, ys, b.gimbal_station_m); });
+    m.shape = with_pointer(sp, [&] { return geometry::ModeShape(xs, ys, gimbal_station_m); });
     if (modes[i].contains("bending_moment")) {
       const std::string mmp = append_json_pointer(mp, "bending_moment");
       const auto& moment = member(modes[i], mp, "bending_moment");
@@ -156,43 +156,69 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
       if (mx.size() != my.size()) invalid_value(append_json_pointer(mmp, "moment_nm"), "needs one moment per station");
       m.bending_moment_nm = with_pointer(mmp, [&] { return numerics::CubicSpline(mx, my); });
     }
-    b.bending_modes.push_back(std::move(m));
+    out.push_back(std::move(m));
   }
+  return out;
+}
+
+std::vector<vehicle::SloshMode> parse_slosh_modes(const json& j, const std::string& p) {
+  const json empty = json::array();
+  std::vector<vehicle::SloshMode> out;
   const std::string slp = append_json_pointer(p, "slosh_modes");
   const json& slosh = j.contains("slosh_modes") ? j.at("slosh_modes") : empty;
   if (!slosh.is_array()) invalid_value(slp, "'slosh_modes' must be an array");
   for (std::size_t i = 0; i < slosh.size(); ++i) {
     const std::string sp = append_json_pointer(slp, std::to_string(i));
     check_known_fields(slosh[i], sp, {"mass_kg", "station_m", "frequency_hz", "damping_ratio", "tank"});
-    b.slosh_modes.push_back({positive(slosh[i], sp, "mass_kg"), number(slosh[i], sp, "station_m"),
+    out.push_back({positive(slosh[i], sp, "mass_kg"), number(slosh[i], sp, "station_m"),
                              positive(slosh[i], sp, "frequency_hz"), non_negative(slosh[i], sp, "damping_ratio", 0.0)});
   }
-  if (j.contains("control")) {
-    const std::string cp = append_json_pointer(p, "control");
-    const auto& c = j.at("control");
-    check_known_fields(c, cp, {"a0", "a1_s", "b0", "abar", "attitude_sensor_station_m", "flow_sensor_station_m"});
-    b.control.a0 = number(c, cp, "a0");
-    b.control.a1 = number(c, cp, "a1_s");
-    b.control.b0 = number_or(c, cp, "b0", 0.0);
-    const auto abar = numbers(c, cp, "abar");
-    if (abar.size() != 7) invalid_value(append_json_pointer(cp, "abar"), "'abar' holds the seven coefficients abar_0..abar_6");
-    std::copy(abar.begin(), abar.end(), b.control.abar.begin());
-    b.control.attitude_sensor_station_m = number(c, cp, "attitude_sensor_station_m");
-    b.control.flow_sensor_station_m = number(c, cp, "flow_sensor_station_m");
+  return out;
+}
+
+// The autopilot: gains a0, a1, b0, the filter coefficients abar_0..6 and the sensor stations.
+void parse_control(const json& j, const std::string& p, vehicle::VehicleBand& b) {
+  const std::string cp = append_json_pointer(p, "control");
+  const auto& c = j.at("control");
+  check_known_fields(c, cp, {"a0", "a1_s", "b0", "abar", "attitude_sensor_station_m", "flow_sensor_station_m"});
+  b.control.a0 = number(c, cp, "a0");
+  b.control.a1 = number(c, cp, "a1_s");
+  b.control.b0 = number_or(c, cp, "b0", 0.0);
+  const auto abar = numbers(c, cp, "abar");
+  if (abar.size() != 7) invalid_value(append_json_pointer(cp, "abar"), "'abar' holds the seven coefficients abar_0..abar_6");
+  std::copy(abar.begin(), abar.end(), b.control.abar.begin());
+  b.control.attitude_sensor_station_m = number(c, cp, "attitude_sensor_station_m");
+  b.control.flow_sensor_station_m = number(c, cp, "flow_sensor_station_m");
+}
+
+// The swivelled engine's inertia and its actuator compliance.
+void parse_engine(const json& j, const std::string& p, vehicle::VehicleBand& b) {
+  const std::string ep = append_json_pointer(p, "engine");
+  const auto& e = j.at("engine");
+  check_known_fields(e, ep, {"mass_kg", "first_moment_kgm", "inertia_kgm2", "compliance_stiffness_nm_per_rad",
+                             "compliance_damping_nms_per_rad"});
+  b.engine.mass_kg = non_negative(e, ep, "mass_kg", 0.0);
+  b.engine.first_moment_kgm = number_or(e, ep, "first_moment_kgm", 0.0);
+  b.engine.inertia_kgm2 = non_negative(e, ep, "inertia_kgm2", 0.0);
+  if (e.contains("compliance_stiffness_nm_per_rad")) {
+    b.engine.compliance_stiffness_nm_per_rad = positive(e, ep, "compliance_stiffness_nm_per_rad");
   }
-  if (j.contains("engine")) {
-    const std::string ep = append_json_pointer(p, "engine");
-    const auto& e = j.at("engine");
-    check_known_fields(e, ep, {"mass_kg", "first_moment_kgm", "inertia_kgm2", "compliance_stiffness_nm_per_rad",
-                               "compliance_damping_nms_per_rad"});
-    b.engine.mass_kg = non_negative(e, ep, "mass_kg", 0.0);
-    b.engine.first_moment_kgm = number_or(e, ep, "first_moment_kgm", 0.0);
-    b.engine.inertia_kgm2 = non_negative(e, ep, "inertia_kgm2", 0.0);
-    if (e.contains("compliance_stiffness_nm_per_rad")) {
-      b.engine.compliance_stiffness_nm_per_rad = positive(e, ep, "compliance_stiffness_nm_per_rad");
-    }
-    b.engine.compliance_damping_nms_per_rad = non_negative(e, ep, "compliance_damping_nms_per_rad", 0.0);
-  }
+  b.engine.compliance_damping_nms_per_rad = non_negative(e, ep, "compliance_damping_nms_per_rad", 0.0);
+}
+
+vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geometry::BodyOfRevolution& body) {
+  check_known_fields(j, p,
+                     {"flight_time_s", "valid_from_s", "valid_to_s", "altitude_m", "mach", "velocity_mps",
+                      "dynamic_pressure_pa", "density_kgpm3", "speed_of_sound_mps", "mass_kg", "pitch_inertia_kgm2",
+                      "cg_station_m", "thrust_n", "swivel_thrust_fraction", "gimbal_station_m", "gravity_mps2",
+                      "axial_acceleration_mps2", "bending_modes", "slosh_modes", "control", "engine", "rk4_schedule",
+                      "wind_window", "notes"});
+  vehicle::VehicleBand b;
+  parse_flight_state(j, p, body, b);
+  b.bending_modes = parse_bending_modes(j, p, b.gimbal_station_m);
+  b.slosh_modes = parse_slosh_modes(j, p);
+  if (j.contains("control")) parse_control(j, p, b);
+  if (j.contains("engine")) parse_engine(j, p, b);
   if (j.contains("rk4_schedule")) {
     const std::string rp = append_json_pointer(p, "rk4_schedule");
     const auto& r = j.at("rk4_schedule");

@@ -346,10 +346,27 @@ WindTextTable read_wind_sounding_text(std::string_view text, const std::string& 
   return table;
 }
 
-WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions& options, bool with_profile) {
+namespace {
+
+// The header's columns by role (altitude, speed, u, ...), each with the unit its name or the units
+// row gives; a role named twice, or a units row that contradicts a name, is an error.
+struct ClassifiedColumns {
+  std::vector<std::optional<std::size_t>> by_role = std::vector<std::optional<std::size_t>>(8);
+  std::vector<std::optional<std::string>> unit_of;
+  std::optional<std::size_t> role(Role r) const { return by_role[static_cast<std::size_t>(r)]; }
+};
+
+std::string header_cell_at(const WindTextTable& table, std::size_t c) {
+  const WindTextCell& h = table.header[c];
+  return "line " + std::to_string(h.line) + ", column " + std::to_string(h.column) + " (" + h.text + "): ";
+}
+
+ClassifiedColumns classify_columns(const WindTextTable& table, bool with_profile) {
   const std::string& where = table.where;
-  std::vector<std::optional<std::size_t>> by_role(8);
-  std::vector<std::optional<std::string>> unit_of(table.header.size());
+  ClassifiedColumns classified;
+  auto& by_role = classified.by_role;
+  auto& unit_of = classified.unit_of;
+  unit_of.resize(table.header.size());
   for (std::size_t c = 0; c < table.header.size(); ++c) {
     ColumnName name = classify(table.header[c].text);
     if (name.role == Role::Profile && !with_profile) name.role = Role::None;
@@ -379,42 +396,49 @@ WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions&
     }
     unit_of[c] = unit;
   }
-  const auto role = [&](Role r) { return by_role[static_cast<std::size_t>(r)]; };
-  const auto header_at = [&](std::size_t c) {
-    const WindTextCell& h = table.header[c];
-    return "line " + std::to_string(h.line) + ", column " + std::to_string(h.column) + " (" + h.text + "): ";
-  };
-  const std::string header_line = "line " + std::to_string(table.header.front().line) + ": ";
+  return classified;
+}
 
+// Which columns make the wind: speed and direction, u and v, or one component.
+WindColumns choose_wind_columns(const WindTextTable& table, const ClassifiedColumns& classified, bool with_profile) {
+  const std::string& where = table.where;
+  const std::string header_line = "line " + std::to_string(table.header.front().line) + ": ";
   WindColumns columns;
-  if (!role(Role::Altitude)) {
+  if (!classified.role(Role::Altitude)) {
     invalid_wind_text(where, header_line + "no altitude column in the header (altitude_m, altitude_ft, height, HGHT, ...)");
   }
-  columns.altitude = *role(Role::Altitude);
+  columns.altitude = *classified.role(Role::Altitude);
   if (with_profile) {
-    if (!role(Role::Profile)) invalid_wind_text(where, header_line + "no 'profile' column in the header (it names each row's profile)");
-    columns.profile = role(Role::Profile);
+    if (!classified.role(Role::Profile)) invalid_wind_text(where, header_line + "no 'profile' column in the header (it names each row's profile)");
+    columns.profile = classified.role(Role::Profile);
   }
-  if (role(Role::Speed) || role(Role::Direction)) {
-    if (!role(Role::Speed) || !role(Role::Direction)) {
-      invalid_wind_text(where, header_line + "a " + std::string(role(Role::Speed) ? "speed" : "direction") +
-                         " column needs a " + (role(Role::Speed) ? "direction" : "speed") + " column too");
+  if (classified.role(Role::Speed) || classified.role(Role::Direction)) {
+    if (!classified.role(Role::Speed) || !classified.role(Role::Direction)) {
+      invalid_wind_text(where, header_line + "a " + std::string(classified.role(Role::Speed) ? "speed" : "direction") +
+                         " column needs a " + (classified.role(Role::Speed) ? "direction" : "speed") + " column too");
     }
-    columns.speed = role(Role::Speed);
-    columns.direction = role(Role::Direction);
-  } else if (role(Role::U) || role(Role::V)) {
-    if (!role(Role::U) || !role(Role::V)) invalid_wind_text(where, header_line + "u and v columns come together");
-    columns.u = role(Role::U);
-    columns.v = role(Role::V);
-  } else if (role(Role::Wind)) {
-    columns.wind = role(Role::Wind);
+    columns.speed = classified.role(Role::Speed);
+    columns.direction = classified.role(Role::Direction);
+  } else if (classified.role(Role::U) || classified.role(Role::V)) {
+    if (!classified.role(Role::U) || !classified.role(Role::V)) invalid_wind_text(where, header_line + "u and v columns come together");
+    columns.u = classified.role(Role::U);
+    columns.v = classified.role(Role::V);
+  } else if (classified.role(Role::Wind)) {
+    columns.wind = classified.role(Role::Wind);
   } else {
     invalid_wind_text(where, header_line + "no wind columns in the header: expected speed and direction (speed_kt, "
                                  "direction_deg; SKNT, DRCT), u and v (u_mps, v_mps), or one component (wind_mps)");
   }
 
-  // Units: the text's, else the spec's; unknown is an error (knots read as m/s would halve a load).
-  const auto unit_text = [&](std::size_t c) { return unit_of[c]; };
+  return columns;
+}
+
+// Units: the text's, else the spec's; unknown is an error (knots read as m/s would halve a load).
+void resolve_column_units(const WindTextTable& table, const ClassifiedColumns& classified, const WindTextOptions& options,
+                          WindColumns& columns) {
+  const std::string& where = table.where;
+  const auto header_at = [&](std::size_t c) { return header_cell_at(table, c); };
+  const auto unit_text = [&](std::size_t c) { return classified.unit_of[c]; };
   {
     const std::optional<std::string> text_unit = unit_text(columns.altitude);
     std::optional<wind::AltitudeUnit> unit;
@@ -474,6 +498,14 @@ WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions&
     invalid_wind_text(options.heading_pointer, "'heading_deg' applies to speed/direction or u/v columns; '" +
                                          table.header[*columns.wind].text + "' is already a component");
   }
+}
+
+}  // namespace
+
+WindColumns find_wind_columns(const WindTextTable& table, const WindTextOptions& options, bool with_profile) {
+  const ClassifiedColumns classified = classify_columns(table, with_profile);
+  WindColumns columns = choose_wind_columns(table, classified, with_profile);
+  resolve_column_units(table, classified, options, columns);
   return columns;
 }
 

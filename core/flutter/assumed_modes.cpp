@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/numerics/gauss_legendre.hpp"
+#include "core/parameter_error.hpp"
 
 namespace aeroresp::flutter {
 namespace {
@@ -90,19 +91,24 @@ double ChordPowerLaw::at(double chord_ratio) const {
 }
 
 void CantileverBeam::validate() const {
-  require(std::isfinite(length_m) && length_m > 0.0, "beam length must be positive");
-  require(std::isfinite(taper_ratio) && taper_ratio > 0.0, "taper ratio (tip/root chord) must be positive");
-  require(std::isfinite(root_semichord_m) && root_semichord_m > 0.0, "root semichord must be positive");
-  require(std::isfinite(mass_kg_per_m.root) && mass_kg_per_m.root > 0.0, "mass per length must be positive");
-  require(std::isfinite(inertia_kgm2_per_m.root) && inertia_kgm2_per_m.root > 0.0,
-          "pitch inertia per length must be positive");
-  require(std::isfinite(bending_stiffness_nm2.root) && bending_stiffness_nm2.root >= 0.0, "EI must be >= 0");
-  require(std::isfinite(torsion_stiffness_nm2.root) && torsion_stiffness_nm2.root >= 0.0, "GJ must be >= 0");
-  require(std::isfinite(cg_offset_semichords), "x_alpha must be finite");
+  require_parameter(std::isfinite(length_m) && length_m > 0.0, "/length_m", "beam length must be positive");
+  require_parameter(std::isfinite(taper_ratio) && taper_ratio > 0.0, "/taper_ratio",
+                    "taper ratio (tip/root chord) must be positive");
+  require_parameter(std::isfinite(root_semichord_m) && root_semichord_m > 0.0, "/root_semichord_m",
+                    "root semichord must be positive");
+  require_parameter(std::isfinite(mass_kg_per_m.root) && mass_kg_per_m.root > 0.0, "/mass_kg_per_m",
+                    "mass per length must be positive");
+  require_parameter(std::isfinite(inertia_kgm2_per_m.root) && inertia_kgm2_per_m.root > 0.0, "/inertia_kgm2_per_m",
+                    "pitch inertia per length must be positive");
+  require_parameter(std::isfinite(bending_stiffness_nm2.root) && bending_stiffness_nm2.root >= 0.0,
+                    "/bending_stiffness_nm2", "EI must be >= 0");
+  require_parameter(std::isfinite(torsion_stiffness_nm2.root) && torsion_stiffness_nm2.root >= 0.0,
+                    "/torsion_stiffness_nm2", "GJ must be >= 0");
+  require_parameter(std::isfinite(cg_offset_semichords), "/cg_offset_semichords", "x_alpha must be finite");
   // I_alpha about the elastic axis is at least the c.g. offset's share: r_alpha^2 > x_alpha^2.
   const double r2 = inertia_kgm2_per_m.root / (mass_kg_per_m.root * root_semichord_m * root_semichord_m);
-  require(r2 > cg_offset_semichords * cg_offset_semichords,
-          "inertia about the elastic axis must exceed m (x_alpha b)^2 (r_alpha^2 > x_alpha^2)");
+  require_parameter(r2 > cg_offset_semichords * cg_offset_semichords, "/inertia_kgm2_per_m",
+                    "inertia about the elastic axis must exceed m (x_alpha b)^2 (r_alpha^2 > x_alpha^2)");
 }
 
 std::string AssumedMode::name() const {

@@ -46,8 +46,9 @@ struct CantileverBeam {
 
   double chord_ratio(double eta) const { return 1.0 - (1.0 - taper_ratio) * eta; }
   double semichord_m(double eta) const { return root_semichord_m * chord_ratio(eta); }
-  // Throws std::invalid_argument for a non-physical beam (length, chord, mass or inertia <= 0,
-  // r_alpha^2 <= x_alpha^2 at the root, negative stiffness, taper ratio <= 0).
+  // Throws ParameterError (core/parameter_error.hpp), the path naming the member, for a
+  // non-physical beam (length, chord, mass or inertia <= 0, r_alpha^2 <= x_alpha^2 at the root,
+  // negative stiffness, taper ratio <= 0).
   void validate() const;
 };
 

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <numbers>
 
 #include "core/numerics/gauss_legendre.hpp"
+#include "core/parameter_error.hpp"
 
 namespace aeroresp::flutter {
 namespace {
@@ -16,19 +18,34 @@ void require_surface(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
+// The beam's parameters that the surface gives under other names (a job document's names).
+std::string surface_path_of_beam_path(const std::string& beam_path) {
+  if (beam_path == "/bending_stiffness_nm2") return "/ei_nm2";
+  if (beam_path == "/torsion_stiffness_nm2") return "/gj_nm2";
+  if (beam_path == "/cg_offset_semichords") return "/cg_chord_fraction";
+  if (beam_path == "/mass_kg_per_m" || beam_path == "/inertia_kgm2_per_m") return beam_path;
+  return "";  // length, taper and root semichord follow from the planform checked above
+}
+
 }  // namespace
 
 void SweptSurface::validate() const {
-  require_surface(std::isfinite(semispan_m) && semispan_m > 0.0, "semispan must be positive");
-  require_surface(std::isfinite(root_chord_m) && root_chord_m > 0.0, "root chord must be positive");
-  require_surface(std::isfinite(tip_chord_m) && tip_chord_m > 0.0, "tip chord must be positive");
-  require_surface(std::isfinite(sweep_rad) && std::abs(sweep_rad) < kMaxSweepRad, "sweep must be within +-80 deg");
-  require_surface(elastic_axis_chord_fraction >= 0.0 && elastic_axis_chord_fraction <= 1.0,
-          "elastic axis chord fraction must lie in [0, 1]");
-  require_surface(cg_chord_fraction >= 0.0 && cg_chord_fraction <= 1.0, "c.g. chord fraction must lie in [0, 1]");
-  require_surface(reference_span_fraction >= 0.0 && reference_span_fraction <= 1.0,
-          "reference span fraction must lie in [0, 1]");
-  beam().validate();
+  require_parameter(std::isfinite(semispan_m) && semispan_m > 0.0, "/semispan_m", "semispan must be positive");
+  require_parameter(std::isfinite(root_chord_m) && root_chord_m > 0.0, "/root_chord_m", "root chord must be positive");
+  require_parameter(std::isfinite(tip_chord_m) && tip_chord_m > 0.0, "/tip_chord_m", "tip chord must be positive");
+  require_parameter(std::isfinite(sweep_rad) && std::abs(sweep_rad) < kMaxSweepRad, "/sweep_deg",
+                    "sweep must be within +-80 deg");
+  require_parameter(elastic_axis_chord_fraction >= 0.0 && elastic_axis_chord_fraction <= 1.0,
+                    "/elastic_axis_chord_fraction", "elastic axis chord fraction must lie in [0, 1]");
+  require_parameter(cg_chord_fraction >= 0.0 && cg_chord_fraction <= 1.0, "/cg_chord_fraction",
+                    "c.g. chord fraction must lie in [0, 1]");
+  require_parameter(reference_span_fraction >= 0.0 && reference_span_fraction <= 1.0, "/reference_span_fraction",
+                    "reference span fraction must lie in [0, 1]");
+  try {
+    beam().validate();
+  } catch (const ParameterError& e) {
+    throw ParameterError(surface_path_of_beam_path(e.path()), e.what());
+  }
 }
 
 double SweptSurface::elastic_axis_length_m() const { return semispan_m / std::cos(sweep_rad); }

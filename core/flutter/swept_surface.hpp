@@ -46,8 +46,10 @@ struct SweptSurface {
   ChordPowerLaw torsion_stiffness_nm2;   // GJ
   double reference_span_fraction = 0.75; // where b_ref is taken (the seed's b_0.75)
 
-  // Throws std::invalid_argument for a non-physical surface (|Lambda| >= 80 deg, chords or
-  // span <= 0, chord fractions outside [0, 1], and everything CantileverBeam::validate checks).
+  // Throws ParameterError (core/parameter_error.hpp) for a non-physical surface (|Lambda| >=
+  // 80 deg, chords or span <= 0, chord fractions outside [0, 1], and everything
+  // CantileverBeam::validate checks). The paths are the surface's names in a job document
+  // (/semispan_m, /sweep_deg, /ei_nm2, /gj_nm2, /mass_kg_per_m, /inertia_kgm2_per_m, ...).
   void validate() const;
   double taper_ratio() const { return tip_chord_m / root_chord_m; }
   double elastic_axis_length_m() const;        // l_Omega = s / cos(Lambda)

@@ -4,17 +4,17 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/parameter_error.hpp"
+
 namespace aeroresp::flutter {
 
 void TrapezoidalPlanform::validate() const {
-  const auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(what);
-  };
-  require(std::isfinite(root_chord_m) && root_chord_m > 0.0, "planform: root chord must be positive");
-  require(std::isfinite(tip_chord_m) && tip_chord_m >= 0.0, "planform: tip chord must be >= 0");
-  require(std::isfinite(semispan_m) && semispan_m > 0.0, "planform: semispan must be positive");
-  require(std::isfinite(sweep_le_rad) && std::abs(sweep_le_rad) < 80.0 * std::numbers::pi / 180.0,
-          "planform: leading-edge sweep must lie within +-80 deg");
+  require_parameter(std::isfinite(root_chord_m) && root_chord_m > 0.0, "/root_chord_m",
+                    "planform: root chord must be positive");
+  require_parameter(std::isfinite(tip_chord_m) && tip_chord_m >= 0.0, "/tip_chord_m", "planform: tip chord must be >= 0");
+  require_parameter(std::isfinite(semispan_m) && semispan_m > 0.0, "/semispan_m", "planform: semispan must be positive");
+  require_parameter(std::isfinite(sweep_le_rad) && std::abs(sweep_le_rad) < 80.0 * std::numbers::pi / 180.0,
+                    "/sweep_le_deg", "planform: leading-edge sweep must lie within +-80 deg");
 }
 
 double TrapezoidalPlanform::tan_sweep_le() const { return std::tan(sweep_le_rad); }

@@ -12,9 +12,10 @@ struct TrapezoidalPlanform {
   double semispan_m = 1.0;
   double sweep_le_rad = 0.0;  // leading-edge sweep, positive back
 
-  // Throws std::invalid_argument unless the chords and span are finite, root chord and
-  // semispan > 0, tip chord >= 0, |sweep| < 80 deg and the trailing edge lies aft of the
-  // leading edge everywhere.
+  // Throws ParameterError (core/parameter_error.hpp) unless the chords and span are finite, root
+  // chord and semispan > 0, tip chord >= 0 and |sweep| < 80 deg. The paths are the planform's
+  // names in a job document: /root_chord_m, /tip_chord_m, /semispan_m, /sweep_le_deg (degrees
+  // there, radians here).
   void validate() const;
   double leading_edge_x(double y) const;
   double trailing_edge_x(double y) const;

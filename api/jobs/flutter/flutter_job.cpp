@@ -125,7 +125,7 @@ std::vector<double> numbers_at(const json& j, const char* key) {
   return out;
 }
 
-// The planform, mass, inertia and stiffness laws of a swept surface, checked.
+// The planform, mass, inertia and stiffness laws of a swept surface, checked by SweptSurface::validate.
 fl::SweptSurface parse_swept_surface(const json& s, const std::string& p) {
   fl::SweptSurface surface;
   surface.semispan_m = s.at("semispan_m").get<double>();
@@ -139,22 +139,7 @@ fl::SweptSurface parse_swept_surface(const json& s, const std::string& p) {
   surface.bending_stiffness_nm2 = power_law(s, p, "ei_nm2", "ei");
   surface.torsion_stiffness_nm2 = power_law(s, p, "gj_nm2", "gj");
   surface.reference_span_fraction = FieldReader(s, p).number_or("reference_span_fraction", 0.75);
-  require_positive(surface.semispan_m, append_json_pointer(p, "semispan_m"), "semispan_m");
-  require_positive(surface.root_chord_m, append_json_pointer(p, "root_chord_m"), "root_chord_m");
-  require_positive(surface.tip_chord_m, append_json_pointer(p, "tip_chord_m"), "tip_chord_m");
-  if (!(std::abs(s.at("sweep_deg").get<double>()) < 80.0)) invalid_value(append_json_pointer(p, "sweep_deg"), "sweep_deg must lie within +-80");
-  for (const char* key : {"elastic_axis_chord_fraction", "cg_chord_fraction"}) {
-    const double f = s.at(key).get<double>();
-    if (!(f >= 0.0 && f <= 1.0)) invalid_value(append_json_pointer(p, key), std::string(key) + " must lie in [0, 1]");
-  }
-  require_positive(surface.mass_kg_per_m.root, append_json_pointer(p, "mass_kg_per_m"), "mass_kg_per_m");
-  require_positive(surface.inertia_kgm2_per_m.root, append_json_pointer(p, "inertia_kgm2_per_m"), "inertia_kgm2_per_m");
-  const fl::CantileverBeam beam = surface.beam();
-  const double r2 = beam.inertia_kgm2_per_m.root /
-                    (beam.mass_kg_per_m.root * beam.root_semichord_m * beam.root_semichord_m);
-  if (!(r2 > beam.cg_offset_semichords * beam.cg_offset_semichords)) {
-    invalid_value(append_json_pointer(p, "inertia_kgm2_per_m"), "inertia_kgm2_per_m about the elastic axis must exceed m (x_alpha b)^2 of the c.g. offset");
-  }
+  with_parameter_pointer(p, [&] { surface.validate(); });  // every rule of the surface and its beam
   return surface;
 }
 
@@ -293,7 +278,13 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
                                     double density_kg_m3, const std::string& density_pointer,
                                     const LiftingSurfaceChoice& lifting_surface) {
   const fl::SweptSurface surface = parse_swept_surface(s, p);
-  require_positive(density_kg_m3, density_pointer, "density_kgpm3");  // the range: FlightCondition::validate
+  // FlightCondition::validate's density rule now, before the model that needs the density is built
+  // (Mach 0 passes its Mach rule; the job's Mach numbers are checked with the speeds).
+  try {
+    fl::FlightCondition{density_kg_m3, 0.0}.validate();
+  } catch (const ParameterError& e) {
+    invalid_value(density_pointer, e.what());
+  }
   const fl::ModeSelection selection = parse_mode_selection(s, p);
   const SurfaceModes sm = surface_modes(s, p, surface, surface.beam(), selection);
   const fl::AssumedModes& modes = sm.modes;

@@ -38,10 +38,7 @@ fl::TrapezoidalPlanform parse_planform(const json& p) {
   planform.tip_chord_m = p.at("tip_chord_m").get<double>();
   planform.semispan_m = p.at("semispan_m").get<double>();
   planform.sweep_le_rad = p.at("sweep_le_deg").get<double>() * kDegree;
-  require_positive(planform.root_chord_m, "/planform/root_chord_m", "root_chord_m");
-  if (!(planform.tip_chord_m >= 0.0)) invalid_value("/planform/tip_chord_m", "tip_chord_m must be >= 0");
-  require_positive(planform.semispan_m, "/planform/semispan_m", "semispan_m");
-  if (!(std::abs(p.at("sweep_le_deg").get<double>()) < 80.0)) invalid_value("/planform/sweep_le_deg", "sweep_le_deg must lie within +-80");
+  with_parameter_pointer("/planform", [&] { planform.validate(); });
   return planform;
 }
 
@@ -57,11 +54,7 @@ Described parse_surface(const json& s, const std::string& p) {
   surface.mass_kg_per_m.root = s.at("mass_kg_per_m").get<double>();
   surface.inertia_kgm2_per_m.root = s.at("inertia_kgm2_per_m").get<double>();
   surface.reference_span_fraction = FieldReader(s, p).number_or("reference_span_fraction", 0.75);
-  try {
-    surface.validate();
-  } catch (const std::invalid_argument& e) {
-    invalid_value(p, std::string("the surface is not physical: ") + e.what());
-  }
+  with_parameter_pointer(p, [&] { surface.validate(); });
   const json modes_json = s.value("modes", json::object());
   fl::ModeSelection selection;
   selection.bending = modes_json.value("bending", 1);
