@@ -5,10 +5,13 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <string>
 
 #include "core/flutter/pk_method.hpp"
+#include "core/flutter/trapezoidal_planform.hpp"
 #include "core/flutter/typical_section.hpp"
 #include "core/flutter/vg_method.hpp"
+#include "core/parameter_error.hpp"
 #include "tests/core/flutter/flutter_test_models.hpp"
 
 namespace aeroresp::flutter {
@@ -239,6 +242,74 @@ TEST(SweptSurface, PkKeepsBothModesOfSws1AtCrossFlowMach117) {
   EXPECT_NEAR(pk.first_flutter()->frequency_rad_s, vg.first_flutter()->frequency_rad_s,
               0.005 * vg.first_flutter()->frequency_rad_s);
   EXPECT_EQ(pk.first_flutter()->mode, 1);  // the torsion branch
+}
+
+}  // namespace
+}  // namespace aeroresp::flutter
+
+namespace aeroresp::flutter {
+namespace {
+
+// The path of the ParameterError that `surface.validate()` throws, or "(none)".
+std::string rejected_path(const SweptSurface& surface) {
+  try {
+    surface.validate();
+  } catch (const ParameterError& e) {
+    return e.path();
+  }
+  return "(none)";
+}
+
+TEST(SweptSurface, ValidateNamesTheJobDocumentsField) {
+  const SweptSurface good = test_models::sws1_planform();
+  EXPECT_EQ(rejected_path(good), "(none)");
+  SweptSurface s = good;
+  s.semispan_m = -1.0;
+  EXPECT_EQ(rejected_path(s), "/semispan_m");
+  s = good;
+  s.sweep_rad = 85.0 * std::numbers::pi / 180.0;
+  EXPECT_EQ(rejected_path(s), "/sweep_deg");  // the job gives the sweep in degrees
+  s = good;
+  s.cg_chord_fraction = 1.5;
+  EXPECT_EQ(rejected_path(s), "/cg_chord_fraction");
+  // The beam's rules, under the surface's names.
+  s = good;
+  s.mass_kg_per_m.root = 0.0;
+  EXPECT_EQ(rejected_path(s), "/mass_kg_per_m");
+  s = good;
+  s.bending_stiffness_nm2.root = -1.0;
+  EXPECT_EQ(rejected_path(s), "/ei_nm2");
+  s = good;
+  s.torsion_stiffness_nm2.root = -1.0;
+  EXPECT_EQ(rejected_path(s), "/gj_nm2");
+  s = good;
+  s.inertia_kgm2_per_m.root = 1e-9;  // r_alpha^2 below x_alpha^2
+  EXPECT_EQ(rejected_path(s), "/inertia_kgm2_per_m");
+}
+
+TEST(TrapezoidalPlanform, ValidateNamesTheJobDocumentsField) {
+  const TrapezoidalPlanform good{0.254, 0.127, 0.3175, 0.7};
+  EXPECT_NO_THROW(good.validate());
+  const auto path_of = [](const TrapezoidalPlanform& p) {
+    try {
+      p.validate();
+    } catch (const ParameterError& e) {
+      return e.path();
+    }
+    return std::string("(none)");
+  };
+  TrapezoidalPlanform p = good;
+  p.root_chord_m = 0.0;
+  EXPECT_EQ(path_of(p), "/root_chord_m");
+  p = good;
+  p.tip_chord_m = -0.1;
+  EXPECT_EQ(path_of(p), "/tip_chord_m");
+  p = good;
+  p.semispan_m = std::nan("");
+  EXPECT_EQ(path_of(p), "/semispan_m");
+  p = good;
+  p.sweep_le_rad = 1.5;
+  EXPECT_EQ(path_of(p), "/sweep_le_deg");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "api/job_context.hpp"
@@ -331,6 +332,13 @@ TEST(FlutterJob, RejectsBadSurfacesAndConditions) {
   job["density_kgpm3"] = 1.0;
   job["model"]["swept_surface"]["mass_kg_per_m"] = -1.0;
   expect_flutter_invalid(job, "/model/swept_surface/mass_kg_per_m");
+  // SweptSurface::validate's rules, at the fields of the job (not the object as a whole).
+  for (const auto& [field, bad] : std::vector<std::pair<std::string, json>>{
+           {"sweep_deg", 85.0}, {"tip_chord_m", 0.0}, {"cg_chord_fraction", 1.5}, {"ei_nm2", -1.0}}) {
+    job["model"]["swept_surface"] = surface;
+    job["model"]["swept_surface"][field] = bad;
+    expect_flutter_invalid(job, "/model/swept_surface/" + field);
+  }
   job["model"]["swept_surface"] = surface;
   job["model"]["swept_surface"]["frequencies_hz"].erase("pitch");
   expect_flutter_invalid(job, "/model/swept_surface/frequencies_hz");

@@ -98,6 +98,12 @@ TEST(LiftingSurfaceJob, RejectsBadInputWithPointers) {
   job["planform"]["semispan_m"] = -1.0;
   EXPECT_EQ(testing::problem_of(job).pointer, "/planform/semispan_m");
   job = smallest_job();
+  job["planform"]["sweep_le_deg"] = 80.0;  // TrapezoidalPlanform::validate's rule, at the field
+  EXPECT_EQ(testing::problem_of(job).pointer, "/planform/sweep_le_deg");
+  job = smallest_job();
+  job["planform"]["tip_chord_m"] = -0.5;
+  EXPECT_EQ(testing::problem_of(job).pointer, "/planform/tip_chord_m");
+  job = smallest_job();
   job["reduced_frequencies"] = json::array({-0.1});
   EXPECT_EQ(testing::problem_of(job).status, 422);
   job = smallest_job();
