@@ -6,7 +6,7 @@
 # Both are ON by default (a cold build's CPU time and the measurements: docs/performance.md,
 # "Build time"); OFF compiles every source alone, as a build for a tool that reads one file would.
 # Every target's sources must compile as one translation unit, whatever the batches are:
-# scripts/check-unity-names checks that (scripts/test runs it).
+# scripts/check-unity-names checks that (CI runs it: scripts/test --all).
 option(AERORESP_UNITY_BUILD "Compile the libraries' and the test binary's sources in unity batches" ON)
 set(AERORESP_UNITY_BATCH_SIZE 6 CACHE STRING "Sources per unity batch (AERORESP_UNITY_BUILD)")
 option(AERORESP_PRECOMPILED_HEADERS "Precompile the Eigen, nlohmann-json, httplib and GoogleTest headers" ON)
