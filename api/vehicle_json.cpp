@@ -18,24 +18,17 @@ namespace {
 
 using nlohmann::json;
 
+// Shorthands for FieldReader(obj, pointer): the one reader of fields, with the bands' rules on top.
 const json& member(const json& obj, const std::string& pointer, std::string_view key) {
-  if (!obj.is_object()) invalid_value(pointer, "expected an object");
-  const auto it = obj.find(std::string(key));
-  if (it == obj.end()) invalid_value(append_json_pointer(pointer, key), "required field '" + std::string(key) + "' is missing");
-  return *it;
+  return FieldReader(obj, pointer).member(key);
 }
 
 double number(const json& obj, const std::string& pointer, std::string_view key) {
-  const auto& v = member(obj, pointer, key);
-  const auto where = append_json_pointer(pointer, key);
-  if (!v.is_number()) invalid_value(where, "'" + std::string(key) + "' must be a number");
-  const double d = v.get<double>();
-  if (!std::isfinite(d)) invalid_value(where, "'" + std::string(key) + "' must be finite");
-  return d;
+  return FieldReader(obj, pointer).number(key);
 }
 
 double number_or(const json& obj, const std::string& pointer, std::string_view key, double fallback) {
-  return obj.contains(std::string(key)) ? number(obj, pointer, key) : fallback;
+  return FieldReader(obj, pointer).number_or(key, fallback);
 }
 
 double positive(const json& obj, const std::string& pointer, std::string_view key) {
@@ -51,17 +44,7 @@ double non_negative(const json& obj, const std::string& pointer, std::string_vie
 }
 
 std::vector<double> numbers(const json& obj, const std::string& pointer, std::string_view key) {
-  const auto& v = member(obj, pointer, key);
-  const auto where = append_json_pointer(pointer, key);
-  if (!v.is_array()) invalid_value(where, "'" + std::string(key) + "' must be an array of numbers");
-  std::vector<double> out;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
-      invalid_value(append_json_pointer(where, std::to_string(i)), "expected a finite number");
-    }
-    out.push_back(v[i].get<double>());
-  }
-  return out;
+  return FieldReader(obj, pointer).numbers(key);
 }
 
 // Inline vehicles are typed by hand: a misspelt optional field must not fall back silently.

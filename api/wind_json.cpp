@@ -54,57 +54,34 @@ void check_known_wind_fields(const json& obj, const std::string& pointer, std::i
   }
 }
 
+// Shorthands for FieldReader(obj, pointer): the one reader of fields, with the specs' rules on top.
 const json& wind_member(const json& obj, const std::string& pointer, std::string_view key) {
-  const auto it = obj.find(std::string(key));
-  if (it == obj.end()) invalid_value(append_json_pointer(pointer, key), "required field '" + std::string(key) + "' is missing");
-  return *it;
+  return FieldReader(obj, pointer).member(key);
 }
 
 double wind_number(const json& obj, const std::string& pointer, std::string_view key) {
-  const json& v = wind_member(obj, pointer, key);
-  if (!v.is_number() || !std::isfinite(v.get<double>())) {
-    invalid_value(append_json_pointer(pointer, key), quoted_key(key) + " must be a finite number");
-  }
-  return v.get<double>();
+  return FieldReader(obj, pointer).number(key);
 }
 
 double wind_number_or(const json& obj, const std::string& pointer, std::string_view key, double fallback) {
-  return obj.contains(std::string(key)) ? wind_number(obj, pointer, key) : fallback;
+  return FieldReader(obj, pointer).number_or(key, fallback);
 }
 
 int wind_integer_or(const json& obj, const std::string& pointer, std::string_view key, int fallback) {
-  if (!obj.contains(std::string(key))) return fallback;
-  const json& v = obj.at(std::string(key));
-  const bool integral = v.is_number_integer() || (v.is_number_float() && std::isfinite(v.get<double>()) &&
-                                                  std::floor(v.get<double>()) == v.get<double>());
-  if (!integral || v.get<double>() < std::numeric_limits<int>::min() ||
-      v.get<double>() > std::numeric_limits<int>::max()) {
-    invalid_value(append_json_pointer(pointer, key), quoted_key(key) + " must be an integer");
-  }
-  return static_cast<int>(v.get<double>());
+  return static_cast<int>(FieldReader(obj, pointer).integer_or(key, fallback, std::numeric_limits<int>::min(),
+                                                               std::numeric_limits<int>::max()));
 }
 
 std::string text_or(const json& obj, const std::string& pointer, std::string_view key, std::string fallback) {
-  if (!obj.contains(std::string(key))) return fallback;
-  const json& v = obj.at(std::string(key));
-  if (!v.is_string() || v.get<std::string>().empty()) {
-    invalid_value(append_json_pointer(pointer, key), quoted_key(key) + " must be a non-empty string");
-  }
-  return v.get<std::string>();
+  const FieldReader reader(obj, pointer);
+  if (!reader.has(key)) return fallback;
+  std::string text = reader.text(key);
+  if (text.empty()) invalid_value(reader.at(key), quoted_key(key) + " must be a non-empty string");
+  return text;
 }
 
-// Non-numbers are rejected here; non-finite numbers (possible in a document built in code) are
-// left to WindProfile, which reports them with the same pointer.
 std::vector<double> wind_numbers(const json& obj, const std::string& pointer, std::string_view key) {
-  const json& v = wind_member(obj, pointer, key);
-  if (!v.is_array()) invalid_value(append_json_pointer(pointer, key), quoted_key(key) + " must be an array of numbers");
-  std::vector<double> out;
-  out.reserve(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!v[i].is_number()) invalid_value(element_pointer(pointer, key, i), "expected a number, got " + v[i].dump());
-    out.push_back(v[i].get<double>());
-  }
-  return out;
+  return FieldReader(obj, pointer).numbers(key);
 }
 
 double max_gap(const json& obj, const std::string& pointer) {
