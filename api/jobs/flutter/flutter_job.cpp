@@ -152,8 +152,8 @@ fl::ModeSelection parse_mode_selection(const json& s, const std::string& p) {
   selection.shapes = parse_shapes(modes_json.value("shapes", std::string("beam_eigenfunctions")));
   const int max_bending = selection.shapes == fl::ShapeFamily::SeedPolynomials ? 2 : 4;
   const int max_torsion = selection.shapes == fl::ShapeFamily::SeedPolynomials ? 1 : 4;
-  if (selection.bending > max_bending) invalid_value(append_json_pointer(p, "modes/bending"), "at most " + std::to_string(max_bending) + " bending modes");
-  if (selection.torsion > max_torsion) invalid_value(append_json_pointer(p, "modes/torsion"), "at most " + std::to_string(max_torsion) + " torsion modes");
+  if (selection.bending > max_bending) invalid_value(append_json_pointer(append_json_pointer(p, "modes"), "bending"), "at most " + std::to_string(max_bending) + " bending modes");
+  if (selection.torsion > max_torsion) invalid_value(append_json_pointer(append_json_pointer(p, "modes"), "torsion"), "at most " + std::to_string(max_torsion) + " torsion modes");
   if (selection.bending + selection.torsion + (selection.pitch ? 1 : 0) == 0) invalid_value(append_json_pointer(p, "modes"), "at least one mode is needed");
   return selection;
 }

@@ -340,6 +340,11 @@ TEST(FlutterJob, RejectsBadSurfacesAndConditions) {
     expect_flutter_invalid(job, "/model/swept_surface/" + field);
   }
   job["model"]["swept_surface"] = surface;
+  // Seed polynomials have two bending shapes: the job's own rule, at a pointer of two tokens (it
+  // was "modes~1bending").
+  job["model"]["swept_surface"]["modes"] = {{"bending", 3}, {"torsion", 1}, {"shapes", "seed_polynomials"}};
+  expect_flutter_invalid(job, "/model/swept_surface/modes/bending");
+  job["model"]["swept_surface"] = surface;
   job["model"]["swept_surface"]["frequencies_hz"].erase("pitch");
   expect_flutter_invalid(job, "/model/swept_surface/frequencies_hz");
   job["model"]["swept_surface"] = surface;
