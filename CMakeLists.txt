@@ -29,6 +29,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_subdirectory(core)
 add_subdirectory(api)
 add_subdirectory(server)
+add_subdirectory(apps)
 include(cmake/install.cmake)
 
 if(AERORESP_BUILD_TESTS)

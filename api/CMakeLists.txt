@@ -1,4 +1,5 @@
-# api/: job JSON <-> core calls (parsing, validation, catalog, result encoding) and the CLI.
+# api/: job JSON <-> core calls: jobs/ (the kind registry, one folder per kind), inputs/ (readers),
+# validation/ (schemas, problems), outputs/ (CSV, plots, JSON), process/ (what both programs set up).
 file(GLOB_RECURSE AERORESP_EMBEDDED CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
      ${PROJECT_SOURCE_DIR}/schemas/*.json
      ${PROJECT_SOURCE_DIR}/api/catalog/*.json
@@ -23,7 +24,6 @@ add_custom_command(
   VERBATIM)
 
 file(GLOB_RECURSE AERORESP_API_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER AERORESP_API_SOURCES EXCLUDE REGEX ".*/aeroresp_cli\\.cpp$")
 add_library(aeroresp_api STATIC ${AERORESP_API_SOURCES} ${EMBED_OUT})
 target_include_directories(aeroresp_api PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(aeroresp_api PUBLIC VALIJSON_USE_EXCEPTIONS=1)
@@ -33,7 +33,3 @@ aeroresp_speed_up(aeroresp_api PCH <nlohmann/json.hpp> <Eigen/Core> <algorithm> 
 # 3.8 MB of string literals, rebuilt whenever a schema, example or dashboard file changes: alone.
 set_source_files_properties(${EMBED_OUT} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
                             SKIP_PRECOMPILE_HEADERS ON)
-
-add_executable(aeroresp ${CMAKE_CURRENT_SOURCE_DIR}/aeroresp_cli.cpp)
-target_link_libraries(aeroresp PRIVATE aeroresp_api)
-target_compile_definitions(aeroresp PRIVATE AERORESP_VERSION="${PROJECT_VERSION}")

@@ -4309,7 +4309,7 @@ components:
                 csv: {type: "string", minLength: 1}
                 component: {type: "string"}
                 max_gap_m: {type: "number", exclusiveMinimum: 0}
-              description: "One CSV text with many profiles keyed by a profile column (api/wind_profile_set.hpp: the columns of a single CSV wind plus profile; heading_deg, component, max_gap_m and units as for a CSV wind)."
+              description: "One CSV text with many profiles keyed by a profile column (api/inputs/wind_profile_set.hpp: the columns of a single CSV wind plus profile; heading_deg, component, max_gap_m and units as for a CSV wind)."
         percentiles:
           description: "Percentiles of the maxima to report, each with distribution-free confidence bounds."
           allOf:

@@ -1,4 +1,4 @@
-# Turns a program's man-page style --help (api/command_line.cpp: NAME, SYNOPSIS, DESCRIPTION,
+# Turns a program's man-page style --help (api/process/command_line.cpp: NAME, SYNOPSIS, DESCRIPTION,
 # OPTIONS, ... sections) into a roff man page, so `man aeroresp-server` and --help are one text.
 # Usage: cmake -DPROGRAM=path -DNAME=aeroresp-server -DVERSION=0.2.0 -DOUTPUT=aeroresp-server.1
 #              -P help_to_man.cmake

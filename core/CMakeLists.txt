@@ -3,7 +3,7 @@ file(GLOB_RECURSE AERORESP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_library(aeroresp_core STATIC ${AERORESP_CORE_SOURCES})
 target_include_directories(aeroresp_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aeroresp_core PUBLIC Eigen3::Eigen)
-# FFTW (Debian libfftw3-dev) for the ensemble's kernel banks (core/response/real_fft.hpp).
+# FFTW (Debian libfftw3-dev) for the ensemble's kernel banks (core/numerics/real_fft.hpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_link_libraries(aeroresp_core PRIVATE PkgConfig::FFTW3)

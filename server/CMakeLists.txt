@@ -1,4 +1,5 @@
-# server/: the HTTP service: job store (SQLite or PostgreSQL), queue and workers, cache, HTTP routes.
+# server/: the HTTP service: http/ (routes, options), store/ (jobs and cache on sqlite/ or postgresql/),
+# worker/ (the pool and the worker processes).
 find_package(Threads REQUIRED)
 # Debian's cpp-httplib is the split build: the implementation is in libcpp-httplib, compiled
 # with OpenSSL, zlib and brotli support, so every includer must see the same macros (they change
@@ -10,7 +11,6 @@ find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 file(GLOB_RECURSE AERORESP_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER AERORESP_SERVER_SOURCES EXCLUDE REGEX ".*/aeroresp_server_main\\.cpp$")
 add_library(aeroresp_server STATIC ${AERORESP_SERVER_SOURCES})
 target_include_directories(aeroresp_server PUBLIC ${PROJECT_SOURCE_DIR} ${HTTPLIB_INCLUDE_DIR})
 target_compile_definitions(aeroresp_server PUBLIC CPPHTTPLIB_OPENSSL_SUPPORT
@@ -19,5 +19,3 @@ target_link_libraries(aeroresp_server PUBLIC aeroresp_api SQLite::SQLite3 Thread
                       ${HTTPLIB_LIBRARY} yaml-cpp PkgConfig::LIBPQ)
 aeroresp_speed_up(aeroresp_server PCH <httplib.h> <nlohmann/json.hpp> <chrono> <memory> <mutex>
                   <optional> <string> <string_view> <thread> <vector>)
-add_executable(aeroresp-server ${CMAKE_CURRENT_SOURCE_DIR}/aeroresp_server_main.cpp)
-target_link_libraries(aeroresp-server PRIVATE aeroresp_server)

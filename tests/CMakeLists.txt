@@ -29,15 +29,15 @@ add_dependencies(aeroresp_tests aeroresp-server)
 # the same ccache entry in any clone or worktree.
 set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/api/cli_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/api/job_kinds_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/api/jobs/job_kinds_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/server/user_docs_test.cpp
   PROPERTIES COMPILE_DEFINITIONS
   "AERORESP_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";AERORESP_CLI_PATH=\"$<TARGET_FILE:aeroresp>\"")
 set_source_files_properties(
-  ${CMAKE_CURRENT_SOURCE_DIR}/server/server_options_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/server/openapi_document_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/server/worker_pool_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/server/http/server_options_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/server/http/openapi_document_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/server/worker/worker_pool_test.cpp
   PROPERTIES COMPILE_DEFINITIONS
   "AERORESP_SERVER_PATH=\"$<TARGET_FILE:aeroresp-server>\";AERORESP_CLI_PATH=\"$<TARGET_FILE:aeroresp>\"")
 add_dependencies(aeroresp_tests aeroresp)

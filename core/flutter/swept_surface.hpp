@@ -27,7 +27,7 @@
 
 #include "core/flutter/assumed_modes.hpp"
 #include "core/flutter/flutter_solution.hpp"
-#include "core/flutter/oscillatory_coefficients.hpp"
+#include "core/unsteady_aero/oscillatory_coefficients.hpp"
 
 namespace aeroresp::flutter {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <numbers>
 
-#include "core/flutter/flap_coefficients.hpp"
+#include "core/unsteady_aero/flap_coefficients.hpp"
 #include "core/parameter_error.hpp"
 
 namespace aeroresp::flutter {

@@ -33,7 +33,7 @@
 #include <optional>
 
 #include "core/flutter/flutter_solution.hpp"
-#include "core/flutter/oscillatory_coefficients.hpp"
+#include "core/unsteady_aero/oscillatory_coefficients.hpp"
 
 namespace aeroresp::flutter {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/response/band_wind_response.hpp"
-#include "core/response/real_fft.hpp"
+#include "core/numerics/real_fft.hpp"
 
 namespace aeroresp::response {
 

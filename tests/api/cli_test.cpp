@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "api/job_kinds.hpp"
+#include "api/jobs/job_kinds.hpp"
 #include "tests/support/input_error_cases.hpp"
 
 namespace {

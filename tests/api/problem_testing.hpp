@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 
 namespace aeroresp::api::testing {
 

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 #include "api/resources.hpp"
-#include "api/schema_validation.hpp"
+#include "api/validation/schema_validation.hpp"
 
 namespace aeroresp::api {
 namespace {

@@ -9,8 +9,8 @@
 #include <numbers>
 #include <string>
 
-#include "api/job_runner.hpp"
-#include "api/wind_json.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/inputs/wind_json.hpp"
 #include "tests/support/memory_result_cache.hpp"
 
 namespace aeroresp::api {

@@ -16,8 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
-#include "api/problem.hpp"
-#include "api/wind_json.hpp"
+#include "api/validation/problem.hpp"
+#include "api/inputs/wind_json.hpp"
 #include "core/wind/spectral_wind_model.hpp"
 #include "tests/api/problem_testing.hpp"
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/flutter/pk_method.hpp"
-#include "core/flutter/tabulated_aerodynamics.hpp"
+#include "core/unsteady_aero/tabulated_aerodynamics.hpp"
 #include "core/flutter/typical_section.hpp"
 
 namespace {

@@ -21,7 +21,7 @@
 #include "core/flutter/assumed_modes.hpp"
 #include "core/flutter/pk_method.hpp"
 #include "core/flutter/swept_surface.hpp"
-#include "core/flutter/tabulated_aerodynamics.hpp"
+#include "core/unsteady_aero/tabulated_aerodynamics.hpp"
 #include "tests/core/flutter/flutter_test_models.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "api/vehicle_json.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/aero/growth_functions.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 
 #include <numbers>
 
-#include "api/allocator.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/process/freed_memory_reuse.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/gust/coupled_gust_sweep.hpp"
 #include "core/gust/gust_sweep.hpp"

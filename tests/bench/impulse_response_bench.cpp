@@ -5,8 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "api/allocator.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/process/freed_memory_reuse.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
 
 namespace {

@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "core/flutter/assumed_modes.hpp"
-#include "core/flutter/lifting_surface_aerodynamics.hpp"
+#include "core/unsteady_aero/lifting_surface_aerodynamics.hpp"
 #include "core/flutter/pk_method.hpp"
 #include "core/flutter/structural_matrices.hpp"
-#include "core/flutter/tabulated_aerodynamics.hpp"
+#include "core/unsteady_aero/tabulated_aerodynamics.hpp"
 #include "tests/core/flutter/flutter_test_models.hpp"
 
 namespace {

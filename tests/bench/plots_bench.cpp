@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/allocator.hpp"
-#include "api/csv_export.hpp"
-#include "api/job_runner.hpp"
-#include "api/plots/plot_catalog.hpp"
+#include "api/process/freed_memory_reuse.hpp"
+#include "api/outputs/csv_export.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/outputs/plots/plot_catalog.hpp"
 #include "api/resources.hpp"
 
 namespace {

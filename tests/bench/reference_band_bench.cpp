@@ -19,10 +19,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "api/allocator.hpp"
-#include "api/cached_kernels.hpp"
-#include "api/vehicle_json.hpp"
-#include "api/wind_json.hpp"
+#include "api/process/freed_memory_reuse.hpp"
+#include "api/jobs/cached_kernels.hpp"
+#include "api/inputs/vehicle_json.hpp"
+#include "api/inputs/wind_json.hpp"
 #include "core/response/band_kernel_bank.hpp"
 #include "core/response/band_wind_response.hpp"
 
@@ -114,7 +114,7 @@ void BM_ReferenceBandEnsembleProfile(benchmark::State& state) {
 }
 
 // A cached band: what a wind_response job of this band does on a cache hit, in process — the
-// prepared kernels' bytes as the impulse-response cache returns them (api/cached_kernels.hpp)
+// prepared kernels' bytes as the impulse-response cache returns them (api/jobs/cached_kernels.hpp)
 // decoded, the bank made of them (its FFT plan included) and the wind convolved.
 void BM_ReferenceBandCachedBand(benchmark::State& state) {
   api::keep_freed_memory_for_reuse();

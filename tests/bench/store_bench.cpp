@@ -28,11 +28,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/allocator.hpp"
-#include "server/pg_connection.hpp"
-#include "server/pg_job_store.hpp"
-#include "server/sqlite_job_store.hpp"
-#include "server/worker_pool.hpp"
+#include "api/process/freed_memory_reuse.hpp"
+#include "server/store/postgresql/pg_connection.hpp"
+#include "server/store/postgresql/pg_job_store.hpp"
+#include "server/store/sqlite/sqlite_job_store.hpp"
+#include "server/worker/worker_pool.hpp"
 
 namespace {
 

@@ -11,8 +11,8 @@
 
 #include <cmath>
 
-#include "api/allocator.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/process/freed_memory_reuse.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/response/trajectory_response.hpp"
 
 namespace {

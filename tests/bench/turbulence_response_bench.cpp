@@ -6,9 +6,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "api/allocator.hpp"
-#include "api/job_runner.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/process/freed_memory_reuse.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/response/immersion_adequacy.hpp"
 #include "core/response/turbulence_response.hpp"
 

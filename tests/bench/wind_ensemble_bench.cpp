@@ -8,10 +8,10 @@
 
 #include <map>
 
-#include "api/allocator.hpp"
-#include "api/job_runner.hpp"
+#include "api/process/freed_memory_reuse.hpp"
+#include "api/jobs/job_runner.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/response/band_kernel_bank.hpp"
 #include "core/statistics/paired_extremes.hpp"
 

@@ -5,9 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "api/allocator.hpp"
-#include "api/vehicle_json.hpp"
-#include "api/wind_json.hpp"
+#include "api/process/freed_memory_reuse.hpp"
+#include "api/inputs/vehicle_json.hpp"
+#include "api/inputs/wind_json.hpp"
 #include "core/response/band_wind_response.hpp"
 #include "core/statistics/extreme_excursions.hpp"
 #include "core/statistics/ratio_table.hpp"

@@ -27,12 +27,12 @@
 #include <string_view>
 #include <thread>
 
-#include "api/utf8_text.hpp"
-#include "server/http_server.hpp"
-#include "server/http_service.hpp"
-#include "server/job_store.hpp"
-#include "server/sqlite_job_store.hpp"
-#include "server/worker_pool.hpp"
+#include "api/validation/utf8_text.hpp"
+#include "server/http/http_server.hpp"
+#include "server/http/http_service.hpp"
+#include "server/store/job_store.hpp"
+#include "server/store/sqlite/sqlite_job_store.hpp"
+#include "server/worker/worker_pool.hpp"
 
 namespace {
 

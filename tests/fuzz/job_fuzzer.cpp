@@ -17,12 +17,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/extremes_json.hpp"
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
-#include "api/schema_validation.hpp"
-#include "api/vehicle_json.hpp"
-#include "api/wind_json.hpp"
+#include "api/inputs/extremes_json.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
+#include "api/validation/schema_validation.hpp"
+#include "api/inputs/vehicle_json.hpp"
+#include "api/inputs/wind_json.hpp"
 
 namespace {
 

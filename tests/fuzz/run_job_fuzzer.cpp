@@ -17,9 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/job_cost.hpp"
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
+#include "api/jobs/job_cost.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 
 namespace {
 

@@ -103,7 +103,7 @@ def a_full_disk_gives_clear_errors_and_an_intact_database(workdir):
                     break
             expect(refused, "the 1 MiB disk never filled (%d jobs accepted)" % len(accepted))
             for r in refused:
-                # SQLITE_FULL is mapped to 507 Insufficient Storage (server/http_problem.cpp).
+                # SQLITE_FULL is mapped to 507 Insufficient Storage (server/http/http_problem.cpp).
                 expect(r.status == 507 and is_problem(r), "refusal on a full disk: %r" % r)
                 detail = r.json().get("detail", "").lower()
                 expect("full" in detail or "space" in detail, "the problem does not say the disk is full: %s" % detail)

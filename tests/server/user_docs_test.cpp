@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "server/server_options.hpp"
+#include "server/http/server_options.hpp"
 
 namespace aeroresp::server {
 namespace {

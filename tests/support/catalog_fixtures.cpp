@@ -3,8 +3,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "api/vehicle_json.hpp"
-#include "api/wind_json.hpp"
+#include "api/inputs/vehicle_json.hpp"
+#include "api/inputs/wind_json.hpp"
 
 namespace aeroresp::testing {
 

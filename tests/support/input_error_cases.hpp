@@ -1,6 +1,6 @@
 #pragma once
 // Mistakes a user makes in a job, each with the one field a good error names and words the error
-// must (and must not) contain. Shared by the HTTP tests (tests/server/http_input_errors_test.cpp)
+// must (and must not) contain. Shared by the HTTP tests (tests/server/http/http_input_errors_test.cpp)
 // and the CLI tests (tests/api/cli_test.cpp): both must give the same problem.
 
 #include <string>

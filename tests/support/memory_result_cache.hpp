@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "api/job_context.hpp"
+#include "api/jobs/job_context.hpp"
 
 namespace aeroresp::testing {
 

@@ -1,4 +1,4 @@
-#include "api/extremes_json.hpp"
+#include "api/inputs/extremes_json.hpp"
 #include "api/jobs/extremes/extremes_job.hpp"
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "api/problem.hpp"
+#include "api/validation/problem.hpp"
 #include "core/statistics/extreme_excursions.hpp"
 #include "core/statistics/ratio_table.hpp"
 

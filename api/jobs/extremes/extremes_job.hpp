@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/job_context.hpp"
-#include "api/job_cost.hpp"
+#include "api/jobs/job_context.hpp"
+#include "api/jobs/job_cost.hpp"
 
 namespace aeroresp::api {
 

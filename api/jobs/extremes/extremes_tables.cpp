@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "api/plots/plot_labels.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
 
 namespace aeroresp::api {
 

@@ -11,20 +11,20 @@
 #include <vector>
 #include <numbers>
 
-#include "api/field_reader.hpp"
-#include "api/job_cost.hpp"
-#include "api/problem.hpp"
-#include "api/result_warnings.hpp"
-#include "api/surface_catalog.hpp"
+#include "api/inputs/field_reader.hpp"
+#include "api/jobs/job_cost.hpp"
+#include "api/validation/problem.hpp"
+#include "api/jobs/result_warnings.hpp"
+#include "api/inputs/surface_catalog.hpp"
 #include "core/flutter/assumed_modes.hpp"
 #include "core/flutter/flutter_solution.hpp"
-#include "core/flutter/lifting_surface_aerodynamics.hpp"
-#include "core/flutter/mach_box_grid.hpp"
+#include "core/unsteady_aero/lifting_surface_aerodynamics.hpp"
+#include "core/lifting_surface/mach_box_grid.hpp"
 #include "core/flutter/pk_method.hpp"
 #include "core/flutter/solution_diagnostics.hpp"
 #include "core/flutter/structure_fit.hpp"
 #include "core/flutter/swept_surface.hpp"
-#include "core/flutter/tabulated_aerodynamics.hpp"
+#include "core/unsteady_aero/tabulated_aerodynamics.hpp"
 #include "core/flutter/typical_section.hpp"
 #include "core/flutter/vg_method.hpp"
 

@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "api/plots/plot_labels.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
 
 namespace aeroresp::api::plots {
 namespace {

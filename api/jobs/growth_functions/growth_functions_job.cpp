@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "api/cached_kernels.hpp"
-#include "api/field_reader.hpp"
-#include "api/job_cost.hpp"
-#include "api/problem.hpp"
-#include "api/result_warnings.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/jobs/cached_kernels.hpp"
+#include "api/inputs/field_reader.hpp"
+#include "api/jobs/job_cost.hpp"
+#include "api/validation/problem.hpp"
+#include "api/jobs/result_warnings.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/aero/growth_functions.hpp"
 
 namespace aeroresp::api {

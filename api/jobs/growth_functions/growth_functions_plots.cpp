@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "api/plots/plot_labels.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
 
 namespace aeroresp::api::plots {
 namespace {

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/plots/plot_info.hpp"
-#include "api/plots/svg_plot.hpp"
+#include "api/outputs/plots/plot_info.hpp"
+#include "api/outputs/plots/svg_plot.hpp"
 
 namespace aeroresp::api::plots {
 

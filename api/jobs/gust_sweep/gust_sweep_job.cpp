@@ -8,12 +8,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "api/cached_kernels.hpp"
-#include "api/field_reader.hpp"
-#include "api/job_cost.hpp"
-#include "api/problem.hpp"
-#include "api/result_warnings.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/jobs/cached_kernels.hpp"
+#include "api/inputs/field_reader.hpp"
+#include "api/jobs/job_cost.hpp"
+#include "api/validation/problem.hpp"
+#include "api/jobs/result_warnings.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/gust/coupled_gust_sweep.hpp"
 #include "core/response/output_coordinates.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "api/plots/plot_labels.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
 #include "core/response/output_coordinates.hpp"
 
 namespace aeroresp::api::plots {

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "api/cached_kernels.hpp"
-#include "api/field_reader.hpp"
-#include "api/job_cost.hpp"
-#include "api/problem.hpp"
-#include "api/result_warnings.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/jobs/cached_kernels.hpp"
+#include "api/inputs/field_reader.hpp"
+#include "api/jobs/job_cost.hpp"
+#include "api/validation/problem.hpp"
+#include "api/jobs/result_warnings.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/aero/growth_functions.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
@@ -118,7 +118,7 @@ ImpulseSetup setup_impulse_response(const json& job) {
 
 JobEstimate estimate_impulse_response_job(const json& job) {
   const ImpulseSetup g = setup_impulse_response(job);
-  // Per representation: the integration (api/cached_kernels.hpp: steps, states, the body's
+  // Per representation: the integration (api/jobs/cached_kernels.hpp: steps, states, the body's
   // lifting segments), and the resampling of every coordinate at output_dt_s. Result: every
   // coordinate's history at output_dt_s. Memory: one trajectory at a time, with its encoding.
   const double reps = static_cast<double>(g.reps.size());

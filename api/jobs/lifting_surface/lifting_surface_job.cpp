@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "api/field_reader.hpp"
-#include "api/problem.hpp"
-#include "api/surface_catalog.hpp"
+#include "api/inputs/field_reader.hpp"
+#include "api/validation/problem.hpp"
+#include "api/inputs/surface_catalog.hpp"
 #include "core/flutter/assumed_modes.hpp"
-#include "core/flutter/lifting_surface_aerodynamics.hpp"
-#include "core/flutter/mach_box_lifting_surface.hpp"
+#include "core/unsteady_aero/lifting_surface_aerodynamics.hpp"
+#include "core/lifting_surface/mach_box_lifting_surface.hpp"
 #include "core/flutter/swept_surface.hpp"
 
 namespace aeroresp::api {

@@ -1,12 +1,12 @@
 #pragma once
 // The CSV tables of a lifting_surface result (span load, Q_ij(k), convergence); the format is
-// api/csv_export.hpp's.
+// api/outputs/csv_export.hpp's.
 
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "api/csv_writer.hpp"
+#include "api/outputs/csv_writer.hpp"
 
 namespace aeroresp::api {
 

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <memory>
 
-#include "api/extremes_json.hpp"
-#include "api/field_reader.hpp"
-#include "api/vehicle_json.hpp"
-#include "api/wind_json.hpp"
+#include "api/inputs/extremes_json.hpp"
+#include "api/inputs/field_reader.hpp"
+#include "api/inputs/vehicle_json.hpp"
+#include "api/inputs/wind_json.hpp"
+#include "api/validation/problem.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/parameter_error.hpp"
 #include "core/response/band_wind_response.hpp"

@@ -1,6 +1,6 @@
 #include "api/jobs/trajectory_response/trajectory_response_tables.hpp"
 
-#include "api/plots/plot_labels.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
 
 namespace aeroresp::api {
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/csv_writer.hpp"
+#include "api/outputs/csv_writer.hpp"
 
 namespace aeroresp::api {
 

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "api/cached_kernels.hpp"
-#include "api/field_reader.hpp"
-#include "api/problem.hpp"
-#include "api/problem_types.hpp"
-#include "api/result_warnings.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/jobs/cached_kernels.hpp"
+#include "api/inputs/field_reader.hpp"
+#include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
+#include "api/jobs/result_warnings.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
 #include "core/response/frequency_response.hpp"
 #include "core/response/frequency_response_check.hpp"
@@ -176,7 +176,7 @@ JobEstimate estimate_turbulence_response_job(const json& job) {
     e.work += reps * static_cast<double>(t.count) * (0.7 + 0.012 * n * outputs) * (1.0 + segments / 20.0) +
               n * n * n * 0.05 + 5000.0;
     if (t.verify) {
-      // The check's 60 s impulsive responses (api/cached_kernels.hpp) and its 16 frequencies.
+      // The check's 60 s impulsive responses (api/jobs/cached_kernels.hpp) and its 16 frequencies.
       const BandKernelSize kernel = band_kernel_size(*t.vehicle, *tb.band, response::FrequencyResponseCheck::kRecordS);
       e.work += reps * (kernel.work + 50000.0);
       e.memory_bytes = std::max(e.memory_bytes, reps * kernel.memory_bytes);

@@ -5,10 +5,10 @@
 #include <limits>
 #include <set>
 
-#include "api/field_reader.hpp"
-#include "api/problem.hpp"
-#include "api/wind_json.hpp"
-#include "api/wind_profile_set.hpp"
+#include "api/inputs/field_reader.hpp"
+#include "api/validation/problem.hpp"
+#include "api/inputs/wind_json.hpp"
+#include "api/inputs/wind_profile_set.hpp"
 #include "core/statistics/ensemble_statistics.hpp"
 #include "core/wind/spectral_wind_model.hpp"
 

@@ -9,14 +9,14 @@
 #include <string>
 #include <string_view>
 
-#include "api/field_reader.hpp"
+#include "api/inputs/field_reader.hpp"
 #include "api/jobs/trajectory_response/trajectory_response_job.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/jobs/wind_ensemble/wind_ensemble_job.hpp"
-#include "api/problem.hpp"
-#include "api/problem_types.hpp"
-#include "api/result_warnings.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
+#include "api/jobs/result_warnings.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/parameter_error.hpp"
 #include "core/response/output_coordinates.hpp"

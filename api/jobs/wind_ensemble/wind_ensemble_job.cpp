@@ -8,16 +8,16 @@
 #include <optional>
 #include <set>
 
-#include "api/cached_kernels.hpp"
-#include "api/extremes_json.hpp"
-#include "api/field_reader.hpp"
+#include "api/jobs/cached_kernels.hpp"
+#include "api/inputs/extremes_json.hpp"
+#include "api/inputs/field_reader.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/jobs/wind_ensemble/trajectory_ensemble.hpp"
-#include "api/plots/plot_labels.hpp"
-#include "api/problem.hpp"
-#include "api/problem_types.hpp"
-#include "api/result_warnings.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
+#include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
+#include "api/jobs/result_warnings.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/response/output_coordinates.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/response/band_kernel_bank.hpp"
@@ -618,7 +618,7 @@ JobEstimate estimate_wind_ensemble_job(const json& job) {
     const auto grid = response::convolution_grid(*band, response::band_window(*band), winds.start_altitudes_m().front(),
                                                  settings.max_step_s);
     const double samples = static_cast<double>(grid.samples);
-    // The kernels once per band (as wind_response's, api/cached_kernels.hpp), then per profile a
+    // The kernels once per band (as wind_response's, api/jobs/cached_kernels.hpp), then per profile a
     // convolution per coordinate and representation and the paired statistics of its window.
     const BandKernelSize kernel =
         band_kernel_size(*plan.vehicle, *band, static_cast<double>(grid.samples - 1) * grid.step_s);

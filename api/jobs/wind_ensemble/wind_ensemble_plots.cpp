@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "api/plots/plot_labels.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
 #include "core/statistics/ensemble_statistics.hpp"
 
 namespace aeroresp::api::plots {

@@ -1,12 +1,12 @@
 #pragma once
 // The CSV tables of a wind_ensemble result (per-profile summaries, percentiles of the maxima, ratio
-// distributions); the format is api/csv_export.hpp's.
+// distributions); the format is api/outputs/csv_export.hpp's.
 
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "api/csv_writer.hpp"
+#include "api/outputs/csv_writer.hpp"
 
 namespace aeroresp::api {
 

@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "api/cached_kernels.hpp"
-#include "api/extremes_json.hpp"
-#include "api/field_reader.hpp"
-#include "api/problem.hpp"
-#include "api/problem_types.hpp"
-#include "api/result_warnings.hpp"
-#include "api/vehicle_json.hpp"
-#include "api/wind_json.hpp"
+#include "api/jobs/cached_kernels.hpp"
+#include "api/inputs/extremes_json.hpp"
+#include "api/inputs/field_reader.hpp"
+#include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
+#include "api/jobs/result_warnings.hpp"
+#include "api/inputs/vehicle_json.hpp"
+#include "api/inputs/wind_json.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/response/band_wind_response.hpp"
 #include "core/response/output_coordinates.hpp"
@@ -21,7 +21,7 @@ namespace {
 using nlohmann::json;
 
 // The band's responses to the wind through the prepared kernels of the cache (the route of an
-// ensemble, api/cached_kernels.hpp); progress advances from `progress_from` by 80 % of
+// ensemble, api/jobs/cached_kernels.hpp); progress advances from `progress_from` by 80 % of
 // `progress_span` as the kernels are ready (the convolutions and statistics are the rest).
 response::BandWindResponse wind_band_response(JobContext& context, const json& job, const vehicle::Vehicle& vehicle,
                                          const vehicle::VehicleBand& band, const wind::WindProfile& wind,
@@ -111,7 +111,7 @@ JobEstimate estimate_wind_response_job(const json& job) {
     }
     const auto grid = response::convolution_grid(*band, window, wind.min_altitude_m, settings.max_step_s);
     const double samples = static_cast<double>(grid.samples);
-    // Kernels: an exact propagation per step and representation (api/cached_kernels.hpp);
+    // Kernels: an exact propagation per step and representation (api/jobs/cached_kernels.hpp);
     // convolutions by FFT of the record per coordinate and representation; statistics linear in
     // the window.
     const BandKernelSize kernel = band_kernel_size(*vehicle, *band, static_cast<double>(grid.samples - 1) * grid.step_s);

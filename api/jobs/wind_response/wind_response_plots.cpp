@@ -6,7 +6,7 @@
 #include <string>
 
 #include "api/jobs/extremes/extremes_plots.hpp"
-#include "api/plots/plot_labels.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
 
 namespace aeroresp::api::plots {
 namespace {

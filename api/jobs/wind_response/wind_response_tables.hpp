@@ -1,11 +1,11 @@
 #pragma once
-// The CSV tables of a wind_response result (wind responses); the format is api/csv_export.hpp's.
+// The CSV tables of a wind_response result (wind responses); the format is api/outputs/csv_export.hpp's.
 
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "api/csv_writer.hpp"
+#include "api/outputs/csv_writer.hpp"
 
 namespace aeroresp::api {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 #include "api/resources.hpp"
 
 namespace aeroresp::api {

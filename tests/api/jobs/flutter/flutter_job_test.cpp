@@ -6,12 +6,12 @@
 #include <utility>
 #include <vector>
 
-#include "api/job_context.hpp"
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
+#include "api/jobs/job_context.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 #include "api/resources.hpp"
-#include "api/schema_validation.hpp"
-#include "api/surface_catalog.hpp"
+#include "api/validation/schema_validation.hpp"
+#include "api/inputs/surface_catalog.hpp"
 #include "tests/api/problem_testing.hpp"
 
 namespace aeroresp::api {

@@ -9,10 +9,10 @@
 #include <vector>
 #include <string>
 
-#include "api/job_cost.hpp"
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
-#include "api/surface_catalog.hpp"
+#include "api/jobs/job_cost.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
+#include "api/inputs/surface_catalog.hpp"
 #include "tests/api/problem_testing.hpp"
 
 namespace aeroresp::api {

@@ -5,10 +5,10 @@
 #include <numbers>
 #include <vector>
 
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 #include "api/resources.hpp"
-#include "api/schema_validation.hpp"
+#include "api/validation/schema_validation.hpp"
 #include "tests/api/problem_testing.hpp"
 
 namespace aeroresp::api {

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 #include "tests/api/problem_testing.hpp"
-#include "api/vehicle_json.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 
 namespace aeroresp::api {

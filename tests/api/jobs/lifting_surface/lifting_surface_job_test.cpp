@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "api/csv_export.hpp"
-#include "api/job_runner.hpp"
-#include "api/plots/plot_catalog.hpp"
-#include "api/schema_validation.hpp"
+#include "api/outputs/csv_export.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/outputs/plots/plot_catalog.hpp"
+#include "api/validation/schema_validation.hpp"
 #include "tests/api/problem_testing.hpp"
 
 namespace aeroresp::api {

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "api/job_kinds.hpp"
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 #include "tests/api/problem_testing.hpp"
 
 namespace aeroresp::api {

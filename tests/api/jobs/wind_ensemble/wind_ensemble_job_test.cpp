@@ -4,13 +4,13 @@
 #include <map>
 #include <string>
 
-#include "api/job_cost.hpp"
-#include "api/job_runner.hpp"
+#include "api/jobs/job_cost.hpp"
+#include "api/jobs/job_runner.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/jobs/wind_ensemble/wind_ensemble_job.hpp"
-#include "api/problem.hpp"
-#include "api/schema_validation.hpp"
-#include "api/wind_json.hpp"
+#include "api/validation/problem.hpp"
+#include "api/validation/schema_validation.hpp"
+#include "api/inputs/wind_json.hpp"
 #include "tests/api/problem_testing.hpp"
 #include "tests/support/memory_result_cache.hpp"
 

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "api/job_cost.hpp"
-#include "api/job_runner.hpp"
+#include "api/jobs/job_cost.hpp"
+#include "api/jobs/job_runner.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/jobs/wind_ensemble/wind_ensemble_job.hpp"
-#include "api/problem.hpp"
-#include "api/schema_validation.hpp"
+#include "api/validation/problem.hpp"
+#include "api/validation/schema_validation.hpp"
 #include "tests/api/problem_testing.hpp"
 #include "tests/support/memory_result_cache.hpp"
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "api/job_runner.hpp"
-#include "api/problem.hpp"
+#include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 #include "tests/api/problem_testing.hpp"
 
 namespace aeroresp::api {

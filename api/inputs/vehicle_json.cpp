@@ -1,0 +1,392 @@
+#include "api/inputs/vehicle_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "api/inputs/field_reader.hpp"
+#include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
+#include "api/resources.hpp"
+#include "core/atmosphere/us_standard_atmosphere_1976.hpp"
+
+namespace aeroresp::api {
+namespace {
+
+using nlohmann::json;
+
+// Shorthands for FieldReader(obj, pointer): the one reader of fields, with the bands' rules on top.
+const json& member(const json& obj, const std::string& pointer, std::string_view key) {
+  return FieldReader(obj, pointer).member(key);
+}
+
+double number(const json& obj, const std::string& pointer, std::string_view key) {
+  return FieldReader(obj, pointer).number(key);
+}
+
+double number_or(const json& obj, const std::string& pointer, std::string_view key, double fallback) {
+  return FieldReader(obj, pointer).number_or(key, fallback);
+}
+
+std::vector<double> numbers(const json& obj, const std::string& pointer, std::string_view key) {
+  return FieldReader(obj, pointer).numbers(key);
+}
+
+// The relations between fields a schema cannot state (docs/reliability.md, "Field ranges").
+void require_on_body(double x, const std::string& pointer, const geometry::BodyOfRevolution& body, std::string_view what) {
+  if (x < 0.0 || x > body.length_m()) {
+    std::ostringstream detail;
+    detail << what << " must lie on the body (0 to L = " << body.length_m() << " m), not at " << x << " m";
+    invalid_value(pointer, detail.str());
+  }
+}
+
+// Stations that must increase strictly: the first one that does not is named by its element.
+void require_increasing(const std::vector<double>& xs, const std::string& pointer, std::string_view what) {
+  for (std::size_t i = 1; i < xs.size(); ++i) {
+    if (!(xs[i] > xs[i - 1])) {
+      invalid_value(append_json_pointer(pointer, std::to_string(i)),
+                    std::string(what) + " must increase strictly (element " + std::to_string(i) + " is not above element " +
+                        std::to_string(i - 1) + ")");
+    }
+  }
+}
+
+// Inline vehicles are typed by hand: a misspelt optional field must not fall back silently.
+void check_known_fields(const json& obj, const std::string& pointer, std::initializer_list<std::string_view> known) {
+  if (!obj.is_object()) invalid_value(pointer, "expected an object");
+  for (const auto& [key, value] : obj.items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string list;
+      for (auto k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      invalid_value(append_json_pointer(pointer, key), "unknown field '" + key + "' (known: " + list + ")");
+    }
+  }
+}
+
+// Core constructors throw std::invalid_argument; give them the pointer of the object they read.
+template <typename F>
+auto with_pointer(const std::string& pointer, F&& build) {
+  try {
+    return build();
+  } catch (const std::invalid_argument& e) {
+    invalid_value(pointer, e.what());
+  }
+}
+
+// Time, flight condition, mass properties, thrust and stations of a band. Their rules are the
+// core's (VehicleBand::validate_flight_state, checked by parse_band).
+void parse_flight_state(const json& j, const std::string& p, vehicle::VehicleBand& b) {
+  b.flight_time_s = number(j, p, "flight_time_s");
+  b.valid_from_s = number_or(j, p, "valid_from_s", b.flight_time_s - 5.0);
+  b.valid_to_s = number_or(j, p, "valid_to_s", b.flight_time_s + 5.0);
+  b.altitude_m = number_or(j, p, "altitude_m", 0.0);
+  b.mach = number(j, p, "mach");
+  // Velocity and dynamic pressure follow from altitude and Mach (US 1976) when not given; a
+  // negative altitude is left to the band's rule, which names it.
+  if ((!j.contains("velocity_mps") || !j.contains("dynamic_pressure_pa")) && b.altitude_m >= 0.0) {
+    if (!j.contains("altitude_m")) {
+      invalid_value(append_json_pointer(p, "altitude_m"), "give altitude_m, or both velocity_mps and dynamic_pressure_pa");
+    }
+    const auto air = with_pointer(append_json_pointer(p, "altitude_m"), [&] {
+      try {
+        return atmosphere::us_standard_atmosphere_1976(b.altitude_m);
+      } catch (const std::out_of_range& e) {
+        throw std::invalid_argument(e.what());
+      }
+    });
+    b.velocity_mps = number_or(j, p, "velocity_mps", b.mach * air.speed_of_sound_mps);
+    b.dynamic_pressure_pa = number_or(j, p, "dynamic_pressure_pa", 0.5 * air.density_kgpm3 * b.velocity_mps * b.velocity_mps);
+  } else if (j.contains("velocity_mps") && j.contains("dynamic_pressure_pa")) {
+    b.velocity_mps = number(j, p, "velocity_mps");
+    b.dynamic_pressure_pa = number(j, p, "dynamic_pressure_pa");
+  }
+  b.mass_kg = number(j, p, "mass_kg");
+  b.pitch_inertia_kgm2 = number(j, p, "pitch_inertia_kgm2");
+  b.cg_station_m = number(j, p, "cg_station_m");
+  b.thrust_n = number_or(j, p, "thrust_n", 0.0);
+  b.swivel_thrust_fraction = number_or(j, p, "swivel_thrust_fraction", 0.8);
+  b.gimbal_station_m = number(j, p, "gimbal_station_m");
+  b.gravity_mps2 = number_or(j, p, "gravity_mps2", 9.80665);
+}
+
+// The band's bending modes: frequency, damping, generalized mass, shape and, optionally, the
+// bending moment per unit of generalized coordinate.
+std::vector<vehicle::BendingMode> parse_bending_modes(const json& j, const std::string& p, double gimbal_station_m) {
+  std::vector<vehicle::BendingMode> out;
+  const std::string bp = append_json_pointer(p, "bending_modes");
+  const json empty = json::array();
+  const json& modes = j.contains("bending_modes") ? j.at("bending_modes") : empty;
+  if (!modes.is_array()) invalid_value(bp, "'bending_modes' must be an array");
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    const std::string mp = append_json_pointer(bp, std::to_string(i));
+    check_known_fields(modes[i], mp, {"frequency_hz", "damping_ratio", "generalized_mass_kg", "shape", "bending_moment"});
+    vehicle::BendingMode m;
+    m.frequency_hz = number(modes[i], mp, "frequency_hz");
+    m.damping_ratio = number_or(modes[i], mp, "damping_ratio", 0.0);
+    m.generalized_mass_kg = number(modes[i], mp, "generalized_mass_kg");
+    const std::string sp = append_json_pointer(mp, "shape");
+    const auto& shape = member(modes[i], mp, "shape");
+    auto xs = numbers(shape, sp, "stations_m");
+    auto ys = numbers(shape, sp, "deflections");
+    require_increasing(xs, append_json_pointer(sp, "stations_m"), "a mode shape's stations");
+    m.shape = with_pointer(sp, [&] { return geometry::ModeShape(xs, ys, gimbal_station_m); });
+    if (modes[i].contains("bending_moment")) {
+      const std::string mmp = append_json_pointer(mp, "bending_moment");
+      const auto& moment = member(modes[i], mp, "bending_moment");
+      check_known_fields(moment, mmp, {"stations_m", "moment_nm"});
+      auto mx = numbers(moment, mmp, "stations_m");
+      auto my = numbers(moment, mmp, "moment_nm");
+      require_increasing(mx, append_json_pointer(mmp, "stations_m"), "a moment table's stations");
+      if (mx.size() != my.size()) invalid_value(append_json_pointer(mmp, "moment_nm"), "needs one moment per station");
+      m.bending_moment_nm = with_pointer(mmp, [&] { return numerics::CubicSpline(mx, my); });
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::vector<vehicle::SloshMode> parse_slosh_modes(const json& j, const std::string& p, const geometry::BodyOfRevolution& body) {
+  const json empty = json::array();
+  std::vector<vehicle::SloshMode> out;
+  const std::string slp = append_json_pointer(p, "slosh_modes");
+  const json& slosh = j.contains("slosh_modes") ? j.at("slosh_modes") : empty;
+  if (!slosh.is_array()) invalid_value(slp, "'slosh_modes' must be an array");
+  for (std::size_t i = 0; i < slosh.size(); ++i) {
+    const std::string sp = append_json_pointer(slp, std::to_string(i));
+    check_known_fields(slosh[i], sp, {"mass_kg", "station_m", "frequency_hz", "damping_ratio", "tank"});
+    out.push_back({number(slosh[i], sp, "mass_kg"), number(slosh[i], sp, "station_m"), number(slosh[i], sp, "frequency_hz"),
+                   number_or(slosh[i], sp, "damping_ratio", 0.0)});
+  }
+  return out;
+}
+
+// The autopilot: gains a0, a1, b0, the filter coefficients abar_0..6 and the sensor stations.
+void parse_control(const json& j, const std::string& p, const geometry::BodyOfRevolution& body, vehicle::VehicleBand& b) {
+  const std::string cp = append_json_pointer(p, "control");
+  const auto& c = j.at("control");
+  check_known_fields(c, cp, {"a0", "a1_s", "b0", "abar", "attitude_sensor_station_m", "flow_sensor_station_m"});
+  b.control.a0 = number(c, cp, "a0");
+  b.control.a1 = number(c, cp, "a1_s");
+  b.control.b0 = number_or(c, cp, "b0", 0.0);
+  const auto abar = numbers(c, cp, "abar");
+  if (abar.size() != 7) invalid_value(append_json_pointer(cp, "abar"), "'abar' holds the seven coefficients abar_0..abar_6");
+  std::copy(abar.begin(), abar.end(), b.control.abar.begin());
+  // The actuator and filter polynomial abar_0 + ... + abar_6 s^6 (CR-326 I-7): sixth order
+  // when there is one, of a time scale T = (abar_6/abar_0)^(1/6) the equations are scaled by
+  // (0.026 s in the catalog); an actuator faster than 0.1 ms or slower than 100 s is a slip.
+  const std::string ap = append_json_pointer(cp, "abar");
+  for (std::size_t k = 0; k < abar.size(); ++k) {
+    if (abar[k] < 0.0) invalid_value(append_json_pointer(ap, std::to_string(k)), "the coefficients abar_k must be >= 0");
+  }
+  if (std::any_of(abar.begin(), abar.end(), [](double a) { return a != 0.0; })) {
+    if (!(abar[0] > 0.0)) invalid_value(append_json_pointer(ap, "0"), "abar_0 must be > 0 (the polynomial's constant term)");
+    if (!(abar[6] > 0.0)) invalid_value(append_json_pointer(ap, "6"), "abar_6 must be > 0: the control law is sixth order (CR-326 I-7)");
+    const double time_scale_s = std::pow(abar[6] / abar[0], 1.0 / 6.0);
+    if (!(time_scale_s >= 1e-4 && time_scale_s <= 100.0)) {
+      std::ostringstream detail;
+      detail << "the actuator's time scale (abar_6/abar_0)^(1/6) is " << time_scale_s << " s; it must be 1e-4..100 s";
+      invalid_value(append_json_pointer(ap, "6"), detail.str());
+    }
+  }
+  b.control.attitude_sensor_station_m = number(c, cp, "attitude_sensor_station_m");
+  b.control.flow_sensor_station_m = number(c, cp, "flow_sensor_station_m");
+  require_on_body(b.control.attitude_sensor_station_m, append_json_pointer(cp, "attitude_sensor_station_m"), body,
+                  "the attitude sensor");
+  require_on_body(b.control.flow_sensor_station_m, append_json_pointer(cp, "flow_sensor_station_m"), body,
+                  "the flow-angle sensor");
+}
+
+// The swivelled engine's inertia and its actuator compliance.
+void parse_engine(const json& j, const std::string& p, vehicle::VehicleBand& b) {
+  const std::string ep = append_json_pointer(p, "engine");
+  const auto& e = j.at("engine");
+  check_known_fields(e, ep, {"mass_kg", "first_moment_kgm", "inertia_kgm2", "compliance_stiffness_nm_per_rad",
+                             "compliance_damping_nms_per_rad"});
+  b.engine.mass_kg = number_or(e, ep, "mass_kg", 0.0);
+  b.engine.first_moment_kgm = number_or(e, ep, "first_moment_kgm", 0.0);
+  b.engine.inertia_kgm2 = number_or(e, ep, "inertia_kgm2", 0.0);
+  if (e.contains("compliance_stiffness_nm_per_rad")) {
+    b.engine.compliance_stiffness_nm_per_rad = number(e, ep, "compliance_stiffness_nm_per_rad");
+  }
+  b.engine.compliance_damping_nms_per_rad = number_or(e, ep, "compliance_damping_nms_per_rad", 0.0);
+}
+
+vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geometry::BodyOfRevolution& body) {
+  check_known_fields(j, p,
+                     {"flight_time_s", "valid_from_s", "valid_to_s", "altitude_m", "mach", "velocity_mps",
+                      "dynamic_pressure_pa", "density_kgpm3", "speed_of_sound_mps", "mass_kg", "pitch_inertia_kgm2",
+                      "cg_station_m", "thrust_n", "swivel_thrust_fraction", "gimbal_station_m", "gravity_mps2",
+                      "axial_acceleration_mps2", "bending_modes", "slosh_modes", "control", "engine", "rk4_schedule",
+                      "wind_window", "notes"});
+  vehicle::VehicleBand b;
+  parse_flight_state(j, p, b);
+  // The gimbal must be on the body before the mode shapes are normalised there.
+  with_parameter_pointer(p, [&] { b.validate_flight_state(body.length_m()); });
+  b.bending_modes = parse_bending_modes(j, p, b.gimbal_station_m);
+  b.slosh_modes = parse_slosh_modes(j, p, body);
+  if (j.contains("control")) parse_control(j, p, body, b);
+  if (j.contains("engine")) parse_engine(j, p, b);
+  if (j.contains("rk4_schedule")) {
+    const std::string rp = append_json_pointer(p, "rk4_schedule");
+    const auto& r = j.at("rk4_schedule");
+    b.rk4_schedule = {number(r, rp, "dt1_s"), number(r, rp, "t1_s"), number(r, rp, "dt2_s"), number(r, rp, "t2_s"),
+                      number(r, rp, "dt3_s")};
+  }
+  if (j.contains("wind_window")) {
+    const std::string wp = append_json_pointer(p, "wind_window");
+    const auto& w = j.at("wind_window");
+    b.wind_window = vehicle::WindWindow{number(w, wp, "from_s"), number(w, wp, "to_s"), number(w, wp, "altitude_from_m"),
+                                        number(w, wp, "altitude_to_m"), number(w, wp, "response_increment_m")};
+  }
+  with_parameter_pointer(p, [&] { b.validate(body.length_m()); });
+  return b;
+}
+
+struct CatalogEntry {
+  json document;
+  std::shared_ptr<const vehicle::Vehicle> vehicle;
+};
+
+constexpr std::string_view kVehicleCatalogPrefix = "api/catalog/vehicles/";
+
+// The catalog is read entry by entry as jobs name them: a job that names one vehicle parses
+// that one (its file is api/catalog/vehicles/<name>.json); the list of names, or a name no file
+// is called by, reads them all. Entries never move once made (std::map nodes), so the pointers
+// handed out stay valid.
+class VehicleCatalog {
+ public:
+  const CatalogEntry* find(std::string_view name) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
+    if (!all_read_) {
+      const std::string file = std::string(kVehicleCatalogPrefix) + std::string(name) + ".json";
+      if (resource(file)) {
+        read(file);
+        if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
+      }
+      read_all();
+    }
+    const auto it = entries_.find(name);
+    return it == entries_.end() ? nullptr : &it->second;
+  }
+
+  std::vector<std::string> names() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    read_all();
+    std::vector<std::string> out;
+    for (const auto& [name, entry] : entries_) out.push_back(name);
+    return out;
+  }
+
+ private:
+  void read(std::string_view resource_name) {
+    if (read_.find(resource_name) != read_.end()) return;
+    auto doc = json::parse(*resource(resource_name));
+    auto v = std::make_shared<vehicle::Vehicle>(parse_vehicle(doc, ""));
+    std::string key = v->name;
+    entries_.emplace(std::move(key), CatalogEntry{std::move(doc), std::move(v)});
+    read_.emplace(resource_name);
+  }
+  void read_all() {
+    if (all_read_) return;
+    for (const std::string_view name : resource_names(kVehicleCatalogPrefix)) read(name);
+    all_read_ = true;
+  }
+
+  std::mutex mutex_;
+  std::map<std::string, CatalogEntry, std::less<>> entries_;
+  std::set<std::string, std::less<>> read_;  // resources parsed so far
+  bool all_read_ = false;
+};
+
+VehicleCatalog& catalog() {
+  static VehicleCatalog entries;
+  return entries;
+}
+
+}  // namespace
+
+vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
+  if (!j.is_object()) invalid_value(p, "a vehicle is a catalog name or an object");
+  check_known_fields(j, p, {"name", "description", "sources", "body", "bands", "notes", "stations"});
+  vehicle::Vehicle v;
+  // json::value would throw a type_error (a 500) for a number here: say which field instead.
+  for (const char* field : {"name", "description"}) {
+    if (j.contains(field) && !j.at(field).is_string()) invalid_value(append_json_pointer(p, field), "must be a string");
+  }
+  v.name = j.value("name", std::string("inline"));
+  v.description = j.value("description", std::string());
+  const std::string body_p = append_json_pointer(p, "body");
+  const auto& body = member(j, p, "body");
+  auto stations = numbers(body, body_p, "stations_m");
+  auto radii = numbers(body, body_p, "radii_m");
+  require_increasing(stations, append_json_pointer(body_p, "stations_m"), "the body's stations");
+  v.body = with_pointer(body_p, [&] { return geometry::BodyOfRevolution(stations, radii); });
+  const std::string bands_p = append_json_pointer(p, "bands");
+  const auto& bands = member(j, p, "bands");
+  if (!bands.is_array() || bands.empty()) invalid_value(bands_p, "'bands' must be a non-empty array");
+  for (std::size_t i = 0; i < bands.size(); ++i) {
+    v.bands.push_back(parse_band(bands[i], append_json_pointer(bands_p, std::to_string(i)), v.body));
+  }
+  // Named load stations: coordinates lateral_acceleration@<name>, bending_moment@<name>.
+  const std::string st_p = append_json_pointer(p, "stations");
+  const json empty = json::array();
+  const json& named = j.contains("stations") ? j.at("stations") : empty;
+  if (!named.is_array()) invalid_value(st_p, "'stations' must be an array");
+  for (std::size_t i = 0; i < named.size(); ++i) {
+    const std::string sp = append_json_pointer(st_p, std::to_string(i));
+    if (!named[i].is_object()) invalid_value(sp, "a station is an object {name, station_m}");
+    check_known_fields(named[i], sp, {"name", "station_m", "description", "source"});
+    const auto& name = member(named[i], sp, "name");
+    if (!name.is_string()) invalid_value(append_json_pointer(sp, "name"), "a station's name is a string of 1-64 characters");
+    v.stations.push_back({name.get<std::string>(), number(named[i], sp, "station_m")});
+    // The station's rules are the core's (vehicle::validate_station).
+    with_parameter_pointer(sp, [&] { vehicle::validate_station(v.stations, i, v.body.length_m()); });
+  }
+  return v;
+}
+
+std::vector<std::string> catalog_vehicle_names() { return catalog().names(); }
+
+std::shared_ptr<const vehicle::Vehicle> catalog_vehicle(std::string_view name) {
+  const CatalogEntry* entry = catalog().find(name);
+  return entry == nullptr ? nullptr : entry->vehicle;
+}
+
+const json* catalog_vehicle_document(std::string_view name) {
+  const CatalogEntry* entry = catalog().find(name);
+  return entry == nullptr ? nullptr : &entry->document;
+}
+
+std::shared_ptr<const vehicle::Vehicle> resolve_job_vehicle(const json& job) {
+  const auto& v = job.at("vehicle");
+  if (v.is_string()) {
+    auto found = catalog_vehicle(v.get<std::string>());
+    if (!found) {
+      std::ostringstream names;
+      for (const auto& n : catalog_vehicle_names()) names << (names.tellp() > 0 ? ", " : "") << n;
+      throw_problem(404, "unknown-vehicle", "Unknown vehicle",
+                    "no catalog vehicle named '" + v.get<std::string>() + "' (known: " + names.str() + ")", "/vehicle");
+    }
+    return found;
+  }
+  return std::make_shared<vehicle::Vehicle>(parse_vehicle(v, "/vehicle"));
+}
+
+const vehicle::VehicleBand& resolve_band(const vehicle::Vehicle& v, const json& job, std::string_view field) {
+  const double t = job.at(std::string(field)).get<double>();
+  if (const auto* band = v.band_at(t)) return *band;
+  std::ostringstream times;
+  for (const auto& b : v.bands) times << (times.tellp() > 0 ? ", " : "") << b.flight_time_s;
+  std::ostringstream asked;
+  asked << t;
+  throw_problem("unknown-band", "vehicle '" + v.name + "' has no band at flight time " + asked.str() + " s (bands: " + times.str() + " s)",
+                "/" + std::string(field));
+}
+
+}  // namespace aeroresp::api

@@ -1,0 +1,63 @@
+#pragma once
+// The job kinds the service runs, one descriptor per kind, all registered in one place
+// (api/jobs/job_kinds.cpp). The runner, the server's request validation, the plots, the CSV export,
+// the dashboard's examples follow from it; the kind lists of schemas/job.schema.json and
+// tests/fuzz/job.dict are written from it by scripts/generate-kind-lists (`aeroresp kinds`), and
+// api/openapi.yaml's Kind enum by scripts/bundle-openapi from the schema files.
+//
+// A kind lives in its own folder api/jobs/<kind>/ (run, plots, tables); its request and result
+// schemas are schemas/<kind>.job.schema.json and schemas/<kind>.result.schema.json.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "api/outputs/csv_writer.hpp"
+#include "api/jobs/job_context.hpp"
+#include "api/jobs/job_cost.hpp"
+#include "api/outputs/plots/plot_info.hpp"
+#include "api/outputs/plots/svg_plot.hpp"
+
+namespace aeroresp::api {
+
+// A kind's handler: takes the schema-valid job, returns its result; reports progress and uses
+// the cache through `context`.
+using JobHandler = nlohmann::json (*)(const nlohmann::json& job, JobContext& context);
+
+struct JobKind {
+  std::string_view name;   // the job's "kind"
+  std::string_view title;  // one line, as listings show it
+  JobHandler run = nullptr;
+  // The figures of a result (GET /v1/jobs/{id}/plots) and one of them drawn.
+  std::vector<plots::PlotInfo> (*plots)(const nlohmann::json& result) = nullptr;
+  std::optional<plots::Figure> (*figure)(const nlohmann::json& request, const nlohmann::json& result,
+                                         std::string_view name) = nullptr;
+  // The CSV tables of a result, the default first.
+  std::vector<csv::Table> (*tables)(const nlohmann::json& result) = nullptr;
+  // Example jobs, api/examples/<name>.json; the first is the kind's own (<kind>.json).
+  std::vector<std::string_view> examples;
+  // The work and result size of a schema-valid job, with every range check its run makes, before
+  // it is queued (api/jobs/job_cost.hpp). A kind without one is admitted at its schema.
+  JobEstimate (*estimate)(const nlohmann::json& job) = nullptr;
+  // A kind whose work splits: the shard requests of a valid job for at most
+  // `per_shard` units each (empty: run it whole). The service queues them as shard jobs; the
+  // parent then runs with their results in "shard_results". Null: never split.
+  std::vector<nlohmann::json> (*split)(const nlohmann::json& job, std::size_t per_shard) = nullptr;
+
+  std::string job_schema() const { return "schemas/" + std::string(name) + ".job.schema.json"; }
+  std::string result_schema() const { return "schemas/" + std::string(name) + ".result.schema.json"; }
+};
+
+// Every kind, in the order listings and problems name them.
+const std::vector<JobKind>& job_kind_registry();
+
+// The kind called `name`; nothing when there is none.
+const JobKind* find_job_kind(std::string_view name);
+
+// "growth_functions, impulse_response, ..." for messages.
+std::string job_kind_names_text();
+
+}  // namespace aeroresp::api

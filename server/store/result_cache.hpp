@@ -1,0 +1,54 @@
+#pragma once
+// The impulse-response / growth-function cache (docs/design.md), behind one interface for both store
+// backends: SqliteResultCache (server/sqlite_result_cache.*, a table in the service's
+// SQLite file) and PgResultCache (server/pg_result_cache.*, a table in PostgreSQL shared by every
+// node, with a bounded in-memory LRU per node in front). Entries are content-addressed: the key
+// is the kind plus a 64-bit FNV-1a hash of the canonical material, and the material itself is
+// stored and compared, so neither a hash collision nor a changed vehicle can return someone
+// else's bytes. When the stored bytes pass the size limit the least recently used entries go
+// first. A cache that cannot write only costs recomputation: errors never fail a job.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "api/jobs/job_context.hpp"
+
+namespace aeroresp::server {
+
+struct ResultCacheStats {
+  std::int64_t entries = 0;
+  std::int64_t bytes = 0;
+  std::int64_t limit_bytes = 0;
+  // Since this process opened the cache.
+  std::int64_t hits = 0;
+  std::int64_t misses = 0;
+  std::int64_t stores = 0;
+  std::int64_t evictions = 0;
+};
+
+struct ResultCacheEntry {
+  std::string key;
+  std::string kind;
+  std::int64_t size = 0;
+  std::int64_t hits = 0;
+  std::string created_at;
+  std::int64_t last_used_ms = 0;
+};
+
+// What the routes (GET/DELETE /v1/cache, /metrics) and the workers need of a cache.
+class CacheStore : public api::ResultCache {
+ public:
+  virtual ResultCacheStats stats() const = 0;
+  // Most recently used first.
+  virtual std::vector<ResultCacheEntry> entries(int limit = 100) const = 0;
+  // Removes every entry; returns how many there were.
+  virtual std::int64_t clear() = 0;
+};
+
+// "<kind>:<16 hex digits>" — the FNV-1a 64 hash of the material.
+std::string cache_key(std::string_view kind, std::string_view key_material);
+
+}  // namespace aeroresp::server

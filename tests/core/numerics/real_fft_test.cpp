@@ -1,0 +1,51 @@
+// core/response/real_fft: FFTW's real transforms against the definition of the DFT.
+
+#include "core/numerics/real_fft.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+namespace aeroresp::response {
+namespace {
+
+TEST(RealFft, ForwardIsTheDefinitionOfTheDft) {
+  const std::size_t n = 90;  // 2 * 3^2 * 5: not a power of two, as the banks' lengths
+  RealFft fft(n);
+  ASSERT_EQ(fft.bins(), 46u);
+  std::vector<double> x(n);
+  for (std::size_t j = 0; j < n; ++j) x[j] = std::sin(0.37 * j) + 0.2 * std::cos(1.9 * j * j / n) + (j % 7 == 0);
+  std::copy(x.begin(), x.end(), fft.sequence());
+  fft.forward();
+  for (std::size_t k = 0; k < fft.bins(); ++k) {
+    std::complex<double> direct = 0.0;
+    for (std::size_t j = 0; j < n; ++j) direct += x[j] * std::polar(1.0, -2.0 * std::numbers::pi * k * j / n);
+    EXPECT_NEAR(std::abs(fft.spectrum()[k] - direct), 0.0, 1e-12 * n) << "bin " << k;
+  }
+}
+
+TEST(RealFft, InverseOfForwardIsSizeTimesTheSequenceAndMovesKeepThePlans) {
+  const std::size_t n = 1440;
+  RealFft first(n);
+  RealFft fft = std::move(first);  // the banks live in vectors
+  EXPECT_EQ(first.size(), 0u);
+  std::vector<double> x(n);
+  for (std::size_t j = 0; j < n; ++j) x[j] = std::exp(-0.01 * j) * std::cos(0.05 * j);
+  std::copy(x.begin(), x.end(), fft.sequence());
+  fft.forward();
+  fft.inverse();
+  for (std::size_t j = 0; j < n; ++j) EXPECT_NEAR(fft.sequence()[j] / n, x[j], 1e-14);
+  std::fill(fft.spectrum(), fft.spectrum() + fft.bins(), std::complex<double>(0.0));
+  fft.spectrum()[3] = 0.5;  // unnormalized: 1/2 at bins 3 and n - 3 (not stored) is a unit cosine
+  fft.inverse();
+  for (std::size_t j = 0; j < n; j += 37) EXPECT_NEAR(fft.sequence()[j], std::cos(2.0 * std::numbers::pi * 3 * j / n), 1e-12);
+}
+
+TEST(RealFft, TooShortIsAnError) { EXPECT_THROW(RealFft(1), std::invalid_argument); }
+
+}  // namespace
+}  // namespace aeroresp::response
