@@ -6,7 +6,9 @@
 // object it read the parameters from. The api never has to read the message to know the field.
 //
 // It derives from std::invalid_argument, so callers that only care that the input was bad catch
-// it as before.
+// it as before. A plain std::invalid_argument thrown by the core is a precondition the caller
+// guarantees (sizes that agree, ascending grids, values a validate() already passed): reaching
+// one from a job is a programming error (docs/design.md §4, "Bad input").
 
 #include <stdexcept>
 #include <string>

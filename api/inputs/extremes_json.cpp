@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "api/inputs/field_reader.hpp"
+
 namespace aeroresp::api {
 namespace {
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
@@ -15,6 +17,7 @@ statistics::EnvelopeSelection envelope_selection_from_job(const nlohmann::json& 
   s.min_range_fraction = j.value("min_range_fraction", s.min_range_fraction);
   s.min_separation_m = j.value("min_separation_m", s.min_separation_m);
   s.include_record_ends = j.value("include_record_ends", s.include_record_ends);
+  with_parameter_pointer("/selection", [&] { s.validate(); });
   return s;
 }
 
@@ -58,6 +61,7 @@ statistics::PairingOptions wind_pairing_settings_from_job(const nlohmann::json& 
   p.match_tolerance_m = j.value("match_tolerance_m", p.match_tolerance_m);
   p.min_fit_excursions = j.value("min_fit_excursions", p.min_fit_excursions);
   p.min_reference_swing_fraction = j.value("min_reference_swing_fraction", p.min_reference_swing_fraction);
+  with_parameter_pointer("/selection", [&] { p.validate(); });
   return p;
 }
 

@@ -68,11 +68,14 @@ void check_known_fields(const json& obj, const std::string& pointer, std::initia
   }
 }
 
-// Core constructors throw std::invalid_argument; give them the pointer of the object they read.
+// Core constructors throw ParameterError (its path under the object they read) or
+// std::invalid_argument; give either the pointer of that object.
 template <typename F>
 auto with_pointer(const std::string& pointer, F&& build) {
   try {
     return build();
+  } catch (const ParameterError& e) {
+    rethrow_parameter_error(e, pointer);
   } catch (const std::invalid_argument& e) {
     invalid_value(pointer, e.what());
   }

@@ -6,26 +6,29 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/parameter_error.hpp"
+
 namespace aeroresp::geometry {
 
 BodyOfRevolution::BodyOfRevolution(std::vector<double> stations_m, std::vector<double> radii_m)
     : stations_m_(std::move(stations_m)), radii_m_(std::move(radii_m)) {
-  if (stations_m_.size() < 2) throw std::invalid_argument("body needs at least two stations");
+  // Paths relative to the body's parameters (a vehicle's "body": stations_m, radii_m).
+  if (stations_m_.size() < 2) throw ParameterError("/stations_m", "body needs at least two stations");
   if (radii_m_.size() != stations_m_.size()) {
-    throw std::invalid_argument("body needs one radius per station (" + std::to_string(stations_m_.size()) +
-                                " stations, " + std::to_string(radii_m_.size()) + " radii)");
+    throw ParameterError("/radii_m", "body needs one radius per station (" + std::to_string(stations_m_.size()) +
+                                         " stations, " + std::to_string(radii_m_.size()) + " radii)");
   }
-  if (stations_m_.front() != 0.0) throw std::invalid_argument("body stations must start at the nose, x = 0");
+  if (stations_m_.front() != 0.0) throw ParameterError("/stations_m/0", "body stations must start at the nose, x = 0");
   for (std::size_t i = 0; i < stations_m_.size(); ++i) {
-    if (!std::isfinite(stations_m_[i]) || !std::isfinite(radii_m_[i])) {
-      throw std::invalid_argument("body station " + std::to_string(i) + " is not finite");
-    }
-    if (radii_m_[i] < 0.0) throw std::invalid_argument("body radius " + std::to_string(i) + " is negative");
+    const std::string index = std::to_string(i);
+    if (!std::isfinite(stations_m_[i])) throw ParameterError("/stations_m/" + index, "body station " + index + " is not finite");
+    if (!std::isfinite(radii_m_[i])) throw ParameterError("/radii_m/" + index, "body radius " + index + " is not finite");
+    if (radii_m_[i] < 0.0) throw ParameterError("/radii_m/" + index, "body radius " + index + " is negative");
     if (i > 0 && !(stations_m_[i] > stations_m_[i - 1])) {
-      throw std::invalid_argument("body stations must increase strictly (index " + std::to_string(i) + ")");
+      throw ParameterError("/stations_m/" + index, "body stations must increase strictly (index " + index + ")");
     }
   }
-  if (max_diameter_m() <= 0.0) throw std::invalid_argument("body has zero radius everywhere");
+  if (max_diameter_m() <= 0.0) throw ParameterError("/radii_m", "body has zero radius everywhere");
   for (std::size_t i = 0; i + 1 < stations_m_.size(); ++i) {
     segments_.push_back({stations_m_[i], stations_m_[i + 1], radii_m_[i], radii_m_[i + 1]});
   }

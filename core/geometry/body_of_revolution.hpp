@@ -25,7 +25,7 @@ class BodyOfRevolution {
  public:
   BodyOfRevolution() = default;
   // Stations strictly increasing from 0, radii >= 0, at least two stations.
-  // Throws std::invalid_argument naming the offending index.
+  // Throws ParameterError at the offending "/stations_m/i" or "/radii_m/i".
   BodyOfRevolution(std::vector<double> stations_m, std::vector<double> radii_m);
 
   double length_m() const { return stations_m_.back(); }

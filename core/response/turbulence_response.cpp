@@ -7,13 +7,16 @@
 #include <stdexcept>
 
 #include "core/dynamics/gust_entry_response.hpp"
+#include "core/parameter_error.hpp"
 #include "core/response/frequency_response.hpp"
 
 namespace aeroresp::response {
 
 std::vector<double> frequency_grid(double from, double to, std::size_t count, bool logarithmic) {
-  if (!(from > 0.0) || !(to > from) || !std::isfinite(to)) throw std::invalid_argument("frequency grid: need 0 < from < to");
-  if (count < 3) throw std::invalid_argument("frequency grid: need at least 3 frequencies");
+  // Paths relative to the grid's parameters (a turbulence job's "frequency_hz").
+  require_parameter(from > 0.0 && std::isfinite(from), "/from", "frequency grid: from must be a finite number > 0");
+  require_parameter(to > from && std::isfinite(to), "/to", "frequency grid: to must be finite and exceed from");
+  require_parameter(count >= 3, "/count", "frequency grid: need at least 3 frequencies");
   std::vector<double> f(count);
   for (std::size_t k = 0; k < count; ++k) {
     const double s = static_cast<double>(k) / static_cast<double>(count - 1);

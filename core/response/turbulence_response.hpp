@@ -59,6 +59,7 @@ BandTurbulenceResponse band_turbulence_response(const vehicle::Vehicle& vehicle,
 
 // A frequency grid from `from` to `to` (> from > 0) with `count` (>= 3) points, log- or
 // linearly spaced.
+// Throws ParameterError at "/from", "/to" or "/count" unless 0 < from < to (finite) and count >= 3.
 std::vector<double> frequency_grid(double from_hz, double to_hz, std::size_t count, bool logarithmic);
 
 }  // namespace aeroresp::response

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/parameter_error.hpp"
+
 namespace aeroresp::statistics {
 
 namespace {
@@ -50,6 +52,15 @@ std::vector<Run> runs_of(const std::vector<double>& values) {
 
 }  // namespace
 
+void EnvelopeSelection::validate() const {
+  const auto fraction_ok = [](double f) { return std::isfinite(f) && f >= 0.0 && f < 1.0; };
+  require_parameter(fraction_ok(min_excursion_fraction), "/min_excursion_fraction",
+                    "min_excursion_fraction must lie in [0, 1)");
+  require_parameter(fraction_ok(min_range_fraction), "/min_range_fraction", "min_range_fraction must lie in [0, 1)");
+  require_parameter(std::isfinite(min_separation_m) && min_separation_m >= 0.0, "/min_separation_m",
+                    "min_separation_m must be finite and >= 0");
+}
+
 const char* type_name(Type type) { return type == Type::Max ? "MAX" : "MIN"; }
 
 std::vector<ExtremePoint> local_extremes(const std::vector<double>& altitude_m, const std::vector<double>& values,
@@ -89,14 +100,7 @@ std::vector<ExtremePoint> local_extremes(const std::vector<double>& altitude_m, 
 
 std::vector<ExtremePoint> filter_envelope_extremes(std::vector<ExtremePoint> points,
                                                    const EnvelopeSelection& selection) {
-  const auto fraction_ok = [](double f) { return std::isfinite(f) && f >= 0.0 && f < 1.0; };
-  if (!fraction_ok(selection.min_excursion_fraction)) {
-    throw std::invalid_argument("min_excursion_fraction must lie in [0, 1)");
-  }
-  if (!fraction_ok(selection.min_range_fraction)) throw std::invalid_argument("min_range_fraction must lie in [0, 1)");
-  if (!(std::isfinite(selection.min_separation_m) && selection.min_separation_m >= 0.0)) {
-    throw std::invalid_argument("min_separation_m must be finite and >= 0");
-  }
+  selection.validate();
   for (std::size_t k = 0; k < points.size(); ++k) {
     if (!std::isfinite(points[k].value)) throw std::invalid_argument("value of " + point_name(k) + " is not finite");
     if (k > 0 && !(points[k].altitude_m > points[k - 1].altitude_m)) {

@@ -35,6 +35,10 @@ struct EnvelopeSelection {
   // Count the first and last samples as extremes (CR-326's printouts start and end with them).
   // Off by default: a record end is where the window was cut, not a turning point.
   bool include_record_ends = false;
+
+  // The fractions in [0, 1), the separation finite and >= 0. Throws ParameterError at
+  // "/min_excursion_fraction", "/min_range_fraction" or "/min_separation_m" (a job's "selection").
+  void validate() const;
 };
 
 // Step 1: every turning point of a sampled response. Values must be finite and altitudes

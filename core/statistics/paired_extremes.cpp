@@ -9,6 +9,8 @@
 #include <utility>
 #include <stdexcept>
 
+#include "core/parameter_error.hpp"
+
 namespace aeroresp::statistics {
 
 namespace {
@@ -65,6 +67,12 @@ std::optional<ExtremePoint> match_in(const std::vector<double>& altitude_m, cons
 
 }  // namespace
 
+void PairingOptions::validate() const {
+  selection.validate();
+  require_parameter(std::isfinite(match_tolerance_m) && match_tolerance_m >= 0.0, "/match_tolerance_m",
+                    "match_tolerance_m must be finite and >= 0");
+}
+
 namespace {
 
 // Row k of a paired selection: the reference's point and each representation's match (or why
@@ -76,9 +84,7 @@ struct PairedRow {
 
 void check_series(const std::vector<double>& altitude_m, const std::map<std::string, std::vector<double>>& series,
                   const std::string& reference, const PairingOptions& settings) {
-  if (!(std::isfinite(settings.match_tolerance_m) && settings.match_tolerance_m >= 0.0)) {
-    throw std::invalid_argument("match_tolerance_m must be finite and >= 0");
-  }
+  settings.validate();
   if (series.find(reference) == series.end()) {
     throw std::invalid_argument("reference representation '" + reference + "' is absent");
   }

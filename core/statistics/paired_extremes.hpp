@@ -29,6 +29,10 @@ struct PairingOptions {
   // average: a typical swing does not cross zero). Below it the quotient is dominated by the
   // swings, not by the value, and can take any sign.
   double min_reference_swing_fraction = 0.5;
+
+  // The selection's rule and match_tolerance_m finite and >= 0. Throws ParameterError at the
+  // field's name (a job's "selection" holds them all, flat).
+  void validate() const;
 };
 
 // The selection of every representation, point k of each being the same swing.

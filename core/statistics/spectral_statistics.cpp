@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/parameter_error.hpp"
+
 namespace aeroresp::statistics {
 namespace {
 
@@ -92,9 +94,13 @@ double exceedance_rate_hz(double level, double rms, double n0) {
   return n0 * std::exp(-level * level / (2.0 * rms * rms));
 }
 
+void validate_exceedance(double duration_s, double probability) {
+  require_parameter(probability > 0.0 && probability < 1.0, "/probability", "probability must be in (0, 1)");
+  require_parameter(duration_s > 0.0 && std::isfinite(duration_s), "/duration_s", "duration_s must be a finite number > 0");
+}
+
 double level_exceeded(double rms, double n0, double duration_s, double probability) {
-  if (!(probability > 0.0 && probability < 1.0)) throw std::invalid_argument("probability must be in (0, 1)");
-  if (!(duration_s > 0.0)) throw std::invalid_argument("duration_s must be > 0");
+  validate_exceedance(duration_s, probability);
   const double needed_rate = -std::log1p(-probability) / duration_s;
   const double ratio = n0 / needed_rate;
   if (!(ratio > 1.0) || !(rms > 0.0)) return 0.0;

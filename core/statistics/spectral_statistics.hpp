@@ -46,6 +46,9 @@ SpectralStatistics spectral_statistics(std::span<const double> frequency_hz, std
 
 // Rice's N(y).
 double exceedance_rate_hz(double level, double rms, double zero_crossing_rate_hz);
+// The exceedance settings' rule: 0 < probability < 1 and duration_s > 0, finite. Throws
+// ParameterError at "/probability" or "/duration_s" (a turbulence job's "exceedance").
+void validate_exceedance(double duration_s, double probability);
 // The level y with P(a crossing of +y within duration_s) = probability; 0 when even the zero
 // level is crossed with less than that probability (N0 T <= -ln(1 - P)).
 double level_exceeded(double rms, double zero_crossing_rate_hz, double duration_s, double probability);

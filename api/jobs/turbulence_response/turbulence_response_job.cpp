@@ -20,6 +20,7 @@
 #include "core/response/immersion_adequacy.hpp"
 #include "core/response/impulse_response_transform.hpp"
 #include "core/response/turbulence_response.hpp"
+#include "core/statistics/spectral_statistics.hpp"
 
 namespace aeroresp::api {
 namespace {
@@ -117,13 +118,14 @@ TurbulenceSetup setup_turbulence_response(const json& job) {
   const json& fq = job.at("frequency_hz");
   t.f_from = fq.at("from").get<double>();
   t.f_to = fq.at("to").get<double>();
-  if (!(t.f_to > t.f_from)) invalid_turbulence("frequency_hz.to must exceed frequency_hz.from", "/frequency_hz/to");
   t.count = fq.value("count", std::size_t{2000});
   t.logarithmic = fq.value("spacing", std::string("log")) == "log";
-  t.grid = response::frequency_grid(t.f_from, t.f_to, t.count, t.logarithmic);
+  t.grid = with_parameter_pointer("/frequency_hz",
+                                  [&] { return response::frequency_grid(t.f_from, t.f_to, t.count, t.logarithmic); });
   const json exceedance = job.value("exceedance", json::object());
   t.duration_s = exceedance.value("duration_s", 10.0);
   t.probability = exceedance.value("probability", 0.01);
+  with_parameter_pointer("/exceedance", [&] { statistics::validate_exceedance(t.duration_s, t.probability); });
   t.with_spectra = job.value("include_spectra", true);
   t.stride = job.value("output_stride", std::size_t{1});
   t.verify = job.value("verify", true);

@@ -290,7 +290,7 @@ TEST(CatalogVehicle, InlineVehicleWithNonIncreasingBodyStationsIs422AtTheBody) {
   doc["body"]["stations_m"][4] = doc["body"]["stations_m"][3];
   const auto p = problem_from([&] { run_job(growth_job(doc)); });
   EXPECT_EQ(p.status, 422);
-  EXPECT_EQ(p.pointer.rfind("/vehicle/body", 0), 0u) << p.pointer;
+  EXPECT_EQ(p.pointer, "/vehicle/body/stations_m/4");
 }
 
 TEST(CatalogVehicle, InlineVehicleWithModeShapeZeroAtTheGimbalIs422AtTheShape) {

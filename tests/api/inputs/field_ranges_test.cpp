@@ -221,6 +221,7 @@ TEST(FieldRanges, RelationsBetweenVehicleFieldsAreRefusedAtTheField) {
       {b + "/valid_from_s", 71.0},     // after the band's own time
       {b + "/valid_to_s", 69.0},       // before it
       {"/vehicle/body/stations_m/3", 1.0},  // not increasing
+      {"/vehicle/body/stations_m/0", 1.0},  // the body starts at the nose (the core's rule)
       {b + "/bending_modes/0/shape/stations_m/2", 0.0},
       {b + "/bending_modes/0/bending_moment/stations_m/2", 0.0},
       {b + "/control/abar/6", 1e-30},  // an actuator time scale of 1e-5 s

@@ -5,6 +5,7 @@
 
 #include "core/geometry/body_of_revolution.hpp"
 #include "core/geometry/mode_shape.hpp"
+#include "core/parameter_error.hpp"
 #include "tests/core/aero/c5_test_body.hpp"
 
 namespace aeroresp::geometry {
@@ -56,6 +57,26 @@ TEST(ModeShape, QuadraticFitIsExactForQuadraticsAndReportsItsError) {  // CR-326
   const ConicSegment long_seg{0.0, 60.0, 0.0, 5.0};
   const auto rough = fit_quadratic(wavy, long_seg);
   EXPECT_GT(rough.max_abs_error, 0.05);  // a quadratic cannot follow a cosine over 60 m
+}
+
+// The body's rules name the station or radius that breaks them, relative to the body's parameters.
+std::string body_error_path(std::vector<double> stations, std::vector<double> radii) {
+  try {
+    BodyOfRevolution body(std::move(stations), std::move(radii));
+  } catch (const ParameterError& e) {
+    return e.path();
+  }
+  return "accepted";
+}
+
+TEST(BodyOfRevolution, EachRuleNamesTheStationOrRadiusThatBreaksIt) {
+  EXPECT_EQ(body_error_path({0.0, 2.0, 1.0}, {0.5, 1.0, 1.0}), "/stations_m/2");
+  EXPECT_EQ(body_error_path({0.5, 2.0}, {0.5, 1.0}), "/stations_m/0");
+  EXPECT_EQ(body_error_path({0.0, 2.0, 3.0}, {0.5, -1.0, 1.0}), "/radii_m/1");
+  EXPECT_EQ(body_error_path({0.0, 2.0}, {0.5}), "/radii_m");
+  EXPECT_EQ(body_error_path({0.0, 2.0}, {0.0, 0.0}), "/radii_m");
+  EXPECT_EQ(body_error_path({0.0}, {0.5}), "/stations_m");
+  EXPECT_EQ(body_error_path({0.0, 2.0}, {0.5, 1.0}), "accepted");
 }
 
 }  // namespace

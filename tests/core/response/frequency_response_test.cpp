@@ -5,7 +5,11 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
+#include <string>
+
+#include "core/parameter_error.hpp"
 
 #include "tests/support/catalog_fixtures.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
@@ -243,6 +247,22 @@ TEST(FrequencyResponseCheck, ThreeRoutesAgreeOnACatalogBandAndAWrongKernelDoesNo
   EXPECT_FALSE(wrong.agrees);
   EXPECT_GT(wrong.impulsive_response_transform.at(reps[0]), 10.0 * FrequencyResponseCheck::kTolerance);
   EXPECT_LE(wrong.lu_resolvent.at(reps[0]), FrequencyResponseCheck::kTolerance);  // the resolvent needs no kernel
+}
+
+TEST(FrequencyGrid, ItsRulesNameTheGridsField) {
+  const auto path_of = [](double from, double to, std::size_t count) {
+    try {
+      (void)frequency_grid(from, to, count, true);
+    } catch (const ParameterError& e) {
+      return e.path();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(path_of(0.0, 1.0, 10), "/from");
+  EXPECT_EQ(path_of(1.0, 1.0, 10), "/to");
+  EXPECT_EQ(path_of(1.0, std::numeric_limits<double>::infinity(), 10), "/to");
+  EXPECT_EQ(path_of(0.1, 1.0, 2), "/count");
+  EXPECT_EQ(path_of(0.1, 1.0, 3), "accepted");
 }
 
 }  // namespace

@@ -9,6 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/parameter_error.hpp"
+#include "core/statistics/paired_extremes.hpp"
+
 namespace aeroresp::statistics {
 namespace {
 
@@ -364,6 +367,36 @@ TEST(CR326Fig27, AutomaticSelectionMatchesTheCheckMarks) {
   }
   selection.min_excursion_fraction = 0.1;  // keeps the 11213/11363 wiggle
   EXPECT_EQ(filter_envelope_extremes(candidates, selection).size(), 22u);
+}
+
+TEST(EnvelopeSelectionRules, EachNamesItsFieldAsTheJobsSelectionDoes) {
+  const auto path_of = [](const auto& settings) {
+    try {
+      settings.validate();
+    } catch (const ParameterError& e) {
+      return e.path();
+    }
+    return std::string("accepted");
+  };
+  EnvelopeSelection s;
+  EXPECT_EQ(path_of(s), "accepted");
+  s.min_excursion_fraction = 1.0;
+  EXPECT_EQ(path_of(s), "/min_excursion_fraction");
+  s = {};
+  s.min_range_fraction = -0.1;
+  EXPECT_EQ(path_of(s), "/min_range_fraction");
+  s = {};
+  s.min_separation_m = std::nan("");
+  EXPECT_EQ(path_of(s), "/min_separation_m");
+  PairingOptions p;
+  EXPECT_EQ(path_of(p), "accepted");
+  p.match_tolerance_m = -1.0;
+  EXPECT_EQ(path_of(p), "/match_tolerance_m");
+  p = {};
+  p.selection.min_excursion_fraction = 2.0;
+  EXPECT_EQ(path_of(p), "/min_excursion_fraction");
+  // The selection functions apply the same rule.
+  EXPECT_THROW(select_envelope_extremes({0.0, 1.0, 2.0}, {0.0, 1.0, 0.0}, s), ParameterError);
 }
 
 }  // namespace

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
 #include <vector>
+
+#include "core/parameter_error.hpp"
 
 namespace aeroresp::statistics {
 namespace {
@@ -62,6 +66,24 @@ TEST(SpectralStatistics, RicesExceedanceAndTheLevelExceededAreInverse) {
   // Fewer expected zero crossings than the probability asks for: no level above the mean.
   EXPECT_EQ(level_exceeded(sigma, 1e-4, 10.0, 0.5), 0.0);
   EXPECT_THROW(level_exceeded(sigma, n0, t, 1.0), std::invalid_argument);
+}
+
+TEST(SpectralStatistics, ExceedanceSettingsNameTheirField) {
+  const auto path_of = [](double duration_s, double probability) {
+    try {
+      validate_exceedance(duration_s, probability);
+    } catch (const ParameterError& e) {
+      return e.path();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(path_of(10.0, 0.0), "/probability");
+  EXPECT_EQ(path_of(10.0, 1.0), "/probability");
+  EXPECT_EQ(path_of(0.0, 0.01), "/duration_s");
+  EXPECT_EQ(path_of(std::numeric_limits<double>::infinity(), 0.01), "/duration_s");
+  EXPECT_EQ(path_of(10.0, 0.01), "accepted");
+  // level_exceeded keeps the rule: it throws the same error.
+  EXPECT_THROW(level_exceeded(1.0, 1.0, -1.0, 0.01), ParameterError);
 }
 
 TEST(SpectralStatistics, RejectsBadGrids) {
