@@ -1,7 +1,7 @@
 #pragma once
 // Durable job state for the service: the interface every store backend
-// implements — SQLite (server/sqlite_job_store.*, the embedded default: one file, one process)
-// and PostgreSQL (server/pg_job_store.*: many server nodes share one queue). Routes, workers and
+// implements — SQLite (server/store/sqlite/sqlite_job_store.*, the embedded default: one file, one process)
+// and PostgreSQL (server/store/postgresql/pg_job_store.*: many server nodes share one queue). Routes, workers and
 // tests talk to this interface only, so a job behaves the same on either backend.
 //
 // Life of a job: submit -> queued -> claim_next -> running -> complete | fail | cancelled.

@@ -1,7 +1,7 @@
 #pragma once
 // The impulse-response / growth-function cache (docs/design.md), behind one interface for both store
-// backends: SqliteResultCache (server/sqlite_result_cache.*, a table in the service's
-// SQLite file) and PgResultCache (server/pg_result_cache.*, a table in PostgreSQL shared by every
+// backends: SqliteResultCache (server/store/sqlite/sqlite_result_cache.*, a table in the service's
+// SQLite file) and PgResultCache (server/store/postgresql/pg_result_cache.*, a table in PostgreSQL shared by every
 // node, with a bounded in-memory LRU per node in front). Entries are content-addressed: the key
 // is the kind plus a 64-bit FNV-1a hash of the canonical material, and the material itself is
 // stored and compared, so neither a hash collision nor a changed vehicle can return someone

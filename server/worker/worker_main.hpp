@@ -1,6 +1,6 @@
 #pragma once
 // The worker process: `aeroresp-server --worker --fd N --parent PID ...`, started by
-// the supervisor (server/worker_process.*) on one end of a socketpair. It runs the jobs it is
+// the supervisor (server/worker/worker_process.*) on one end of a socketpair. It runs the jobs it is
 // sent one after another, each under the per-job limits, and talks only to the supervisor: no
 // database, no network. It ends when the socket closes or its parent dies.
 //

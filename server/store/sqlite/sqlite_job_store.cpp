@@ -50,7 +50,7 @@ CREATE INDEX jobs_queue ON jobs (status, priority DESC, seq);
 CREATE UNIQUE INDEX jobs_idempotency_key ON jobs (idempotency_key)
   WHERE idempotency_key IS NOT NULL;
 )sql",
-    // v2. The impulse-response / growth-function cache (server/result_cache.*): key is the kind
+    // v2. The impulse-response / growth-function cache (server/store/result_cache.*): key is the kind
     // and a hash of the canonical material, which is kept to rule out collisions; last_used
     // (ms since the epoch) orders the least-recently-used eviction.
     R"sql(

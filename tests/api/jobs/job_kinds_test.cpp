@@ -1,4 +1,4 @@
-// The job-kind registry (api/job_kinds.*) is the one list of kinds (the other lists are generated
+// The job-kind registry (api/jobs/job_kinds.*) is the one list of kinds (the other lists are generated
 // from it), and every kind must be wired end to end (schemas, example, run, plots,
 // tables).
 
