@@ -9,8 +9,8 @@
 #include "api/process/freed_memory_reuse.hpp"
 #include "api/jobs/job_runner.hpp"
 #include "api/inputs/vehicle_json.hpp"
-#include "core/response/immersion_adequacy.hpp"
-#include "core/response/turbulence_response.hpp"
+#include "core/frequency_domain/immersion_adequacy.hpp"
+#include "core/frequency_domain/turbulence_response.hpp"
 
 namespace {
 

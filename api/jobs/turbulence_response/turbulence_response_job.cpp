@@ -15,11 +15,11 @@
 #include "api/jobs/result_warnings.hpp"
 #include "api/inputs/vehicle_json.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
-#include "core/response/frequency_response.hpp"
-#include "core/response/frequency_response_check.hpp"
-#include "core/response/immersion_adequacy.hpp"
-#include "core/response/impulse_response_transform.hpp"
-#include "core/response/turbulence_response.hpp"
+#include "core/frequency_domain/frequency_response.hpp"
+#include "core/frequency_domain/frequency_response_check.hpp"
+#include "core/frequency_domain/immersion_adequacy.hpp"
+#include "core/frequency_domain/impulse_response_transform.hpp"
+#include "core/frequency_domain/turbulence_response.hpp"
 #include "core/statistics/spectral_statistics.hpp"
 
 namespace aeroresp::api {

@@ -13,12 +13,12 @@
 #include "core/response/band_kernel_bank.hpp"
 #include "core/response/band_wind_response.hpp"
 #include "core/response/direct_wind_response.hpp"
-#include "core/response/forcing_transform.hpp"
-#include "core/response/frequency_response.hpp"
-#include "core/response/impulse_response_transform.hpp"
+#include "core/frequency_domain/forcing_transform.hpp"
+#include "core/frequency_domain/frequency_response.hpp"
+#include "core/frequency_domain/impulse_response_transform.hpp"
 #include "core/response/output_coordinates.hpp"
 #include "core/response/output_kernel.hpp"
-#include "core/response/turbulence_response.hpp"
+#include "core/frequency_domain/turbulence_response.hpp"
 #include "tests/support/catalog_fixtures.hpp"
 
 namespace aeroresp::response {

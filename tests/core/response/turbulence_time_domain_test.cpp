@@ -8,7 +8,7 @@
 
 #include "tests/support/catalog_fixtures.hpp"
 #include "core/response/band_wind_response.hpp"
-#include "core/response/turbulence_response.hpp"
+#include "core/frequency_domain/turbulence_response.hpp"
 #include "core/wind/turbulence_record.hpp"
 
 namespace aeroresp::response {

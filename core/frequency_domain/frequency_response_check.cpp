@@ -1,14 +1,14 @@
-#include "core/response/frequency_response_check.hpp"
+#include "core/frequency_domain/frequency_response_check.hpp"
 
 #include <algorithm>
 
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
-#include "core/response/forcing_transform.hpp"
-#include "core/response/frequency_response.hpp"
-#include "core/response/impulse_response_transform.hpp"
+#include "core/frequency_domain/forcing_transform.hpp"
+#include "core/frequency_domain/frequency_response.hpp"
+#include "core/frequency_domain/impulse_response_transform.hpp"
 #include "core/response/output_coordinates.hpp"
-#include "core/response/turbulence_response.hpp"
+#include "core/frequency_domain/turbulence_response.hpp"
 
 namespace aeroresp::response {
 

@@ -1,4 +1,4 @@
-#include "core/response/forcing_transform.hpp"
+#include "core/frequency_domain/forcing_transform.hpp"
 
 #include <algorithm>
 #include <cmath>

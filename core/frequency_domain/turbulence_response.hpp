@@ -15,7 +15,7 @@
 
 #include "core/aero/growth_functions.hpp"
 #include "core/dynamics/modal_analysis.hpp"
-#include "core/response/forcing_transform.hpp"
+#include "core/frequency_domain/forcing_transform.hpp"
 #include "core/response/output_coordinates.hpp"
 #include "core/statistics/spectral_statistics.hpp"
 #include "core/vehicle/vehicle.hpp"

@@ -1,4 +1,4 @@
-#include "core/response/turbulence_response.hpp"
+#include "core/frequency_domain/turbulence_response.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "core/dynamics/gust_entry_response.hpp"
 #include "core/parameter_error.hpp"
-#include "core/response/frequency_response.hpp"
+#include "core/frequency_domain/frequency_response.hpp"
 
 namespace aeroresp::response {
 

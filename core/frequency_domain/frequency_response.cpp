@@ -1,4 +1,4 @@
-#include "core/response/frequency_response.hpp"
+#include "core/frequency_domain/frequency_response.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>

@@ -1,4 +1,4 @@
-#include "core/response/immersion_adequacy.hpp"
+#include "core/frequency_domain/immersion_adequacy.hpp"
 
 #include <cmath>
 #include <complex>

@@ -1,4 +1,4 @@
-#include "core/response/impulse_response_transform.hpp"
+#include "core/frequency_domain/impulse_response_transform.hpp"
 
 #include <Eigen/LU>
 #include <complex>

@@ -1,4 +1,4 @@
-#include "core/response/frequency_response.hpp"
+#include "core/frequency_domain/frequency_response.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,10 @@
 
 #include "tests/support/catalog_fixtures.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
-#include "core/response/forcing_transform.hpp"
-#include "core/response/frequency_response_check.hpp"
-#include "core/response/impulse_response_transform.hpp"
-#include "core/response/turbulence_response.hpp"
+#include "core/frequency_domain/forcing_transform.hpp"
+#include "core/frequency_domain/frequency_response_check.hpp"
+#include "core/frequency_domain/impulse_response_transform.hpp"
+#include "core/frequency_domain/turbulence_response.hpp"
 #include "core/statistics/spectral_statistics.hpp"
 #include "core/wind/turbulence_spectrum.hpp"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/response/turbulence_response.hpp"
+#include "core/frequency_domain/turbulence_response.hpp"
 
 namespace aeroresp::response {
 
