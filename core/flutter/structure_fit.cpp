@@ -7,7 +7,10 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "core/parameter_error.hpp"
 
@@ -305,32 +308,50 @@ std::vector<FittedMode> compare_modes(const TunableStructure& s, const std::vect
   return evaluate(s, locked, pitched);
 }
 
-StructureFit fit_structure(const TunableStructure& start, const std::vector<FitParameter>& parameters,
-                           const std::vector<MeasuredMode>& locked, const std::vector<MeasuredMode>& pitched) {
-  ParameterMap map{start, parameters};
-  for (std::size_t i = 0; i < start.coordinates.size(); ++i) {
-    if (start.coordinates[i].kind == ModeKind::Bending && start.coordinates[i].index == 1) map.first_bending = static_cast<int>(i);
-  }
-  for (const FitParameter& p : parameters) {
-    if (start.full_stiffness.size() > 0) {
-      throw ParameterError("/fit", "a non-diagonal stiffness (generalized_stiffness, or Rayleigh-Ritz with several modes of a kind) is not fitted: give \"fit\": false");
-    }
-    if (p.kind == FitParameterKind::Stiffness && !(start.stiffness(p.coordinate) > 0.0)) {
-      throw ParameterError("/measured_modes", "a fitted stiffness needs a positive starting value (frequencies_hz or ei_nm2/gj_nm2)");
-    }
-    if (p.kind != FitParameterKind::Stiffness && start.pitch_index < 0) {
-      throw ParameterError("/measured_modes/pitched", "the pitch parameters need a model with the pitch mode (modes.pitch)");
-    }
-    if (p.kind == FitParameterKind::RootBendingFlexibility && map.first_bending < 0) {
-      throw ParameterError("/measured_modes/pitched", "the root bending flexibility needs the first bending mode");
+namespace {
+
+// The fit of one structure's parameters to the declared modes: a Levenberg-Marquardt solve of
+// the log residuals from several starts, judged against the parameters' physical bounds.
+class StructureFitProblem {
+ public:
+  StructureFitProblem(const TunableStructure& start, const std::vector<FitParameter>& parameters,
+                      const std::vector<MeasuredMode>& locked, const std::vector<MeasuredMode>& pitched)
+      : start_(start), parameters_(parameters), locked_(locked), pitched_(pitched), map_{start, parameters},
+        parameter_count_(static_cast<Eigen::Index>(parameters.size())) {
+    for (std::size_t i = 0; i < start.coordinates.size(); ++i) {
+      if (start.coordinates[i].kind == ModeKind::Bending && start.coordinates[i].index == 1) map_.first_bending = static_cast<int>(i);
     }
   }
-  const auto residuals = [&](const Eigen::VectorXd& u) { return log_residuals(map.apply(u), locked, pitched); };
-  const Eigen::Index np = static_cast<Eigen::Index>(parameters.size());
-  const auto jacobian_at = [&](const Eigen::VectorXd& x) {
+
+  const ParameterMap& map() const { return map_; }
+
+  // What each parameter needs of the starting structure, at the field that gives it.
+  void check_parameters() const {
+    for (const FitParameter& p : parameters_) {
+      if (start_.full_stiffness.size() > 0) {
+        throw ParameterError("/fit", "a non-diagonal stiffness (generalized_stiffness, or Rayleigh-Ritz with several modes of a kind) is not fitted: give \"fit\": false");
+      }
+      if (p.kind == FitParameterKind::Stiffness && !(start_.stiffness(p.coordinate) > 0.0)) {
+        throw ParameterError("/measured_modes", "a fitted stiffness needs a positive starting value (frequencies_hz or ei_nm2/gj_nm2)");
+      }
+      if (p.kind != FitParameterKind::Stiffness && start_.pitch_index < 0) {
+        throw ParameterError("/measured_modes/pitched", "the pitch parameters need a model with the pitch mode (modes.pitch)");
+      }
+      if (p.kind == FitParameterKind::RootBendingFlexibility && map_.first_bending < 0) {
+        throw ParameterError("/measured_modes/pitched", "the root bending flexibility needs the first bending mode");
+      }
+    }
+  }
+
+  Eigen::VectorXd residuals(const Eigen::VectorXd& u) const { return log_residuals(map_.apply(u), locked_, pitched_); }
+
+  std::vector<FittedMode> modes_at(const Eigen::VectorXd& u) const { return evaluate(map_.apply(u), locked_, pitched_); }
+
+  // Central differences of the residuals.
+  Eigen::MatrixXd jacobian_at(const Eigen::VectorXd& x) const {
     const Eigen::VectorXd r0 = residuals(x);
-    Eigen::MatrixXd jacobian(r0.size(), np);
-    for (Eigen::Index j = 0; j < np; ++j) {
+    Eigen::MatrixXd jacobian(r0.size(), parameter_count_);
+    for (Eigen::Index j = 0; j < parameter_count_; ++j) {
       const double h = 1e-6 * std::max(1.0, std::abs(x(j)));
       Eigen::VectorXd plus = x, minus = x;
       plus(j) += h;
@@ -338,31 +359,21 @@ StructureFit fit_structure(const TunableStructure& start, const std::vector<FitP
       jacobian.col(j) = (residuals(plus) - residuals(minus)) / (2.0 * h);
     }
     return jacobian;
-  };
-  // Levenberg-Marquardt from u0 (unconstrained; the bounds are judged at the end).
-  const auto solve_from = [&](Eigen::VectorXd u, int& iterations, const std::vector<bool>& held) {
+  }
+
+  // Levenberg-Marquardt from u (unconstrained; the bounds are judged at the end), the parameters
+  // marked held kept where they are.
+  Eigen::VectorXd solve_from(Eigen::VectorXd u, int& iterations, const std::vector<bool>& held) const {
     Eigen::VectorXd r = residuals(u);
     double lambda = 1e-3;
-    for (iterations = 0; iterations < 200 && np > 0; ++iterations) {
+    for (iterations = 0; iterations < 200 && parameter_count_ > 0; ++iterations) {
       if (r.lpNorm<Eigen::Infinity>() < 1e-12) break;
       const Eigen::MatrixXd jacobian = jacobian_at(u);
       const Eigen::MatrixXd jtj = jacobian.transpose() * jacobian;
       const Eigen::VectorXd jtr = jacobian.transpose() * r;
       bool improved = false, small_step = false;
       for (int tries = 0; tries < 30 && !improved; ++tries) {
-        Eigen::MatrixXd a = jtj;
-        a.diagonal() += lambda * (jtj.diagonal().array() + 1e-12).matrix();
-        for (Eigen::Index j = 0; j < np; ++j) {
-          if (held[static_cast<std::size_t>(j)]) {
-            a.row(j).setZero();
-            a.col(j).setZero();
-            a(j, j) = 1.0;
-          }
-        }
-        Eigen::VectorXd step = a.ldlt().solve(-jtr);
-        for (Eigen::Index j = 0; j < np; ++j) {
-          if (held[static_cast<std::size_t>(j)]) step(j) = 0.0;
-        }
+        const Eigen::VectorXd step = damped_step(jtj, jtr, lambda, held);
         const Eigen::VectorXd trial = u + step;
         const Eigen::VectorXd rt = residuals(trial);
         if (rt.allFinite() && rt.squaredNorm() < r.squaredNorm()) {
@@ -378,18 +389,18 @@ StructureFit fit_structure(const TunableStructure& start, const std::vector<FitP
       if (!improved || small_step) break;
     }
     return u;
-  };
+  }
 
   // Which physical bound a solution breaks, as the error to throw (empty: none).
-  const auto bound_error = [&](const Eigen::VectorXd& u) -> std::optional<ParameterError> {
-    const TunableStructure fitted = map.apply(u);
-    const std::vector<FittedMode> modes = evaluate(fitted, locked, pitched);
+  std::optional<ParameterError> bound_error(const Eigen::VectorXd& u) const {
+    const std::vector<FittedMode> modes = modes_at(u);
     const Eigen::MatrixXd jacobian = jacobian_at(u);
     // Rows of the Jacobian are the fitted, modelled modes in order.
     std::vector<int> row_mode;
     for (std::size_t m = 0; m < modes.size(); ++m) {
       if (modes[m].computed_mode >= 0 && modes[m].measured.fitted) row_mode.push_back(static_cast<int>(m));
     }
+    // The mode that asks most for parameter j (among the pitched ones when pitched_only).
     const auto named = [&](bool pitched_only, int j) -> const FittedMode& {
       int from = 0;
       const int to = static_cast<int>(row_mode.size());
@@ -400,14 +411,14 @@ StructureFit fit_structure(const TunableStructure& start, const std::vector<FitP
       if (to == 0) return modes.front();
       return modes[static_cast<std::size_t>(row_mode[most_sensitive_mode(jacobian, j, from, to)])];
     };
-    for (std::size_t i = 0; i < parameters.size(); ++i) {
-      const FitParameter& p = parameters[i];
-      const double v = u(static_cast<Eigen::Index>(i)) * map.scale(p);
+    for (std::size_t i = 0; i < parameters_.size(); ++i) {
+      const FitParameter& p = parameters_[i];
+      const double v = u(static_cast<Eigen::Index>(i)) * map_.scale(p);
       const int j = static_cast<int>(i);
       if (p.kind == FitParameterKind::Stiffness && !(v > 0.0)) {
         const FittedMode& fm = named(false, j);
         return ParameterError(declared_path(fm.configuration, fm.declared_index),
-                              "no physical fit: " + p.name(start) + " would be <= 0 to reach this mode's " +
+                              "no physical fit: " + p.name(start_) + " would be <= 0 to reach this mode's " +
                                   std::to_string(fm.measured.frequency_hz) + " Hz");
       }
       if (p.kind == FitParameterKind::PitchInertiaShare && (v < -kShareTolerance || v > 1.0 + kShareTolerance)) {
@@ -416,7 +427,7 @@ StructureFit fit_structure(const TunableStructure& start, const std::vector<FitP
                               "no physical fit: the root fitting's share of the pitch inertia would be " + std::to_string(v) +
                                   " (outside [0, 1]) to reach this mode's " + std::to_string(fm.measured.frequency_hz) + " Hz");
       }
-      if (p.kind == FitParameterKind::RootBendingFlexibility && v < -1e-9 * map.scale(p)) {
+      if (p.kind == FitParameterKind::RootBendingFlexibility && v < -1e-9 * map_.scale(p)) {
         const FittedMode& fm = named(true, j);
         return ParameterError(declared_path(fm.configuration, fm.declared_index),
                               "no physical fit: the root bending flexibility would be negative (" + std::to_string(v) +
@@ -432,86 +443,51 @@ StructureFit fit_structure(const TunableStructure& start, const std::vector<FitP
       }
     }
     return std::nullopt;
-  };
+  }
 
-  // Several starts over the pitch parameters (two coupled frequencies can be reached by more than
-  // one share/flexibility pair, some outside the bounds): the physical solution that reaches
-  // every fitted mode within kReachedTolerance with the smallest residual wins. When none does,
-  // each pitch parameter that leaves its bound is held at the bound (share 0 or 1, flexibility
-  // 0) and the others re-solved, the bracketed solve; when that fails too, the broken bound of
-  // the smallest residual is the error.
-  const auto with_pitch_starts = [&](const Eigen::VectorXd& base, const std::vector<bool>& held) {
+  // Several starts over the pitch parameters (two coupled frequencies can be reached by more
+  // than one share/flexibility pair, some outside the bounds); held parameters keep base's value.
+  std::vector<Eigen::VectorXd> pitch_starts(const Eigen::VectorXd& base, const std::vector<bool>& held) const {
     std::vector<Eigen::VectorXd> starts = {base};
     for (const double share : {1.0, 0.75, 0.5, 0.3, 0.1}) {
       for (const double flex : {0.0, 0.1, 0.3, 1.0}) {
         Eigen::VectorXd u = base;
-        for (std::size_t i = 0; i < parameters.size(); ++i) {
+        for (std::size_t i = 0; i < parameters_.size(); ++i) {
           if (held[i]) continue;
-          if (parameters[i].kind == FitParameterKind::PitchInertiaShare) u(static_cast<Eigen::Index>(i)) = share;
-          if (parameters[i].kind == FitParameterKind::RootBendingFlexibility) u(static_cast<Eigen::Index>(i)) = flex;
+          if (parameters_[i].kind == FitParameterKind::PitchInertiaShare) u(static_cast<Eigen::Index>(i)) = share;
+          if (parameters_[i].kind == FitParameterKind::RootBendingFlexibility) u(static_cast<Eigen::Index>(i)) = flex;
         }
         starts.push_back(u);
       }
     }
     return starts;
-  };
-  std::optional<Eigen::VectorXd> best_physical, best_any;
-  double best_physical_norm = std::numeric_limits<double>::infinity(), best_any_norm = best_physical_norm;
-  int best_iterations = 0;
-  const auto consider = [&](const Eigen::VectorXd& u, int iterations) {
-    const Eigen::VectorXd r = residuals(u);
-    const double norm = r.norm();
-    if (!std::isfinite(norm)) return;
-    if (norm < best_any_norm) {
-      best_any_norm = norm;
-      best_any = u;
-    }
-    const bool reached = r.size() == 0 || r.lpNorm<Eigen::Infinity>() <= kReachedTolerance;
-    // Residuals below kTieNorm are rounding: such solutions tie and the earliest start (the
-    // catalog's own values first) wins, so that the choice does not depend on the compiler.
-    if (reached && norm < best_physical_norm - kTieNorm && !bound_error(u)) {
-      best_physical_norm = norm;
-      best_physical = u;
-      best_iterations = iterations;
-    }
-  };
-  const std::vector<bool> none_held(parameters.size(), false);
-  for (const Eigen::VectorXd& u0 : with_pitch_starts(map.initial(), none_held)) {
-    int iterations = 0;
-    // Two statements: the order in which a call's arguments are evaluated is unspecified, and
-    // `iterations` is only set by solve_from.
-    const Eigen::VectorXd solved = solve_from(u0, iterations, none_held);
-    consider(solved, iterations);
   }
-  if (!best_physical && best_any) {
-    // The bracketed solve: hold the pitch parameters that leave their bounds at the bound.
-    Eigen::VectorXd base = *best_any;
-    std::vector<bool> held(parameters.size(), false);
+
+  // The pitch parameters of u that leave their bounds, moved to the bound and marked held (the
+  // bracketed solve); empty when none leaves them.
+  std::optional<std::pair<Eigen::VectorXd, std::vector<bool>>> held_at_bounds(Eigen::VectorXd base) const {
+    std::vector<bool> held(parameters_.size(), false);
     bool any = false;
-    for (std::size_t i = 0; i < parameters.size(); ++i) {
+    for (std::size_t i = 0; i < parameters_.size(); ++i) {
       double& v = base(static_cast<Eigen::Index>(i));
-      if (parameters[i].kind == FitParameterKind::PitchInertiaShare && (v < 0.0 || v > 1.0)) {
+      if (parameters_[i].kind == FitParameterKind::PitchInertiaShare && (v < 0.0 || v > 1.0)) {
         v = std::clamp(v, 0.0, 1.0);
         held[i] = any = true;
       }
-      if (parameters[i].kind == FitParameterKind::RootBendingFlexibility && v < 0.0) {
+      if (parameters_[i].kind == FitParameterKind::RootBendingFlexibility && v < 0.0) {
         v = 0.0;
         held[i] = any = true;
       }
     }
-    if (any) {
-      for (const Eigen::VectorXd& u0 : with_pitch_starts(base, held)) {
-        int iterations = 0;
-        const Eigen::VectorXd solved = solve_from(u0, iterations, held);
-        consider(solved, iterations);
-      }
-    }
+    if (!any) return std::nullopt;
+    return std::make_pair(std::move(base), std::move(held));
   }
-  if (!best_any) throw ParameterError("/measured_modes", "the structure fit failed to evaluate");
-  if (!best_physical) {
-    if (auto e = bound_error(*best_any)) throw *e;
-    // Inside the bounds but not reaching a mode: name the worst.
-    const std::vector<FittedMode> modes = evaluate(map.apply(*best_any), locked, pitched);
+
+  // The error when no start reached a physical fit: the bound the closest solution breaks, or
+  // the mode it reaches worst.
+  [[noreturn]] void throw_no_physical_fit(const Eigen::VectorXd& closest) const {
+    if (auto e = bound_error(closest)) throw *e;
+    const std::vector<FittedMode> modes = modes_at(closest);
     const FittedMode* worst = nullptr;
     for (const FittedMode& m : modes) {
       if (m.computed_mode >= 0 && m.measured.fitted && (worst == nullptr || std::abs(m.residual) > std::abs(worst->residual))) worst = &m;
@@ -521,14 +497,107 @@ StructureFit fit_structure(const TunableStructure& start, const std::vector<FitP
                              std::to_string(worst->computed_hz) + " Hz against the test's " +
                              std::to_string(worst->measured.frequency_hz) + " Hz");
   }
-  const Eigen::VectorXd& u = *best_physical;
+
+ private:
+  Eigen::VectorXd damped_step(const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr, double lambda,
+                              const std::vector<bool>& held) const {
+    Eigen::MatrixXd a = jtj;
+    a.diagonal() += lambda * (jtj.diagonal().array() + 1e-12).matrix();
+    for (Eigen::Index j = 0; j < parameter_count_; ++j) {
+      if (held[static_cast<std::size_t>(j)]) {
+        a.row(j).setZero();
+        a.col(j).setZero();
+        a(j, j) = 1.0;
+      }
+    }
+    Eigen::VectorXd step = a.ldlt().solve(-jtr);
+    for (Eigen::Index j = 0; j < parameter_count_; ++j) {
+      if (held[static_cast<std::size_t>(j)]) step(j) = 0.0;
+    }
+    return step;
+  }
+
+  const TunableStructure& start_;
+  const std::vector<FitParameter>& parameters_;
+  const std::vector<MeasuredMode>& locked_;
+  const std::vector<MeasuredMode>& pitched_;
+  ParameterMap map_;
+  Eigen::Index parameter_count_;
+};
+
+// The best solutions met so far: the closest of all, and the physical one that reaches every
+// fitted mode within kReachedTolerance with the smallest residual.
+class BestSolutions {
+ public:
+  explicit BestSolutions(const StructureFitProblem& problem) : problem_(problem) {}
+
+  void consider(const Eigen::VectorXd& u, int iterations) {
+    const Eigen::VectorXd r = problem_.residuals(u);
+    const double norm = r.norm();
+    if (!std::isfinite(norm)) return;
+    if (norm < closest_norm_) {
+      closest_norm_ = norm;
+      closest_ = u;
+    }
+    const bool reached = r.size() == 0 || r.lpNorm<Eigen::Infinity>() <= kReachedTolerance;
+    // Residuals below kTieNorm are rounding: such solutions tie and the earliest start (the
+    // catalog's own values first) wins, so that the choice does not depend on the compiler.
+    if (reached && norm < physical_norm_ - kTieNorm && !problem_.bound_error(u)) {
+      physical_norm_ = norm;
+      physical_ = u;
+      physical_iterations_ = iterations;
+    }
+  }
+
+  // Solves from every start and considers each solution.
+  void solve_from_each(const std::vector<Eigen::VectorXd>& starts, const std::vector<bool>& held) {
+    for (const Eigen::VectorXd& u0 : starts) {
+      int iterations = 0;
+      // Two statements: the order in which a call's arguments are evaluated is unspecified, and
+      // `iterations` is only set by solve_from.
+      const Eigen::VectorXd solved = problem_.solve_from(u0, iterations, held);
+      consider(solved, iterations);
+    }
+  }
+
+  const std::optional<Eigen::VectorXd>& closest() const { return closest_; }
+  const std::optional<Eigen::VectorXd>& physical() const { return physical_; }
+  int physical_iterations() const { return physical_iterations_; }
+
+ private:
+  const StructureFitProblem& problem_;
+  std::optional<Eigen::VectorXd> physical_, closest_;
+  double physical_norm_ = std::numeric_limits<double>::infinity(), closest_norm_ = physical_norm_;
+  int physical_iterations_ = 0;
+};
+
+}  // namespace
+
+StructureFit fit_structure(const TunableStructure& start, const std::vector<FitParameter>& parameters,
+                           const std::vector<MeasuredMode>& locked, const std::vector<MeasuredMode>& pitched) {
+  const StructureFitProblem problem(start, parameters, locked, pitched);
+  problem.check_parameters();
+  // Every start first; when none gives a physical solution, each pitch parameter that leaves its
+  // bound is held at the bound (share 0 or 1, flexibility 0) and the others re-solved (the
+  // bracketed solve); when that fails too, the broken bound of the closest solution is the error.
+  BestSolutions best(problem);
+  const std::vector<bool> none_held(parameters.size(), false);
+  best.solve_from_each(problem.pitch_starts(problem.map().initial(), none_held), none_held);
+  if (!best.physical() && best.closest()) {
+    if (const auto bracketed = problem.held_at_bounds(*best.closest())) {
+      best.solve_from_each(problem.pitch_starts(bracketed->first, bracketed->second), bracketed->second);
+    }
+  }
+  if (!best.closest()) throw ParameterError("/measured_modes", "the structure fit failed to evaluate");
+  if (!best.physical()) problem.throw_no_physical_fit(*best.closest());
+  const Eigen::VectorXd& u = *best.physical();
 
   StructureFit fit;
-  fit.structure = map.apply(u);
+  fit.structure = problem.map().apply(u);
   fit.parameters = parameters;
-  fit.iterations = best_iterations;
+  fit.iterations = best.physical_iterations();
   fit.modes = evaluate(fit.structure, locked, pitched);
-  for (std::size_t i = 0; i < parameters.size(); ++i) fit.values.push_back(u(static_cast<Eigen::Index>(i)) * map.scale(parameters[i]));
+  for (std::size_t i = 0; i < parameters.size(); ++i) fit.values.push_back(u(static_cast<Eigen::Index>(i)) * problem.map().scale(parameters[i]));
   return fit;
 }
 
