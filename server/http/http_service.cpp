@@ -589,6 +589,9 @@ void HttpService::submit_job(const Request& req, Response& res) {
       open_waits_.fetch_sub(1);
     }
   }
+  // Acknowledged only once on disk; a job that ended meanwhile was flushed with its end, so the
+  // submit of a ?wait= round trip usually costs no flush of its own (group commit).
+  store_.make_durable(outcome.commit_position);
   res.set_header("Location", "/v1/jobs/" + record.id);
   const bool finished = is_finished_status(record.status);
   send_json(res, finished || !outcome.created ? 200 : 202, job_json(record));

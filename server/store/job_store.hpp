@@ -175,9 +175,14 @@ class JobStore {
     bool created = false;   // false: an earlier job with the same idempotency key
     bool conflict = false;  // same key, different request: the caller answers 409
     bool queue_full = false;  // max_queued jobs were queued: nothing written (the caller answers 429)
+    // Where the job's write stands in the store's commits: make_durable(commit_position) returns
+    // once it is on disk (0 for a backend whose commits are durable when they return).
+    std::uint64_t commit_position = 0;
   };
   // The request is stored canonically (nlohmann's dump sorts object keys), which is also what
-  // an idempotency key's body is compared by. With max_queued, the count of queued jobs is
+  // an idempotency key's body is compared by. The job may not be on disk yet when this returns
+  // (group commit): the caller makes it durable (make_durable) before it tells anyone the job
+  // was accepted. With max_queued, the count of queued jobs is
   // checked in the same transaction as the insert, so concurrent submitters never take the
   // queue past it (a replay of an accepted key still returns its job).
   virtual SubmitOutcome submit(const std::string& kind, const nlohmann::json& request, int priority = 0,
@@ -278,6 +283,15 @@ class JobStore {
   // owner may go away after it.
   virtual std::size_t subscribe(std::function<void(const StoreEvent&)> listener) = 0;
   virtual void unsubscribe(std::size_t subscription) = 0;
+  // Group commit. A submit's write is committed at once but may reach the disk later; this
+  // returns once every write up to `commit_position` (SubmitOutcome::commit_position) is on
+  // disk, with one flush for every write committed so far, so writers that wait together share
+  // it. Every other write that a client is told about (a job's end, a cancel, a give-back) is
+  // on disk when its call returns; the writes only this service relies on (claims, progress,
+  // lease renewals) may be lost to a power cut, which leaves the job queued or running, as a
+  // crash does (it then runs again). A no-op for a backend whose commits are durable
+  // (PostgreSQL).
+  virtual void make_durable(std::uint64_t commit_position) { (void)commit_position; }
   // The impulse-response / growth-function cache in the same database; limit_bytes bounds it.
   virtual std::unique_ptr<CacheStore> open_cache(std::int64_t limit_bytes) = 0;
 };

@@ -208,6 +208,37 @@ SqliteJobStore::SqliteJobStore(const std::string& path, const StoreOptions& opti
   requeued_at_open_ = recover_interrupted();
   file_identity_ = file_identity(db_.path());
   wal_identity_ = file_identity(db_.path() + "-wal");
+  // From here on commits do not flush the log themselves: flush_log does, once for all that
+  // came before it (group commit). Migrations and the recovery above were flushed (FULL).
+  db_.exec("PRAGMA synchronous=NORMAL");
+  flushed_ = commit_position();
+}
+
+std::uint64_t SqliteJobStore::commit_position() const {
+  return static_cast<std::uint64_t>(sqlite3_total_changes64(db_.handle()));
+}
+
+void SqliteJobStore::flush_log() {
+  // Under mutex_, so no commit runs meanwhile: everything counted by commit_position() is in
+  // the log, and the flush makes it durable as synchronous=FULL's flush at each commit would.
+  const std::uint64_t position = commit_position();
+  if (flushed_ >= position) return;
+  // The connection's own handle of the write-ahead log: its VFS flush (fdatasync, and the
+  // directory once after the log was created).
+  sqlite3_file* log = nullptr;
+  int rc = sqlite3_file_control(db_.handle(), "main", SQLITE_FCNTL_JOURNAL_POINTER, &log);
+  if (rc != SQLITE_OK || log == nullptr || log->pMethods == nullptr) {
+    db_.throw_error(rc != SQLITE_OK ? rc : SQLITE_IOERR_FSYNC, "find the write-ahead log to flush it");
+  }
+  rc = log->pMethods->xSync(log, SQLITE_SYNC_NORMAL);
+  if (rc != SQLITE_OK) db_.throw_error(rc, "flush the write-ahead log");
+  flushed_ = position;
+}
+
+void SqliteJobStore::make_durable(std::uint64_t position) {
+  std::lock_guard lock(mutex_);
+  if (flushed_ >= position) return;  // a flush since (a job's end, another submit) covered it
+  flush_log();
 }
 
 SqliteJobStore::FileIdentity SqliteJobStore::file_identity(const std::string& path) {
@@ -323,6 +354,8 @@ JobStore::SubmitOutcome SqliteJobStore::insert_jobs(const std::string& kind, con
     if (existing.step()) {
       outcome.conflict = existing.column_text(1) != kind || existing.column_text(2) != canonical;
       outcome.job = *load(existing.column_text(0), false);
+      // The earlier submit may not be flushed yet (a concurrent one): this reply waits for it too.
+      outcome.commit_position = commit_position();
       return outcome;  // nothing written: the transaction rolls back
     }
   }
@@ -356,6 +389,7 @@ JobStore::SubmitOutcome SqliteJobStore::insert_jobs(const std::string& kind, con
   outcome.job = *load(id, false);
   outcome.created = true;
   transaction.commit();
+  outcome.commit_position = commit_position();  // flushed by make_durable before the reply
   return outcome;
 }
 
@@ -509,6 +543,7 @@ bool SqliteJobStore::finish(const std::string& id, const char* status, const cha
   const bool done = finish_locked(id, status, column, text, attempt);
   settle_shards();
   transaction.commit();
+  flush_log();
   return done;
 }
 
@@ -614,6 +649,7 @@ bool SqliteJobStore::complete_from(const std::string& id, ResultReader& source, 
   }
   settle_shards();
   transaction.commit();
+  flush_log();
   return done;
 }
 
@@ -633,6 +669,7 @@ std::optional<JobRecord> SqliteJobStore::cancel(const std::string& id) {
   settle_shards();
   auto job = load(id, false);
   transaction.commit();
+  flush_log();
   return job;
 }
 
@@ -643,9 +680,10 @@ bool SqliteJobStore::requeue(const std::string& id, int attempt) {
                    "UPDATE jobs SET status = 'queued', progress = 0, started_at = NULL, lease_expires_ms = NULL "
                    "WHERE id = ? AND status = 'running' AND cancel_requested = 0 AND (?2 = 0 OR attempts = ?2)");
   update.bind(1, id).bind(2, attempt).run();
-  if (db_.changes() > 0) return true;
-  end_if_cancel_requested(id, attempt);
-  return false;
+  const bool done = db_.changes() > 0;
+  if (!done) end_if_cancel_requested(id, attempt);
+  flush_log();
+  return done;
 }
 
 bool SqliteJobStore::requeue_for(const std::string& id, int attempt, const RequeueReason& why) {
@@ -657,9 +695,10 @@ bool SqliteJobStore::requeue_for(const std::string& id, int attempt, const Reque
                    "WHERE id = ?1 AND status = 'running' AND cancel_requested = 0 AND (?2 = 0 OR attempts = ?2)");
   const nlohmann::json record{{"reason", why.reason}, {"detail", why.detail}, {"attempt", attempt}};
   update.bind(1, id).bind(2, attempt).bind(3, record.dump()).bind(4, why.spare_attempt ? 1 : 0).run();
-  if (db_.changes() > 0) return true;
-  end_if_cancel_requested(id, attempt);
-  return false;
+  const bool done = db_.changes() > 0;
+  if (!done) end_if_cancel_requested(id, attempt);
+  flush_log();
+  return done;
 }
 
 std::size_t SqliteJobStore::renew_leases(const std::vector<JobLease>& held) {
@@ -700,6 +739,7 @@ std::size_t SqliteJobStore::requeue_expired() {
   const auto count = static_cast<std::size_t>(db_.changes());
   settle_shards();
   transaction.commit();
+  flush_log();  // with the lease renewals before it: once a heartbeat
   return count;
 }
 

@@ -1,7 +1,12 @@
 #pragma once
 // The embedded store backend: one SQLite file in WAL mode, one connection whose writes
-// are serialized by a mutex, every multi-statement change in a BEGIN IMMEDIATE transaction and
-// synchronous=FULL, so a job the API has accepted is on disk before the reply. One process owns
+// are serialized by a mutex, every multi-statement change in a BEGIN IMMEDIATE transaction.
+// Commits are group commits (synchronous=NORMAL and an explicit flush of the write-ahead log,
+// JobStore::make_durable): a job's end, a cancel and a give-back are flushed before their call
+// returns, a submit before the service acknowledges it, and one flush covers every write
+// committed before it; claims, progress and leases are not flushed on their own. So a job the
+// API has accepted is on disk before the reply, with one flush per job where synchronous=FULL
+// took one per write (five or more for a job that reports progress). One process owns
 // the file: a job found 'running' when the store opens was cut off by a crash and goes back to
 // the queue. Leases and attempts are recorded as on PostgreSQL (server/store/job_store.hpp), with the
 // process's clock.
@@ -88,6 +93,7 @@ class SqliteJobStore final : public JobStore {
   std::size_t subscribe(std::function<void(const StoreEvent&)>) override { return 0; }
   void unsubscribe(std::size_t) override {}
   std::unique_ptr<CacheStore> open_cache(std::int64_t limit_bytes) override;
+  void make_durable(std::uint64_t commit_position) override;
 
   // For health checks and tests; take the store's lock.
   std::string journal_mode() const;
@@ -117,6 +123,10 @@ class SqliteJobStore final : public JobStore {
   static FileIdentity file_identity(const std::string& path);
   // Throws StoreReplaced when the file (or its WAL) is no longer the one opened; under mutex_.
   void check_identity();
+  // Group commit, under mutex_: the connection's count of changed rows so far (every commit a
+  // position in it), and a flush of the write-ahead log when a change is not yet flushed.
+  std::uint64_t commit_position() const;
+  void flush_log();
 
   mutable std::mutex mutex_;  // one connection, used by one thread at a time
   mutable Database db_;
@@ -127,6 +137,7 @@ class SqliteJobStore final : public JobStore {
   std::size_t failed_at_open_ = 0;
   FileIdentity file_identity_, wal_identity_;
   std::string replaced_;  // why writes are refused; empty while the file is the one opened
+  std::uint64_t flushed_ = 0;  // commit_position() at the last flush of the log
 };
 
 }  // namespace aeroresp::server

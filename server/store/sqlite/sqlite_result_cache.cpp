@@ -1,5 +1,6 @@
 #include "server/store/sqlite/sqlite_result_cache.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 
@@ -14,10 +15,17 @@ std::int64_t sqlite_cache_now_ms() {
   return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
 
+// A hit in memory tells the table at most this often, so its LRU order (eviction) still sees
+// the entries in use without a write per lookup.
+constexpr std::int64_t kSqliteCacheTouchEveryMs = 10000;
+
 }  // namespace
 
-SqliteResultCache::SqliteResultCache(const std::string& database_path, std::int64_t limit_bytes)
-    : db_(database_path), limit_bytes_(limit_bytes) {
+SqliteResultCache::SqliteResultCache(const std::string& database_path, std::int64_t limit_bytes,
+                                     std::int64_t memory_bytes)
+    : db_(database_path),
+      limit_bytes_(limit_bytes),
+      memory_limit_(memory_bytes >= 0 ? memory_bytes : std::min<std::int64_t>(limit_bytes, 64ll << 20)) {
   db_.exec("PRAGMA synchronous=NORMAL");
   Statement total(db_, "SELECT COALESCE(SUM(size), 0) FROM cache_entries");
   total.step();
@@ -25,9 +33,44 @@ SqliteResultCache::SqliteResultCache(const std::string& database_path, std::int6
   if (total_bytes_ > limit_bytes_) evict_to(limit_bytes_ > 0 ? limit_bytes_ : 0);
 }
 
+void SqliteResultCache::remember(const std::string& key, Remembered entry) {
+  const auto size = static_cast<std::int64_t>(entry.bytes.size() + entry.material.size());
+  if (size > memory_limit_) return;
+  if (auto it = memory_.find(key); it != memory_.end()) {
+    memory_total_ -= static_cast<std::int64_t>(it->second.first.bytes.size() + it->second.first.material.size());
+    order_.erase(it->second.second);
+    memory_.erase(it);
+  }
+  order_.push_front(key);
+  memory_.emplace(key, std::make_pair(std::move(entry), order_.begin()));
+  memory_total_ += size;
+  while (memory_total_ > memory_limit_ && !order_.empty()) {
+    const auto victim = memory_.find(order_.back());
+    memory_total_ -= static_cast<std::int64_t>(victim->second.first.bytes.size() + victim->second.first.material.size());
+    memory_.erase(victim);
+    order_.pop_back();
+  }
+}
+
 std::optional<std::string> SqliteResultCache::find(std::string_view kind, std::string_view key_material) {
   const std::string key = cache_key(kind, key_material);
+  const std::int64_t now = sqlite_cache_now_ms();
   std::lock_guard lock(mutex_);
+  if (auto it = memory_.find(key); it != memory_.end() && it->second.first.material == key_material) {
+    order_.splice(order_.begin(), order_, it->second.second);
+    ++hits_;
+    ++memory_hits_;
+    if (now - it->second.first.touched_ms > kSqliteCacheTouchEveryMs) {
+      it->second.first.touched_ms = now;
+      try {
+        Statement touch(db_, "UPDATE cache_entries SET last_used = ?, hits = hits + 1 WHERE key = ?");
+        touch.bind(1, now).bind(2, key).run();
+      } catch (const std::exception&) {
+        // The order of eviction is advisory; the bytes in memory are still right.
+      }
+    }
+    return it->second.first.bytes;
+  }
   try {
     Statement query(db_, "SELECT material, bytes, checksum FROM cache_entries WHERE key = ?");
     query.bind(1, key);
@@ -45,8 +88,9 @@ std::optional<std::string> SqliteResultCache::find(std::string_view kind, std::s
       return std::nullopt;
     }
     Statement touch(db_, "UPDATE cache_entries SET last_used = ?, hits = hits + 1 WHERE key = ?");
-    touch.bind(1, sqlite_cache_now_ms()).bind(2, key).run();
+    touch.bind(1, now).bind(2, key).run();
     ++hits_;
+    remember(key, Remembered{std::string(key_material), bytes, now});
     return bytes;
   } catch (const std::exception&) {
     ++misses_;  // an unreadable cache is an empty one
@@ -59,6 +103,11 @@ void SqliteResultCache::store(std::string_view kind, std::string_view key_materi
   std::lock_guard lock(mutex_);
   if (size > limit_bytes_) return;
   const std::string key = cache_key(kind, key_material);
+  if (auto it = memory_.find(key); it != memory_.end()) {  // replaced: read back (and checked) anew
+    memory_total_ -= static_cast<std::int64_t>(it->second.first.bytes.size() + it->second.first.material.size());
+    order_.erase(it->second.second);
+    memory_.erase(it);
+  }
   try {
     Transaction transaction(db_);
     Statement old(db_, "SELECT size FROM cache_entries WHERE key = ?");
@@ -137,7 +186,25 @@ std::int64_t SqliteResultCache::clear() {
   count.reset();
   db_.exec("DELETE FROM cache_entries");
   total_bytes_ = 0;
+  memory_.clear();
+  order_.clear();
+  memory_total_ = 0;
   return n;
+}
+
+std::int64_t SqliteResultCache::memory_entries() const {
+  std::lock_guard lock(mutex_);
+  return static_cast<std::int64_t>(memory_.size());
+}
+
+std::int64_t SqliteResultCache::memory_bytes() const {
+  std::lock_guard lock(mutex_);
+  return memory_total_;
+}
+
+std::int64_t SqliteResultCache::memory_hits() const {
+  std::lock_guard lock(mutex_);
+  return memory_hits_;
 }
 
 }  // namespace aeroresp::server

@@ -4,12 +4,20 @@
 //
 // The cache's writes use synchronous=NORMAL: losing the last entries in a power cut costs a
 // recomputation, never a wrong answer, so they need not pay the job table's fsync.
+//
+// Entries read back (and found intact) are kept in a bounded LRU in memory in front of the
+// table, so a hit on an entry in use costs neither a read of its pages (megabytes of overflow
+// pages for a band's prepared kernels) nor a checksum; the table's last_used is told of such
+// hits at most every 10 s. An entry only stored is not kept: its first hit reads it back and
+// checks it. A clear empties the memory too.
 
 #include <cstdint>
+#include <list>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "server/store/result_cache.hpp"
@@ -20,8 +28,9 @@ namespace aeroresp::server {
 class SqliteResultCache final : public CacheStore {
  public:
   // The database must already hold the cache_entries table (open a SqliteJobStore on it first).
-  // limit_bytes <= 0 disables storing (every lookup misses).
-  SqliteResultCache(const std::string& database_path, std::int64_t limit_bytes);
+  // limit_bytes <= 0 disables storing (every lookup misses). The memory in front holds at most
+  // memory_bytes (default: the smaller of the limit and 64 MiB).
+  SqliteResultCache(const std::string& database_path, std::int64_t limit_bytes, std::int64_t memory_bytes = -1);
 
   std::optional<std::string> find(std::string_view kind, std::string_view key_material) override;
   // An entry larger than the limit is not stored. Errors (a full disk) are swallowed.
@@ -31,14 +40,29 @@ class SqliteResultCache final : public CacheStore {
   std::vector<ResultCacheEntry> entries(int limit = 100) const override;
   std::int64_t clear() override;
 
+  // The memory in front: entries and bytes held, lookups answered from it.
+  std::int64_t memory_entries() const;
+  std::int64_t memory_bytes() const;
+  std::int64_t memory_hits() const;
+
  private:
+  struct Remembered {
+    std::string material;
+    std::string bytes;
+    std::int64_t touched_ms = 0;  // when the table's last_used was last told of a hit
+  };
   void evict_to(std::int64_t target_bytes);
+  void remember(const std::string& key, Remembered entry);  // under mutex_
 
   mutable std::mutex mutex_;
   mutable Database db_;
   std::int64_t limit_bytes_;
   std::int64_t total_bytes_ = 0;
   std::int64_t hits_ = 0, misses_ = 0, stores_ = 0, evictions_ = 0;
+  std::int64_t memory_limit_ = 0;
+  std::list<std::string> order_;  // keys, most recently used first
+  std::unordered_map<std::string, std::pair<Remembered, std::list<std::string>::iterator>> memory_;
+  std::int64_t memory_total_ = 0, memory_hits_ = 0;
 };
 
 }  // namespace aeroresp::server
