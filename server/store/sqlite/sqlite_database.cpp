@@ -88,21 +88,56 @@ Database::Database(const std::string& path, const DatabaseOptions& options) : pa
 }
 
 Database::~Database() {
+  finalize_kept();
   // sqlite3_close_v2 defers the close until outstanding statements are finalized.
   if (db_ != nullptr) sqlite3_close_v2(db_);
 }
 
 Database::Database(Database&& other) noexcept
-    : db_(std::exchange(other.db_, nullptr)), path_(std::move(other.path_)) {}
+    : db_(std::exchange(other.db_, nullptr)),
+      path_(std::move(other.path_)),
+      keep_statements_(other.keep_statements_),
+      kept_(std::move(other.kept_)) {
+  other.kept_.clear();
+}
 
 Database& Database::operator=(Database&& other) noexcept {
   if (this != &other) {
+    finalize_kept();
     if (db_ != nullptr) sqlite3_close_v2(db_);
     db_ = std::exchange(other.db_, nullptr);
     path_ = std::move(other.path_);
+    keep_statements_ = other.keep_statements_;
+    kept_ = std::move(other.kept_);
+    other.kept_.clear();
   }
   return *this;
 }
+
+void Database::keep_prepared_statements() { keep_statements_ = true; }
+
+sqlite3_stmt* Database::take_prepared(std::string_view sql) {
+  if (!keep_statements_) return nullptr;
+  const auto it = kept_.find(std::string(sql));
+  if (it == kept_.end()) return nullptr;
+  sqlite3_stmt* statement = it->second;
+  kept_.erase(it);  // in use until given back: a second user of the same SQL prepares its own
+  return statement;
+}
+
+void Database::give_back(sqlite3_stmt* statement) {
+  sqlite3_reset(statement);  // returns the last step's error, already reported by step()
+  sqlite3_clear_bindings(statement);
+  if (kept_.size() < kKeptStatements && kept_.emplace(sqlite3_sql(statement), statement).second) return;
+  sqlite3_finalize(statement);
+}
+
+void Database::finalize_kept() {
+  for (auto& [sql, statement] : kept_) sqlite3_finalize(statement);
+  kept_.clear();
+}
+
+void Database::run(std::string_view sql) { Statement(*this, sql).run_named(sql); }
 
 void Database::throw_error(int code, std::string_view context) const {
   std::string message = "database '" + path_ + "': ";
@@ -130,21 +165,41 @@ std::string Database::integrity_check() { return query_text("PRAGMA integrity_ch
 std::int64_t Database::changes() const { return sqlite3_changes64(db_); }
 
 Statement::Statement(Database& db, std::string_view sql) : db_(&db) {
-  const int rc = sqlite3_prepare_v2(db.handle(), sql.data(), static_cast<int>(sql.size()), &stmt_,
-                                    nullptr);
-  if (rc != SQLITE_OK) db.throw_error(rc, "prepare '" + std::string(sql) + "'");
+  stmt_ = db.take_prepared(sql);
+  kept_ = db.keep_statements_;
+  if (stmt_ != nullptr) return;
+  const int rc = sqlite3_prepare_v3(db.handle(), sql.data(), static_cast<int>(sql.size()),
+                                    kept_ ? SQLITE_PREPARE_PERSISTENT : 0, &stmt_, nullptr);
+  if (rc != SQLITE_OK) {
+    sqlite3_finalize(stmt_);
+    stmt_ = nullptr;
+    db.throw_error(rc, "prepare '" + std::string(sql) + "'");
+  }
+  // SQL of several statements ("a; b") runs only its first: never kept under its whole text.
+  if (kept_ && std::string_view(sqlite3_sql(stmt_)) != sql) kept_ = false;
 }
 
-Statement::~Statement() { sqlite3_finalize(stmt_); }
+void Statement::release() {
+  if (stmt_ == nullptr) return;
+  if (kept_) {
+    db_->give_back(stmt_);
+  } else {
+    sqlite3_finalize(stmt_);
+  }
+  stmt_ = nullptr;
+}
+
+Statement::~Statement() { release(); }
 
 Statement::Statement(Statement&& other) noexcept
-    : db_(other.db_), stmt_(std::exchange(other.stmt_, nullptr)) {}
+    : db_(other.db_), stmt_(std::exchange(other.stmt_, nullptr)), kept_(other.kept_) {}
 
 Statement& Statement::operator=(Statement&& other) noexcept {
   if (this != &other) {
-    sqlite3_finalize(stmt_);
+    release();
     db_ = other.db_;
     stmt_ = std::exchange(other.stmt_, nullptr);
+    kept_ = other.kept_;
   }
   return *this;
 }
@@ -198,6 +253,13 @@ void Statement::run() {
   }
 }
 
+void Statement::run_named(std::string_view context) {
+  int rc;
+  while ((rc = sqlite3_step(stmt_)) == SQLITE_ROW) {
+  }
+  if (rc != SQLITE_DONE) db_->throw_error(rc, context);
+}
+
 void Statement::reset() {
   sqlite3_reset(stmt_);  // returns the last step's error, already reported by step()
   sqlite3_clear_bindings(stmt_);
@@ -225,7 +287,7 @@ std::string Statement::column_blob(int column) const {
   return std::string(bytes, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column)));
 }
 
-Transaction::Transaction(Database& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
+Transaction::Transaction(Database& db) : db_(db) { db_.run("BEGIN IMMEDIATE"); }
 
 Transaction::~Transaction() {
   if (done_) return;
@@ -234,7 +296,7 @@ Transaction::~Transaction() {
 }
 
 void Transaction::commit() {
-  db_.exec("COMMIT");
+  db_.run("COMMIT");
   done_ = true;
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -42,8 +43,18 @@ class Database {
   Database(Database&&) noexcept;
   Database& operator=(Database&&) noexcept;
 
-  // Runs one or more statements without results (DDL, PRAGMAs, BEGIN/COMMIT).
+  // Runs one or more statements without results (DDL, PRAGMAs).
   void exec(const std::string& sql);
+  // Runs one statement without results (BEGIN, COMMIT) as a Statement, so a connection that keeps
+  // its statements prepares it once; errors name the statement as exec's do.
+  void run(std::string_view sql);
+  // From now on a Statement on this connection reuses a prepared statement of the same SQL that
+  // is not in use (reset, bindings cleared) and gives it back when it is destroyed, so the
+  // store's fixed statements are parsed once, not on every call (parsing was a tenth of a
+  // job's round trip). At most kKeptStatements are kept. The connection must be used by one
+  // thread at a time, as it already is.
+  void keep_prepared_statements();
+  static constexpr std::size_t kKeptStatements = 64;
   // Runs a query whose first row's first column is text (e.g. "PRAGMA journal_mode").
   std::string query_text(const std::string& sql);
   // "ok" when PRAGMA integrity_check finds nothing; otherwise its first complaint.
@@ -57,8 +68,15 @@ class Database {
   [[noreturn]] void throw_error(int code, std::string_view context) const;
 
  private:
+  friend class Statement;
+  sqlite3_stmt* take_prepared(std::string_view sql);  // nullptr: prepare one
+  void give_back(sqlite3_stmt* statement);              // reset; kept or finalized
+  void finalize_kept();
+
   sqlite3* db_ = nullptr;
   std::string path_;
+  bool keep_statements_ = false;
+  std::unordered_map<std::string, sqlite3_stmt*> kept_;  // by SQL text, not in use
 };
 
 class Statement {
@@ -92,6 +110,9 @@ class Statement {
   // Ready to run again: rewinds and clears bindings.
   void reset();
 
+  // step() to completion with errors named by `context` (Database::run).
+  void run_named(std::string_view context);
+
   // Columns are 0-based, as in sqlite3_column_*.
   bool is_null(int column) const;
   std::int64_t column_int64(int column) const;
@@ -100,8 +121,11 @@ class Statement {
   std::string column_blob(int column) const;  // the bytes; "" for NULL
 
  private:
+  void release();
+
   Database* db_ = nullptr;
   sqlite3_stmt* stmt_ = nullptr;
+  bool kept_ = false;  // taken from (and given back to) the connection's kept statements
 };
 
 // BEGIN IMMEDIATE takes the write lock up front, so a transaction that reads and then writes

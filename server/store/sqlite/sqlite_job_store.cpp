@@ -212,6 +212,7 @@ SqliteJobStore::SqliteJobStore(const std::string& path, const StoreOptions& opti
   // came before it (group commit). Migrations and the recovery above were flushed (FULL).
   db_.exec("PRAGMA synchronous=NORMAL");
   flushed_ = commit_position();
+  db_.keep_prepared_statements();  // after the migrations: the schema is final
 }
 
 std::uint64_t SqliteJobStore::commit_position() const {

@@ -31,6 +31,7 @@ SqliteResultCache::SqliteResultCache(const std::string& database_path, std::int6
   total.step();
   total_bytes_ = total.column_int64(0);
   if (total_bytes_ > limit_bytes_) evict_to(limit_bytes_ > 0 ? limit_bytes_ : 0);
+  db_.keep_prepared_statements();
 }
 
 void SqliteResultCache::remember(const std::string& key, Remembered entry) {
