@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "server/store/result_cache.hpp"
+#include "server/store/stored_checksum.hpp"
 
 namespace aeroresp::server {
 
@@ -16,6 +17,32 @@ std::string cache_key(std::string_view kind, std::string_view key_material) {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   return std::string(kind) + ":" + hex;
+}
+
+namespace {
+CacheStore::HeldLookup held_lookup_of(std::optional<std::string> bytes, std::string_view held) {
+  CacheStore::HeldLookup found;
+  if (!bytes) return found;
+  found.hit = true;
+  found.checksum = stored_checksum(*bytes);
+  if (!held.empty() && held == found.checksum) {
+    found.same = true;
+  } else {
+    found.bytes = std::move(*bytes);
+  }
+  return found;
+}
+}  // namespace
+
+CacheStore::HeldLookup CacheStore::find_held(std::string_view kind, std::string_view key_material,
+                                             std::string_view held) {
+  return held_lookup_of(find(kind, key_material), held);
+}
+
+CacheStore::HeldLookup find_held(api::ResultCache& cache, std::string_view kind, std::string_view key_material,
+                                 std::string_view held) {
+  if (auto* store = dynamic_cast<CacheStore*>(&cache)) return store->find_held(kind, key_material, held);
+  return held_lookup_of(cache.find(kind, key_material), held);
 }
 
 }  // namespace aeroresp::server

@@ -46,7 +46,23 @@ class CacheStore : public api::ResultCache {
   virtual std::vector<ResultCacheEntry> entries(int limit = 100) const = 0;
   // Removes every entry; returns how many there were.
   virtual std::int64_t clear() = 0;
+
+  // find() for a caller that may hold the bytes already (a worker process keeps the entries it
+  // was sent): `held` is the stored_checksum of its bytes, or empty. The same hit or miss as
+  // find(), counted the same; on a hit whose bytes are the held ones the answer is `same` and no
+  // bytes are copied. The default asks find() and hashes what it returns.
+  struct HeldLookup {
+    bool hit = false;
+    bool same = false;     // a hit on the held bytes: `bytes` left empty
+    std::string bytes;     // a hit on other bytes
+    std::string checksum;  // a hit: stored_checksum of the entry's bytes
+  };
+  virtual HeldLookup find_held(std::string_view kind, std::string_view key_material, std::string_view held);
 };
+
+// find_held on any cache: the CacheStore's own, else find() and the bytes hashed here.
+CacheStore::HeldLookup find_held(api::ResultCache& cache, std::string_view kind, std::string_view key_material,
+                                 std::string_view held);
 
 // "<kind>:<16 hex digits>" — the FNV-1a 64 hash of the material.
 std::string cache_key(std::string_view kind, std::string_view key_material);

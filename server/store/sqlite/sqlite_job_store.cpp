@@ -234,6 +234,17 @@ void SqliteJobStore::flush_log() {
   rc = log->pMethods->xSync(log, SQLITE_SYNC_NORMAL);
   if (rc != SQLITE_OK) db_.throw_error(rc, "flush the write-ahead log");
   flushed_ = position;
+  ++flushes_;
+}
+
+std::uint64_t SqliteJobStore::log_flushes() const {
+  std::lock_guard lock(mutex_);
+  return flushes_;
+}
+
+bool SqliteJobStore::is_durable(std::uint64_t position) const {
+  std::lock_guard lock(mutex_);
+  return flushed_ >= position;
 }
 
 void SqliteJobStore::make_durable(std::uint64_t position) {

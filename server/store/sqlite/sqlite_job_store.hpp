@@ -97,6 +97,10 @@ class SqliteJobStore final : public JobStore {
 
   // For health checks and tests; take the store's lock.
   std::string journal_mode() const;
+  // Group commit, for tests: flushes of the write-ahead log so far, and whether every write up to
+  // a SubmitOutcome::commit_position has been flushed.
+  std::uint64_t log_flushes() const;
+  bool is_durable(std::uint64_t commit_position) const;
   std::string integrity_check() const;
   const std::string& path() const noexcept { return db_.path(); }
 
@@ -138,6 +142,7 @@ class SqliteJobStore final : public JobStore {
   FileIdentity file_identity_, wal_identity_;
   std::string replaced_;  // why writes are refused; empty while the file is the one opened
   std::uint64_t flushed_ = 0;  // commit_position() at the last flush of the log
+  std::uint64_t flushes_ = 0;
 };
 
 }  // namespace aeroresp::server

@@ -34,28 +34,46 @@ SqliteResultCache::SqliteResultCache(const std::string& database_path, std::int6
   db_.keep_prepared_statements();
 }
 
+std::int64_t SqliteResultCache::remembered_size(const Remembered& entry) {
+  return static_cast<std::int64_t>(entry.bytes.size() + entry.material.size());
+}
+
+void SqliteResultCache::forget(const std::string& key) {
+  const auto it = memory_.find(key);
+  if (it == memory_.end()) return;
+  memory_total_ -= remembered_size(it->second.first);
+  order_.erase(it->second.second);
+  memory_.erase(it);
+}
+
 void SqliteResultCache::remember(const std::string& key, Remembered entry) {
-  const auto size = static_cast<std::int64_t>(entry.bytes.size() + entry.material.size());
+  forget(key);
+  const std::int64_t size = remembered_size(entry);
   if (size > memory_limit_) return;
-  if (auto it = memory_.find(key); it != memory_.end()) {
-    memory_total_ -= static_cast<std::int64_t>(it->second.first.bytes.size() + it->second.first.material.size());
-    order_.erase(it->second.second);
-    memory_.erase(it);
-  }
   order_.push_front(key);
   memory_.emplace(key, std::make_pair(std::move(entry), order_.begin()));
   memory_total_ += size;
-  while (memory_total_ > memory_limit_ && !order_.empty()) {
-    const auto victim = memory_.find(order_.back());
-    memory_total_ -= static_cast<std::int64_t>(victim->second.first.bytes.size() + victim->second.first.material.size());
-    memory_.erase(victim);
-    order_.pop_back();
-  }
+  while (memory_total_ > memory_limit_) forget(order_.back());
 }
 
 std::optional<std::string> SqliteResultCache::find(std::string_view kind, std::string_view key_material) {
+  HeldLookup found = find_held(kind, key_material, {});
+  if (!found.hit) return std::nullopt;
+  return std::move(found.bytes);
+}
+
+CacheStore::HeldLookup SqliteResultCache::find_held(std::string_view kind, std::string_view key_material,
+                                                     std::string_view held) {
   const std::string key = cache_key(kind, key_material);
   const std::int64_t now = sqlite_cache_now_ms();
+  HeldLookup found;
+  const auto answer = [&](const std::string& bytes, std::string checksum) {
+    found.hit = true;
+    found.same = !held.empty() && held == checksum;
+    if (!found.same) found.bytes = bytes;
+    found.checksum = std::move(checksum);
+    return found;
+  };
   std::lock_guard lock(mutex_);
   if (auto it = memory_.find(key); it != memory_.end() && it->second.first.material == key_material) {
     order_.splice(order_.begin(), order_, it->second.second);
@@ -70,32 +88,33 @@ std::optional<std::string> SqliteResultCache::find(std::string_view kind, std::s
         // The order of eviction is advisory; the bytes in memory are still right.
       }
     }
-    return it->second.first.bytes;
+    return answer(it->second.first.bytes, it->second.first.checksum);
   }
   try {
     Statement query(db_, "SELECT material, bytes, checksum FROM cache_entries WHERE key = ?");
     query.bind(1, key);
     if (!query.step() || query.column_text(0) != key_material) {
       ++misses_;
-      return std::nullopt;
+      return found;
     }
     std::string bytes = query.column_blob(1);
     // Damaged bytes (or an entry from before checksums) are a miss: the job recomputes them
     // and stores them anew.
-    const bool intact = !query.is_null(2) && stored_checksum(bytes) == query.column_text(2);
+    std::string checksum = query.is_null(2) ? std::string() : query.column_text(2);
+    const bool intact = !checksum.empty() && stored_checksum(bytes) == checksum;
     query.reset();
     if (!intact) {
       ++misses_;
-      return std::nullopt;
+      return found;
     }
     Statement touch(db_, "UPDATE cache_entries SET last_used = ?, hits = hits + 1 WHERE key = ?");
     touch.bind(1, now).bind(2, key).run();
     ++hits_;
-    remember(key, Remembered{std::string(key_material), bytes, now});
-    return bytes;
+    remember(key, Remembered{std::string(key_material), bytes, checksum, now});
+    return answer(bytes, std::move(checksum));
   } catch (const std::exception&) {
     ++misses_;  // an unreadable cache is an empty one
-    return std::nullopt;
+    return HeldLookup{};
   }
 }
 
@@ -104,11 +123,7 @@ void SqliteResultCache::store(std::string_view kind, std::string_view key_materi
   std::lock_guard lock(mutex_);
   if (size > limit_bytes_) return;
   const std::string key = cache_key(kind, key_material);
-  if (auto it = memory_.find(key); it != memory_.end()) {  // replaced: read back (and checked) anew
-    memory_total_ -= static_cast<std::int64_t>(it->second.first.bytes.size() + it->second.first.material.size());
-    order_.erase(it->second.second);
-    memory_.erase(it);
-  }
+  forget(key);  // replaced: read back (and checked) anew
   try {
     Transaction transaction(db_);
     Statement old(db_, "SELECT size FROM cache_entries WHERE key = ?");
@@ -146,6 +161,7 @@ void SqliteResultCache::evict_to(std::int64_t target_bytes) {
     remove.reset();
   }
   transaction.commit();
+  for (const std::string& key : victims) forget(key);  // what the table no longer holds is not served
   total_bytes_ = total;
   evictions_ += static_cast<std::int64_t>(victims.size());
 }

@@ -9,7 +9,7 @@
 // table, so a hit on an entry in use costs neither a read of its pages (megabytes of overflow
 // pages for a band's prepared kernels) nor a checksum; the table's last_used is told of such
 // hits at most every 10 s. An entry only stored is not kept: its first hit reads it back and
-// checks it. A clear empties the memory too.
+// checks it. An entry the table evicts or replaces, and a clear, leave the memory too.
 
 #include <cstdint>
 #include <list>
@@ -33,6 +33,7 @@ class SqliteResultCache final : public CacheStore {
   SqliteResultCache(const std::string& database_path, std::int64_t limit_bytes, std::int64_t memory_bytes = -1);
 
   std::optional<std::string> find(std::string_view kind, std::string_view key_material) override;
+  HeldLookup find_held(std::string_view kind, std::string_view key_material, std::string_view held) override;
   // An entry larger than the limit is not stored. Errors (a full disk) are swallowed.
   void store(std::string_view kind, std::string_view key_material, std::string_view bytes) override;
 
@@ -49,10 +50,13 @@ class SqliteResultCache final : public CacheStore {
   struct Remembered {
     std::string material;
     std::string bytes;
+    std::string checksum;  // as stored, checked against the bytes when they were read back
     std::int64_t touched_ms = 0;  // when the table's last_used was last told of a hit
   };
   void evict_to(std::int64_t target_bytes);
   void remember(const std::string& key, Remembered entry);  // under mutex_
+  void forget(const std::string& key);                       // under mutex_
+  static std::int64_t remembered_size(const Remembered& entry);
 
   mutable std::mutex mutex_;
   mutable Database db_;

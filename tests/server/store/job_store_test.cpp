@@ -137,6 +137,45 @@ TEST_F(JobStoreTest, ClaimsByPriorityThenSubmissionOrder) {
   EXPECT_EQ(store.count_by_status().at("running"), 5u);
 }
 
+// Group commit: a submit is committed at once but flushed by make_durable (the POST route calls
+// it before its reply); a job's end and a cancel are flushed before their call returns; one flush
+// covers every write committed before it, and claims and progress take none of their own.
+TEST_F(JobStoreDatabaseTest, EveryAcknowledgedStateIsFlushedOneFlushForAGroup) {
+  SQLITE_ONLY();
+  SqliteJobStore store(db_path());
+  const auto first = store.submit("impulse_response", sample_request());
+  EXPECT_FALSE(store.is_durable(first.commit_position));
+  const std::uint64_t flushes = store.log_flushes();
+  store.make_durable(first.commit_position);
+  EXPECT_TRUE(store.is_durable(first.commit_position));
+  EXPECT_EQ(store.log_flushes(), flushes + 1);
+  store.make_durable(first.commit_position);  // already on disk: no flush
+  EXPECT_EQ(store.log_flushes(), flushes + 1);
+
+  // A ?wait= round trip: submitted, claimed, progress, ended; the end's flush covers the submit.
+  const auto second = store.submit("impulse_response", sample_request(70.0));
+  const auto claimed = store.claim_next();
+  ASSERT_TRUE(claimed);
+  EXPECT_TRUE(store.set_progress(claimed->id, 0.5, claimed->attempts));
+  EXPECT_EQ(store.log_flushes(), flushes + 1);
+  EXPECT_FALSE(store.is_durable(second.commit_position));
+  EXPECT_TRUE(store.complete(claimed->id, {{"bands", {1, 2}}}, claimed->attempts));
+  EXPECT_EQ(store.log_flushes(), flushes + 2);
+  EXPECT_TRUE(store.is_durable(second.commit_position));
+  store.make_durable(second.commit_position);
+  EXPECT_EQ(store.log_flushes(), flushes + 2);
+
+  // A cancel is on disk when it returns; so is a replay of an idempotency key's submit.
+  const auto third = store.submit("impulse_response", sample_request(80.0), 0, std::string("key-1"));
+  ASSERT_TRUE(store.cancel(third.job.id));
+  EXPECT_EQ(store.log_flushes(), flushes + 3);
+  EXPECT_TRUE(store.is_durable(third.commit_position));
+  const auto replay = store.submit("impulse_response", sample_request(80.0), 0, std::string("key-1"));
+  EXPECT_FALSE(replay.created);
+  store.make_durable(replay.commit_position);
+  EXPECT_EQ(store.log_flushes(), flushes + 3);
+}
+
 TEST_F(JobStoreTest, CompletesExactlyOnce) {
   auto owned = open_store();
   JobStore& store = *owned;

@@ -135,5 +135,63 @@ TEST(CacheKey, DependsOnKindAndEveryByteOfTheMaterial) {
   EXPECT_EQ(cache_key("k", "").size(), 2u + 16u);
 }
 
+// The memory in front of the table: entries read back are kept within its bound, most recently
+// used first, and a hit from it returns the same bytes without reading the table.
+TEST_F(ResultCacheTest, EntriesReadBackAreKeptInMemoryWithinItsBound) {
+  SqliteResultCache cache(path(), 1 << 20, 250);  // 250 bytes of memory: two entries of 101
+  const std::string hundred(100, 'x');
+  for (const char* m : {"a", "b", "c"}) cache.store("k", m, hundred);
+  EXPECT_EQ(cache.memory_entries(), 0);  // only stored: the first hit reads it back and checks it
+  ASSERT_TRUE(cache.find("k", "a"));
+  ASSERT_TRUE(cache.find("k", "b"));
+  EXPECT_EQ(cache.memory_entries(), 2);
+  EXPECT_EQ(cache.memory_bytes(), 202);
+  EXPECT_EQ(cache.memory_hits(), 0);
+  ASSERT_TRUE(cache.find("k", "a"));  // from memory; a is now the most recent
+  EXPECT_EQ(cache.memory_hits(), 1);
+  ASSERT_TRUE(cache.find("k", "c"));  // read back: the least recent (b) leaves the memory
+  EXPECT_EQ(cache.memory_entries(), 2);
+  EXPECT_LE(cache.memory_bytes(), 250);
+  EXPECT_EQ(*cache.find("k", "a"), hundred);
+  EXPECT_EQ(cache.memory_hits(), 2);
+  EXPECT_EQ(*cache.find("k", "b"), hundred);  // from the table again
+  EXPECT_EQ(cache.memory_hits(), 2);
+  EXPECT_EQ(cache.stats().hits, 6);
+}
+
+TEST_F(ResultCacheTest, AnEntryEvictedReplacedOrClearedIsNotServedFromMemory) {
+  SqliteResultCache cache(path(), 350);
+  const std::string hundred(100, 'x');
+  cache.store("k", "a", hundred);
+  ASSERT_TRUE(cache.find("k", "a"));  // remembered
+  EXPECT_EQ(cache.memory_entries(), 1);
+  ::usleep(2000);
+  cache.store("k", "b", hundred);
+  ::usleep(2000);
+  cache.store("k", "c", hundred);
+  ::usleep(2000);
+  cache.store("k", "d", hundred);  // 404 > 350: the oldest in the table (a) goes, from memory too
+  EXPECT_FALSE(cache.find("k", "a"));
+  EXPECT_EQ(cache.memory_entries(), 0);
+  EXPECT_EQ(cache.stats().evictions, 1);
+
+  ASSERT_TRUE(cache.find("k", "b"));
+  cache.store("k", "b", std::string(10, 'y'));  // replaced: the new bytes, read back anew
+  EXPECT_EQ(*cache.find("k", "b"), std::string(10, 'y'));
+  EXPECT_EQ(cache.clear(), 3);
+  EXPECT_EQ(cache.memory_entries(), 0);
+  EXPECT_EQ(cache.memory_bytes(), 0);
+  EXPECT_FALSE(cache.find("k", "b"));
+}
+
+TEST_F(ResultCacheTest, NoMemoryWithoutRoomForAnEntry) {
+  SqliteResultCache cache(path(), 1 << 20, 0);
+  cache.store("k", "a", "bytes");
+  EXPECT_EQ(*cache.find("k", "a"), "bytes");
+  EXPECT_EQ(*cache.find("k", "a"), "bytes");
+  EXPECT_EQ(cache.memory_entries(), 0);
+  EXPECT_EQ(cache.memory_hits(), 0);
+}
+
 }  // namespace
 }  // namespace aeroresp::server
