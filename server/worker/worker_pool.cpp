@@ -455,323 +455,392 @@ WorkerPool::Outcome WorkerPool::run_in_thread(const JobRecord& job, ProgressStat
   return outcome;
 }
 
-WorkerPool::Outcome WorkerPool::run_in_process(const JobRecord& job, ProgressState& state,
-                                               std::unique_ptr<WorkerProcess>& worker) {
-  namespace wp = worker_protocol;
+// One job's run in a worker process: its deadlines, whether it was asked to stop (a DELETE, a
+// lost lease or the end of the shutdown grace), and the worker's liveness as last heard. run()
+// is the loop; each step it takes is one member below, and a step that ends the run returns
+// its Outcome.
+class WorkerPool::ProcessRun {
+ public:
   using clock = std::chrono::steady_clock;
-  const auto started = clock::now();
-  const auto wall_deadline =
-      options_.job_wall_s > 0.0
-          ? started + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.job_wall_s))
-          : clock::time_point::max();
-  std::optional<clock::time_point> stop_wanted_since;  // a DELETE, a lost lease or the end of the grace
-  auto next_check = started + options_.cancel_poll;
-  Outcome outcome;
-  // Liveness: when the worker last sent anything, and when its job thread last used CPU (or
-  // sent anything but a heartbeat); shared with the keeper and health every 100 ms.
-  clock::time_point heard = started, busy = started, shared_at = started;
-  std::uint64_t cpu_ns = 0;
-  {
-    std::lock_guard lock(mutex_);
-    live_[job.id] = Liveness{job.attempts, started, started};
+
+  ProcessRun(WorkerPool& pool, const JobRecord& job, ProgressState& state, std::unique_ptr<WorkerProcess>& worker)
+      : pool_(pool), job_(job), state_(state), worker_(worker), started_(clock::now()) {
+    wall_deadline_ = pool_.options_.job_wall_s > 0.0
+                         ? started_ + std::chrono::duration_cast<clock::duration>(
+                                          std::chrono::duration<double>(pool_.options_.job_wall_s))
+                         : clock::time_point::max();
+    next_check_ = started_ + pool_.options_.cancel_poll;
+    heard_ = busy_ = shared_at_ = started_;
+    std::lock_guard lock(pool_.mutex_);
+    pool_.live_[job_.id] = Liveness{job_.attempts, started_, started_};
   }
-  struct LivenessEntry {
-    WorkerPool& pool;
-    const std::string& id;
-    ~LivenessEntry() {
-      std::lock_guard lock(pool.mutex_);
-      pool.live_.erase(id);
-    }
-  } liveness_entry{*this, job.id};
-  const auto share_liveness = [&](clock::time_point now, bool force) {
-    if (!force && now - shared_at < std::chrono::milliseconds(100)) return;
-    shared_at = now;
-    std::lock_guard lock(mutex_);
-    if (auto it = live_.find(job.id); it != live_.end()) {
-      it->second.heard = heard;
-      it->second.busy = busy;
-    }
-  };
-  // The worker is killed (or died): count it and forget it; the next claim starts a new one.
-  auto lose_worker = [&](bool killed) {
-    const WorkerExit exit = killed ? worker->kill() : worker->reap();
-    worker.reset();
-    std::lock_guard lock(mutex_);
-    ++workers_lost_;
-    return exit;
-  };
-  try {
-    worker->send({wp::Type::kJob, {job.request.dump()}});
-    while (true) {
-      const auto now = clock::now();
-      if (now >= wall_deadline) {
-        lose_worker(true);
-        outcome.end = Outcome::End::kProblem;
-        outcome.problem = job_limit_problem(JobLimit::kWall, options_.job_wall_s);
-        return outcome;
+  ~ProcessRun() {
+    std::lock_guard lock(pool_.mutex_);
+    pool_.live_.erase(job_.id);
+  }
+  ProcessRun(const ProcessRun&) = delete;
+  ProcessRun& operator=(const ProcessRun&) = delete;
+
+  Outcome run() {
+    namespace wp = worker_protocol;
+    try {
+      worker_->send({wp::Type::kJob, {job_.request.dump()}});
+      while (true) {
+        const auto now = clock::now();
+        if (auto ended = past_a_deadline(now)) return std::move(*ended);
+        look_for_a_stop(now);
+        std::optional<wp::Frame> frame = worker_->receive(wait_from(now));
+        if (!frame) {
+          if (auto ended = judge_silence()) return std::move(*ended);
+          continue;
+        }
+        if (auto ended = take_frame(*frame)) return std::move(*ended);
       }
-      if (stop_wanted_since && now - *stop_wanted_since >= options_.yield_timeout) {
-        // It did not stop at a progress report in time: whatever loop it is in, it ends here.
-        lose_worker(true);
+    } catch (const worker_protocol::ProtocolError&) {
+      // The worker died (end of stream, a broken pipe) or spoke nonsense.
+    } catch (const std::exception&) {
+      // The store or the cache failed: the job's state is the store's to recover (run_one); the
+      // worker is not trusted to be in step any more.
+      if (worker_) lose_worker(true);
+      throw;
+    }
+    return after_the_worker_ended();
+  }
+
+ private:
+  // The wall-clock limit, or a stop asked for yield_timeout ago that the job did not heed at a
+  // progress report: whatever loop it is in, it ends here.
+  std::optional<Outcome> past_a_deadline(clock::time_point now) {
+    Outcome outcome;
+    if (now >= wall_deadline_) {
+      lose_worker(true);
+      outcome.end = Outcome::End::kProblem;
+      outcome.problem = job_limit_problem(JobLimit::kWall, pool_.options_.job_wall_s);
+      return outcome;
+    }
+    if (stop_wanted_since_ && now - *stop_wanted_since_ >= pool_.options_.yield_timeout) {
+      lose_worker(true);
+      outcome.end = Outcome::End::kStopped;
+      return outcome;
+    }
+    return std::nullopt;
+  }
+
+  // Every cancel_poll: the end of the shutdown grace, or a DELETE recorded in the store.
+  void look_for_a_stop(clock::time_point now) {
+    if (now < next_check_) return;
+    next_check_ = now + pool_.options_.cancel_poll;
+    if (stop_wanted_since_) return;
+    if (pool_.give_back_.load()) {
+      state_.given_back = true;
+      stop_wanted_since_ = now;
+      return;
+    }
+    try {
+      if (pool_.store_.cancel_requested(job_.id)) stop_wanted_since_ = now;
+    } catch (const StoreUnavailable&) {
+    }
+  }
+
+  // How long to wait for the worker's next message: until the next check or deadline.
+  std::chrono::milliseconds wait_from(clock::time_point now) const {
+    auto until = std::min(next_check_, wall_deadline_);
+    if (stop_wanted_since_) until = std::min(until, *stop_wanted_since_ + pool_.options_.yield_timeout);
+    return std::chrono::duration_cast<std::chrono::milliseconds>(until - now) + std::chrono::milliseconds(1);
+  }
+
+  // After a wait that found nothing to read: a worker silent (no heartbeat: SIGSTOP) or blocked
+  // (no CPU time and no message) beyond worker_silence is killed, and the job runs again. Judged
+  // only here, so a supervisor that was itself held up (a slow store write) reads the heartbeats
+  // that queued meanwhile first.
+  std::optional<Outcome> judge_silence() {
+    const auto waited = clock::now();
+    share_liveness(waited, true);
+    const auto silence = pool_.options_.worker_silence;
+    if (silence.count() <= 0 || (waited - heard_ <= silence && waited - busy_ <= silence)) return std::nullopt;
+    const bool silent = waited - heard_ > silence;
+    const double seconds = std::chrono::duration<double>(waited - (silent ? heard_ : busy_)).count();
+    char text[160];
+    std::snprintf(text, sizeof text, "%s for %.1f s: the worker was stopped or hung and is killed",
+                  silent ? "no heartbeat" : "no CPU time and no message", seconds);
+    lose_worker(true);
+    Outcome outcome;
+    outcome.end = Outcome::End::kCrashed;
+    outcome.crash = text;
+    outcome.unresponsive = true;
+    return outcome;
+  }
+
+  // One message of the worker: answered (progress, cache), or the job's end.
+  std::optional<Outcome> take_frame(worker_protocol::Frame& frame) {
+    namespace wp = worker_protocol;
+    const auto received = clock::now();
+    heard_ = received;
+    if (frame.type != wp::Type::kHeartbeat) busy_ = received;
+    share_liveness(received, false);
+    Outcome outcome;
+    switch (frame.type) {
+      case wp::Type::kHeartbeat:
+        take_heartbeat(frame, received);
+        return std::nullopt;
+      case wp::Type::kProgress:
+        answer_progress(frame);
+        return std::nullopt;
+      case wp::Type::kCacheFind:
+        answer_cache_find(frame);
+        return std::nullopt;
+      case wp::Type::kCacheStore:
+        take_cache_store(frame);
+        return std::nullopt;
+      case wp::Type::kResult:
+        outcome.end = Outcome::End::kResult;
+        outcome.result_text = std::move(frame.fields.at(0));
+        if (frame.spooled) outcome.result_spool = std::make_shared<SpooledResultReader>(frame.spooled);
+        return outcome;
+      case wp::Type::kProblem:
+        outcome.end = Outcome::End::kProblem;
+        outcome.problem = nlohmann::json::parse(frame.fields.at(0));
+        if (frame.fields.size() > 1 && frame.fields[1] == "retire") worker_.reset();  // it exits
+        return outcome;
+      case wp::Type::kCancelled:
         outcome.end = Outcome::End::kStopped;
         return outcome;
-      }
-      if (now >= next_check) {
-        next_check = now + options_.cancel_poll;
-        if (!stop_wanted_since) {
-          if (give_back_.load()) {
-            state.given_back = true;
-            stop_wanted_since = now;
-          } else {
-            try {
-              if (store_.cancel_requested(job.id)) stop_wanted_since = now;
-            } catch (const StoreUnavailable&) {
-            }
-          }
-        }
-      }
-      auto until = std::min(next_check, wall_deadline);
-      if (stop_wanted_since) until = std::min(until, *stop_wanted_since + options_.yield_timeout);
-      const auto wait =
-          std::chrono::duration_cast<std::chrono::milliseconds>(until - now) + std::chrono::milliseconds(1);
-      std::optional<wp::Frame> frame = worker->receive(wait);
-      if (!frame) {
-        // Judged only after a wait that found nothing to read: a supervisor that was itself held
-        // up (a slow store write) reads the heartbeats that queued meanwhile first.
-        const auto waited = clock::now();
-        share_liveness(waited, true);
-        if (options_.worker_silence.count() > 0 &&
-            (waited - heard > options_.worker_silence || waited - busy > options_.worker_silence)) {
-          // Stopped (SIGSTOP) or blocked: it ends here, and the job runs again.
-          const bool silent = waited - heard > options_.worker_silence;
-          const double seconds = std::chrono::duration<double>(waited - (silent ? heard : busy)).count();
-          char text[160];
-          std::snprintf(text, sizeof text, "%s for %.1f s: the worker was stopped or hung and is killed",
-                        silent ? "no heartbeat" : "no CPU time and no message", seconds);
-          lose_worker(true);
-          outcome.end = Outcome::End::kCrashed;
-          outcome.crash = text;
-          outcome.unresponsive = true;
-          return outcome;
-        }
-        continue;
-      }
-      const auto received = clock::now();
-      heard = received;
-      if (frame->type != wp::Type::kHeartbeat) busy = received;
-      share_liveness(received, false);
-      switch (frame->type) {
-        case wp::Type::kHeartbeat: {
-          std::uint64_t ns = 0;
-          if (frame->fields.size() == 1 && frame->fields[0].size() == sizeof ns) {
-            std::memcpy(&ns, frame->fields[0].data(), sizeof ns);
-          }
-          if (ns != cpu_ns) {
-            cpu_ns = ns;
-            busy = received;
-          }
-          break;
-        }
-        case wp::Type::kProgress: {
-          double fraction = 0.0;
-          if (frame->fields.size() == 1 && frame->fields[0].size() == sizeof fraction) {
-            std::memcpy(&fraction, frame->fields[0].data(), sizeof fraction);
-          }
-          const bool go = !stop_wanted_since && keep_going(job, fraction, state);
-          if (!go && !stop_wanted_since) stop_wanted_since = clock::now();
-          worker->send({go ? wp::Type::kGo : wp::Type::kStop, {}});
-          break;
-        }
-        case wp::Type::kCacheFind: {
-          std::optional<std::string> bytes;
-          if (options_.cache != nullptr && frame->fields.size() == 2) {
-            bytes = options_.cache->find(frame->fields[0], frame->fields[1]);
-          }
-          if (bytes) {
-            worker->send({wp::Type::kCacheHit, {std::move(*bytes)}});
-          } else {
-            worker->send({wp::Type::kCacheMiss, {}});
-          }
-          break;
-        }
-        case wp::Type::kCacheStore:
-          // A spooled entry is read back only for a cache that keeps it: without one its bytes
-          // never come into memory.
-          if (options_.cache != nullptr && frame->fields.size() == 3) {
-            if (frame->spooled) {
-              frame->fields[2].resize(static_cast<std::size_t>(frame->spooled->size()));
-              if (!frame->spooled->read(0, frame->fields[2].data(), frame->fields[2].size())) break;
-            }
-            options_.cache->store(frame->fields[0], frame->fields[1], frame->fields[2]);
-          }
-          break;
-        case wp::Type::kResult:
-          outcome.end = Outcome::End::kResult;
-          outcome.result_text = std::move(frame->fields.at(0));
-          if (frame->spooled) outcome.result_spool = std::make_shared<SpooledResultReader>(frame->spooled);
-          return outcome;
-        case wp::Type::kProblem:
-          outcome.end = Outcome::End::kProblem;
-          outcome.problem = nlohmann::json::parse(frame->fields.at(0));
-          if (frame->fields.size() > 1 && frame->fields[1] == "retire") worker.reset();  // it exits
-          return outcome;
-        case wp::Type::kCancelled:
-          outcome.end = Outcome::End::kStopped;
-          return outcome;
-        default:
-          throw wp::ProtocolError("unexpected frame from the worker");
-      }
+      default:
+        throw wp::ProtocolError("unexpected frame from the worker");
     }
-  } catch (const worker_protocol::ProtocolError&) {
-    // The worker died (end of stream, a broken pipe) or spoke nonsense.
-  } catch (const std::exception&) {
-    // The store or the cache failed: the job's state is the store's to recover (run_one); the
-    // worker is not trusted to be in step any more.
-    if (worker) lose_worker(true);
-    throw;
   }
-  const WorkerExit exit = lose_worker(false);
-  if (exit.signaled && exit.signal == SIGXCPU && options_.processes->job_cpu_s > 0.0) {
-    outcome.end = Outcome::End::kProblem;
-    outcome.problem = job_limit_problem(JobLimit::kCpu, options_.processes->job_cpu_s);
+
+  // A heartbeat carries the CPU time of the worker's job thread: busy while it advances.
+  void take_heartbeat(const worker_protocol::Frame& frame, clock::time_point received) {
+    std::uint64_t ns = 0;
+    if (frame.fields.size() == 1 && frame.fields[0].size() == sizeof ns) std::memcpy(&ns, frame.fields[0].data(), sizeof ns);
+    if (ns != cpu_ns_) {
+      cpu_ns_ = ns;
+      busy_ = received;
+    }
+  }
+
+  // "go", or "stop" once a stop is wanted (the progress write, fenced by the attempt, may say so).
+  void answer_progress(const worker_protocol::Frame& frame) {
+    namespace wp = worker_protocol;
+    double fraction = 0.0;
+    if (frame.fields.size() == 1 && frame.fields[0].size() == sizeof fraction) {
+      std::memcpy(&fraction, frame.fields[0].data(), sizeof fraction);
+    }
+    const bool go = !stop_wanted_since_ && pool_.keep_going(job_, fraction, state_);
+    if (!go && !stop_wanted_since_) stop_wanted_since_ = clock::now();
+    worker_->send({go ? wp::Type::kGo : wp::Type::kStop, {}});
+  }
+
+  void answer_cache_find(const worker_protocol::Frame& frame) {
+    namespace wp = worker_protocol;
+    std::optional<std::string> bytes;
+    if (pool_.options_.cache != nullptr && frame.fields.size() == 2) {
+      bytes = pool_.options_.cache->find(frame.fields[0], frame.fields[1]);
+    }
+    if (bytes) {
+      worker_->send({wp::Type::kCacheHit, {std::move(*bytes)}});
+    } else {
+      worker_->send({wp::Type::kCacheMiss, {}});
+    }
+  }
+
+  // A spooled entry is read back only for a cache that keeps it: without one its bytes never
+  // come into memory.
+  void take_cache_store(worker_protocol::Frame& frame) {
+    if (pool_.options_.cache == nullptr || frame.fields.size() != 3) return;
+    if (frame.spooled) {
+      frame.fields[2].resize(static_cast<std::size_t>(frame.spooled->size()));
+      if (!frame.spooled->read(0, frame.fields[2].data(), frame.fields[2].size())) return;
+    }
+    pool_.options_.cache->store(frame.fields[0], frame.fields[1], frame.fields[2]);
+  }
+
+  // The worker's stream ended without an end of the job: past the CPU limit (SIGXCPU), stopped
+  // as asked, or crashed.
+  Outcome after_the_worker_ended() {
+    const WorkerExit exit = lose_worker(false);
+    Outcome outcome;
+    if (exit.signaled && exit.signal == SIGXCPU && pool_.options_.processes->job_cpu_s > 0.0) {
+      outcome.end = Outcome::End::kProblem;
+      outcome.problem = job_limit_problem(JobLimit::kCpu, pool_.options_.processes->job_cpu_s);
+      return outcome;
+    }
+    if (stop_wanted_since_) {
+      outcome.end = Outcome::End::kStopped;
+      return outcome;
+    }
+    outcome.end = Outcome::End::kCrashed;
+    outcome.crash = exit.describe();
+    outcome.signal = exit.signaled ? signal_name(exit.signal) : "";
     return outcome;
   }
-  if (stop_wanted_since) {
-    outcome.end = Outcome::End::kStopped;
-    return outcome;
+
+  // Shared with the keeper and health at most every 100 ms (or now, when forced).
+  void share_liveness(clock::time_point now, bool force) {
+    if (!force && now - shared_at_ < std::chrono::milliseconds(100)) return;
+    shared_at_ = now;
+    std::lock_guard lock(pool_.mutex_);
+    if (auto it = pool_.live_.find(job_.id); it != pool_.live_.end()) {
+      it->second.heard = heard_;
+      it->second.busy = busy_;
+    }
   }
-  outcome.end = Outcome::End::kCrashed;
-  outcome.crash = exit.describe();
-  outcome.signal = exit.signaled ? signal_name(exit.signal) : "";
-  return outcome;
+
+  // The worker is killed (or died): counted and forgotten; the next claim starts a new one.
+  WorkerExit lose_worker(bool killed) {
+    const WorkerExit exit = killed ? worker_->kill() : worker_->reap();
+    worker_.reset();
+    std::lock_guard lock(pool_.mutex_);
+    ++pool_.workers_lost_;
+    return exit;
+  }
+
+  WorkerPool& pool_;
+  const JobRecord& job_;
+  ProgressState& state_;
+  std::unique_ptr<WorkerProcess>& worker_;
+  const clock::time_point started_;
+  clock::time_point wall_deadline_, next_check_;
+  std::optional<clock::time_point> stop_wanted_since_;
+  // When the worker last sent anything, and when its job thread last used CPU (or sent anything
+  // but a heartbeat); shared with the keeper and health every 100 ms.
+  clock::time_point heard_, busy_, shared_at_;
+  std::uint64_t cpu_ns_ = 0;
+};
+
+WorkerPool::Outcome WorkerPool::run_in_process(const JobRecord& job, ProgressState& state,
+                                               std::unique_ptr<WorkerProcess>& worker) {
+  return ProcessRun(*this, job, state, worker).run();
 }
 
-void WorkerPool::run_one(const JobRecord& job, std::unique_ptr<WorkerProcess>& worker) {
-  const auto started = std::chrono::steady_clock::now();
-  auto elapsed_s = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  };
-  const int attempt = job.attempts;
-  std::string ended = "running";
-  std::string detail;
-  // After a refused write: cancelled (by a DELETE; the store ended it) or lost to another
-  // attempt, whose state the detail names.
-  auto refused = [&]() -> std::string {
-    const std::optional<JobRecord> now = store_.get(job.id, false);
-    if (now && now->status == "cancelled") return "cancelled";
-    detail = "attempt " + std::to_string(attempt) + "'s write refused (its lease was lost): the job is " +
-             (now ? now->status + ", attempt " + std::to_string(now->attempts) +
-                        (now->node.empty() ? std::string() : " on node " + now->node)
-                  : std::string("gone"));
-    return "lease_lost";
-  };
+std::string WorkerPool::refused_write(const JobRecord& job, std::string& detail) {
+  const std::optional<JobRecord> now = store_.get(job.id, false);
+  if (now && now->status == "cancelled") return "cancelled";
+  detail = "attempt " + std::to_string(job.attempts) + "'s write refused (its lease was lost): the job is " +
+           (now ? now->status + ", attempt " + std::to_string(now->attempts) +
+                      (now->node.empty() ? std::string() : " on node " + now->node)
+                : std::string("gone"));
+  return "lease_lost";
+}
+
+bool WorkerPool::mark_started(const JobRecord& job) {
+  bool started = false;
   try {
-    bool started = false;
-    try {
-      started = store_.set_progress(job.id, 0.0, attempt);
-    } catch (const std::exception& e) {
-      if (!pool_storage_is_full(e)) throw;
-      started = true;  // the claim was written; progress 0 is advisory
-    }
-    if (!started) {
-      ended = refused();  // cancelled before it started (the store has ended it), or lost
+    started = store_.set_progress(job.id, 0.0, job.attempts);
+  } catch (const std::exception& e) {
+    if (!pool_storage_is_full(e)) throw;
+    started = true;  // the claim was written; progress 0 is advisory
+  }
+  if (!started) return false;  // cancelled before it started (the store has ended it), or lost
+  changed();
+  emit({job.id, job.kind, "running", 0.0, job.attempts, ""});
+  return true;
+}
+
+JobRecord WorkerPool::with_shard_results(const JobRecord& job) const {
+  JobRecord parent = job;
+  nlohmann::json parts = nlohmann::json::array();
+  for (const std::string& text : store_.shard_results(job.id)) parts.push_back(nlohmann::json::parse(text));
+  if (static_cast<int>(parts.size()) != job.shards_total) {
+    throw std::runtime_error("the results of " + std::to_string(job.shards_total) + " shards were expected, " +
+                             std::to_string(parts.size()) + " found");
+  }
+  parent.request["shard_results"] = std::move(parts);
+  return parent;
+}
+
+WorkerPool::JobEnd WorkerPool::record_stopped(const JobRecord& job, const ProgressState& state) {
+  JobEnd end;
+  if (state.given_back) {
+    if (retry_while_unavailable([&] { return store_.requeue(job.id, job.attempts); }, options_.end_retry)) {
+      end.state = "queued";
+      std::lock_guard lock(mutex_);
+      ++given_back_;
     } else {
-      changed();
-      emit({job.id, job.kind, "running", 0.0, attempt, ""});
-      ProgressState state;
-      // A sharded parent runs once its shards have all succeeded, on their results in shard
-      // order.
-      JobRecord parent;
-      const JobRecord* run = &job;
-      if (job.shards_total > 0) {
-        parent = job;
-        nlohmann::json parts = nlohmann::json::array();
-        for (const std::string& text : store_.shard_results(job.id)) parts.push_back(nlohmann::json::parse(text));
-        if (static_cast<int>(parts.size()) != job.shards_total) {
-          throw std::runtime_error("the results of " + std::to_string(job.shards_total) + " shards were expected, " +
-                                   std::to_string(parts.size()) + " found");
-        }
-        parent.request["shard_results"] = std::move(parts);
-        run = &parent;
-      }
-      const Outcome outcome =
-          options_.processes ? run_in_process(*run, state, worker) : run_in_thread(*run, state);
-      const auto window = options_.end_retry;
-      switch (outcome.end) {
-        case Outcome::End::kStopped:
-          if (state.given_back) {
-            if (retry_while_unavailable([&] { return store_.requeue(job.id, attempt); }, window)) {
-              ended = "queued";
-              std::lock_guard lock(mutex_);
-              ++given_back_;
-            } else {
-              ended = refused();
-            }
-          } else if (state.write_refused) {
-            ended = refused();
-          } else {
-            // A cancel was requested: this ends it cancelled (or is refused if the lease was lost).
-            retry_while_unavailable([&] { return store_.complete(job.id, nlohmann::json::object(), attempt); },
-                                    window);
-            ended = refused();
-          }
-          break;
-        case Outcome::End::kResult:
-          try {
-            ended = retry_while_unavailable(
-                        [&] { return write_outcome_result(job.id, outcome, attempt); },
-                        window)
-                        ? "succeeded"
-                        : refused();
-            std::lock_guard lock(mutex_);
-            if (!storage_full_.empty()) {
-              storage_full_.clear();  // a result was written: there is space again
-              work_cv_.notify_all();
-            }
-          } catch (const std::exception& e) {
-            if (!pool_storage_is_full(e)) throw;
-            // Nothing is wrong with the job: it waits in the queue until its result fits.
-            ended = give_back_for_storage(job, e.what(), refused,
-                                          [&] { return write_outcome_result(job.id, outcome, attempt); });
-            if (ended == "queued") detail = "the disk is full: re-queued, its attempt spared";
-            if (ended == "succeeded") detail = "written after the disk had been full";
-          }
-          break;
-        case Outcome::End::kProblem:
-          detail = outcome.problem.value("title", "");
-          ended = retry_while_unavailable([&] { return store_.fail(job.id, outcome.problem, attempt); }, window)
-                      ? "failed"
-                      : refused();
-          break;
-        case Outcome::End::kCrashed: {
-          const std::string tried = std::string(outcome.unresponsive ? "worker unresponsive (" : "worker crashed (") +
-                                    outcome.crash + "), attempt " + std::to_string(attempt - job.spared_attempts) +
-                                    " of " + std::to_string(options_.max_attempts);
-          if (attempt - job.spared_attempts >= options_.max_attempts) {
-            const nlohmann::json problem =
-                worker_crashed_problem(attempt, options_.max_attempts, outcome.crash, outcome.signal);
-            ended = retry_while_unavailable([&] { return store_.fail(job.id, problem, attempt); }, window)
-                        ? "failed"
-                        : refused();
-            detail = tried + ": failed as poison";
-          } else {
-            const RequeueReason why{outcome.unresponsive ? "worker-unresponsive" : "worker-crashed", tried, false};
-            ended = retry_while_unavailable([&] { return store_.requeue_for(job.id, attempt, why); }, window)
-                        ? "queued"
-                        : refused();
-            if (ended == "queued") detail = tried + ": re-queued";
-          }
-          break;
-        }
-      }
+      end.state = refused_write(job, end.detail);
+    }
+  } else if (state.write_refused) {
+    end.state = refused_write(job, end.detail);
+  } else {
+    // A cancel was requested: this ends it cancelled (or is refused if the lease was lost).
+    retry_while_unavailable([&] { return store_.complete(job.id, nlohmann::json::object(), job.attempts); },
+                            options_.end_retry);
+    end.state = refused_write(job, end.detail);
+  }
+  return end;
+}
+
+WorkerPool::JobEnd WorkerPool::record_result(const JobRecord& job, const Outcome& outcome) {
+  JobEnd end;
+  const auto write = [&] { return write_outcome_result(job.id, outcome, job.attempts); };
+  try {
+    end.state = retry_while_unavailable(write, options_.end_retry) ? "succeeded" : refused_write(job, end.detail);
+    std::lock_guard lock(mutex_);
+    if (!storage_full_.empty()) {
+      storage_full_.clear();  // a result was written: there is space again
+      work_cv_.notify_all();
     }
   } catch (const std::exception& e) {
-    // The store could not record the job's end (disk full, database unreachable): the job stays
-    // running; it is re-queued at the next open (SQLite) or when its lease runs out.
-    ended = "running";
-    detail = std::string("the store could not record the job's end: ") + e.what();
+    if (!pool_storage_is_full(e)) throw;
+    // Nothing is wrong with the job: it waits in the queue until its result fits.
+    end.state = give_back_for_storage(job, e.what(), [&] { return refused_write(job, end.detail); }, write);
+    if (end.state == "queued") end.detail = "the disk is full: re-queued, its attempt spared";
+    if (end.state == "succeeded") end.detail = "written after the disk had been full";
   }
-  emit({job.id, job.kind, ended, elapsed_s(), attempt, detail});
+  return end;
+}
+
+WorkerPool::JobEnd WorkerPool::record_problem(const JobRecord& job, const Outcome& outcome) {
+  JobEnd end;
+  end.detail = outcome.problem.value("title", "");
+  end.state = retry_while_unavailable([&] { return store_.fail(job.id, outcome.problem, job.attempts); },
+                                      options_.end_retry)
+                  ? "failed"
+                  : refused_write(job, end.detail);
+  return end;
+}
+
+// A crashed (or unresponsive) worker's job: failed as poison at max_attempts, else re-queued.
+WorkerPool::JobEnd WorkerPool::record_crash(const JobRecord& job, const Outcome& outcome) {
+  JobEnd end;
+  const int attempt = job.attempts;
+  const std::string tried = std::string(outcome.unresponsive ? "worker unresponsive (" : "worker crashed (") +
+                            outcome.crash + "), attempt " + std::to_string(attempt - job.spared_attempts) + " of " +
+                            std::to_string(options_.max_attempts);
+  if (attempt - job.spared_attempts >= options_.max_attempts) {
+    const nlohmann::json problem = worker_crashed_problem(attempt, options_.max_attempts, outcome.crash, outcome.signal);
+    end.state = retry_while_unavailable([&] { return store_.fail(job.id, problem, attempt); }, options_.end_retry)
+                    ? "failed"
+                    : refused_write(job, end.detail);
+    end.detail = tried + ": failed as poison";
+  } else {
+    const RequeueReason why{outcome.unresponsive ? "worker-unresponsive" : "worker-crashed", tried, false};
+    end.state = retry_while_unavailable([&] { return store_.requeue_for(job.id, attempt, why); }, options_.end_retry)
+                    ? "queued"
+                    : refused_write(job, end.detail);
+    if (end.state == "queued") end.detail = tried + ": re-queued";
+  }
+  return end;
+}
+
+WorkerPool::JobEnd WorkerPool::record_outcome(const JobRecord& job, const Outcome& outcome,
+                                              const ProgressState& state) {
+  switch (outcome.end) {
+    case Outcome::End::kStopped:
+      return record_stopped(job, state);
+    case Outcome::End::kResult:
+      return record_result(job, outcome);
+    case Outcome::End::kProblem:
+      return record_problem(job, outcome);
+    case Outcome::End::kCrashed:
+      break;
+  }
+  return record_crash(job, outcome);
+}
+
+void WorkerPool::announce_end(const JobRecord& job, const JobEnd& end, double duration_s) {
+  emit({job.id, job.kind, end.state, duration_s, job.attempts, end.detail});
   {
     std::lock_guard lock(mutex_);
     ++jobs_ended_;
@@ -780,6 +849,30 @@ void WorkerPool::run_one(const JobRecord& job, std::unique_ptr<WorkerProcess>& w
   }
   end_cv_.notify_all();
   change_cv_.notify_all();
+}
+
+void WorkerPool::run_one(const JobRecord& job, std::unique_ptr<WorkerProcess>& worker) {
+  const auto started = std::chrono::steady_clock::now();
+  JobEnd end;
+  try {
+    if (!mark_started(job)) {
+      end.state = refused_write(job, end.detail);
+    } else {
+      ProgressState state;
+      // A sharded parent runs once its shards have all succeeded, on their results in shard order.
+      const std::optional<JobRecord> parent =
+          job.shards_total > 0 ? std::optional<JobRecord>(with_shard_results(job)) : std::nullopt;
+      const JobRecord& run = parent ? *parent : job;
+      const Outcome outcome =
+          options_.processes ? run_in_process(run, state, worker) : run_in_thread(run, state);
+      end = record_outcome(job, outcome, state);
+    }
+  } catch (const std::exception& e) {
+    // The store could not record the job's end (disk full, database unreachable): the job stays
+    // running; it is re-queued at the next open (SQLite) or when its lease runs out.
+    end = {"running", std::string("the store could not record the job's end: ") + e.what()};
+  }
+  announce_end(job, end, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
 }
 
 int WorkerPool::shutdown(std::chrono::milliseconds grace) {

@@ -179,13 +179,38 @@ class WorkerPool {
   };
   bool keep_going(const JobRecord& job, double fraction, ProgressState& state);
   Outcome run_in_thread(const JobRecord& job, ProgressState& state);
+  // One job in a worker process, its steps (deadlines, stop requests, silence, each message) in
+  // ProcessRun (worker_pool.cpp).
+  class ProcessRun;
   Outcome run_in_process(const JobRecord& job, ProgressState& state, std::unique_ptr<WorkerProcess>& worker);
   bool ensure_worker(std::unique_ptr<WorkerProcess>& worker);
   void log_worker(const std::string& line) const;
 
   void run_worker();
   void run_keeper();
+  // One claimed job: marked started, run, its outcome recorded in the store (each write fenced by
+  // the claim's attempt), its end announced. The steps:
   void run_one(const JobRecord& job, std::unique_ptr<WorkerProcess>& worker);
+  // How a job left run_one: the state it ended in (succeeded | failed | cancelled | queued |
+  // lease_lost | running, when the store could not record it) and why, for the log.
+  struct JobEnd {
+    std::string state = "running";
+    std::string detail;
+  };
+  // Progress 0 written, fenced: false when the job was cancelled before it started or the claim
+  // was lost.
+  bool mark_started(const JobRecord& job);
+  // A sharded parent's request with its shards' results, in shard order.
+  JobRecord with_shard_results(const JobRecord& job) const;
+  JobEnd record_outcome(const JobRecord& job, const Outcome& outcome, const ProgressState& state);
+  JobEnd record_stopped(const JobRecord& job, const ProgressState& state);  // given back, cancelled or refused
+  JobEnd record_result(const JobRecord& job, const Outcome& outcome);       // or re-queued for a full disk
+  JobEnd record_problem(const JobRecord& job, const Outcome& outcome);
+  JobEnd record_crash(const JobRecord& job, const Outcome& outcome);        // re-queued, or poison
+  // After a refused write: "cancelled" (by a DELETE; the store ended it) or "lease_lost", with
+  // the attempt that holds the job in `detail`.
+  std::string refused_write(const JobRecord& job, std::string& detail);
+  void announce_end(const JobRecord& job, const JobEnd& end, double duration_s);
   void on_store_event(const StoreEvent& event);
   void changed();
   void emit(const JobEvent& event) const;
