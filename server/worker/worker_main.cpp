@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <ctime>
@@ -20,6 +21,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <list>
 #include <new>
 #include <string>
 #include <string_view>
@@ -162,15 +164,78 @@ void set_soft_limit(int resource, rlim_t soft) {
   setrlimit(resource, &limit);
 }
 
-// The supervisor's cache, over the socket.
+// Cache entries this worker was sent, kept across its jobs (most recently used first, at most
+// `limit` bytes), so a hit on an entry it holds costs a lookup but no transfer of its bytes (a
+// band's prepared kernels are megabytes). The supervisor's cache still decides every hit or
+// miss: a lookup names the checksum of the bytes held and is answered "the same" or with other
+// bytes, or a miss (an entry evicted or cleared there), which drops the held one.
+class HeldEntries {
+ public:
+  struct Entry {
+    std::string bytes, checksum;
+  };
+  explicit HeldEntries(std::size_t limit) : limit_(limit) {}
+  const Entry* find(const std::string& name) {
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->first != name) continue;
+      entries_.splice(entries_.begin(), entries_, it);
+      return &entries_.front().second;
+    }
+    return nullptr;
+  }
+  void hold(const std::string& name, std::string bytes, std::string checksum) {
+    drop(name);
+    if (bytes.size() > limit_) return;
+    held_ += bytes.size();
+    entries_.emplace_front(name, Entry{std::move(bytes), std::move(checksum)});
+    while (held_ > limit_) {
+      held_ -= entries_.back().second.bytes.size();
+      entries_.pop_back();
+    }
+  }
+  void drop(const std::string& name) {
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->first != name) continue;
+      held_ -= it->second.bytes.size();
+      entries_.erase(it);
+      return;
+    }
+  }
+  void clear() {
+    entries_.clear();
+    held_ = 0;
+  }
+
+ private:
+  std::size_t limit_, held_ = 0;
+  std::list<std::pair<std::string, Entry>> entries_;  // by kind and key material
+};
+
+// The supervisor's cache, over the socket, with the entries held in front.
 class ProxyCache final : public api::ResultCache {
  public:
-  explicit ProxyCache(int fd) : fd_(fd) {}
+  ProxyCache(int fd, HeldEntries& held) : fd_(fd), held_(held) {}
   std::optional<std::string> find(std::string_view kind, std::string_view key_material) override {
-    send_frame(fd_, {wp::Type::kCacheFind, {std::string(kind), std::string(key_material)}});
+    std::string name = std::string(kind) + '\n';
+    name += key_material;
+    const HeldEntries::Entry* held = held_.find(name);
+    std::vector<std::string> fields{std::string(kind), std::string(key_material)};
+    if (held != nullptr) fields.push_back(held->checksum);
+    send_frame(fd_, {wp::Type::kCacheFind, std::move(fields)});
     wp::Frame answer = wp::read_frame(fd_);
-    if (answer.type == wp::Type::kCacheHit && answer.fields.size() == 1) return std::move(answer.fields[0]);
-    if (answer.type == wp::Type::kCacheMiss) return std::nullopt;
+    if (answer.type == wp::Type::kCacheMiss) {
+      held_.drop(name);
+      return std::nullopt;
+    }
+    if (answer.type == wp::Type::kCacheHit && answer.fields.empty() && held != nullptr) return held->bytes;
+    if (answer.type == wp::Type::kCacheHit && answer.fields.size() == 2) {
+      try {
+        held_.hold(name, answer.fields[0], std::move(answer.fields[1]));
+      } catch (const std::bad_alloc&) {
+        held_.clear();  // holding is only a saving: the job goes on with the bytes it was sent
+      }
+      return std::move(answer.fields[0]);
+    }
     throw wp::ProtocolError("worker: unexpected answer to a cache lookup");
   }
   void store(std::string_view kind, std::string_view key_material, std::string_view bytes) override {
@@ -179,6 +244,7 @@ class ProxyCache final : public api::ResultCache {
 
  private:
   int fd_;
+  HeldEntries& held_;
 };
 
 // The test fault whose "match" the request satisfies, if any.
@@ -237,8 +303,8 @@ std::string dump(const json& value) {
 
 // Runs one job and sends its end. True when the worker should exit afterwards.
 bool run_one(const WorkerArgs& args, const std::string& request_text, std::uint64_t memory_limit_set,
-             Heartbeat& heartbeat) {
-  ProxyCache cache(args.fd);
+             Heartbeat& heartbeat, HeldEntries& held) {
+  ProxyCache cache(args.fd, held);
   api::JobContext context(
       [&args](double fraction) {
         wp::Frame progress{wp::Type::kProgress, {std::string(sizeof fraction, '\0')}};
@@ -368,6 +434,12 @@ int worker_main(int argc, char** argv) {
     (void)api::catalog_vehicle_names();
     (void)api::catalog_wind_names();
     (void)api::surface_catalog_names();
+    // Held cache entries take at most 32 MiB, and an eighth of the job's memory limit.
+    std::size_t held_limit = std::size_t{32} << 20;
+    if (args.job_memory_mb > 0.0) {
+      held_limit = std::min(held_limit, static_cast<std::size_t>(args.job_memory_mb * 1048576.0 / 8.0));
+    }
+    HeldEntries held(held_limit);
     send_frame(args.fd, {wp::Type::kReady, {std::to_string(getpid())}});
     while (true) {
       const wp::Frame frame = wp::read_frame(args.fd);
@@ -375,7 +447,7 @@ int worker_main(int argc, char** argv) {
         std::cerr << "aeroresp-server --worker: unexpected frame from the supervisor\n";
         return 3;
       }
-      if (run_one(args, frame.fields[0], memory_limit, heartbeat)) return 0;
+      if (run_one(args, frame.fields[0], memory_limit, heartbeat, held)) return 0;
     }
   } catch (const wp::ProtocolError&) {
     return 0;  // the supervisor closed the socket (or is gone): done

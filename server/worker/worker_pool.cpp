@@ -15,6 +15,7 @@
 
 #include "api/jobs/job_runner.hpp"
 #include "api/validation/problem.hpp"
+#include "server/store/result_cache.hpp"
 #include "server/store/sqlite/sqlite_database.hpp"
 #include "server/worker/worker_problems.hpp"
 #include "server/worker/worker_protocol.hpp"
@@ -632,16 +633,21 @@ class WorkerPool::ProcessRun {
     worker_->send({go ? wp::Type::kGo : wp::Type::kStop, {}});
   }
 
+  // A hit on bytes the worker already holds (their checksum is the lookup's third field) is
+  // answered without them: a band's prepared kernels are megabytes.
   void answer_cache_find(const worker_protocol::Frame& frame) {
     namespace wp = worker_protocol;
-    std::optional<std::string> bytes;
-    if (pool_.options_.cache != nullptr && frame.fields.size() == 2) {
-      bytes = pool_.options_.cache->find(frame.fields[0], frame.fields[1]);
+    CacheStore::HeldLookup found;
+    if (pool_.options_.cache != nullptr && (frame.fields.size() == 2 || frame.fields.size() == 3)) {
+      found = find_held(*pool_.options_.cache, frame.fields[0], frame.fields[1],
+                        frame.fields.size() == 3 ? std::string_view(frame.fields[2]) : std::string_view());
     }
-    if (bytes) {
-      worker_->send({wp::Type::kCacheHit, {std::move(*bytes)}});
-    } else {
+    if (!found.hit) {
       worker_->send({wp::Type::kCacheMiss, {}});
+    } else if (found.same) {
+      worker_->send({wp::Type::kCacheHit, {}});
+    } else {
+      worker_->send({wp::Type::kCacheHit, {std::move(found.bytes), std::move(found.checksum)}});
     }
   }
 

@@ -25,12 +25,12 @@ enum class Type : std::uint8_t {
   kJob = 'J',        // [request JSON text]
   kGo = 'G',         // answer to kProgress: carry on
   kStop = 'S',       // answer to kProgress: stop (DELETE, or the shutdown grace is over)
-  kCacheHit = 'H',   // answer to kCacheFind: [bytes]
+  kCacheHit = 'H',   // answer to kCacheFind: [bytes, their checksum], or [] for the held bytes
   kCacheMiss = 'M',  // answer to kCacheFind
   // worker -> supervisor
   kReady = 'R',      // once after start: [pid]
   kProgress = 'P',   // [fraction as text]; waits for kGo / kStop
-  kCacheFind = 'F',  // [kind, key material]; waits for kCacheHit / kCacheMiss
+  kCacheFind = 'F',  // [kind, key material(, checksum of the bytes held)]; waits for kCacheHit / kCacheMiss
   kCacheStore = 'W', // [kind, key material, bytes]; no answer
   kResult = 'D',     // [result JSON text]
   kProblem = 'E',    // [problem JSON text, "retire" or ""]: the worker exits after "retire"
