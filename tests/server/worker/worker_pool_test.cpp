@@ -187,6 +187,38 @@ TEST_F(WorkerPoolProcessTest, CacheLookupsAndStoresAreProxiedToTheSupervisorsCac
   EXPECT_EQ(first.result->at("responses"), second.result->at("responses"));
 }
 
+// The worker keeps the entries it was sent; the supervisor's cache still decides: a hit on held
+// bytes is answered without them (the same result), and after a clear the next lookup is a miss
+// although the worker still holds the bytes.
+TEST_F(WorkerPoolProcessTest, AWorkerHoldsTheEntriesItWasSentButTheSupervisorsCacheDecides) {
+  cache_ = std::make_unique<SqliteResultCache>((dir_ / "jobs.db").string(), std::int64_t{64} << 20);
+  WorkerPoolOptions options = process_options();
+  options.cache = cache_.get();
+  start(options);
+  const json impulse = json::parse(
+      R"({"kind":"impulse_response","vehicle":"saturn-c5-like","flight_time_s":70,"input":"impulse",)"
+      R"("duration_s":1,"aero":["PP"],"include_events":false})");
+  const json hit = {{"hits", 1}, {"misses", 0}}, miss = {{"hits", 0}, {"misses", 1}};
+  const JobRecord computed = wait_end(submit(impulse));
+  ASSERT_EQ(computed.status, "succeeded");
+  EXPECT_EQ(computed.result->at("cache"), miss);
+  const JobRecord sent = wait_end(submit(impulse));  // the bytes sent, and held from now on
+  const JobRecord held = wait_end(submit(impulse));  // answered "the same": no bytes sent
+  for (const JobRecord* job : {&sent, &held}) {
+    ASSERT_EQ(job->status, "succeeded");
+    EXPECT_EQ(job->result->at("cache"), hit);
+    EXPECT_EQ(job->result->at("responses"), computed.result->at("responses"));
+  }
+  EXPECT_EQ(pool_->workers_started(), 1u);  // one worker ran them all
+
+  EXPECT_GT(cache_->clear(), 0);
+  const JobRecord after_clear = wait_end(submit(impulse));
+  ASSERT_EQ(after_clear.status, "succeeded");
+  EXPECT_EQ(after_clear.result->at("cache"), miss);
+  EXPECT_EQ(after_clear.result->at("responses"), computed.result->at("responses"));
+  EXPECT_EQ(wait_end(submit(impulse)).result->at("cache"), hit);
+}
+
 TEST_F(WorkerPoolProcessTest, AJobThatKillsItsWorkerIsRetriedThenFailedAsPoison) {
   start(process_options());
   const std::string poison = submit(marked_job(kSegvMark));
