@@ -155,8 +155,11 @@ int run_command(const std::vector<std::string>& args) {
   const bool pretty = options.pretty;
 
   const nlohmann::json job = aeroresp::api::parse_job_text(read_job_text(paths.front()));
-  aeroresp::api::validate_job(job, options.limits);  // what POST /v1/jobs checks before queueing
-  const nlohmann::json result = aeroresp::api::run_job(job);
+  aeroresp::api::JobEstimate estimate;
+  // What POST /v1/jobs checks before queueing; the run does not check the schemas again.
+  const aeroresp::api::JobKind& kind = aeroresp::api::validate_job(job, options.limits, estimate);
+  aeroresp::api::JobContext context;  // no cache: nothing is kept between runs
+  const nlohmann::json result = aeroresp::api::run_validated_job(kind, job, context);
   // As a worker does: a non-finite or oversized result is a problem, not an answer.
   const std::string text = aeroresp::api::checked_result_text(result, options.limits.max_result_bytes);
   std::cout << (pretty ? dump(result, true) : text) << '\n';

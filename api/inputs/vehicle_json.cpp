@@ -305,8 +305,10 @@ class VehicleCatalog {
 };
 
 VehicleCatalog& catalog() {
-  static VehicleCatalog entries;
-  return entries;
+  // Made on first use and never destroyed: freeing the parsed vehicles at exit would only cost
+  // the process time (and no thread can find it gone while it ends).
+  static VehicleCatalog* const entries = new VehicleCatalog;
+  return *entries;
 }
 
 }  // namespace

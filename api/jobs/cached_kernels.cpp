@@ -114,13 +114,20 @@ json band_key_material(const json& job, double flight_time_s) {
   const json* document = named.is_string() ? catalog_vehicle_document(named.get<std::string>()) : &named;
   if (document == nullptr) return json{{"vehicle", named}};  // resolve_job_vehicle has already refused it
   json material = {{"body", document->value("body", json())}};
-  for (const auto& band : document->value("bands", json::array())) {
-    if (band.value("flight_time_s", -1.0) == flight_time_s) {
-      material["band"] = band;
-      return material;
+  const auto bands = document->find("bands");
+  if (bands == document->end()) {
+    material["bands"] = json();
+    return material;
+  }
+  if (bands->is_array()) {
+    for (const auto& band : *bands) {
+      if (band.value("flight_time_s", -1.0) == flight_time_s) {
+        material["band"] = band;
+        return material;
+      }
     }
   }
-  material["bands"] = document->value("bands", json());  // no exact entry: depend on them all
+  material["bands"] = *bands;  // no exact entry: depend on them all
   return material;
 }
 
@@ -191,18 +198,20 @@ dynamics::GustEntryResponse cached_gust_entry_response(JobContext& context, cons
                                                        aero::Representation representation, aero::WindInput input,
                                                        const dynamics::GustEntryOptions& settings,
                                                        const std::function<dynamics::GustEntryResponse()>& compute) {
-  const std::string material = json{{"version", kKernelCacheVersion},
-                                    {"what", "gust_entry_response"},
-                                    {"vehicle", band_material},
-                                    {"representation", aero::representation_code(representation)},
-                                    {"input", input == aero::WindInput::Impulse ? "impulse" : "step"},
-                                    {"settings", settings_material(settings)}}
-                                   .dump();
+  // Without a cache the lookup is a miss whatever the key: no key material, no encoding.
+  const std::string material = !context.has_cache() ? std::string()
+                               : json{{"version", kKernelCacheVersion},
+                                      {"what", "gust_entry_response"},
+                                      {"vehicle", band_material},
+                                      {"representation", aero::representation_code(representation)},
+                                      {"input", input == aero::WindInput::Impulse ? "impulse" : "step"},
+                                      {"settings", settings_material(settings)}}
+                                     .dump();
   if (auto bytes = context.cache_find("gust_entry_response", material)) {
     if (auto decoded = decode_gust_entry_response(*bytes)) return std::move(*decoded);
   }
   auto response = compute();
-  context.cache_store("gust_entry_response", material, encode_gust_entry_response(response));
+  if (context.has_cache()) context.cache_store("gust_entry_response", material, encode_gust_entry_response(response));
   return response;
 }
 
@@ -242,7 +251,7 @@ response::ImpulseResponses cached_band_impulse_responses(JobContext& context, co
                                                          const std::function<void(std::size_t)>& on_kernel) {
   auto settings = kernel_settings;
   settings.duration_s = 10.0 * std::ceil((duration_s + 1e-9) / 10.0);
-  const json band_material = band_key_material(job, band.flight_time_s);
+  const json band_material = context.has_cache() ? band_key_material(job, band.flight_time_s) : json();
   // The model and growth functions are built only if some kernel has to be computed.
   std::optional<dynamics::SecondOrderModel> model;
   std::optional<dynamics::LinearSystem> system;
@@ -304,6 +313,34 @@ std::optional<std::vector<response::PreparedKernel>> decode_prepared_kernels(std
   return kernels;
 }
 
+namespace {
+
+// The key of a band's prepared kernels (cached_band_kernel_bank's header says what it holds).
+std::string band_kernel_bank_material(const json& job, const vehicle::VehicleBand& band,
+                                      const std::vector<aero::Representation>& reps,
+                                      const std::vector<std::string>& coordinates,
+                                      const response::WindResponseOptions& settings, double start_altitude_m,
+                                      const dynamics::GustEntryOptions& kernel_settings) {
+  json codes = json::array();
+  for (const auto rep : reps) codes.push_back(aero::representation_code(rep));
+  const json& named = job.at("vehicle");
+  const json* document = named.is_string() ? catalog_vehicle_document(named.get<std::string>()) : &named;
+  return json{{"version", kKernelCacheVersion},
+              {"format", kPreparedKernelsFormat},
+              {"what", "band_kernel_bank"},
+              {"vehicle", band_key_material(job, band.flight_time_s)},
+              {"stations", document == nullptr ? json() : document->value("stations", json())},
+              {"representations", codes},
+              {"coordinates", coordinates},
+              {"start_altitude_m", start_altitude_m},
+              {"max_step_s", settings.max_step_s},
+              {"settle_fraction", settings.settle_fraction},
+              {"kernel", settings_material(kernel_settings)}}
+      .dump();
+}
+
+}  // namespace
+
 response::BandKernelBank cached_band_kernel_bank(JobContext& context, const json& job,
                                                  const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                                                  const std::vector<aero::Representation>& reps,
@@ -315,22 +352,9 @@ response::BandKernelBank cached_band_kernel_bank(JobContext& context, const json
   const double needed_s = static_cast<double>(grid.samples - 1) * grid.step_s;
   auto kernel_settings = settings.kernel;
   kernel_settings.duration_s = 10.0 * std::ceil((needed_s + 1e-9) / 10.0);  // as cached_band_impulse_responses
-  json codes = json::array();
-  for (const auto rep : reps) codes.push_back(aero::representation_code(rep));
-  const json& named = job.at("vehicle");
-  const json* document = named.is_string() ? catalog_vehicle_document(named.get<std::string>()) : &named;
-  const std::string material = json{{"version", kKernelCacheVersion},
-                                    {"format", kPreparedKernelsFormat},
-                                    {"what", "band_kernel_bank"},
-                                    {"vehicle", band_key_material(job, band.flight_time_s)},
-                                    {"stations", document == nullptr ? json() : document->value("stations", json())},
-                                    {"representations", codes},
-                                    {"coordinates", coordinates},
-                                    {"start_altitude_m", start_altitude_m},
-                                    {"max_step_s", settings.max_step_s},
-                                    {"settle_fraction", settings.settle_fraction},
-                                    {"kernel", settings_material(kernel_settings)}}
-                                   .dump();
+  const std::string material = context.has_cache() ? band_kernel_bank_material(job, band, reps, coordinates, settings,
+                                                                              start_altitude_m, kernel_settings)
+                                                   : std::string();  // without a cache: a miss, whatever the key
   if (auto bytes = context.cache_find("band_kernel_bank", material)) {
     if (auto prepared = decode_prepared_kernels(*bytes)) {
       try {
@@ -345,27 +369,28 @@ response::BandKernelBank cached_band_kernel_bank(JobContext& context, const json
   const auto kernels =
       cached_band_impulse_responses(context, job, vehicle, band, reps, needed_s, settings.kernel, on_kernel);
   response::BandKernelBank bank(vehicle, band, reps, coordinates, settings, kernels, start_altitude_m);
-  context.cache_store("band_kernel_bank", material, encode_prepared_kernels(bank.prepared()));
+  if (context.has_cache()) context.cache_store("band_kernel_bank", material, encode_prepared_kernels(bank.prepared()));
   return bank;
 }
 
 aero::GrowthSeries cached_growth_series(JobContext& context, const json& band_material, aero::GrowthMethod method,
                                         aero::Representation representation, aero::WindInput input, double dt_s,
                                         std::size_t samples, const std::function<aero::GrowthSeries()>& compute) {
-  const std::string material = json{{"version", kKernelCacheVersion},
-                                    {"what", "growth_series"},
-                                    {"vehicle", band_material},
-                                    {"method", method == aero::GrowthMethod::ClosedForm ? "closed_form" : "quadrature"},
-                                    {"representation", aero::representation_code(representation)},
-                                    {"input", input == aero::WindInput::Impulse ? "impulse" : "step"},
-                                    {"dt_s", dt_s},
-                                    {"samples", samples}}
-                                   .dump();
+  const std::string material = !context.has_cache() ? std::string()
+                               : json{{"version", kKernelCacheVersion},
+                                      {"what", "growth_series"},
+                                      {"vehicle", band_material},
+                                      {"method", method == aero::GrowthMethod::ClosedForm ? "closed_form" : "quadrature"},
+                                      {"representation", aero::representation_code(representation)},
+                                      {"input", input == aero::WindInput::Impulse ? "impulse" : "step"},
+                                      {"dt_s", dt_s},
+                                      {"samples", samples}}
+                                     .dump();
   if (auto bytes = context.cache_find("growth_series", material)) {
     if (auto decoded = decode_growth_series(*bytes)) return std::move(*decoded);
   }
   auto series = compute();
-  context.cache_store("growth_series", material, encode_growth_series(series));
+  if (context.has_cache()) context.cache_store("growth_series", material, encode_growth_series(series));
   return series;
 }
 

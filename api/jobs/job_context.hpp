@@ -60,6 +60,10 @@ class JobContext {
     if (cache_ != nullptr) cache_->store(kind, key_material, bytes);
   }
 
+  // Whether there is a cache at all: without one (the CLI) a lookup is a miss whatever its key,
+  // so callers need not build key material or encode what they would store.
+  bool has_cache() const { return cache_ != nullptr; }
+
   const CacheUsage& cache_usage() const { return usage_; }
 
  private:

@@ -75,8 +75,13 @@ void check_job_limits(const JobEstimate& estimate, const JobLimits& limits) {
 }
 
 JobEstimate validate_job(const json& job, const JobLimits& limits) {
-  validate_job_request(job);
   JobEstimate estimate;
+  validate_job(job, limits, estimate);
+  return estimate;
+}
+
+const JobKind& validate_job(const json& job, const JobLimits& limits, JobEstimate& estimate) {
+  const JobKind& kind = validate_job_request(job);
   try {
     estimate = estimate_job(job);
   } catch (const ProblemError&) {
@@ -86,7 +91,7 @@ JobEstimate validate_job(const json& job, const JobLimits& limits) {
     throw_internal_error(e.what());
   }
   check_job_limits(estimate, limits);
-  return estimate;
+  return kind;
 }
 
 }  // namespace aeroresp::api

@@ -63,4 +63,8 @@ void check_job_limits(const JobEstimate& estimate, const JobLimits& limits);
 // kind (estimate_job) and the limits. What POST /v1/jobs and `aeroresp run` do before running.
 JobEstimate validate_job(const nlohmann::json& job, const JobLimits& limits);
 
+struct JobKind;
+// The same check, returning the job's kind (for run_validated_job) and setting `estimate`.
+const JobKind& validate_job(const nlohmann::json& job, const JobLimits& limits, JobEstimate& estimate);
+
 }  // namespace aeroresp::api

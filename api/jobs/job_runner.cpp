@@ -115,7 +115,10 @@ nlohmann::json run_job(const nlohmann::json& job, JobContext& context) {
     with_warnings(result);
     return result;
   }
-  const JobKind& kind = validate_job_request(job);
+  return run_validated_job(validate_job_request(job), job, context);
+}
+
+nlohmann::json run_validated_job(const JobKind& kind, const nlohmann::json& job, JobContext& context) {
   nlohmann::json result = run_handler(kind.run, job, context);
   result["cache"] = {{"hits", context.cache_usage().hits}, {"misses", context.cache_usage().misses}};
   with_warnings(result);
@@ -124,15 +127,28 @@ nlohmann::json run_job(const nlohmann::json& job, JobContext& context) {
 
 namespace {
 
-// Whether any number in `value` is not finite: a walk without strings, for every result.
+// Whether any number in `value` is not finite: a walk without strings, for every result, over
+// the containers themselves (a result's histories are long arrays of numbers).
 bool has_non_finite(const nlohmann::json& value) {
-  if (value.is_number_float()) return !std::isfinite(value.get<double>());
-  if (value.is_structured()) {
-    for (const auto& element : value) {
-      if (has_non_finite(element)) return true;
-    }
+  switch (value.type()) {
+    case nlohmann::json::value_t::number_float:
+      return !std::isfinite(value.get_ref<const nlohmann::json::number_float_t&>());
+    case nlohmann::json::value_t::array:
+      for (const nlohmann::json& element : value.get_ref<const nlohmann::json::array_t&>()) {
+        if (element.is_number_float() ? !std::isfinite(element.get_ref<const nlohmann::json::number_float_t&>())
+                                      : has_non_finite(element)) {
+          return true;
+        }
+      }
+      return false;
+    case nlohmann::json::value_t::object:
+      for (const auto& [name, element] : value.get_ref<const nlohmann::json::object_t&>()) {
+        if (has_non_finite(element)) return true;
+      }
+      return false;
+    default:
+      return false;
   }
-  return false;
 }
 
 // The path of the first number in `value` that is not finite, or nothing (only when there is one).

@@ -43,6 +43,11 @@ void require_finite_result(const nlohmann::json& result);
 // Without a progress sink or cache (the CLI without --cache, tests).
 nlohmann::json run_job(const nlohmann::json& job);
 
+// run_job for a user's job that validate_job_request (or validate_job) has accepted as `kind`:
+// the same result without checking the job against its schemas a second time (the CLI checks
+// it as POST /v1/jobs does, then runs it).
+nlohmann::json run_validated_job(const JobKind& kind, const nlohmann::json& job, JobContext& context);
+
 // The reference of an internal error's message: 8 hex digits, the same for the same message.
 std::string internal_error_reference(std::string_view message);
 // Logs `message` to stderr with its reference and returns the 500 "internal" problem whose

@@ -100,8 +100,8 @@ class SchemaCache {
 };
 
 SchemaCache& schema_cache() {
-  static SchemaCache cache;
-  return cache;
+  static SchemaCache* const cache = new SchemaCache;  // never destroyed, as the vehicle catalog
+  return *cache;
 }
 
 // The property valijson names in a message it reports against the enclosing object, e.g.
@@ -241,8 +241,8 @@ class SchemaDocuments {
 };
 
 SchemaDocuments& schema_documents() {
-  static SchemaDocuments documents;
-  return documents;
+  static SchemaDocuments* const documents = new SchemaDocuments;  // never destroyed
+  return *documents;
 }
 
 // A schema node and the resource its "#/..." references resolve in.

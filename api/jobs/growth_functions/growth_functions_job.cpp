@@ -138,7 +138,7 @@ json run_growth_functions_job(const json& job, JobContext& context) {
 
   json series = json::object();
   json steady_times = json::object();
-  const json band_material = band_key_material(job, band.flight_time_s);
+  const json band_material = context.has_cache() ? band_key_material(job, band.flight_time_s) : json();
   for (std::size_t rep_index = 0; rep_index < reps.size(); ++rep_index) {
     const auto rep = reps[rep_index];
     context.progress(static_cast<double>(rep_index) / static_cast<double>(reps.size()));

@@ -229,7 +229,7 @@ json run_impulse_response_job(const json& job, JobContext& context) {
   const std::vector<double> output_times = output_times_of(g.duration, g.output_dt);
   const bool with_events = job.value("include_events", true);
 
-  const json band_material = band_key_material(job, band.flight_time_s);
+  const json band_material = context.has_cache() ? band_key_material(job, band.flight_time_s) : json();
   json responses = json::object(), events = json::object(), decay = json::object(), initial = json::object();
   json impulse_deltas = json::object();
   for (std::size_t rep_index = 0; rep_index < g.reps.size(); ++rep_index) {
