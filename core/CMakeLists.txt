@@ -7,5 +7,25 @@ target_link_libraries(aeroresp_core PUBLIC Eigen3::Eigen)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_link_libraries(aeroresp_core PRIVATE PkgConfig::FFTW3)
+# The FFTW wisdom of the kernel banks' transform lengths (core/numerics/fft_wisdom.hpp), written
+# by planning each length on the building machine (about 4 s of CPU). Cross-compiled: no wisdom
+# (every length is then planned at run time, as FFTW does without it).
+set(AERORESP_FFT_WISDOM ${CMAKE_CURRENT_BINARY_DIR}/fft_wisdom_table.cpp)
+if(CMAKE_CROSSCOMPILING)
+  file(WRITE ${AERORESP_FFT_WISDOM} "#include \"core/numerics/fft_wisdom.hpp\"\nnamespace aeroresp::response {\n"
+       "std::string_view embedded_fft_wisdom(std::size_t) { return {}; }\n}\n")
+else()
+  add_executable(fft_wisdom_generator ${PROJECT_SOURCE_DIR}/cmake/fft_wisdom_generator.cpp)
+  target_link_libraries(fft_wisdom_generator PRIVATE PkgConfig::FFTW3)
+  add_custom_command(
+    OUTPUT ${AERORESP_FFT_WISDOM}
+    COMMAND fft_wisdom_generator ${AERORESP_FFT_WISDOM}
+    DEPENDS fft_wisdom_generator
+    COMMENT "Planning the kernel banks' FFT lengths (FFTW wisdom)"
+    VERBATIM)
+endif()
+target_sources(aeroresp_core PRIVATE ${AERORESP_FFT_WISDOM})
+set_source_files_properties(${AERORESP_FFT_WISDOM} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+                            SKIP_PRECOMPILE_HEADERS ON)
 aeroresp_speed_up(aeroresp_core PCH <Eigen/Dense> <algorithm> <cmath> <complex> <optional> <stdexcept>
                   <string> <vector>)

@@ -2,8 +2,11 @@
 
 #include <fftw3.h>
 
+#include "core/numerics/fft_wisdom.hpp"
+
 #include <mutex>
 #include <new>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,6 +17,17 @@ namespace {
 std::mutex& planner_mutex() {
   static std::mutex m;
   return m;
+}
+
+// Before a length is planned for the first time in the process: the build's record of the
+// planner's search for it (core/numerics/fft_wisdom.hpp), so the same plan comes without the
+// search. FFTW refuses a record that another configuration of it wrote; the length is then
+// planned by searching, as without one. Called with the planner's mutex held.
+void import_wisdom_once(std::size_t size) {
+  static auto* const imported = new std::set<std::size_t>;  // never destroyed, like FFTW's own wisdom
+  if (!imported->insert(size).second) return;
+  const std::string_view wisdom = embedded_fft_wisdom(size);
+  if (!wisdom.empty()) fftw_import_wisdom_from_string(wisdom.data());  // a literal: zero-terminated
 }
 
 }  // namespace
@@ -30,6 +44,7 @@ RealFft::RealFft(std::size_t size) : size_(size) {
   const int n = static_cast<int>(size);
   {
     const std::lock_guard<std::mutex> lock(planner_mutex());
+    import_wisdom_once(size);
     forward_plan_ = fftw_plan_dft_r2c_1d(n, sequence_, spectrum, FFTW_ESTIMATE);
     inverse_plan_ = fftw_plan_dft_c2r_1d(n, spectrum, sequence_, FFTW_ESTIMATE);
   }
