@@ -1,4 +1,5 @@
 #include "api/inputs/surface_catalog.hpp"
+#include "api/inputs/embedded_json.hpp"
 
 #include <map>
 #include <mutex>
@@ -42,7 +43,7 @@ class SurfaceCatalogEntries {
  private:
   void read(std::string_view resource_name) {
     if (read_.find(resource_name) != read_.end()) return;
-    nlohmann::json document = nlohmann::json::parse(*resource(resource_name));
+    nlohmann::json document = read_embedded_json(*resource(resource_name));
     const std::string name = document.at("name").get<std::string>();
     if (!entries_.emplace(name, std::move(document)).second) {
       throw std::logic_error("surface catalog name '" + name + "' appears twice");

@@ -1,4 +1,5 @@
 #include "api/inputs/vehicle_json.hpp"
+#include "api/inputs/embedded_json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -286,7 +287,7 @@ class VehicleCatalog {
  private:
   void read(std::string_view resource_name) {
     if (read_.find(resource_name) != read_.end()) return;
-    auto doc = json::parse(*resource(resource_name));
+    auto doc = read_embedded_json(*resource(resource_name));
     auto v = std::make_shared<vehicle::Vehicle>(parse_vehicle(doc, ""));
     std::string key = v->name;
     entries_.emplace(std::move(key), CatalogEntry{std::move(doc), std::move(v)});

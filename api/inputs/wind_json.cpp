@@ -1,4 +1,5 @@
 #include "api/inputs/wind_json.hpp"
+#include "api/inputs/embedded_json.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -474,7 +475,7 @@ class WindCatalog {
  private:
   void read(std::string_view resource_name) {
     if (read_.find(resource_name) != read_.end()) return;
-    auto doc = json::parse(*resource(resource_name));
+    auto doc = read_embedded_json(*resource(resource_name));
     std::string name = doc.value("name", std::string());
     if (name.empty()) {
       // The file's stem, for a document that does not name itself.

@@ -31,6 +31,7 @@
 #include <valijson/validator.hpp>
 
 #include "api/validation/problem.hpp"
+#include "api/inputs/embedded_json.hpp"
 #include "api/resources.hpp"
 
 namespace aeroresp::api {
@@ -46,8 +47,8 @@ nlohmann::json parse_embedded_json(std::string_view resource_name) {
   const std::optional<std::string_view> text = resource(resource_name);
   if (!text) throw_internal("embedded schema '" + std::string(resource_name) + "' does not exist");
   try {
-    return nlohmann::json::parse(text->begin(), text->end());
-  } catch (const nlohmann::json::exception& e) {
+    return read_embedded_json(*text);
+  } catch (const std::exception& e) {
     throw_internal("embedded schema '" + std::string(resource_name) + "' is not JSON: " + e.what());
   }
 }
@@ -68,7 +69,7 @@ std::unique_ptr<valijson::Schema> load_schema(std::string_view resource_name) {
     const std::string referenced = resource_for_reference(uri);
     const std::optional<std::string_view> text = resource(referenced);
     if (!text) return nullptr;  // valijson reports the failed fetch with the URI
-    return new nlohmann::json(nlohmann::json::parse(text->begin(), text->end()));
+    return new nlohmann::json(read_embedded_json(*text));
   };
   const auto release = [](const nlohmann::json* fetched) { delete fetched; };
   try {

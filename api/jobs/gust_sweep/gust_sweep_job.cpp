@@ -179,46 +179,47 @@ struct GustSweepSetup {
   double lumps = 0.0;  // the lumped forces of the body (before separated flow and fins)
 };
 
-GustSweepSetup setup_gust_sweep(const json& job) {
-  GustSweepSetup g;
-  g.vehicle = resolve_job_vehicle(job);
-  const auto& vehicle = g.vehicle;
-  g.band = &resolve_band(*vehicle, job);
+// The mode asked for, the method and the representations, each checked against the band.
+void read_mode_and_method(const json& job, GustSweepSetup& g) {
   const auto& band = *g.band;
   // Read as a 64-bit integer: 2^31 or 2^53 must not wrap into a valid (or negative) index.
   const std::int64_t mode_asked = FieldReader(job).integer("mode", 1);
   if (mode_asked > static_cast<std::int64_t>(band.bending_modes.size())) {
     invalid_gust_sweep("band " + json(band.flight_time_s).dump() + " s has " + std::to_string(band.bending_modes.size()) +
-                " bending modes, not " + std::to_string(mode_asked),
-            "/mode");
+                           " bending modes, not " + std::to_string(mode_asked),
+                       "/mode");
   }
-  const int mode_number = g.mode_number = static_cast<int>(mode_asked);
+  g.mode_number = static_cast<int>(mode_asked);
   g.method = job.value("method", std::string("single_mode"));
-  const bool coupled = g.coupled = g.method == "coupled";
+  g.coupled = g.method == "coupled";
   g.reps = representations(job);
-  const auto& reps = g.reps;
-  if (!coupled) {
-    if (reps.size() != 1 || reps[0] == aero::Representation::PenetrationWithLiftGrowth) {
+  if (!g.coupled) {
+    if (g.reps.size() != 1 || g.reps[0] == aero::Representation::PenetrationWithLiftGrowth) {
       invalid_gust_sweep("single_mode takes one of PP or II (the report's loads are quasi-steady: no lift growth)", "/aero");
     }
   } else {
     for (const char* field : {"separated_flow", "fins", "entry_state", "solution"}) {
       if (job.contains(field)) {
         invalid_gust_sweep(std::string(field) + " is part of the single-mode model only; the coupled model's forcing is the "
-                                     "attached-flow slender-body growth functions",
-                "/" + std::string(field));
+                                                "attached-flow slender-body growth functions",
+                           "/" + std::string(field));
       }
     }
   }
+}
 
-  g.mode = band.bending_modes[static_cast<std::size_t>(mode_number - 1)];
-  auto& mode = g.mode;
-  if (job.contains("structural_damping_ratio")) mode.damping_ratio = job.at("structural_damping_ratio").get<double>();
-  const double lb = g.lb = job.value("characteristic_length_m", vehicle->body.length_m());
+// The single-mode gust model of the mode (its lumped forces, damping and stiffness): every row's
+// force and resonance come from it, whichever the method. Refuses a body cut into too many lumps
+// and a mode that is not damped (0 < zeta_T < 1).
+void build_single_mode_model(const json& job, GustSweepSetup& g) {
+  const auto& vehicle = *g.vehicle;
+  const auto& band = *g.band;
+  g.mode = band.bending_modes[static_cast<std::size_t>(g.mode_number - 1)];
+  if (job.contains("structural_damping_ratio")) g.mode.damping_ratio = job.at("structural_damping_ratio").get<double>();
+  g.lb = job.value("characteristic_length_m", vehicle.body.length_m());
   g.flow = gust::FlowState{band.velocity_mps, band.dynamic_pressure_pa};
-  const auto& flow = g.flow;
-  g.config = configuration_from_job(job, *vehicle, reps[0]);
-  g.lumps = gust_lump_count(vehicle->body, g.config.max_lump_length_m);
+  g.config = configuration_from_job(job, vehicle, g.reps[0]);
+  g.lumps = gust_lump_count(vehicle.body, g.config.max_lump_length_m);
   if (!(g.lumps <= kMaxGustLumps)) {
     char count[32];
     std::snprintf(count, sizeof count, "%.4g", g.lumps);
@@ -227,61 +228,91 @@ GustSweepSetup setup_gust_sweep(const json& job) {
                        "/max_lump_length_m");
   }
   g.model = with_parameter_pointer("", [&] {
-    return gust::single_mode_gust_model(vehicle->body, mode, mode_number, flow, g.config);
+    return gust::single_mode_gust_model(vehicle.body, g.mode, g.mode_number, g.flow, g.config);
   });
   const auto& model = g.model;
   if (!(model.damping.total() > 0.0 && model.damping.total() < 1.0)) {
     invalid_gust_sweep("total damping zeta_T = " + std::to_string(model.damping.total()) + " (structural " +
-                std::to_string(model.damping.structural) + ", aerodynamic " + std::to_string(model.damping.aerodynamic) +
-                ") is not in (0, 1): the mode is aeroelastically unstable here and has no bounded gust response",
-            job.contains("separated_flow") ? "/separated_flow" : "/mode");
+                           std::to_string(model.damping.structural) + ", aerodynamic " +
+                           std::to_string(model.damping.aerodynamic) +
+                           ") is not in (0, 1): the mode is aeroelastically unstable here and has no bounded gust response",
+                       job.contains("separated_flow") ? "/separated_flow" : "/mode");
   }
+}
 
-  g.sweep = sweep_from_job(job, lb);
-  const Sweep& sweep = g.sweep;
+// The wavelengths and the gust of every row (amplitude, cycles, entry state, solution).
+void read_sweep_settings(const json& job, GustSweepSetup& g) {
+  g.sweep = sweep_from_job(job, g.lb);
   auto& settings = g.settings;
   settings.amplitude_mps = job.at("amplitude_mps").get<double>();
   settings.cycles = job.value("cycles", 3);
-  settings.characteristic_length_m = lb;
+  settings.characteristic_length_m = g.lb;
   settings.time_domain = job.value("solution", std::string("closed_form")) == "time_domain";
   if (job.contains("entry_state")) {
     settings.entry = {job.at("entry_state").value("displacement_m", 0.0), job.at("entry_state").value("velocity_mps", 0.0)};
   }
-  if (coupled) {
-    if (sweep.wavelengths_m.size() > kMaxCoupledWavelengths) {
-      invalid_gust_sweep("the coupled method takes at most " + std::to_string(kMaxCoupledWavelengths) + " wavelengths", sweep.pointer + "/count");
-    }
-    auto& cs = g.cs;
-    if (job.contains("coupled")) {
-      cs.tail_s = job.at("coupled").value("tail_s", cs.tail_s);
-      cs.max_step_s = job.at("coupled").value("max_step_s", cs.max_step_s);
-    }
-    double record = 0.0;
-    for (double l : sweep.wavelengths_m) {
-      record = std::max(record, gust::coupled_record_s({settings.amplitude_mps, l, settings.cycles, flow.velocity_mps}, cs));
-    }
-    if (record > kMaxCoupledRecordS) {
-      invalid_gust_sweep("the longest wavelength needs a " + std::to_string(record) + " s record (cycles L_g/U + tail); at most " +
-                  std::to_string(kMaxCoupledRecordS) + " s",
-              sweep.pointer);
-    }
-    g.record = record;
-    const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle->body);
-    if (job.contains("coordinates")) {
-      const auto& list = job.at("coordinates");
-      if (!list.is_array() || list.empty()) invalid_gust_sweep("'coordinates' must be a non-empty array of names", "/coordinates");
-      for (std::size_t c = 0; c < list.size(); ++c) {
-        const std::string pointer = "/coordinates/" + std::to_string(c);
-        if (!list[c].is_string()) invalid_gust_sweep("a coordinate is a name", pointer);
-        const auto name = list[c].get<std::string>();
-        if (const auto problem = response::coordinate_problem(model_eom, band, vehicle->stations, name)) invalid_gust_sweep(*problem, pointer);
-        g.coordinates.push_back(name);
+}
+
+// Coupled: the convolution's settings and the impulse-response record the longest wavelength
+// needs, both bounded.
+void read_coupled_record(const json& job, GustSweepSetup& g) {
+  const Sweep& sweep = g.sweep;
+  if (sweep.wavelengths_m.size() > kMaxCoupledWavelengths) {
+    invalid_gust_sweep("the coupled method takes at most " + std::to_string(kMaxCoupledWavelengths) + " wavelengths",
+                       sweep.pointer + "/count");
+  }
+  auto& cs = g.cs;
+  if (job.contains("coupled")) {
+    cs.tail_s = job.at("coupled").value("tail_s", cs.tail_s);
+    cs.max_step_s = job.at("coupled").value("max_step_s", cs.max_step_s);
+  }
+  double record = 0.0;
+  for (double l : sweep.wavelengths_m) {
+    record = std::max(record, gust::coupled_record_s({g.settings.amplitude_mps, l, g.settings.cycles, g.flow.velocity_mps}, cs));
+  }
+  if (record > kMaxCoupledRecordS) {
+    invalid_gust_sweep("the longest wavelength needs a " + std::to_string(record) + " s record (cycles L_g/U + tail); at most " +
+                           std::to_string(kMaxCoupledRecordS) + " s",
+                       sweep.pointer);
+  }
+  g.record = record;
+}
+
+// Coupled: the coordinates reported (the job's, each checked against the band's model, or every
+// model coordinate but the control's internal auxiliaries).
+void read_reported_coordinates(const json& job, GustSweepSetup& g) {
+  const auto& vehicle = *g.vehicle;
+  const auto& band = *g.band;
+  const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle.body);
+  if (job.contains("coordinates")) {
+    const auto& list = job.at("coordinates");
+    if (!list.is_array() || list.empty()) invalid_gust_sweep("'coordinates' must be a non-empty array of names", "/coordinates");
+    for (std::size_t c = 0; c < list.size(); ++c) {
+      const std::string pointer = "/coordinates/" + std::to_string(c);
+      if (!list[c].is_string()) invalid_gust_sweep("a coordinate is a name", pointer);
+      const auto name = list[c].get<std::string>();
+      if (const auto problem = response::coordinate_problem(model_eom, band, vehicle.stations, name)) {
+        invalid_gust_sweep(*problem, pointer);
       }
-    } else {
-      for (const auto& name : model_eom.coordinates) {
-        if (name != "beta_c_dd" && name != "beta_c_4d") g.coordinates.push_back(name);  // control auxiliaries, internal
-      }
+      g.coordinates.push_back(name);
     }
+  } else {
+    for (const auto& name : model_eom.coordinates) {
+      if (name != "beta_c_dd" && name != "beta_c_4d") g.coordinates.push_back(name);  // control auxiliaries, internal
+    }
+  }
+}
+
+GustSweepSetup setup_gust_sweep(const json& job) {
+  GustSweepSetup g;
+  g.vehicle = resolve_job_vehicle(job);
+  g.band = &resolve_band(*g.vehicle, job);
+  read_mode_and_method(job, g);
+  build_single_mode_model(job, g);
+  read_sweep_settings(job, g);
+  if (g.coupled) {
+    read_coupled_record(job, g);
+    read_reported_coordinates(job, g);
   } else if (job.contains("coordinates")) {
     invalid_gust_sweep("'coordinates' are reported by the coupled method only", "/coordinates");
   }

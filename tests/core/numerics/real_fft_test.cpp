@@ -2,11 +2,16 @@
 
 #include "core/numerics/real_fft.hpp"
 
+#include "core/numerics/fft_wisdom.hpp"
+#include "core/response/duhamel_convolution.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -46,6 +51,34 @@ TEST(RealFft, InverseOfForwardIsSizeTimesTheSequenceAndMovesKeepThePlans) {
 }
 
 TEST(RealFft, TooShortIsAnError) { EXPECT_THROW(RealFft(1), std::invalid_argument); }
+
+// The build's planning records (core/numerics/fft_wisdom.hpp) cover every length a kernel bank
+// asks for (fast_fft_size) up to 2^20, and only such lengths; a length planned from its record
+// still transforms as the DFT's definition says.
+TEST(RealFft, EveryBankLengthHasItsPlanningRecord) {
+  for (std::size_t n = 1; n <= (std::size_t{1} << 20); n += 1 + n / 97) {
+    const std::size_t size = fast_fft_size(n);
+    if (size > (std::size_t{1} << 20)) continue;
+    const std::string_view wisdom = embedded_fft_wisdom(size);
+    ASSERT_FALSE(wisdom.empty()) << "no record for " << size << " (fast_fft_size(" << n << "))";
+    EXPECT_EQ(wisdom.rfind("(fftw-", 0), 0u) << size;
+  }
+  EXPECT_TRUE(embedded_fft_wisdom(11520).size() > 0);  // the reference band's
+  EXPECT_TRUE(embedded_fft_wisdom(90).empty());        // not 4 * 2^a 3^b 5^c
+  EXPECT_TRUE(embedded_fft_wisdom((std::size_t{1} << 20) * 2).empty());
+
+  const std::size_t n = 11520;
+  RealFft fft(n);
+  std::vector<double> x(n);
+  for (std::size_t j = 0; j < n; ++j) x[j] = std::sin(0.37 * j) + (j % 11 == 0);
+  std::copy(x.begin(), x.end(), fft.sequence());
+  fft.forward();
+  for (const std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{777}, n / 2}) {
+    std::complex<double> direct = 0.0;
+    for (std::size_t j = 0; j < n; ++j) direct += x[j] * std::polar(1.0, -2.0 * std::numbers::pi * double(k * j % n) / n);
+    EXPECT_NEAR(std::abs(fft.spectrum()[k] - direct), 0.0, 1e-10 * n) << "bin " << k;
+  }
+}
 
 }  // namespace
 }  // namespace aeroresp::response

@@ -1,0 +1,241 @@
+#include "api/inputs/embedded_json.hpp"
+
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <utility>
+
+namespace aeroresp::api {
+namespace {
+
+using json = nlohmann::json;
+
+class EmbeddedJsonReader {
+ public:
+  explicit EmbeddedJsonReader(std::string_view text) : at_(text.data()), end_(text.data() + text.size()), begin_(at_) {}
+
+  json document() {
+    json value = read_value(0);
+    skip_space();
+    if (at_ != end_) fail("text after the document");
+    return value;
+  }
+
+ private:
+  static constexpr int kMaxDepth = 512;
+
+  [[noreturn]] void fail(const char* what) const {
+    throw std::invalid_argument("embedded JSON: " + std::string(what) + " at byte " +
+                                std::to_string(at_ - begin_ + 1));
+  }
+
+  void skip_space() {
+    while (at_ != end_ && (*at_ == ' ' || *at_ == '\n' || *at_ == '\r' || *at_ == '\t')) ++at_;
+  }
+
+  bool literal(std::string_view word) {
+    if (static_cast<std::size_t>(end_ - at_) < word.size() || std::memcmp(at_, word.data(), word.size()) != 0) return false;
+    at_ += word.size();
+    return true;
+  }
+
+  json read_value(int depth) {
+    if (depth > kMaxDepth) fail("nesting too deep");
+    skip_space();
+    if (at_ == end_) fail("end of text where a value belongs");
+    switch (*at_) {
+      case '{': return read_object(depth);
+      case '[': return read_array(depth);
+      case '"': return json(read_string());
+      case 't': if (literal("true")) return json(true); break;
+      case 'f': if (literal("false")) return json(false); break;
+      case 'n': if (literal("null")) return json(nullptr); break;
+      default: return read_number();
+    }
+    fail("not a value");
+  }
+
+  json read_object(int depth) {
+    ++at_;  // '{'
+    json value(json::value_t::object);
+    auto& members = value.get_ref<json::object_t&>();
+    skip_space();
+    if (at_ != end_ && *at_ == '}') {
+      ++at_;
+      return value;
+    }
+    for (;;) {
+      skip_space();
+      if (at_ == end_ || *at_ != '"') fail("expected a member's name");
+      std::string name = read_string();
+      skip_space();
+      if (at_ == end_ || *at_ != ':') fail("expected ':'");
+      ++at_;
+      members[std::move(name)] = read_value(depth + 1);  // a repeated name keeps its last value, as json::parse
+      skip_space();
+      if (at_ == end_) fail("unterminated object");
+      if (*at_ == ',') {
+        ++at_;
+        continue;
+      }
+      if (*at_ != '}') fail("expected ',' or '}'");
+      ++at_;
+      return value;
+    }
+  }
+
+  json read_array(int depth) {
+    ++at_;  // '['
+    json value(json::value_t::array);
+    auto& elements = value.get_ref<json::array_t&>();
+    skip_space();
+    if (at_ != end_ && *at_ == ']') {
+      ++at_;
+      return value;
+    }
+    for (;;) {
+      elements.push_back(read_value(depth + 1));
+      skip_space();
+      if (at_ == end_) fail("unterminated array");
+      if (*at_ == ',') {
+        ++at_;
+        continue;
+      }
+      if (*at_ != ']') fail("expected ',' or ']'");
+      ++at_;
+      return value;
+    }
+  }
+
+  unsigned hex4() {
+    if (end_ - at_ < 4) fail("short \\u escape");
+    unsigned code = 0;
+    for (int i = 0; i < 4; ++i, ++at_) {
+      const char c = *at_;
+      code <<= 4;
+      if (c >= '0' && c <= '9') code |= static_cast<unsigned>(c - '0');
+      else if (c >= 'a' && c <= 'f') code |= static_cast<unsigned>(c - 'a' + 10);
+      else if (c >= 'A' && c <= 'F') code |= static_cast<unsigned>(c - 'A' + 10);
+      else fail("bad \\u escape");
+    }
+    return code;
+  }
+
+  static void append_utf8(std::string& out, unsigned code) {
+    if (code < 0x80) {
+      out += static_cast<char>(code);
+    } else if (code < 0x800) {
+      out += static_cast<char>(0xC0 | (code >> 6));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else if (code < 0x10000) {
+      out += static_cast<char>(0xE0 | (code >> 12));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (code >> 18));
+      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    }
+  }
+
+  std::string read_string() {
+    ++at_;  // '"'
+    std::string out;
+    for (;;) {
+      const char* run = at_;
+      while (at_ != end_ && *at_ != '"' && *at_ != '\\') ++at_;
+      out.append(run, static_cast<std::size_t>(at_ - run));
+      if (at_ == end_) fail("unterminated string");
+      if (*at_ == '"') {
+        ++at_;
+        return out;
+      }
+      ++at_;  // '\\'
+      if (at_ == end_) fail("unterminated escape");
+      const char c = *at_++;
+      switch (c) {
+        case '"': out += '"'; break;
+        case '\\': out += '\\'; break;
+        case '/': out += '/'; break;
+        case 'b': out += '\b'; break;
+        case 'f': out += '\f'; break;
+        case 'n': out += '\n'; break;
+        case 'r': out += '\r'; break;
+        case 't': out += '\t'; break;
+        case 'u': {
+          unsigned code = hex4();
+          if (code >= 0xD800 && code <= 0xDBFF) {  // a surrogate pair's first half
+            if (end_ - at_ < 6 || at_[0] != '\\' || at_[1] != 'u') fail("lone surrogate");
+            at_ += 2;
+            const unsigned low = hex4();
+            if (low < 0xDC00 || low > 0xDFFF) fail("bad surrogate pair");
+            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+          } else if (code >= 0xDC00 && code <= 0xDFFF) {
+            fail("lone surrogate");
+          }
+          append_utf8(out, code);
+          break;
+        }
+        default: fail("bad escape");
+      }
+    }
+  }
+
+  // As nlohmann's lexer: an integer (no fraction, no exponent) is unsigned, or signed when it
+  // has a minus sign, and a double when it does not fit; anything else is a double.
+  json read_number() {
+    const char* start = at_;
+    const char* p = at_;
+    if (p != end_ && *p == '-') ++p;
+    if (p == end_ || *p < '0' || *p > '9') fail("not a value");
+    if (*p == '0') {
+      ++p;
+    } else {
+      while (p != end_ && *p >= '0' && *p <= '9') ++p;
+    }
+    bool integral = true;
+    if (p != end_ && *p == '.') {
+      integral = false;
+      ++p;
+      if (p == end_ || *p < '0' || *p > '9') fail("bad number");
+      while (p != end_ && *p >= '0' && *p <= '9') ++p;
+    }
+    if (p != end_ && (*p == 'e' || *p == 'E')) {
+      integral = false;
+      ++p;
+      if (p != end_ && (*p == '+' || *p == '-')) ++p;
+      if (p == end_ || *p < '0' || *p > '9') fail("bad number");
+      while (p != end_ && *p >= '0' && *p <= '9') ++p;
+    }
+    at_ = p;
+    if (integral) {
+      if (*start == '-') {
+        std::int64_t value = 0;
+        const auto [end, error] = std::from_chars(start, p, value);
+        if (error == std::errc() && end == p) return json(static_cast<json::number_integer_t>(value));
+      } else {
+        std::uint64_t value = 0;
+        const auto [end, error] = std::from_chars(start, p, value);
+        if (error == std::errc() && end == p) return json(static_cast<json::number_unsigned_t>(value));
+      }
+    }
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(start, p, value);
+    if (error != std::errc() || end != p) fail("number out of range");
+    return json(value);
+  }
+
+  const char* at_;
+  const char* end_;
+  const char* begin_;
+};
+
+}  // namespace
+
+json read_embedded_json(std::string_view text) { return EmbeddedJsonReader(text).document(); }
+
+}  // namespace aeroresp::api
