@@ -7,9 +7,36 @@
 // Why: FFTW_ESTIMATE measures nothing, but its planner still searches the algorithms, about
 // 10 ms of CPU for the two plans of an 11,520-point transform, every process; the transforms
 // themselves take 0.05 ms. With the wisdom of that same search imported first, the planner makes
-// the same plan (the same arithmetic, bit for bit) in a fraction of that. FFTW refuses wisdom
-// written by a differently configured FFTW (its solver signature is part of the text), and a
-// length without wisdom is planned as before.
+// the same plan (the same arithmetic, bit for bit) in a fraction of that.
+//
+// Wisdom written here on one processor is safe on any other (the .deb and the container image are
+// built on one machine and run on others). What FFTW 3.3.10 does with it (its sources and manual):
+// - fftw_import_wisdom_from_string refuses the whole text, returning 0 and leaving the planner's
+//   table as it was, unless its first line names the same FFTW version and precision and carries
+//   the same signature: an MD5 over sizeof(double) and the name and id of every solver
+//   registered in the running process (kernel/planner.c, imprt and signature_of_configuration).
+//   The SIMD codelets (SSE2, AVX, AVX2, AVX-512, ...) are registered only when the running
+//   processor has that instruction set (dft/conf.c and rdft/conf.c: `if (X(have_simd_avx2)())`),
+//   so a processor with other SIMD support, or another FFTW build, has another signature, and
+//   the lengths are planned by searching, exactly as without the wisdom;
+// - a record is accepted only if every solver it names is registered here (slookup); if a
+//   named solver then declines the problem, the planner marks the wisdom bogus and
+//   fftw_plan_* forgets all wisdom and plans again without it (planner.c mkplan,
+//   api/apiplan.c mkplan), so a plan is never missing because of wisdom;
+// - with the same signature, FFTW_ESTIMATE ranks candidate plans by their operation counts
+//   alone (planner.c evaluate_plan), not by timing, so the search on the running machine would
+//   choose the plan the wisdom names. The manual ("Caveats in Using Wisdom") says the only cost
+//   of wisdom from another processor is a plan tuned for that one: never a wrong transform.
+// Every plan is an exact algorithm for its length; RealFft's tests check the transforms against
+// the definition of the DFT (tests/core/numerics/real_fft_test.cpp).
+//
+// Build cost (CPU seconds, measured one by one on the 2-core build machine): every length up to
+// 2^20 was 386 lengths, 5.3 s to plan and 2.1 s to compile the 800 kB table; 82 % of the
+// planning was the lengths above 2^16. Up to kMaxSize = 2^16 it is 201 lengths, 0.9 s to plan
+// and 1.1 s to compile 347 kB, with the same record for each of them (docs/performance.md,
+// "Build time"). The examples' banks use 1,152 to 2,880 points; 2^16 is a record more than 20
+// times the longest of them. A longer transform is planned at run time, where the planner's
+// search is small beside the job's own work on such a record.
 //
 //   fft_wisdom_generator OUT.cpp
 
@@ -24,7 +51,7 @@
 
 namespace {
 
-constexpr std::size_t kMaxSize = std::size_t{1} << 20;
+constexpr std::size_t kMaxSize = std::size_t{1} << 16;
 
 std::set<std::size_t> bank_sizes() {
   std::set<std::size_t> sizes;

@@ -8,8 +8,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_link_libraries(aeroresp_core PRIVATE PkgConfig::FFTW3)
 # The FFTW wisdom of the kernel banks' transform lengths (core/numerics/fft_wisdom.hpp), written
-# by planning each length on the building machine (about 4 s of CPU). Cross-compiled: no wisdom
-# (every length is then planned at run time, as FFTW does without it).
+# by planning each length up to 2^16 on the building machine (about 2 s of CPU with its
+# compilation). Wisdom made here is safe on other processors (cmake/fft_wisdom_generator.cpp says
+# why). Cross-compiled: no wisdom (every length is then planned at run time, as FFTW does
+# without it).
 set(AERORESP_FFT_WISDOM ${CMAKE_CURRENT_BINARY_DIR}/fft_wisdom_table.cpp)
 if(CMAKE_CROSSCOMPILING)
   file(WRITE ${AERORESP_FFT_WISDOM} "#include \"core/numerics/fft_wisdom.hpp\"\nnamespace aeroresp::response {\n"

@@ -21,8 +21,14 @@ std::mutex& planner_mutex() {
 
 // Before a length is planned for the first time in the process: the build's record of the
 // planner's search for it (core/numerics/fft_wisdom.hpp), so the same plan comes without the
-// search. FFTW refuses a record that another configuration of it wrote; the length is then
-// planned by searching, as without one. Called with the planner's mutex held.
+// search. The record may come from another processor (the package and the image are built on
+// one machine and run on others), and that is safe: FFTW 3.3.10 refuses the whole text (returns
+// 0, its table unchanged) unless the running process registered exactly the same solvers, and
+// the SIMD ones are registered only for the instruction sets this processor has; a refused
+// length is planned by searching, as without wisdom; a solver that declines the problem makes
+// the planner forget the wisdom and plan again; and any plan is an exact algorithm for its
+// length (the sources and manual cited in cmake/fft_wisdom_generator.cpp). The return value is
+// therefore not needed. Called with the planner's mutex held.
 void import_wisdom_once(std::size_t size) {
   static auto* const imported = new std::set<std::size_t>;  // never destroyed, like FFTW's own wisdom
   if (!imported->insert(size).second) return;
