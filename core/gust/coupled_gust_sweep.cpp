@@ -132,11 +132,27 @@ std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::GustEntryResponse&
   const Grid g = record_grid(gust, settings);
   const Eigen::Index n = impulse.trajectory.states.rows() / 2;
   check_trajectory_grid(impulse.trajectory, n, 0, g);
+  std::vector<response::OutputKernelTable> kernels;
+  kernels.reserve(outputs.size());
+  for (const auto& output : outputs) kernels.push_back(response::output_kernel_table(impulse, output));
+  return coupled_sinusoid_maxima(kernels, gust, settings);
+}
+
+std::vector<Extremum> coupled_sinusoid_maxima(const std::vector<response::OutputKernelTable>& kernels,
+                                              const SinusoidalGust& gust, const CoupledSweepOptions& settings) {
+  validate(gust);
+  const Grid g = record_grid(gust, settings);
+  const double needed_s = static_cast<double>(g.samples - 1) * g.h;
   std::vector<Extremum> out;
-  out.reserve(outputs.size());
-  response::SampledKernel kernel{std::vector<double>(g.samples), {}, 0.0};
-  for (const auto& output : outputs) {
-    response::sample_output_kernel(impulse, output, g.h, kernel);
+  out.reserve(kernels.size());
+  response::SampledKernel kernel;
+  for (const auto& table : kernels) {
+    if (table.time_s.size() < 2 || table.time_s.back() < needed_s - 1e-9) {
+      throw std::invalid_argument("coupled sweep: impulsive responses cover " +
+                                  std::to_string(table.time_s.empty() ? 0.0 : table.time_s.back()) +
+                                  " s, the record needs " + std::to_string(needed_s) + " s");
+    }
+    response::sample_output_kernel(table, g.h, g.samples, kernel);
     std::vector<double> by_parts;
     if (!kernel.rate_samples.empty()) {
       by_parts.resize(g.samples);

@@ -40,6 +40,14 @@ std::vector<Extremum> coupled_sinusoid_maxima(const dynamics::GustEntryResponse&
                                               const std::vector<response::OutputCoordinate>& outputs,
                                               const SinusoidalGust& gust, const CoupledSweepOptions& settings);
 
+// The same from the coordinates' kernels tabulated once (response::output_kernel_table of each
+// output), which every wavelength samples at its own step: the sweep's prepared kernels, so that
+// a wavelength costs its sampling and running sums and no projection of the trajectory. Gives the
+// same numbers as the overload above. Throws std::invalid_argument when a table is shorter than
+// the record.
+std::vector<Extremum> coupled_sinusoid_maxima(const std::vector<response::OutputKernelTable>& kernels,
+                                              const SinusoidalGust& gust, const CoupledSweepOptions& settings);
+
 // R_c on the record's grid (t = 0, h, 2h, ...) with its step, for tests and histories.
 struct CoupledHistory {
   double step_s = 0.0;

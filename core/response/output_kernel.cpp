@@ -37,6 +37,39 @@ void sample_output_kernel(const dynamics::GustEntryResponse& impulse, const Outp
   }
 }
 
+OutputKernelTable output_kernel_table(const dynamics::GustEntryResponse& impulse, const OutputCoordinate& coordinate) {
+  const auto& tr = impulse.trajectory;
+  const Eigen::Index states = tr.states.rows(), n = states / 2;
+  if (coordinate.state_row.size() != states) throw std::invalid_argument("output kernel: the row does not match the model");
+  const Eigen::RowVectorXd c_z = coordinate.state_row.head(n), c_v = coordinate.state_row.tail(n);
+  const bool velocity_part = !c_v.isZero(0.0), acceleration = coordinate.has_acceleration();
+  if (velocity_part || acceleration) require_rates(tr, coordinate);
+  OutputKernelTable table;
+  table.time_s = tr.time_s;
+  table.value = coordinate.state_row * tr.states;
+  // d/dt (c_z z + c_v z') = c_z z' + c_v z''.
+  table.slope = c_z * tr.states.bottomRows(n);
+  if (velocity_part) table.slope += c_v * tr.rates.bottomRows(n);
+  table.feedthrough = coordinate.wind_feedthrough;
+  if (acceleration) {
+    const Eigen::RowVectorXd& a = coordinate.acceleration_row;
+    table.rate_value = a * tr.states.bottomRows(n);
+    table.rate_slope = a * tr.rates.bottomRows(n);
+  }
+  return table;
+}
+
+void sample_output_kernel(const OutputKernelTable& table, double dt, std::size_t count, SampledKernel& kernel) {
+  kernel.samples.resize(count);
+  dynamics::hermite_resample_uniform(table.time_s, table.value, table.slope, dt, kernel.samples);
+  kernel.feedthrough = table.feedthrough;
+  kernel.rate_samples.clear();
+  if (table.has_rate()) {
+    kernel.rate_samples.resize(count);
+    dynamics::hermite_resample_uniform(table.time_s, table.rate_value, table.rate_slope, dt, kernel.rate_samples);
+  }
+}
+
 OutputHistory output_history(const dynamics::GustEntryResponse& response, const OutputCoordinate& coordinate, double dt,
                              std::size_t count, bool step_input) {
   SampledKernel kernel{std::vector<double>(count), {}, 0.0};

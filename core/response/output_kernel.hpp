@@ -31,6 +31,23 @@ struct SampledKernel {
 void sample_output_kernel(const dynamics::GustEntryResponse& impulse, const OutputCoordinate& coordinate, double dt,
                           SampledKernel& kernel);
 
+// The same kernels tabulated once at the trajectory's times: the values and slopes that
+// sample_output_kernel interpolates, without the trajectory. A job that samples one coordinate's
+// kernel at many steps (the coupled gust sweep: one step per wavelength) projects the band's
+// impulsive responses onto the coordinate once; sampling the table gives the same numbers, bit
+// for bit, as sampling the trajectory.
+struct OutputKernelTable {
+  std::vector<double> time_s;
+  Eigen::RowVectorXd value, slope;            // of h
+  Eigen::RowVectorXd rate_value, rate_slope;  // of h_v; empty without an acceleration
+  double feedthrough = 0.0;
+  bool has_rate() const { return rate_value.size() != 0; }
+};
+// Throws as sample_output_kernel does.
+OutputKernelTable output_kernel_table(const dynamics::GustEntryResponse& impulse, const OutputCoordinate& coordinate);
+// `kernel.samples` (and `rate_samples`, with an acceleration) resized to `count` and filled.
+void sample_output_kernel(const OutputKernelTable& table, double dt, std::size_t count, SampledKernel& kernel);
+
 // The indicial or impulsive response itself for t > 0 at k dt (the impulse_response job's
 // history): c x + a z'' (z'' linear between the integration times, whose forces jump at the
 // events) plus, for a step wind, d. `delta`: an impulse's weight at t = 0, d + a z'(0+).

@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <numbers>
 
 #include "api/process/freed_memory_reuse.hpp"
@@ -12,6 +13,8 @@
 #include "core/gust/coupled_gust_sweep.hpp"
 #include "core/gust/gust_sweep.hpp"
 #include "core/response/band_wind_response.hpp"
+#include "core/response/output_coordinates.hpp"
+#include "core/response/output_kernel.hpp"
 
 namespace {
 
@@ -84,5 +87,61 @@ void BM_CoupledSweep100Cached(benchmark::State& state) {
   state.counters["record_s"] = record;
 }
 BENCHMARK(BM_CoupledSweep100Cached)->Unit(benchmark::kMillisecond);
+
+// The coupled gust_sweep job's loop, 100 wavelengths, two representations (PP, PWLG) and the
+// report's coordinates through output coordinates (a bending moment, an acceleration, q alpha,
+// eta1), impulsive responses already computed: each wavelength projecting the trajectories onto
+// the outputs again (`FromTrajectories`, the job before its prepared kernels) against the
+// kernels tabulated once per representation (`PreparedKernels`, the job now). Same maxima.
+struct CoupledJobSetup {
+  std::vector<double> l = wavelengths(100, 100.0, 2000.0);
+  gust::CoupledSweepOptions cs;
+  std::vector<aero::Representation> reps{aero::Representation::PurePenetration,
+                                         aero::Representation::PenetrationWithLiftGrowth};
+  response::ImpulseResponses kernels;
+  std::vector<response::OutputCoordinate> outputs;
+  double velocity = 0.0;
+  CoupledJobSetup() {
+    const auto& band = *c5().band_at(80.0);
+    velocity = band.velocity_mps;
+    const auto model = dynamics::assemble_equations_of_motion(band, c5().body);
+    double record = 0.0;
+    for (double x : l) record = std::max(record, gust::coupled_record_s({5.0, x, 3, velocity}, cs));
+    kernels = response::band_impulse_responses(c5(), band, reps, record + 1e-6, {});
+    for (const char* name : {"eta1", "q_alpha", "bending_moment@sic_sii_interstage", "lateral_acceleration@instrument_unit"}) {
+      outputs.push_back(*response::output_coordinate(model, band, name, c5().stations));
+    }
+  }
+};
+
+void BM_CoupledSweepJob100FromTrajectories(benchmark::State& state) {
+  api::keep_freed_memory_for_reuse();
+  const CoupledJobSetup s;
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (double x : s.l) {
+      for (const auto rep : s.reps) sum += gust::coupled_sinusoid_maxima(s.kernels.at(rep), s.outputs, {5.0, x, 3, s.velocity}, s.cs)[0].value;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_CoupledSweepJob100FromTrajectories)->Unit(benchmark::kMillisecond);
+
+void BM_CoupledSweepJob100PreparedKernels(benchmark::State& state) {
+  api::keep_freed_memory_for_reuse();
+  const CoupledJobSetup s;
+  for (auto _ : state) {
+    std::map<aero::Representation, std::vector<response::OutputKernelTable>> tables;
+    for (const auto rep : s.reps) {
+      for (const auto& o : s.outputs) tables[rep].push_back(response::output_kernel_table(s.kernels.at(rep), o));
+    }
+    double sum = 0.0;
+    for (double x : s.l) {
+      for (const auto rep : s.reps) sum += gust::coupled_sinusoid_maxima(tables.at(rep), {5.0, x, 3, s.velocity}, s.cs)[0].value;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_CoupledSweepJob100PreparedKernels)->Unit(benchmark::kMillisecond);
 
 }  // namespace

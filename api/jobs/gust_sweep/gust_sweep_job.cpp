@@ -4,6 +4,7 @@
 #include <optional>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,7 @@
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/gust/coupled_gust_sweep.hpp"
 #include "core/response/output_coordinates.hpp"
+#include "core/response/output_kernel.hpp"
 #include "core/gust/gust_sweep.hpp"
 
 namespace aeroresp::api {
@@ -397,6 +399,13 @@ CoupledSweep run_coupled_sweep(const json& job, JobContext& context, const GustS
   // The mode's coordinate gives each row's max_response, asked for or not.
   const bool eta_asked = std::find(names.begin(), names.end(), eta) != names.end();
   if (!eta_asked) outputs.push_back(*response::output_coordinate(model_eom, band, eta));
+  // Each representation's kernels projected onto the outputs once (the sweep's prepared
+  // kernels); every wavelength then samples them at its own step.
+  std::map<aero::Representation, std::vector<response::OutputKernelTable>> tables;
+  for (const auto rep : g.reps) {
+    auto& per_rep = tables[rep];
+    for (const auto& output : outputs) per_rep.push_back(response::output_kernel_table(kernels.at(rep), output));
+  }
   CoupledSweep out;
   SweepProgress progress(context, g.sweep.wavelengths_m.size(), 0.2, 0.8);
   for (std::size_t w = 0; w < g.sweep.wavelengths_m.size(); ++w) {
@@ -406,7 +415,7 @@ CoupledSweep run_coupled_sweep(const json& job, JobContext& context, const GustS
     json coordinates = json::object();
     bool first = true;
     for (const auto rep : g.reps) {
-      const auto maxima = gust::coupled_sinusoid_maxima(kernels.at(rep), outputs, sinusoid, cs);
+      const auto maxima = gust::coupled_sinusoid_maxima(tables.at(rep), sinusoid, cs);
       json per = json::object();
       for (std::size_t c = 0; c < names.size(); ++c) {
         per[names[c]] = maxima[c].value;

@@ -207,6 +207,52 @@ TEST(LoadIndicators, CoupledSweepTakesOutputCoordinates) {
   EXPECT_NEAR(by_parts[0].value, second_difference, 2e-3 * second_difference);
 }
 
+// The coupled sweep's prepared kernels: a coordinate's kernel tabulated once at the trajectory's
+// times and then sampled gives the very numbers the trajectory gives (displacement, velocity
+// part, acceleration by parts, feedthrough), at any step, and so the same maxima.
+TEST(LoadIndicators, KernelTablesSampleAsTheTrajectoryDoes) {
+  const auto& band = *saturn_c5_like().band_at(70.0);
+  const auto model = dynamics::assemble_equations_of_motion(band, saturn_c5_like().body);
+  const auto sys = model.state_space();
+  const auto growth = dynamics::band_growth_functions(saturn_c5_like(), band);
+  dynamics::GustEntryOptions settings;
+  settings.duration_s = 30.0;
+  const auto impulse = dynamics::gust_entry_response(model, sys, growth, Representation::PenetrationWithLiftGrowth,
+                                                     aero::WindInput::Impulse, settings);
+  std::vector<OutputCoordinate> outputs;
+  for (const char* name : {"eta1", "alpha", "alpha_sensor", "q_alpha", "lateral_acceleration@25", "beta_c"}) {
+    outputs.push_back(*output_coordinate(model, band, name));
+  }
+  std::vector<OutputKernelTable> tables;
+  for (const auto& o : outputs) tables.push_back(output_kernel_table(impulse, o));
+  for (const double dt : {0.004, 0.0031}) {
+    const std::size_t count = static_cast<std::size_t>(20.0 / dt);
+    for (std::size_t c = 0; c < outputs.size(); ++c) {
+      SampledKernel from_trajectory{std::vector<double>(count), {}, 0.0}, from_table;
+      sample_output_kernel(impulse, outputs[c], dt, from_trajectory);
+      sample_output_kernel(tables[c], dt, count, from_table);
+      EXPECT_EQ(from_table.samples, from_trajectory.samples) << outputs[c].name;
+      EXPECT_EQ(from_table.rate_samples, from_trajectory.rate_samples) << outputs[c].name;
+      EXPECT_EQ(from_table.feedthrough, from_trajectory.feedthrough) << outputs[c].name;
+    }
+  }
+  EXPECT_TRUE(tables[4].has_rate());
+  EXPECT_FALSE(tables[0].has_rate());
+  const gust::SinusoidalGust g{1.0, 900.0, 3, band.velocity_mps};
+  gust::CoupledSweepOptions cs;
+  cs.tail_s = 2.0;
+  const auto direct = gust::coupled_sinusoid_maxima(impulse, outputs, g, cs);
+  const auto prepared = gust::coupled_sinusoid_maxima(tables, g, cs);
+  ASSERT_EQ(prepared.size(), direct.size());
+  for (std::size_t c = 0; c < direct.size(); ++c) {
+    EXPECT_EQ(prepared[c].value, direct[c].value) << outputs[c].name;
+    EXPECT_EQ(prepared[c].time_s, direct[c].time_s) << outputs[c].name;
+  }
+  // A record longer than the tables is refused, as for the trajectory.
+  const gust::SinusoidalGust longer{1.0, 900.0, 60, band.velocity_mps};
+  EXPECT_THROW(gust::coupled_sinusoid_maxima(tables, longer, cs), std::invalid_argument);
+}
+
 // Accelerations have no steady state (zero at f = 0) and turbulence RMS of an acceleration is
 // the spectral moment of order 4 of the displacement: sigma_a^2 = int (2 pi f)^4 |H_y|^2 S df.
 TEST(LoadIndicators, TurbulenceAccelerationRmsIsTheFourthSpectralMomentOfTheDisplacement) {
