@@ -19,6 +19,7 @@ if(CMAKE_CROSSCOMPILING)
 else()
   add_executable(fft_wisdom_generator ${PROJECT_SOURCE_DIR}/cmake/fft_wisdom_generator.cpp)
   target_link_libraries(fft_wisdom_generator PRIVATE PkgConfig::FFTW3)
+  target_include_directories(fft_wisdom_generator PRIVATE ${PROJECT_SOURCE_DIR})
   add_custom_command(
     OUTPUT ${AERORESP_FFT_WISDOM}
     COMMAND fft_wisdom_generator ${AERORESP_FFT_WISDOM}

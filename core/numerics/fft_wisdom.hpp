@@ -11,6 +11,9 @@
 
 namespace aeroresp::response {
 
+// The longest length with a record (the generator's limit; why there: its header comment).
+inline constexpr std::size_t kEmbeddedFftWisdomMaxSize = std::size_t{1} << 16;
+
 // The wisdom text of `size`, or empty when the build made none for it.
 std::string_view embedded_fft_wisdom(std::size_t size);
 

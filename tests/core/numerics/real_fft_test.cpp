@@ -56,16 +56,17 @@ TEST(RealFft, TooShortIsAnError) { EXPECT_THROW(RealFft(1), std::invalid_argumen
 // asks for (fast_fft_size) up to 2^20, and only such lengths; a length planned from its record
 // still transforms as the DFT's definition says.
 TEST(RealFft, EveryBankLengthHasItsPlanningRecord) {
-  for (std::size_t n = 1; n <= (std::size_t{1} << 20); n += 1 + n / 97) {
+  for (std::size_t n = 1; n <= kEmbeddedFftWisdomMaxSize; n += 1 + n / 97) {
     const std::size_t size = fast_fft_size(n);
-    if (size > (std::size_t{1} << 20)) continue;
+    if (size > kEmbeddedFftWisdomMaxSize) continue;
     const std::string_view wisdom = embedded_fft_wisdom(size);
     ASSERT_FALSE(wisdom.empty()) << "no record for " << size << " (fast_fft_size(" << n << "))";
     EXPECT_EQ(wisdom.rfind("(fftw-", 0), 0u) << size;
   }
   EXPECT_TRUE(embedded_fft_wisdom(11520).size() > 0);  // the reference band's
   EXPECT_TRUE(embedded_fft_wisdom(90).empty());        // not 4 * 2^a 3^b 5^c
-  EXPECT_TRUE(embedded_fft_wisdom((std::size_t{1} << 20) * 2).empty());
+  EXPECT_TRUE(embedded_fft_wisdom(kEmbeddedFftWisdomMaxSize * 2).empty());
+  EXPECT_TRUE(embedded_fft_wisdom(kEmbeddedFftWisdomMaxSize).size() > 0);
 
   const std::size_t n = 11520;
   RealFft fft(n);
