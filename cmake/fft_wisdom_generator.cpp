@@ -32,9 +32,9 @@
 //
 // Build cost (CPU seconds, measured one by one on the 2-core build machine): every length up to
 // 2^20 was 386 lengths, 5.3 s to plan and 2.1 s to compile the 800 kB table; 82 % of the
-// planning was the lengths above 2^16. Up to kMaxSize = 2^16 (kEmbeddedFftWisdomMaxSize) it is 201 lengths, 0.9 s to plan
-// and 1.1 s to compile 347 kB, with the same record for each of them (docs/performance.md,
-// "Build time"). The examples' banks use 1,152 to 2,880 points; 2^16 is a record more than 20
+// planning was the lengths above 2^16. Up to kMaxSize = 2^16 (kEmbeddedFftWisdomMaxSize) it is
+// 201 lengths, 0.9 s to plan and 1.1 s to compile 347 kB, with the same record for each of them
+// (docs/performance.md, "Build time"). The examples' banks use 1,152 to 2,880 points; 2^16 is a record more than 20
 // times the longest of them. A longer transform is planned at run time, where the planner's
 // search is small beside the job's own work on such a record.
 //
