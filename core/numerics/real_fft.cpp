@@ -2,8 +2,11 @@
 
 #include <fftw3.h>
 
+#include "core/numerics/fft_wisdom.hpp"
+
 #include <mutex>
 #include <new>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,6 +17,23 @@ namespace {
 std::mutex& planner_mutex() {
   static std::mutex m;
   return m;
+}
+
+// Before a length is planned for the first time in the process: the build's record of the
+// planner's search for it (core/numerics/fft_wisdom.hpp), so the same plan comes without the
+// search. The record may come from another processor (the package and the image are built on
+// one machine and run on others), and that is safe: FFTW 3.3.10 refuses the whole text (returns
+// 0, its table unchanged) unless the running process registered exactly the same solvers, and
+// the SIMD ones are registered only for the instruction sets this processor has; a refused
+// length is planned by searching, as without wisdom; a solver that declines the problem makes
+// the planner forget the wisdom and plan again; and any plan is an exact algorithm for its
+// length (the sources and manual cited in cmake/fft_wisdom_generator.cpp). The return value is
+// therefore not needed. Called with the planner's mutex held.
+void import_wisdom_once(std::size_t size) {
+  static auto* const imported = new std::set<std::size_t>;  // never destroyed, like FFTW's own wisdom
+  if (!imported->insert(size).second) return;
+  const std::string_view wisdom = embedded_fft_wisdom(size);
+  if (!wisdom.empty()) fftw_import_wisdom_from_string(wisdom.data());  // a literal: zero-terminated
 }
 
 }  // namespace
@@ -30,6 +50,7 @@ RealFft::RealFft(std::size_t size) : size_(size) {
   const int n = static_cast<int>(size);
   {
     const std::lock_guard<std::mutex> lock(planner_mutex());
+    import_wisdom_once(size);
     forward_plan_ = fftw_plan_dft_r2c_1d(n, sequence_, spectrum, FFTW_ESTIMATE);
     inverse_plan_ = fftw_plan_dft_c2r_1d(n, spectrum, sequence_, FFTW_ESTIMATE);
   }
