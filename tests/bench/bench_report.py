@@ -214,7 +214,7 @@ def run_cached_wind_response(workdir, table, results, repeats=50):
                                            "cache_option": bool(extra), "all": [t * 1e3 for t in times]}
     label = "cached single-band wind_response, submit ?wait= -> result, p50 of %d (cold %.0f ms, p90 %.0f ms)%s" % (
         len(warm), times[0] * 1e3, p90, "" if extra else "; server without --cache-mb")
-    table.add(label, "%.1f ms" % p50, "< 50 ms", p50 < 50.0)
+    table.add(label, "%.1f ms" % p50, "<= 3 ms", p50 <= 3.0)
 
 
 def run_queued_memory(workdir, table, results, count=10000, threads=4):
@@ -305,7 +305,7 @@ def run_ensemble_through_server(workdir, table, results, count=1000):
     results["ensemble_1000_s"] = {"cold": cold, "warm": warm, "shards": shards, "peak_rss_mb": peak_kb[0] / 1024}
     table.add("%d-profile wind_ensemble (5 bands x 3 reps x 4 coordinates) through the server, 2 workers, %d shards, "
               "kernels cached (cold %.1f s); peak RSS of server + workers %.0f MB" % (count, shards, cold, peak_kb[0] / 1024),
-              "%.1f s wall" % warm, "< 10 s, RSS < 500 MB", warm < 10.0 and peak_kb[0] < 500 * 1024)
+              "%.1f s wall" % warm, "< 1.5 s, RSS < 500 MB", warm < 1.5 and peak_kb[0] < 500 * 1024)
 
 
 def machine():
