@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-#include "api/outputs/plots/plot_labels.hpp"
+#include "api/outputs/deferred_result.hpp"
 
 namespace aeroresp::api {
 
@@ -27,10 +27,32 @@ std::string csv_field(std::string_view text) {
 
 namespace csv {
 
-// The figures and the tables read results the same way.
-using plots::coordinate_unit;
-using plots::member;
-using plots::representation_order;
+struct ColumnReader::Cursor {
+  DeferredArrayCursor cursor;
+};
+
+ColumnReader::ColumnReader(const json& array, std::size_t buffer_bytes) : array_(&array) {
+  if (const DeferredArray* deferred = presented_deferred(array)) {
+    cursor_ = std::make_unique<Cursor>(Cursor{presented_result()->cursor(*deferred, buffer_bytes)});
+    size_ = deferred->count;
+  } else {
+    size_ = array.is_array() ? array.size() : 0;
+  }
+}
+
+ColumnReader::~ColumnReader() = default;
+ColumnReader::ColumnReader(ColumnReader&&) noexcept = default;
+ColumnReader& ColumnReader::operator=(ColumnReader&&) noexcept = default;
+
+json ColumnReader::at(std::size_t k) {
+  if (k >= size_) return json();
+  return cursor_ ? cursor_->cursor.next() : array_->at(k);
+}
+
+std::size_t ColumnReader::buffer_for(std::size_t columns) {
+  return std::clamp(kColumnsBuffer / std::max<std::size_t>(columns, 1), kColumnBuffer, kMaxColumnBuffer);
+}
+
 
 std::string with_unit(std::string name, std::string_view unit) {
   if (unit.empty()) return name;
@@ -90,20 +112,24 @@ void write_objects(CsvWriter& w, const json& rows, const std::vector<std::string
 void write_history(CsvWriter& w, const std::vector<std::string>& leading_header,
                    const std::vector<std::vector<double>>& leading, const json& responses, const json& units,
                    bool header) {
-  std::vector<std::pair<std::string, const json*>> columns;
+  std::vector<const json*> columns;
   std::vector<std::string> names = leading_header;
   for (const std::string& code : representation_order(responses)) {
     for (const auto& [coordinate, values] : responses.at(code).items()) {
       if (!values.is_array()) continue;
       names.push_back(with_unit(code + " " + coordinate, coordinate_unit(units, coordinate)));
-      columns.emplace_back(code + " " + coordinate, &values);
+      columns.push_back(&values);
     }
   }
   if (header) w.header(names);
+  // A column left out of a large result is read from its text as the rows are written.
+  std::vector<ColumnReader> readers;
+  readers.reserve(columns.size());
+  for (const json* values : columns) readers.emplace_back(*values, ColumnReader::buffer_for(columns.size()));
   const std::size_t n = leading.empty() ? 0 : leading.front().size();
   for (std::size_t k = 0; k < n; ++k) {
     for (const auto& column : leading) w.number(k < column.size() ? column[k] : NAN);
-    for (const auto& [name, values] : columns) w.cell(k < values->size() ? values->at(k) : json());
+    for (ColumnReader& column : readers) w.cell(column.at(k));
     w.end_row();
   }
 }
@@ -111,6 +137,8 @@ void write_history(CsvWriter& w, const std::vector<std::string>& leading_header,
 std::vector<double> doubles(const json& array) {
   std::vector<double> out;
   if (!array.is_array()) return out;
+  // A long array left out of a large result is read again from its text.
+  if (const DeferredArray* deferred = presented_deferred(array)) return presented_result()->doubles(*deferred);
   for (const json& v : array) out.push_back(v.is_number() ? v.get<double>() : NAN);
   return out;
 }

@@ -1,17 +1,25 @@
 #pragma once
 // The pieces every kind's CSV tables are written with (api/outputs/csv_export.hpp says the format):
-// a row-by-row writer, a named table, and the layouts several kinds share (time histories,
-// envelope statistics, extreme points, ordered excursions, ratio tables).
+// a row-by-row writer, a named table, the layouts several kinds share (time histories,
+// envelope statistics, extreme points, ordered excursions, ratio tables) and the readers of a
+// result the tables share with the figures. A kind's tables (api/jobs/<kind>/<kind>_tables.cpp)
+// are written inside namespace csv with this header alone: no using-directive, which in a unity
+// batch would reach every file compiled after it.
 
+#include <algorithm>
 #include <cmath>
 #include <charconv>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "api/outputs/plots/plot_labels.hpp"
 
 namespace aeroresp::api {
 
@@ -21,6 +29,10 @@ std::string csv_field(std::string_view text);
 namespace csv {
 
 using nlohmann::json;
+// The figures and the tables read results the same way.
+using plots::coordinate_unit;
+using plots::member;
+using plots::representation_order;
 
 // Builds CSV text row by row. With a sink, the text written so far goes to the sink at the end
 // of a row once it holds kFlushBytes, so a long table is sent as it is produced, never held
@@ -82,6 +94,34 @@ class CsvWriter {
   Sink sink_;
   std::string out_;
   bool row_start_ = true;
+};
+
+// The elements of one column of a table, asked for in order (k = 0, 1, 2, ...): from the
+// document, or, for an array left in the stored text of a large result (deferred_result.hpp),
+// read from it as they are asked for through a buffer of `buffer_bytes`, never whole.
+class ColumnReader {
+ public:
+  explicit ColumnReader(const json& array, std::size_t buffer_bytes = kColumnBuffer);
+  ~ColumnReader();
+  ColumnReader(ColumnReader&&) noexcept;
+  ColumnReader& operator=(ColumnReader&&) noexcept;
+  // Its length (0 for anything but an array).
+  std::size_t size() const noexcept { return size_; }
+  // Element k, for k one more than the last asked for (null beyond the end).
+  json at(std::size_t k);
+
+  // The buffers one table's left-out columns are read through, together, and each within.
+  static constexpr std::size_t kColumnsBuffer = std::size_t{2} << 20;
+  static constexpr std::size_t kColumnBuffer = std::size_t{4} << 10;
+  static constexpr std::size_t kMaxColumnBuffer = std::size_t{256} << 10;
+  // The buffer for each of `columns` read side by side.
+  static std::size_t buffer_for(std::size_t columns);
+
+ private:
+  struct Cursor;
+  const json* array_;
+  std::size_t size_ = 0;
+  std::unique_ptr<Cursor> cursor_;
 };
 
 using TableWriter = std::function<void(CsvWriter&)>;

@@ -35,13 +35,17 @@ constexpr std::size_t kParsedResultsKept = 4;
 // Only results up to this size stay parsed between requests: a document of a large result is
 // held for the request that needs it and no longer (docs/reliability.md, the server's memory).
 constexpr std::size_t kKeptResultBytes = std::size_t{1} << 20;
+// In a larger result, an array of at least this many numbers stays in the store until a figure
+// or a table reads it (api/outputs/deferred_result.hpp): a request holds the rest of the document
+// and what it draws or writes.
+constexpr std::size_t kDeferredArrayElements = 256;
 
 // A job's request and parsed result, shared by every route that reads the same job.
 struct FinishedJob {
   std::string id;
   std::string kind;
   json request;
-  std::shared_ptr<const json> result;
+  std::shared_ptr<const api::DeferredResult> result;
 };
 
 // The parsed results of the jobs asked about most recently.
@@ -60,26 +64,28 @@ class ParsedResults {
     }
     FinishedJob finished{id, job->kind, job->request, lookup(id)};
     if (!finished.result) {
-      // Parsed from the store in pieces, never read into one string first.
-      finished.result = parse_stored_result(store_, id);
+      // Parsed from the store in pieces, never read into one string first: a small result whole
+      // (and kept), a larger one with its long arrays left in the store, for this request only.
+      const std::optional<std::size_t> size = store_.result_size(id);
+      const bool keep = size && *size <= kKeptResultBytes;
+      finished.result = parse_stored_result(store_, id, keep ? 0 : kDeferredArrayElements);
       if (!finished.result) {
         api::throw_problem(500, "internal", "Internal error", "job '" + id + "' succeeded but has no stored result");
       }
-      const std::optional<std::size_t> size = store_.result_size(id);
-      if (size && *size <= kKeptResultBytes) remember(id, finished.result);
+      if (keep) remember(id, finished.result);
     }
     return finished;
   }
 
  private:
-  std::shared_ptr<const json> lookup(const std::string& id) {
+  std::shared_ptr<const api::DeferredResult> lookup(const std::string& id) {
     const std::lock_guard<std::mutex> lock(mutex_);
     for (const auto& [key, value] : entries_) {
       if (key == id) return value;
     }
     return nullptr;
   }
-  void remember(const std::string& id, std::shared_ptr<const json> result) {
+  void remember(const std::string& id, std::shared_ptr<const api::DeferredResult> result) {
     const std::lock_guard<std::mutex> lock(mutex_);
     for (const auto& [key, value] : entries_) {
       if (key == id) return;  // another request parsed it meanwhile
@@ -90,7 +96,7 @@ class ParsedResults {
 
   JobStore& store_;
   std::mutex mutex_;
-  std::deque<std::pair<std::string, std::shared_ptr<const json>>> entries_;
+  std::deque<std::pair<std::string, std::shared_ptr<const api::DeferredResult>>> entries_;
 };
 
 std::string content_type_for(std::string_view file) {
@@ -172,14 +178,17 @@ std::string csv_of(const json& result, const std::string& table) {
 }
 
 // Sends the table (a name table_name_of accepted) as it is written, in chunks of about 256 KiB:
-// the CSV of a large result is never held whole. The document stays alive with the response.
-void send_csv_table(Response& res, std::shared_ptr<const json> result, std::string table, const char* content_type) {
+// the CSV of a large result is never held whole, and its long columns are read from the store as
+// the rows are written. The document (and the store's reader) stays alive with the response.
+void send_csv_table(Response& res, std::shared_ptr<const api::DeferredResult> result, std::string table,
+                    const char* content_type) {
   res.status = 200;
   res.set_chunked_content_provider(
       content_type, [result = std::move(result), table = std::move(table)](std::size_t, httplib::DataSink& sink) {
         struct ClientGone {};
         try {
-          api::write_csv(*result, table, [&sink](std::string_view piece) {
+          const api::PresentedResult presented(*result);
+          api::write_csv(result->document(), table, [&sink](std::string_view piece) {
             if (!sink.write(piece.data(), piece.size())) throw ClientGone{};
           });
         } catch (...) {
@@ -273,9 +282,15 @@ std::optional<std::string> csv_for_accept(const Request& req, std::string_view r
 
 bool send_csv_for_accept(const Request& req, Response& res, const JobStore& store, const std::string& id) {
   if (!prefers_csv(req)) return false;
-  const std::shared_ptr<const json> result = parse_stored_result(store, id);
+  const std::optional<std::size_t> size = store.result_size(id);
+  const std::shared_ptr<const api::DeferredResult> result =
+      parse_stored_result(store, id, size && *size <= kKeptResultBytes ? 0 : kDeferredArrayElements);
   if (!result) return false;
-  std::string table = table_name_of(*result, req.has_param("table") ? req.get_param_value("table") : "");
+  std::string table;
+  {
+    const api::PresentedResult presented(*result);
+    table = table_name_of(result->document(), req.has_param("table") ? req.get_param_value("table") : "");
+  }
   send_csv_table(res, result, std::move(table), "text/csv; charset=utf-8");
   return true;
 }
@@ -292,16 +307,18 @@ void install_export_routes(httplib::Server& server, JobStore& store) {
 
   server.Get(R"(/v1/jobs/([A-Za-z0-9_.-]+)/plots)", guarded([results](const Request& req, Response& res) {
                const FinishedJob job = results->get(req.matches[1]);
+               const api::PresentedResult presented(*job.result);
+               const json& result = job.result->document();
                const std::string base = "/v1/jobs/" + job.id;
                json plots = json::array();
-               for (const api::plots::PlotInfo& p : api::plots::plots_for(job.request, *job.result)) {
+               for (const api::plots::PlotInfo& p : api::plots::plots_for(job.request, result)) {
                  plots.push_back({{"name", p.name},
                                   {"title", p.title},
                                   {"kind", p.kind},
                                   {"href", base + "/plots/" + plot_path_segment(p.name) + ".svg"}});
                }
                json tables = json::array();
-               for (const std::string& t : api::csv_tables(*job.result)) {
+               for (const std::string& t : api::csv_tables(result)) {
                  tables.push_back({{"name", t}, {"href", base + "/result.csv?table=" + t}});
                }
                res.set_content(api::dump_json(json{{"job", job.id}, {"kind", job.kind}, {"plots", std::move(plots)},
@@ -316,7 +333,11 @@ void install_export_routes(httplib::Server& server, JobStore& store) {
              guarded([results](const Request& req, Response& res) {
                const FinishedJob job = results->get(req.matches[1]);
                const std::string name = req.matches[2];
-               std::optional<std::string> svg = api::plots::render_plot(job.request, *job.result, name);
+               std::optional<std::string> svg;
+               {
+                 const api::PresentedResult presented(*job.result);
+                 svg = api::plots::render_plot(job.request, job.result->document(), name);
+               }
                if (!svg) {
                  api::throw_problem(404, "unknown-plot", "Unknown plot",
                                     "job '" + job.id + "' has no plot '" + api::echo_text(name) + "'; GET /v1/jobs/" + job.id +
@@ -329,7 +350,11 @@ void install_export_routes(httplib::Server& server, JobStore& store) {
 
   server.Get(R"(/v1/jobs/([A-Za-z0-9_.-]+)/result\.csv)", guarded([results](const Request& req, Response& res) {
                const FinishedJob job = results->get(req.matches[1]);
-               std::string name = table_name_of(*job.result, req.has_param("table") ? req.get_param_value("table") : "");
+               std::string name;
+               {
+                 const api::PresentedResult presented(*job.result);
+                 name = table_name_of(job.result->document(), req.has_param("table") ? req.get_param_value("table") : "");
+               }
                res.set_header("Content-Disposition", "inline; filename=\"" + job.id + "-" + name + ".csv\"");
                send_csv_table(res, job.result, std::move(name), kCsvContentType);
              }));

@@ -7,6 +7,7 @@
 2. the SciPy reference comparison (tests/reference/wind_response_reference.py);
 3. the HTTP figures against a real aeroresp-server: wrk on GET /v1/jobs/{id}; a
    cached single-band wind_response submitted with ?wait= then its result fetched, 50 times;
+   a stored result's JSON, CSV and first figure fetched 21 times each, for a small and a 5 MB result;
    10,000 queued jobs on a server without workers, then its VmRSS; a 1,000-profile wind ensemble
    through a server with 2 workers (its shards), wall time and peak RSS; the same for a
    1,000-profile trajectory ensemble with its load envelope.
@@ -217,6 +218,53 @@ def run_cached_wind_response(workdir, table, results, repeats=50):
     table.add(label, "%.1f ms" % p50, "< 50 ms", p50 < 50.0)
 
 
+def run_export_routes(workdir, table, results, repeats=21):
+    """The routes that present a stored result: GET /result (JSON, streamed from the store),
+    /result.csv (the default table) and the result's first figure (/plots/{name}.svg), each
+    fetched `repeats` times on one connection, for a small result (a single-band wind_response,
+    kept parsed between requests) and a larger one (a 105 s impulse_response at a 10 ms output step,
+    about 5 MB, parsed from the store for every request)."""
+    server = Server(workdir, workers=1, extra_args=["--cache-mb", "64"], name="export-server").start()
+    jobs = {"small": {"kind": "wind_response", "vehicle": "saturn-c5-like", "flight_times_s": [70],
+                      "aero": ["II", "PP", "PWLG"], "wind": "profile-1-like"},
+            "large": {"kind": "impulse_response", "vehicle": "saturn-c5-like", "flight_time_s": 70,
+                      "aero": ["II", "PP", "PWLG"], "input": "impulse", "duration_s": 105, "output_dt_s": 0.01,
+                      "include_events": False}}
+    measured = {}
+    try:
+        for size, job in jobs.items():
+            record = server.submit(job, wait=60).json()
+            if record["status"] != "succeeded":
+                raise RuntimeError("%s export job did not succeed: %s" % (size, record))
+            base = "/v1/jobs/%s" % record["id"]
+            figure = server.request("GET", base + "/plots").json()["plots"][0]["href"]
+            conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=120)
+            for route, path in (("result", base + "/result"), ("csv", base + "/result.csv"), ("figure", figure)):
+                times, length = [], 0
+                for _ in range(repeats):
+                    start = time.perf_counter()
+                    conn.request("GET", path)
+                    resp = conn.getresponse()
+                    length = len(resp.read())
+                    if resp.status != 200:
+                        raise RuntimeError("%s %s: HTTP %d" % (size, path, resp.status))
+                    times.append(time.perf_counter() - start)
+                warm = sorted(times[1:])
+                measured["%s_%s" % (size, route)] = {"p50_ms": warm[len(warm) // 2] * 1e3, "bytes": length,
+                                                     "all_ms": [t * 1e3 for t in times]}
+            conn.close()
+    finally:
+        server.stop()
+    results["export_routes"] = measured
+    for size in jobs:
+        label = "%s stored result (%s), GET p50 of %d: JSON result %.1f MB, CSV %.1f MB, figure %.2f MB" % (
+            size, "single-band wind_response" if size == "small" else "105 s impulse_response at 10 ms",
+            repeats - 1, measured[size + "_result"]["bytes"] / 1e6, measured[size + "_csv"]["bytes"] / 1e6,
+            measured[size + "_figure"]["bytes"] / 1e6)
+        table.add(label, "result %.1f ms, CSV %.1f ms, figure %.1f ms" % tuple(
+            measured["%s_%s" % (size, r)]["p50_ms"] for r in ("result", "csv", "figure")), "-", None)
+
+
 def run_queued_memory(workdir, table, results, count=10000, threads=4):
     server = Server(workdir, workers=0, name="queue-server").start()
     errors = []
@@ -365,7 +413,7 @@ def main():
     parser.add_argument("--skip-gbench", action="store_true")
     parser.add_argument("--skip-reference", action="store_true")
     parser.add_argument("--skip-http", action="store_true")
-    parser.add_argument("--http", default="wrk,cached,queued,ensemble,trajectory-ensemble",
+    parser.add_argument("--http", default="wrk,cached,exports,queued,ensemble,trajectory-ensemble",
                         help="the HTTP figures to run, comma-separated (default: all)")
     parser.add_argument("--json", help="write every measurement here")
     args = parser.parse_args()
@@ -379,7 +427,8 @@ def main():
     if not args.skip_http:
         workdir = tempfile.mkdtemp(prefix="aeroresp-bench-")
         try:
-            cases = {"wrk": run_wrk, "cached": run_cached_wind_response, "queued": run_queued_memory,
+            cases = {"wrk": run_wrk, "cached": run_cached_wind_response, "exports": run_export_routes,
+                     "queued": run_queued_memory,
                      "ensemble": run_ensemble_through_server,
                      "trajectory-ensemble": run_trajectory_ensemble_through_server}
             for name in args.http.split(","):

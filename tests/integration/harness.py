@@ -15,6 +15,7 @@ import socket
 import sqlite3
 import subprocess
 import tempfile
+import threading
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -248,6 +249,143 @@ def raw_connect(port, timeout=10.0):
 def expect(condition, message):
     if not condition:
         raise AssertionError(message)
+
+
+# HTTP threads under load (test_request_limits.py, test_server_memory.py) ---------------------
+# A worker stuck on one job (a test fault) so that the jobs queued behind it, and long polls on
+# them, really wait: the server's extra arguments, then the job it spins on (submit it first).
+SPIN_DURATION_S = 4.2
+
+
+def spinning_worker_args(job_wall_s):
+    spin = {"match": {"duration_s": SPIN_DURATION_S}, "action": "spin"}
+    return ["--test-worker-faults", json.dumps([spin]), "--job-wall-s", str(job_wall_s), "--worker-silence-s", "0",
+            "--grace-s", "1"]
+
+
+def spinning_job():
+    return dict(quick_job(), duration_s=SPIN_DURATION_S)
+
+
+# The header deadline of the servers the slow-header tests start.
+HEADER_DEADLINE_S = 2.0
+
+
+def server_for_slow_clients(workdir, job_wall_s, extra_args=()):
+    """A server with one worker spinning on its job (submitted here, so that long polls on the
+    jobs behind it really wait), the default 64 HTTP threads, --header-deadline-s
+    HEADER_DEADLINE_S and --max-waits 16; started."""
+    server = Server(workdir, workers=1, extra_args=[
+        "--header-deadline-s", str(HEADER_DEADLINE_S), "--max-waits", "16"] + list(extra_args)
+        + spinning_worker_args(job_wall_s)).start()
+    try:
+        r = server.submit(spinning_job())
+        expect(r.status == 202, "the spinning job: %r" % r)
+    except BaseException:
+        server.stop()
+        raise
+    return server
+
+
+class LongPolls:
+    """`count` POSTs with ?wait=60 at once, of jobs queued behind the spinning one, each on a
+    thread from start() on: answers holds (seconds, status) per answered POST, errors what failed."""
+
+    def __init__(self, server, count):
+        self.answers, self.errors = [], []
+        self.lock = threading.Lock()
+
+        def poll(i):
+            start = time.monotonic()
+            try:
+                r = server.submit(quick_job(30 + 10 * (i % 8)), wait=60, timeout=90)
+            except OSError as e:
+                with self.lock:
+                    self.errors.append("long poll: %s" % e)
+                return
+            with self.lock:
+                self.answers.append((time.monotonic() - start, r.status))
+
+        self.threads = [threading.Thread(target=poll, args=(i,)) for i in range(count)]
+
+    def start(self):
+        for t in self.threads:
+            t.start()
+        return self
+
+    def answered(self):
+        with self.lock:
+            return list(self.answers)
+
+
+def health_time(server):
+    """Seconds a GET /v1/health takes on a new connection; it must answer 200."""
+    start = time.monotonic()
+    conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=30)
+    try:
+        conn.request("GET", "/v1/health")
+        r = conn.getresponse()
+        r.read()
+        expect(r.status == 200, "health: HTTP %d" % r.status)
+    finally:
+        conn.close()
+    return time.monotonic() - start
+
+
+class SlowHeaderClients:
+    """`count` connections that each send the start of a request head, then one header byte every
+    0.5 s (each read within the server's read timeout, so only a total deadline ends them), from
+    start() until close()."""
+
+    def __init__(self, port, count):
+        self.sockets = []
+        self.stop = threading.Event()
+        self.thread = threading.Thread(target=self._trickle)
+        try:
+            for _ in range(count):
+                s = raw_connect(port, timeout=30)
+                self.sockets.append(s)
+                s.sendall(b"GET /v1/health HTTP/1.1\r\nHost: x\r\n")
+        except OSError:
+            self.close()
+            raise
+
+    def _trickle(self):
+        while not self.stop.is_set():
+            for s in self.sockets:
+                try:
+                    s.sendall(b"X")
+                except OSError:
+                    pass
+            time.sleep(0.5)
+
+    def start(self):
+        self.thread.start()
+        return self
+
+    def closed_by_server(self):
+        """How many of the connections the server has closed (read to their end within 0.2 s)."""
+        closed = 0
+        for s in self.sockets:
+            s.settimeout(0.2)
+            try:
+                data = s.recv(65536)
+                while data:
+                    data = s.recv(65536)
+                closed += 1
+            except (OSError, TimeoutError):
+                pass
+        return closed
+
+    def close(self):
+        self.stop.set()
+        if self.thread.is_alive():
+            self.thread.join()
+        for s in self.sockets:
+            try:
+                s.close()
+            except OSError:
+                pass
 
 
 # PostgreSQL (several nodes, one store) -------------------------------------------------------

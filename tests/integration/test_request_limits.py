@@ -4,75 +4,26 @@ one header byte at a time cannot hold a thread past it), and long polls (POST ?w
 limits.
 """
 
-import http.client
 import json
 import socket
-import threading
 import time
 
-from harness import SLOWDOWN, Server, expect, quick_job, raw_connect, test
-
-HEADER_DEADLINE_S = 2.0
-
-
-def health_time(server):
-    start = time.monotonic()
-    conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=30)
-    try:
-        conn.request("GET", "/v1/health")
-        r = conn.getresponse()
-        r.read()
-        expect(r.status == 200, "health: HTTP %d" % r.status)
-    finally:
-        conn.close()
-    return time.monotonic() - start
+from harness import (HEADER_DEADLINE_S, SLOWDOWN, LongPolls, Server, SlowHeaderClients, expect, health_time,
+                     quick_job, raw_connect, server_for_slow_clients, test)
 
 
 @test()
 def slow_header_clients_and_long_polls_leave_threads_for_health(workdir):
     # 64 HTTP threads (the default); a worker stuck on its job so that long polls really wait.
-    spin = {"match": {"duration_s": 4.2}, "action": "spin"}
-    server = Server(workdir, workers=1, extra_args=[
-        "--header-deadline-s", str(HEADER_DEADLINE_S), "--max-waits", "16",
-        "--test-worker-faults", json.dumps([spin]), "--job-wall-s", "120", "--worker-silence-s", "0", "--grace-s", "1"]).start()
-    stop = threading.Event()
-    slow = []
+    server = server_for_slow_clients(workdir, job_wall_s=120)
+    slow = None
     try:
-        r = server.submit(dict(quick_job(), duration_s=4.2))
-        expect(r.status == 202, "the spinning job: %r" % r)
-
         # 80 clients that send a header byte every 0.5 s (each read within the 5 s read timeout).
-        for _ in range(80):
-            s = raw_connect(server.port, timeout=30)
-            s.sendall(b"GET /v1/health HTTP/1.1\r\nHost: x\r\n")
-            slow.append(s)
-
-        def trickle():
-            while not stop.is_set():
-                for s in slow:
-                    try:
-                        s.sendall(b"X")
-                    except OSError:
-                        pass
-                time.sleep(0.5)
-
-        trickler = threading.Thread(target=trickle)
-        trickler.start()
+        slow = SlowHeaderClients(server.port, 80).start()
 
         # 40 long polls on jobs queued behind the spinning one.
-        answers = []
-        lock = threading.Lock()
-
-        def long_poll(i):
-            start = time.monotonic()
-            r = server.submit(quick_job(30 + 10 * (i % 8)), wait=60, timeout=90)
-            with lock:
-                answers.append((time.monotonic() - start, r.status))
-
-        polls = [threading.Thread(target=long_poll, args=(i,)) for i in range(40)]
         opened = time.monotonic()
-        for t in polls:
-            t.start()
+        polls = LongPolls(server, 40).start()
 
         # Once the header deadline has passed (with a second's margin for the closes), health
         # answers within 1 s, every time.
@@ -84,31 +35,18 @@ def slow_header_clients_and_long_polls_leave_threads_for_health(workdir):
 
         # Beyond the cap the POSTs answered at once (202, the job as it is); at most 16 still wait.
         time.sleep(1.0)
-        with lock:
-            quick = [a for a in answers if a[0] < 10]
+        quick = [a for a in polls.answered() if a[0] < 10]
         expect(len(quick) >= 24, "only %d of 40 long polls answered at once beyond --max-waits 16" % len(quick))
         expect(all(status == 202 for _, status in quick), "answers beyond the cap: %r" % quick)
         expect(time.monotonic() - opened < 30, "the test took too long to be meaningful")
 
         # The slow clients were cut off: their connections are closed by the server.
-        closed = 0
-        for s in slow:
-            s.settimeout(0.2)
-            try:
-                data = s.recv(65536)
-                while data:
-                    data = s.recv(65536)
-                closed += 1
-            except (OSError, TimeoutError):
-                pass
-        expect(closed == len(slow), "%d of %d slow-header connections still open past the deadline" % (len(slow) - closed, len(slow)))
+        closed = slow.closed_by_server()
+        expect(closed == len(slow.sockets), "%d of %d slow-header connections still open past the deadline"
+               % (len(slow.sockets) - closed, len(slow.sockets)))
     finally:
-        stop.set()
-        for s in slow:
-            try:
-                s.close()
-            except OSError:
-                pass
+        if slow:
+            slow.close()
         server.stop()
 
 

@@ -1,7 +1,8 @@
 """The server process's own memory under load (docs/reliability.md, "Memory of the server
 process"): a result of up to --max-result-mb is stored in pieces (under 16 MB above idle), served as
-JSON within 200 MB above idle, and as CSV and as a figure under R above idle (it is parsed from
-the store in pieces, never held as text, and the CSV is sent as it is written); and under the
+JSON within 200 MB above idle, as CSV under 16 MB above idle and as a figure under R/4 (it is
+parsed from the store in pieces, never held as text, its long arrays of numbers left in the store
+until a table or a figure reads them, and the CSV is sent as it is written); and under the
 hostile loads of the admission reproducers, 80 slow-header clients and 40 long polls at once,
 /v1/health answers within 1 s while the server's RSS stays under 200 MB above idle.
 
@@ -18,7 +19,8 @@ import time
 
 import os
 
-from harness import Server, SkipTest, example, expect, quick_job, raw_connect, test
+from harness import (HEADER_DEADLINE_S, LongPolls, Server, SkipTest, SlowHeaderClients, example, expect, health_time,
+                     quick_job, server_for_slow_clients, test)
 
 LIMIT_KB = 200 * 1024
 # Under AddressSanitizer the server's RSS is mostly ASan's: its quarantine keeps up to 256 MB of
@@ -30,6 +32,11 @@ def skip_under_sanitizers():
     if SANITIZED:
         raise SkipTest("under the sanitizers RSS is ASan's (quarantine and shadow), not the server's")
 STORE_LIMIT_KB = 16 * 1024
+# A CSV of a stored result, whatever its size (the document without its long arrays of numbers,
+# the columns' read buffers, the table's write buffer).
+EXPORT_LIMIT_KB = 16 * 1024
+# A figure of a stored result: the series it draws, a fraction of the result.
+FIGURE_FRACTION = 0.25
 
 
 def status_kb(pid, field):
@@ -153,11 +160,13 @@ def a_result_near_max_result_mb_is_stored_and_served_within_200_mb_of_idle(workd
                % (size / 1e6, store_grown / 1024))
         expect(grown < LIMIT_KB, "the server grew %.0f MB above idle serving a %.0f MB result"
                % (grown / 1024, size / 1e6))
-        # As CSV and as a figure the result is parsed from the store in pieces into a document
-        # (16 bytes a number against about 20 characters of text) and the CSV is sent as it is
-        # written: each is measured on its own and must stay under the result's own size, well
-        # below the 2R of holding its text and its document (4R, 200 MB, before: the text, the
-        # document and the whole CSV at once).
+        # As CSV and as a figure the result is parsed from the store in pieces with its long arrays
+        # of numbers left in the store (api/outputs/deferred_result.hpp): the server holds the
+        # rest of the document, which for this result is a few kilobytes. A CSV's columns are read
+        # from the store as its rows are written (through buffers of 2 MB in all) and sent as they
+        # are written, so the CSV route's peak is a constant, whatever the result's size (4R, 200
+        # MB, when the text, the document and the whole CSV were held at once; under R with the
+        # whole document).
         csv_peak = PeakRss(server.pid)
         try:
             status, csv_size = read_streamed(server, "/v1/jobs/%s/result" % job_id, {"Accept": "text/csv"})
@@ -167,7 +176,7 @@ def a_result_near_max_result_mb_is_stored_and_served_within_200_mb_of_idle(workd
         print("      the same result as %.1f MB of CSV: the server's RSS peaked %.1f MB above its reading before"
               % (csv_size / 1e6, csv_grown / 1024))
         expect(status == 200 and csv_size > 32 << 20, "GET of the CSV: %d, %d bytes" % (status, csv_size))
-        expect(csv_grown * 1024 < size, "the CSV of a %.0f MB result took the server %.0f MB above idle"
+        expect(csv_grown < EXPORT_LIMIT_KB, "the CSV of a %.0f MB result took the server %.0f MB above idle"
                % (size / 1e6, csv_grown / 1024))
         r = server.request("GET", "/v1/jobs/%s/plots" % job_id)
         expect(r.status == 200 and r.json()["plots"], "the plot list: %r" % r)
@@ -181,30 +190,15 @@ def a_result_near_max_result_mb_is_stored_and_served_within_200_mb_of_idle(workd
         print("      its figure %s (%.1f MB of SVG): the server's RSS peaked %.1f MB above its reading before"
               % (href.rsplit("/", 1)[-1], svg_size / 1e6, plot_grown / 1024))
         expect(status == 200 and svg_size > 0, "GET of the figure: %d" % status)
-        # The figure's route parses the stored result, streamed, into one document (about 0.8 R)
-        # and draws from it: bounded by 1.5 R (measured 10-52 MB for R = 50 MB), where the whole
-        # result read into a string and parsed took about 4 R.
-        expect(plot_grown * 1024 < 1.5 * size, "a figure of a %.0f MB result took the server %.0f MB above idle"
-               % (size / 1e6, plot_grown / 1024))
+        # A figure reads from the store only the arrays it draws: here one coordinate of three
+        # representations against time, 4 of the result's 28 arrays (the rest of the document is a
+        # few kilobytes), held as doubles in its series and once more while its axes are laid out.
+        # Bounded by FIGURE_FRACTION of R (1.5R with the whole document, measured 10-52 MB).
+        expect(plot_grown * 1024 < FIGURE_FRACTION * size, "a figure of a %.0f MB result took the server %.0f MB"
+               " above idle" % (size / 1e6, plot_grown / 1024))
         expect(server.request("GET", "/v1/health").status == 200, "health")
     finally:
         server.stop()
-
-
-HEADER_DEADLINE_S = 2.0
-
-
-def health_time(server):
-    start = time.monotonic()
-    conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=30)
-    try:
-        conn.request("GET", "/v1/health")
-        r = conn.getresponse()
-        r.read()
-        expect(r.status == 200, "health: HTTP %d" % r.status)
-    finally:
-        conn.close()
-    return time.monotonic() - start
 
 
 def admission_reproducers():
@@ -237,19 +231,13 @@ def health_answers_within_1_s_and_rss_stays_within_200_mb_under_the_hostile_load
     skip_under_sanitizers()
     # One worker stuck on its job so that long polls really wait; the admission reproducers are
     # queued behind it (or refused), never run: only the server process's own work is measured.
-    spin = {"match": {"duration_s": 4.2}, "action": "spin"}
-    server = Server(workdir, workers=1, extra_args=[
-        "--header-deadline-s", str(HEADER_DEADLINE_S), "--max-waits", "16", "--max-queue", "1000",
-        "--test-worker-faults", json.dumps([spin]), "--job-wall-s", "300", "--worker-silence-s", "0",
-        "--grace-s", "1"]).start()
+    server = server_for_slow_clients(workdir, job_wall_s=300, extra_args=["--max-queue", "1000"])
     stop = threading.Event()
-    slow, threads, errors = [], [], []
+    slow, polls, threads, errors = None, None, [], []
     reproducers = admission_reproducers()
     bodies = [json.dumps(j).encode() for j in reproducers]
     peak = None
     try:
-        r = server.submit(dict(quick_job(), duration_s=4.2))
-        expect(r.status == 202, "the spinning job: %r" % r)
         time.sleep(0.5)
         peak = PeakRss(server.pid)
 
@@ -275,30 +263,9 @@ def health_answers_within_1_s_and_rss_stays_within_200_mb_under_the_hostile_load
 
         threads.append(threading.Thread(target=post_reproducers))
 
-        for _ in range(80):
-            s = raw_connect(server.port, timeout=30)
-            s.sendall(b"GET /v1/health HTTP/1.1\r\nHost: x\r\n")
-            slow.append(s)
-
-        def trickle():
-            while not stop.is_set():
-                for s in slow:
-                    try:
-                        s.sendall(b"X")
-                    except OSError:
-                        pass
-                time.sleep(0.5)
-
-        threads.append(threading.Thread(target=trickle))
-
-        def long_poll(i):
-            try:
-                server.submit(quick_job(30 + 10 * (i % 8)), wait=60, timeout=90)
-            except OSError as e:
-                errors.append("long poll: %s" % e)
-
-        polls = [threading.Thread(target=long_poll, args=(i,)) for i in range(40)]
-        for t in threads + polls:
+        slow = SlowHeaderClients(server.port, 80).start()
+        polls = LongPolls(server, 40).start()
+        for t in threads:
             t.start()
 
         # Once the header deadline has passed, health answers within 1 s, every time, while the
@@ -314,16 +281,13 @@ def health_answers_within_1_s_and_rss_stays_within_200_mb_under_the_hostile_load
               % (", ".join("%.3f" % t for t in times), grown / 1024, peak.idle_kb / 1024))
         expect(max(times) < 1.0, "health took %.2f s" % max(times))
         expect(grown < LIMIT_KB, "the server grew %.0f MB above idle" % (grown / 1024))
-        expect(not errors, "requests failed under the load: %s" % errors[:5])
+        expect(not errors and not polls.errors, "requests failed under the load: %s" % (errors + polls.errors)[:5])
     finally:
         stop.set()
         for t in threads:
             t.join()
-        for s in slow:
-            try:
-                s.close()
-            except OSError:
-                pass
+        if slow:
+            slow.close()
         if peak:
             peak.close()
         server.stop()

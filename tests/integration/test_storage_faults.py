@@ -155,6 +155,43 @@ def reasons(server):
     return health, {r["reason"]: r["detail"] for r in health.get("reasons", [])}
 
 
+def fill_the_disk_under_a_running_job(server, directory):
+    """A long job and three short ones; once the long one runs, the filesystem of `directory` is
+    filled. Its result cannot be written: it waits (back in the queue when even that write fits,
+    else with its result held by the worker) saying why, and health says so; a submission
+    meanwhile answers 507 storage-full (or is accepted if its row still fits).
+    Returns (the long job's id, every other job's id, the filler's path, health's reasons)."""
+    first = server.submit(slow_job(refinement=100)).json()["id"]
+    others = [server.submit(slow_job(refinement=1, flight_time_s=30 + 10 * i)).json()["id"] for i in range(3)]
+    wait_until(lambda: server.job(first)["status"] == "running", 30, "the first job to run")
+    filler = fill(directory)
+    job = wait_until(lambda: (lambda j: j if j.get("waiting") else None)(server.job(first)), 60,
+                     "the job to wait for space")
+    expect(job["waiting"]["reason"] == "storage-full", "waiting: %r" % job["waiting"])
+    expect(job["status"] in ("queued", "running"), "a job waiting for space is %s" % job["status"])
+    health, why = reasons(server)
+    expect(health["status"] == "degraded" and "storage-full" in why, "health on a full disk: %r" % health)
+    print("      %s, waiting: %s; health: %s" % (job["status"], job["waiting"]["detail"], why["storage-full"]))
+    r = server.submit(slow_job(refinement=1, flight_time_s=100))
+    expect(r.status in (202, 507), "submit on a full disk: %r" % r)
+    if r.status == 507:
+        expect(is_problem(r) and r.json()["type"].endswith("/storage-full"), "the 507: %r" % r.json())
+    else:
+        others.append(r.json()["id"])
+    return first, others, filler, why
+
+
+def free_the_disk_and_expect_every_job_to_succeed(server, filler, first, others):
+    os.unlink(filler)
+    done = server.wait_all_finished([first] + others, timeout=120)
+    bad = {i: j for i, j in done.items() if j["status"] != "succeeded"}
+    expect(not bad, "jobs did not succeed once there was space: %r" % bad)
+    r = server.request("GET", "/v1/jobs/%s/result" % first)
+    expect(r.status == 200 and r.json()["kind"] == "impulse_response", "the result: %r" % r)
+    health, why = reasons(server)
+    expect(health["status"] == "ok", "health once there is space: %r" % health)
+
+
 @test()
 def a_result_that_meets_a_full_disk_waits_in_the_queue_and_runs_once_there_is_space(workdir):
     with tmpfs(os.path.join(workdir, "small"), "6m") as directory:
@@ -162,35 +199,11 @@ def a_result_that_meets_a_full_disk_waits_in_the_queue_and_runs_once_there_is_sp
         # --max-attempts 1: a full disk that cost an attempt would fail the job as poison.
         server = Server(workdir, db=db, workers=1, extra_args=["--max-attempts", "1", "--cache-mb", "0", "--grace-s", "2"]).start()
         try:
-            first = server.submit(slow_job(refinement=100)).json()["id"]
-            others = [server.submit(slow_job(refinement=1, flight_time_s=30 + 10 * i)).json()["id"] for i in range(3)]
-            wait_until(lambda: server.job(first)["status"] == "running", 30, "the first job to run")
-            filler = fill(directory)
-            # Its result cannot be written: it waits (back in the queue when even that write fits,
-            # else with its result held by the worker) saying why, and health says so.
-            job = wait_until(lambda: (lambda j: j if j.get("waiting") else None)(server.job(first)), 60,
-                             "the job to wait for space")
-            expect(job["waiting"]["reason"] == "storage-full", "waiting: %r" % job["waiting"])
-            expect(job["status"] in ("queued", "running"), "a job waiting for space is %s" % job["status"])
-            health, why = reasons(server)
-            expect(health["status"] == "degraded" and "storage-full" in why, "health on a full disk: %r" % health)
-            print("      %s, waiting: %s" % (job["status"], job["waiting"]["detail"]))
-            # A submission meanwhile still answers 507 (or is accepted if its row still fits).
-            r = server.submit(slow_job(refinement=1, flight_time_s=100))
-            expect(r.status in (202, 507), "submit on a full disk: %r" % r)
-            if r.status == 202:
-                others.append(r.json()["id"])
+            first, others, filler, _ = fill_the_disk_under_a_running_job(server, directory)
             time.sleep(2)
             job = server.job(first)
             expect(job["status"] in ("queued", "running") and job.get("waiting"), "the job did not wait: %r" % job)
-            os.unlink(filler)
-            done = server.wait_all_finished([first] + others, timeout=120)
-            bad = {i: j for i, j in done.items() if j["status"] != "succeeded"}
-            expect(not bad, "jobs did not succeed once there was space: %r" % bad)
-            r = server.request("GET", "/v1/jobs/%s/result" % first)
-            expect(r.status == 200 and r.json()["kind"] == "impulse_response", "the result: %r" % r)
-            health, why = reasons(server)
-            expect(health["status"] == "ok", "health once there is space: %r" % health)
+            free_the_disk_and_expect_every_job_to_succeed(server, filler, first, others)
             rows = db_rows(db, "SELECT attempts, spared_attempts FROM jobs WHERE id = ?", (first,))
             expect(rows[0][0] - rows[0][1] == 1, "counted attempts of the job: %r" % (rows,))
         finally:
@@ -338,24 +351,8 @@ def postgresql_a_result_that_meets_a_full_disk_waits_in_the_queue_and_runs_once_
             # The schema is the server's: only then can its jobs table (and that table's TOAST,
             # where results go) move onto the small disk.
             pg.sql("ALTER TABLE jobs SET TABLESPACE %s" % tablespace, url)
-            first = server.submit(slow_job(refinement=100)).json()["id"]
-            others = [server.submit(slow_job(refinement=1, flight_time_s=30 + 10 * i)).json()["id"] for i in range(3)]
-            wait_until(lambda: server.job(first)["status"] == "running", 30, "the first job to run")
-            filler = fill(directory)
-            job = wait_until(lambda: (lambda j: j if j.get("waiting") else None)(server.job(first)), 60,
-                             "the job to wait for space")
-            expect(job["waiting"]["reason"] == "storage-full", "waiting: %r" % job["waiting"])
-            expect(job["status"] in ("queued", "running"), "a job waiting for space is %s" % job["status"])
-            health, why = reasons(server)
-            expect(health["status"] == "degraded" and "storage-full" in why, "health on a full disk: %r" % health)
+            first, others, filler, why = fill_the_disk_under_a_running_job(server, directory)
             expect("53100" in why["storage-full"], "health does not say it is PostgreSQL's disk_full: %r" % why)
-            print("      %s, waiting: %s; health: %s" % (job["status"], job["waiting"]["detail"], why["storage-full"]))
-            r = server.submit(slow_job(refinement=1, flight_time_s=100))
-            expect(r.status in (202, 507), "submit on a full disk: %r" % r)
-            if r.status == 507:
-                expect(is_problem(r) and r.json()["type"].endswith("/storage-full"), "the 507: %r" % r.json())
-            else:
-                others.append(r.json()["id"])
             time.sleep(2)
             # Still waiting, or run again by the probe claim at the end of a pause (on PostgreSQL a
             # claim's small update may fit where the result did not), its attempt spared.
@@ -363,14 +360,7 @@ def postgresql_a_result_that_meets_a_full_disk_waits_in_the_queue_and_runs_once_
             expect((job["status"] == "queued" and job.get("waiting", {}).get("reason") == "storage-full")
                    or (job["status"] == "running" and (job.get("requeued") or {}).get("reason") == "storage-full"),
                    "the job did not wait: %r" % job)
-            os.unlink(filler)
-            done = server.wait_all_finished([first] + others, timeout=120)
-            bad = {i: j for i, j in done.items() if j["status"] != "succeeded"}
-            expect(not bad, "jobs did not succeed once there was space: %r" % bad)
-            r = server.request("GET", "/v1/jobs/%s/result" % first)
-            expect(r.status == 200 and r.json()["kind"] == "impulse_response", "the result: %r" % r)
-            health, why = reasons(server)
-            expect(health["status"] == "ok", "health once there is space: %r" % health)
+            free_the_disk_and_expect_every_job_to_succeed(server, filler, first, others)
             rows = pg.sql("SELECT attempts, spared_attempts FROM jobs WHERE id = '%s'" % first, url)
             expect(int(rows[0][0]) - int(rows[0][1]) == 1, "counted attempts of the job: %r" % (rows,))
         finally:

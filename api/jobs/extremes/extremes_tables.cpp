@@ -1,21 +1,8 @@
 #include "api/jobs/extremes/extremes_tables.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-#include <utility>
+namespace aeroresp::api::csv {
 
-#include "api/outputs/plots/plot_labels.hpp"
-
-namespace aeroresp::api {
-
-using namespace csv;
-using nlohmann::json;
-using plots::coordinate_unit;
-using plots::member;
-using plots::representation_order;
-
-std::vector<csv::Table> extremes_tables(const json& result) {
+std::vector<Table> extremes_tables(const json& result) {
   std::vector<Table> tables;
   const json flight_time = result.value("flight_time_s", json());
   tables.push_back({"extremes", [&result, flight_time](CsvWriter& w) {
@@ -39,4 +26,4 @@ std::vector<csv::Table> extremes_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -1,21 +1,8 @@
 #include "api/jobs/flutter/flutter_tables.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-#include <utility>
+namespace aeroresp::api::csv {
 
-#include "api/outputs/plots/plot_labels.hpp"
-
-namespace aeroresp::api {
-
-using namespace csv;
-using nlohmann::json;
-using plots::coordinate_unit;
-using plots::member;
-using plots::representation_order;
-
-std::vector<csv::Table> flutter_tables(const json& result) {
+std::vector<Table> flutter_tables(const json& result) {
   std::vector<Table> tables;
   if (member(result, "branches").is_array()) {
     tables.push_back({"branches", [&result](CsvWriter& w) {
@@ -60,4 +47,4 @@ std::vector<csv::Table> flutter_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "api/outputs/deferred_result.hpp"
 #include "api/outputs/plots/plot_labels.hpp"
 
 namespace aeroresp::api::plots {
@@ -19,7 +20,8 @@ struct ForcePick {
 
 std::size_t modal_count(const json& result) {
   const json& steady = member(result, "steady_state");
-  if (steady.contains("Q") && steady.at("Q").is_array()) return steady.at("Q").size();
+  json storage;  // an array left in a large stored result
+  if (steady.contains("Q") && steady.at("Q").is_array()) return whole_array(steady.at("Q"), storage).size();
   for (const auto& [code, forces] : member(result, "series").items()) {
     if (forces.contains("Q") && forces.at("Q").is_array()) return forces.at("Q").size();
   }

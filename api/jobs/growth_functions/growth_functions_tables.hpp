@@ -7,9 +7,9 @@
 
 #include "api/outputs/csv_writer.hpp"
 
-namespace aeroresp::api {
+namespace aeroresp::api::csv {
 
 // The default table first.
-std::vector<csv::Table> growth_functions_tables(const nlohmann::json& result);
+std::vector<Table> growth_functions_tables(const nlohmann::json& result);
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -1,22 +1,10 @@
 #include "api/jobs/gust_sweep/gust_sweep_tables.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-#include <utility>
-
-#include "api/outputs/plots/plot_labels.hpp"
 #include "core/response/output_coordinates.hpp"
 
-namespace aeroresp::api {
+namespace aeroresp::api::csv {
 
-using namespace csv;
-using nlohmann::json;
-using plots::coordinate_unit;
-using plots::member;
-using plots::representation_order;
-
-std::vector<csv::Table> gust_sweep_tables(const json& result) {
+std::vector<Table> gust_sweep_tables(const json& result) {
   std::vector<Table> tables;
   if (!member(result, "rows").is_array()) return tables;
   tables.push_back({"sweep", [&result](CsvWriter& w) {
@@ -48,4 +36,4 @@ std::vector<csv::Table> gust_sweep_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

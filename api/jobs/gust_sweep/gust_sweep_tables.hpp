@@ -7,9 +7,9 @@
 
 #include "api/outputs/csv_writer.hpp"
 
-namespace aeroresp::api {
+namespace aeroresp::api::csv {
 
 // The default table first.
-std::vector<csv::Table> gust_sweep_tables(const nlohmann::json& result);
+std::vector<Table> gust_sweep_tables(const nlohmann::json& result);
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -1,21 +1,8 @@
 #include "api/jobs/impulse_response/impulse_response_tables.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-#include <utility>
+namespace aeroresp::api::csv {
 
-#include "api/outputs/plots/plot_labels.hpp"
-
-namespace aeroresp::api {
-
-using namespace csv;
-using nlohmann::json;
-using plots::coordinate_unit;
-using plots::member;
-using plots::representation_order;
-
-std::vector<csv::Table> impulse_response_tables(const json& result) {
+std::vector<Table> impulse_response_tables(const json& result) {
   std::vector<Table> tables;
   tables.push_back({"responses", [&result](CsvWriter& w) {
     const json& units = member(result, "units");
@@ -86,4 +73,4 @@ std::vector<csv::Table> impulse_response_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "api/outputs/deferred_result.hpp"
 #include "api/outputs/plots/plot_labels.hpp"
 
 namespace aeroresp::api::plots {
@@ -54,13 +55,16 @@ Figure pressure_figure(const json& result, const json& p) {
     re.color = im.color = palette()[index++ % palette().size()];
     re.style = im.style = SeriesStyle::LineAndMarkers;
     im.dashed = true;
-    const json& x = member(strip, "x_m");
+    json x_storage, real_storage, imag_storage;  // arrays left in a large stored result
+    const json& x = whole_array(member(strip, "x_m"), x_storage);
+    const json& dcp_real = whole_array(member(strip, "dcp_real"), real_storage);
+    const json& dcp_imag = whole_array(member(strip, "dcp_imag"), imag_storage);
     for (std::size_t i = 0; i < x.size(); ++i) {
       const double xi = chord > 0.0 ? (x.at(i).get<double>() - le) / chord : std::nan("");
       re.x.push_back(xi);
       im.x.push_back(xi);
-      re.y.push_back(member(strip, "dcp_real").at(i).get<double>());
-      im.y.push_back(member(strip, "dcp_imag").at(i).get<double>());
+      re.y.push_back(dcp_real.at(i).get<double>());
+      im.y.push_back(dcp_imag.at(i).get<double>());
     }
     f.series.push_back(std::move(re));
     if (k != 0.0) f.series.push_back(std::move(im));
@@ -109,8 +113,9 @@ Figure forces_figure(const json& result) {
       for (const json& q : forces) {
         re.x.push_back(q.value("reduced_frequency", std::nan("")));
         im.x.push_back(re.x.back());
-        re.y.push_back(q.at("Q_real").at(i).at(j).get<double>());
-        im.y.push_back(q.at("Q_imag").at(i).at(j).get<double>());
+        json real_storage, imag_storage;  // rows left in a large stored result
+        re.y.push_back(whole_array(q.at("Q_real").at(i), real_storage).at(j).get<double>());
+        im.y.push_back(whole_array(q.at("Q_imag").at(i), imag_storage).at(j).get<double>());
       }
       f.series.push_back(std::move(re));
       f.series.push_back(std::move(im));

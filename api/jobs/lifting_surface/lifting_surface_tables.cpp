@@ -1,23 +1,12 @@
 #include "api/jobs/lifting_surface/lifting_surface_tables.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-#include <utility>
+#include "api/outputs/deferred_result.hpp"
 
-#include "api/outputs/plots/plot_labels.hpp"
-
-namespace aeroresp::api {
-
-using namespace csv;
-using nlohmann::json;
-using plots::coordinate_unit;
-using plots::member;
-using plots::representation_order;
+namespace aeroresp::api::csv {
 
 // lifting_surface: the span load, Q_ij(k) one row per (k, i, j), the convergence levels and the
 // pressure jumps one row per box of the plotted strips.
-std::vector<csv::Table> lifting_surface_tables(const json& result) {
+std::vector<Table> lifting_surface_tables(const json& result) {
   std::vector<Table> tables;
   tables.push_back({"span_load", [&result](CsvWriter& w) {
     const json& rows = member(result, "span_load");
@@ -34,12 +23,15 @@ std::vector<csv::Table> lifting_surface_tables(const json& result) {
       const json& re = member(q, "Q_real");
       const json& im = member(q, "Q_imag");
       for (std::size_t i = 0; i < re.size(); ++i) {
-        for (std::size_t j = 0; j < re.at(i).size(); ++j) {
+        json re_storage, im_storage;  // rows left in a large stored result
+        const json& re_row = whole_array(re.at(i), re_storage);
+        const json& im_row = whole_array(im.at(i), im_storage);
+        for (std::size_t j = 0; j < re_row.size(); ++j) {
           w.cell(q.value("reduced_frequency", json()));
           w.cell(i < names.size() ? names.at(i) : json(i));
           w.cell(j < names.size() ? names.at(j) : json(j));
-          w.cell(re.at(i).at(j));
-          w.cell(im.at(i).at(j));
+          w.cell(re_row.at(j));
+          w.cell(im_row.at(j));
           w.end_row();
         }
       }
@@ -63,14 +55,17 @@ std::vector<csv::Table> lifting_surface_tables(const json& result) {
     w.header({"reduced_frequency", "motion", "y [m]", "x [m]", "dcp_real", "dcp_imag"});
     for (const json& p : member(result, "pressure_jump")) {
       for (const json& strip : member(p, "strips")) {
-        const json& x = member(strip, "x_m");
+        json x_storage, real_storage, imag_storage;  // arrays left in a large stored result
+        const json& x = whole_array(member(strip, "x_m"), x_storage);
+        const json& dcp_real = whole_array(member(strip, "dcp_real"), real_storage);
+        const json& dcp_imag = whole_array(member(strip, "dcp_imag"), imag_storage);
         for (std::size_t i = 0; i < x.size(); ++i) {
           w.cell(p.value("reduced_frequency", json()));
           w.cell(p.value("motion", json()));
           w.cell(member(strip, "y_m"));
           w.cell(x.at(i));
-          w.cell(member(strip, "dcp_real").at(i));
-          w.cell(member(strip, "dcp_imag").at(i));
+          w.cell(dcp_real.at(i));
+          w.cell(dcp_imag.at(i));
           w.end_row();
         }
       }
@@ -79,4 +74,4 @@ std::vector<csv::Table> lifting_surface_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -1,14 +1,8 @@
 #include "api/jobs/trajectory_response/trajectory_response_tables.hpp"
 
-#include "api/outputs/plots/plot_labels.hpp"
+namespace aeroresp::api::csv {
 
-namespace aeroresp::api {
-
-using namespace csv;
-using nlohmann::json;
-using plots::member;
-
-std::vector<csv::Table> trajectory_response_tables(const json& result) {
+std::vector<Table> trajectory_response_tables(const json& result) {
   std::vector<Table> tables;
   tables.push_back({"history", [&result](CsvWriter& w) {
     const json& history = member(result, "history");
@@ -33,4 +27,4 @@ std::vector<csv::Table> trajectory_response_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -9,8 +9,8 @@
 
 #include "api/outputs/csv_writer.hpp"
 
-namespace aeroresp::api {
+namespace aeroresp::api::csv {
 
-std::vector<csv::Table> trajectory_response_tables(const nlohmann::json& result);
+std::vector<Table> trajectory_response_tables(const nlohmann::json& result);
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

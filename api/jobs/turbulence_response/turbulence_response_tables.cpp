@@ -1,17 +1,7 @@
 #include "api/jobs/turbulence_response/turbulence_response_tables.hpp"
 
-#include <string>
-#include <utility>
-
-#include "api/outputs/plots/plot_labels.hpp"
-
-namespace aeroresp::api {
+namespace aeroresp::api::csv {
 namespace {
-
-using namespace csv;
-using nlohmann::json;
-using plots::member;
-using plots::representation_order;
 
 void write_row(CsvWriter& w, const std::vector<json>& cells) {
   for (const json& c : cells) w.cell(c);
@@ -76,17 +66,21 @@ void spectra_table(const json& result, CsvWriter& w) {
       write_row(w, names);
       header = true;
     }
-    const json& f = member(band, "frequency_hz");
-    const json& s = member(band, "input_psd");
-    for (std::size_t k = 0; k < f.size(); ++k) {
-      std::vector<json> cells{band.value("flight_time_s", json()), f[k], s.size() > k ? s[k] : json()};
-      for (const auto& [code, name] : columns) {
-        const json& hc = member(member(h, code), name);
-        cells.push_back(member(hc, "magnitude").size() > k ? member(hc, "magnitude")[k] : json());
-        cells.push_back(member(hc, "phase_deg").size() > k ? member(hc, "phase_deg")[k] : json());
-        const json& p = member(member(psd, code), name);
-        cells.push_back(p.size() > k ? p[k] : json());
-      }
+    // Every column read in order, row by row (from the stored text when a large result left it
+    // there).
+    std::vector<ColumnReader> spectra;
+    const std::size_t buffer = ColumnReader::buffer_for(2 + 3 * columns.size());
+    spectra.emplace_back(member(band, "frequency_hz"), buffer);
+    spectra.emplace_back(member(band, "input_psd"), buffer);
+    for (const auto& [code, name] : columns) {
+      const json& hc = member(member(h, code), name);
+      spectra.emplace_back(member(hc, "magnitude"), buffer);
+      spectra.emplace_back(member(hc, "phase_deg"), buffer);
+      spectra.emplace_back(member(member(psd, code), name), buffer);
+    }
+    for (std::size_t k = 0; k < spectra.front().size(); ++k) {
+      std::vector<json> cells{band.value("flight_time_s", json())};
+      for (ColumnReader& column : spectra) cells.push_back(column.at(k));
       write_row(w, cells);
     }
   }
@@ -109,4 +103,4 @@ std::vector<Table> turbulence_response_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

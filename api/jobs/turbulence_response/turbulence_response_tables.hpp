@@ -10,8 +10,8 @@
 
 #include "api/outputs/csv_writer.hpp"
 
-namespace aeroresp::api {
+namespace aeroresp::api::csv {
 
-std::vector<csv::Table> turbulence_response_tables(const nlohmann::json& result);
+std::vector<Table> turbulence_response_tables(const nlohmann::json& result);
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -1,28 +1,23 @@
 #include "api/jobs/wind_ensemble/wind_ensemble_tables.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-#include <utility>
+#include <unordered_map>
 
-#include "api/outputs/plots/plot_labels.hpp"
+#include "api/outputs/deferred_result.hpp"
 
-namespace aeroresp::api {
-
-using namespace csv;
-using nlohmann::json;
-using plots::coordinate_unit;
-using plots::member;
-using plots::representation_order;
+namespace aeroresp::api::csv {
 
 // wind_ensemble: one row per profile x band x coordinate x representation; the percentiles of
 // the maxima; the ratio distributions; the summary in words.
-std::vector<csv::Table> wind_ensemble_tables(const json& result) {
+std::vector<Table> wind_ensemble_tables(const json& result) {
   std::vector<Table> tables;
   tables.push_back({"profiles", [&result](CsvWriter& w) {
     w.header({"profile", "flight_time_s [s]", "coordinate", "representation", "local_average", "observed_max",
               "expected_max", "matched_points", "average_ratio", "observed_max_ratio", "expected_max_ratio"});
-    const json& ids = member(member(result, "profiles"), "ids");
+    json ids_storage;  // an array left in a large stored result
+    const json& ids = whole_array(member(member(result, "profiles"), "ids"), ids_storage);
+    // Each per-profile array read in order, profile by profile (from the stored text when a large
+    // result left it there).
+    std::unordered_map<const json*, ColumnReader> columns;
     for (std::size_t i = 0; i < ids.size(); ++i) {
       for (const json& band : member(result, "bands")) {
         for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
@@ -35,7 +30,9 @@ std::vector<csv::Table> wind_ensemble_tables(const json& result) {
             for (const char* key : {"local_average", "observed_max", "expected_max", "matched_points", "average_ratio",
                                     "observed_max_ratio", "expected_max_ratio"}) {
               const json& a = member(e, key);
-              w.cell(a.is_array() && i < a.size() ? a[i] : json());
+              auto column = columns.find(&a);
+              if (column == columns.end()) column = columns.emplace(&a, ColumnReader(a)).first;
+              w.cell(column->second.at(i));
             }
             w.end_row();
           }
@@ -77,7 +74,8 @@ std::vector<csv::Table> wind_ensemble_tables(const json& result) {
             w.cell(reference);
             w.field(ratio);
             for (const char* key : {"count", "missing", "mean", "median", "p05", "p95"}) w.cell(d.value(key, json()));
-            const json& ci = member(d, "ci");
+            json ci_storage;
+            const json& ci = whole_array(member(d, "ci"), ci_storage);
             w.cell(ci.is_array() && ci.size() == 2 ? ci[0] : json());
             w.cell(ci.is_array() && ci.size() == 2 ? ci[1] : json());
             w.end_row();
@@ -93,7 +91,8 @@ std::vector<csv::Table> wind_ensemble_tables(const json& result) {
       for (const char* key : {"flight_time_s", "coordinate", "representation", "statistic", "mean_change_percent"}) {
         w.cell(line.value(key, json()));
       }
-      const json& ci = member(line, "ci_percent");
+      json ci_storage;
+      const json& ci = whole_array(member(line, "ci_percent"), ci_storage);
       w.cell(ci.is_array() && ci.size() == 2 ? ci[0] : json());
       w.cell(ci.is_array() && ci.size() == 2 ? ci[1] : json());
       w.cell(line.value("text", json()));
@@ -116,4 +115,4 @@ std::vector<csv::Table> wind_ensemble_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -8,9 +8,9 @@
 
 #include "api/outputs/csv_writer.hpp"
 
-namespace aeroresp::api {
+namespace aeroresp::api::csv {
 
 // The default table first.
-std::vector<csv::Table> wind_ensemble_tables(const nlohmann::json& result);
+std::vector<Table> wind_ensemble_tables(const nlohmann::json& result);
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "api/jobs/extremes/extremes_plots.hpp"
+#include "api/outputs/deferred_result.hpp"
 #include "api/outputs/plots/plot_labels.hpp"
 
 namespace aeroresp::api::plots {
@@ -30,7 +31,8 @@ std::vector<std::string> representation_coordinates(const json& per_representati
 }
 
 bool has_statistics(const json& stats) {
-  return stats.is_object() && stats.contains("excursions") && !stats.at("excursions").empty();
+  return stats.is_object() && stats.contains("excursions") &&
+         (!stats.at("excursions").empty() || presented_deferred(stats.at("excursions")) != nullptr);
 }
 
 std::string band_title(const json& band) {

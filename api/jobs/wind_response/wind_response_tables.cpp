@@ -1,21 +1,8 @@
 #include "api/jobs/wind_response/wind_response_tables.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-#include <utility>
+namespace aeroresp::api::csv {
 
-#include "api/outputs/plots/plot_labels.hpp"
-
-namespace aeroresp::api {
-
-using namespace csv;
-using nlohmann::json;
-using plots::coordinate_unit;
-using plots::member;
-using plots::representation_order;
-
-std::vector<csv::Table> wind_response_tables(const json& result) {
+std::vector<Table> wind_response_tables(const json& result) {
   std::vector<Table> tables;
   bool histories = false;
   for (const json& band : member(result, "bands")) histories = histories || band.contains("responses");
@@ -87,4 +74,4 @@ std::vector<csv::Table> wind_response_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv

@@ -1,5 +1,7 @@
 #include "api/outputs/plots/plot_labels.hpp"
 
+#include "api/outputs/deferred_result.hpp"
+
 #include <utility>
 
 #include <algorithm>
@@ -115,6 +117,8 @@ double number_or_nan(const nlohmann::json& object, std::string_view key) {
 std::vector<double> numbers(const nlohmann::json& array) {
   std::vector<double> out;
   if (!array.is_array()) return out;
+  // A long array left out of a large result is read again from its text.
+  if (const DeferredArray* deferred = presented_deferred(array)) return presented_result()->doubles(*deferred);
   out.reserve(array.size());
   for (const auto& v : array) {
     out.push_back(v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN());

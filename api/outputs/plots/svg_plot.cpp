@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace aeroresp::api::plots {
 namespace {
@@ -372,7 +373,13 @@ FigureLayout layout_figure(const Figure& figure) {
     throw std::invalid_argument("the figure is too small for its plot area, legend and notes");
   }
 
+  // Every series' values at once, without the spare capacity of growing (a history of 10^5
+  // samples in three series is 5 MB of them); handed on, not copied.
+  std::size_t points = figure.reference_lines.size();
+  for (const Series& s : figure.series) points += s.x.size();
   std::vector<double> xs, ys;
+  xs.reserve(points);
+  ys.reserve(points);
   for (const Series& s : figure.series) {
     xs.insert(xs.end(), s.x.begin(), s.x.end());
     // y values whose x is unusable are not drawn, so they must not stretch the range either.
@@ -383,8 +390,8 @@ FigureLayout layout_figure(const Figure& figure) {
   for (const ReferenceLine& line : figure.reference_lines) {
     (line.orientation == ReferenceLine::Orientation::Vertical ? xs : ys).push_back(line.at);
   }
-  l.xmap = map_axis(figure.x, xs, l.plot_left, l.plot_right);
-  l.ymap = map_axis(figure.y, ys, l.plot_bottom, l.plot_top);
+  l.xmap = map_axis(figure.x, std::move(xs), l.plot_left, l.plot_right);
+  l.ymap = map_axis(figure.y, std::move(ys), l.plot_bottom, l.plot_top);
   l.clip_id = "plot-area-" + std::to_string(fnv1a(figure.title + "\n" + figure.subtitle) % 100000000u);
   return l;
 }

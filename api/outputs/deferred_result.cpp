@@ -1,0 +1,377 @@
+#include "api/outputs/deferred_result.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <clocale>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace aeroresp::api {
+namespace {
+
+using json = nlohmann::json;
+
+thread_local const DeferredResult* t_presented = nullptr;
+
+// The text's bytes, one piece in memory at a time.
+class ResultTextPieces {
+ public:
+  ResultTextPieces(const ResultBytes& bytes, std::size_t size)
+      : bytes_(bytes), size_(size), buffer_(std::min(size, kResultParsePiece), '\0') {
+    fill();
+  }
+
+  bool at_end() const noexcept { return position_ == length_; }
+  char current() const noexcept { return buffer_[position_]; }
+  void advance() {
+    if (++position_ == length_) fill();
+  }
+  // The bytes the parser has taken so far.
+  std::size_t consumed() const noexcept { return offset_ - length_ + position_; }
+
+ private:
+  void fill() {
+    position_ = 0;
+    length_ = std::min(buffer_.size(), size_ - offset_);
+    if (length_ > 0 && !bytes_(offset_, buffer_.data(), length_)) {
+      throw std::runtime_error("the stored result could not be read at byte " + std::to_string(offset_));
+    }
+    offset_ += length_;
+  }
+
+  const ResultBytes& bytes_;
+  std::size_t size_;
+  std::string buffer_;
+  std::size_t offset_ = 0, position_ = 0, length_ = 0;
+};
+
+// An input iterator over the pieces, for nlohmann's iterator input adapter (which takes one
+// character at a time, so consumed() is where the parser is); the default one is the end.
+class ResultTextIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = char;
+
+  ResultTextIterator() = default;
+  explicit ResultTextIterator(ResultTextPieces* pieces) : pieces_(pieces) {}
+
+  char operator*() const noexcept { return pieces_->current(); }
+  ResultTextIterator& operator++() {
+    pieces_->advance();
+    return *this;
+  }
+  bool operator==(const ResultTextIterator& other) const noexcept { return done() == other.done(); }
+  bool operator!=(const ResultTextIterator& other) const noexcept { return !(*this == other); }
+
+ private:
+  bool done() const noexcept { return pieces_ == nullptr || pieces_->at_end(); }
+  ResultTextPieces* pieces_ = nullptr;
+};
+
+// One step from a container to a member: a key of an object or an index of an array.
+struct PathStep {
+  bool is_index = false;
+  std::size_t index = 0;
+  std::string key;
+};
+
+// Builds the document as nlohmann's own DOM parser does (the last of duplicate keys wins), but
+// gives every array back its spare capacity when it ends (a history of 10^5 samples grown by
+// doubling would otherwise hold up to twice its size) and leaves out the long arrays of numbers:
+// once an array of numbers and nulls reaches min_deferred elements its elements are dropped and
+// only counted; should anything else follow, they are read back from the text.
+class DeferringDocumentBuilder {
+ public:
+  DeferringDocumentBuilder(json& root, const ResultTextPieces& pieces, const ResultBytes& bytes, std::size_t size,
+                           std::size_t min_deferred)
+      : root_(root), pieces_(pieces), bytes_(bytes), size_(size), min_deferred_(min_deferred) {}
+
+  bool null() { return scalar(nullptr, true); }
+  bool boolean(bool value) { return scalar(value, false); }
+  bool number_integer(json::number_integer_t value) { return scalar(value, true); }
+  bool number_unsigned(json::number_unsigned_t value) { return scalar(value, true); }
+  bool number_float(json::number_float_t value, const json::string_t&) { return scalar(value, true); }
+  bool string(json::string_t& value) { return scalar(std::move(value), false); }
+  bool binary(json::binary_t& value) { return scalar(json::binary(std::move(value)), false); }
+  bool start_object(std::size_t) {
+    open(json::object(), 0);
+    return true;
+  }
+  bool key(json::string_t& name) {
+    key_ = std::move(name);
+    member_ = &(*open_.back().node)[key_];
+    return true;
+  }
+  bool end_object() {
+    close();
+    return true;
+  }
+  bool start_array(std::size_t) {
+    // The parser has taken the '[' and nothing after it.
+    open(json::array(), pieces_.consumed() - 1);
+    return true;
+  }
+  bool end_array() {
+    Open& array = open_.back();
+    if (array.mode == Mode::counting) {
+      deferred_.push_back({path_, DeferredArray{array.begin, array.count}});
+    } else {
+      array.node->get_ref<json::array_t&>().shrink_to_fit();
+    }
+    close();
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& error) {
+    throw std::runtime_error("the stored result is not JSON at byte " + std::to_string(position) + ": " + error.what());
+  }
+
+  // The left-out arrays, by the path from the root to each.
+  std::vector<std::pair<std::vector<PathStep>, DeferredArray>> deferred_;
+
+ private:
+  // An open array holds numbers and nulls only so far (scalars), has dropped them (counting), or
+  // holds something else (mixed); objects are mixed.
+  enum class Mode { scalars, counting, mixed };
+  struct Open {
+    json* node;
+    Mode mode;
+    std::size_t begin;
+    std::size_t count;
+  };
+
+  bool scalar(json value, bool number_or_null) {
+    if (!open_.empty() && open_.back().node->is_array()) {
+      Open& array = open_.back();
+      if (number_or_null && array.mode != Mode::mixed) {
+        if (array.mode == Mode::counting) {
+          ++array.count;
+          return true;
+        }
+        array.node->get_ref<json::array_t&>().push_back(std::move(value));
+        if (++array.count == min_deferred_) {
+          json::array_t().swap(array.node->get_ref<json::array_t&>());
+          array.mode = Mode::counting;
+        }
+        return true;
+      }
+      mix(array);
+    }
+    put(std::move(value));
+    return true;
+  }
+
+  // Anything but a number or null in an array: it is kept whole after all, its dropped elements
+  // read back from the text.
+  void mix(Open& array) {
+    if (array.mode == Mode::counting) {
+      DeferredArrayCursor cursor(bytes_, size_, DeferredArray{array.begin, array.count}, std::size_t{64} << 10);
+      json::array_t& elements = array.node->get_ref<json::array_t&>();
+      elements.reserve(array.count);
+      for (std::size_t k = 0; k < array.count; ++k) elements.push_back(cursor.next());
+    }
+    array.mode = Mode::mixed;
+  }
+
+  void open(json container, std::size_t begin) {
+    if (!open_.empty() && open_.back().node->is_array()) mix(open_.back());
+    PathStep step;
+    if (!open_.empty()) {
+      json& parent = *open_.back().node;
+      step.is_index = parent.is_array();
+      if (step.is_index) step.index = parent.size();
+      else step.key = key_;
+    }
+    const bool is_array = container.is_array();
+    json* node = put(std::move(container));
+    if (!open_.empty()) path_.push_back(std::move(step));
+    open_.push_back({node, is_array && min_deferred_ > 0 ? Mode::scalars : Mode::mixed, begin, 0});
+  }
+
+  void close() {
+    open_.pop_back();
+    if (!open_.empty()) path_.pop_back();
+  }
+
+  json* put(json value) {
+    if (open_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    json& parent = *open_.back().node;
+    if (parent.is_array()) {
+      parent.get_ref<json::array_t&>().push_back(std::move(value));
+      return &parent.get_ref<json::array_t&>().back();
+    }
+    *member_ = std::move(value);
+    return member_;
+  }
+
+  json& root_;
+  const ResultTextPieces& pieces_;
+  const ResultBytes& bytes_;
+  std::size_t size_, min_deferred_;
+  std::vector<Open> open_;
+  std::vector<PathStep> path_;  // to open_.back() from the root
+  std::string key_;
+  json* member_ = nullptr;
+};
+
+bool is_json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// One number or null of a left-out array (`length` characters, NUL-terminated) as nlohmann's
+// lexer reads it: an integer without a fraction or exponent (signed when negative, unsigned
+// otherwise) unless it overflows, else a double. nlohmann converts with strtod (in the C
+// locale's terms: it puts the locale's decimal point in first); from_chars gives the same
+// correctly rounded double, faster, and strtod is asked only where from_chars gives up (a
+// value beyond the doubles' range).
+json element_value(char* token, std::size_t length) {
+  const char* const end = token + length;
+  if (length == 4 && std::memcmp(token, "null", 4) == 0) return json();
+  if (std::find_if(token, token + length, [](char c) { return c == '.' || c == 'e' || c == 'E'; }) == end) {
+    if (token[0] == '-') {
+      json::number_integer_t value = 0;
+      const auto [at, ec] = std::from_chars(token, end, value);
+      if (ec == std::errc() && at == end) return json(value);
+    } else {
+      json::number_unsigned_t value = 0;
+      const auto [at, ec] = std::from_chars(token, end, value);
+      if (ec == std::errc() && at == end) return json(value);
+    }
+  }
+  double value = 0.0;
+  const auto [at, ec] = std::from_chars(token, end, value);
+  if (ec == std::errc() && at == end) return json(value);
+  const char decimal_point = *std::localeconv()->decimal_point;
+  if (decimal_point != '.') std::replace(token, token + length, '.', decimal_point);
+  char* stop = nullptr;
+  value = std::strtod(token, &stop);
+  if (stop != end) {
+    throw std::runtime_error("the stored result has an array element '" + std::string(token, length) +
+                             "' that is not a number");
+  }
+  return json(value);
+}
+
+}  // namespace
+
+DeferredArrayCursor::DeferredArrayCursor(const ResultBytes& bytes, std::size_t text_size, const DeferredArray& array,
+                                         std::size_t buffer_bytes)
+    : bytes_(&bytes), text_size_(text_size), offset_(array.begin), count_(array.count),
+      buffer_(std::max<std::size_t>(buffer_bytes, 64), '\0') {
+  if (!fill() || buffer_[0] != '[') throw std::runtime_error("a stored result's array is not where it was parsed");
+  position_ = 1;
+}
+
+bool DeferredArrayCursor::fill() {
+  position_ = 0;
+  length_ = std::min(buffer_.size(), text_size_ - std::min(offset_, text_size_));
+  if (length_ == 0) return false;
+  if (!(*bytes_)(offset_, buffer_.data(), length_)) {
+    throw std::runtime_error("the stored result could not be read at byte " + std::to_string(offset_));
+  }
+  offset_ += length_;
+  return true;
+}
+
+json DeferredArrayCursor::next() {
+  if (read_ == count_) return json();
+  char token[80];
+  std::size_t length = 0;
+  for (;;) {
+    if (position_ == length_ && !fill()) break;
+    const char c = buffer_[position_];
+    if (c == ',' || c == ']' || is_json_space(c)) {
+      if (length > 0) break;
+      if (c == ']') break;
+      ++position_;
+      continue;
+    }
+    if (length + 1 == sizeof token) throw std::runtime_error("a stored result's array has an element too long for a number");
+    token[length++] = c;
+    ++position_;
+  }
+  if (length == 0) throw std::runtime_error("a stored result's array ends before its counted elements");
+  token[length] = '\0';
+  ++read_;
+  return element_value(token, length);
+}
+
+std::shared_ptr<DeferredResult> DeferredResult::parse(ResultBytes bytes, std::size_t size, std::size_t min_deferred) {
+  std::shared_ptr<DeferredResult> result(new DeferredResult());
+  result->bytes_ = std::move(bytes);
+  result->size_ = size;
+  ResultTextPieces pieces(result->bytes_, size);
+  DeferringDocumentBuilder builder(result->document_, pieces, result->bytes_, size, min_deferred);
+  json::sax_parse(ResultTextIterator(&pieces), ResultTextIterator(), &builder);
+  // Addresses are final only now (arrays moved as they grew and shrank).
+  for (const auto& [path, array] : builder.deferred_) {
+    const json* node = &result->document_;
+    for (const PathStep& step : path) {
+      if (step.is_index) {
+        node = node->is_array() && step.index < node->size() ? &(*node)[step.index] : nullptr;
+      } else {
+        const auto it = node->is_object() ? node->find(step.key) : node->end();
+        node = node->is_object() && it != node->end() ? &*it : nullptr;
+      }
+      if (node == nullptr) break;
+    }
+    // A duplicate key may have replaced the array (the last wins): then it is not left out.
+    if (node != nullptr && node->is_array() && node->empty()) result->deferred_[node] = array;
+  }
+  if (result->deferred_.empty()) result->bytes_ = nullptr;  // nothing to read again
+  return result;
+}
+
+const DeferredArray* DeferredResult::deferred(const json& array) const {
+  if (deferred_.empty()) return nullptr;
+  const auto it = deferred_.find(&array);
+  return it == deferred_.end() ? nullptr : &it->second;
+}
+
+std::vector<double> DeferredResult::doubles(const DeferredArray& array) const {
+  DeferredArrayCursor cursor(bytes_, size_, array, kResultParsePiece);
+  std::vector<double> out;
+  out.reserve(array.count);
+  for (std::size_t k = 0; k < array.count; ++k) {
+    const json v = cursor.next();
+    out.push_back(v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN());
+  }
+  return out;
+}
+
+json DeferredResult::elements(const DeferredArray& array) const {
+  DeferredArrayCursor cursor(bytes_, size_, array, kResultParsePiece);
+  json::array_t out;
+  out.reserve(array.count);
+  for (std::size_t k = 0; k < array.count; ++k) out.push_back(cursor.next());
+  return json(std::move(out));
+}
+
+DeferredArrayCursor DeferredResult::cursor(const DeferredArray& array, std::size_t buffer_bytes) const {
+  return DeferredArrayCursor(bytes_, size_, array, buffer_bytes);
+}
+
+const DeferredResult* presented_result() noexcept { return t_presented; }
+
+const json& whole_array(const json& array, json& storage) {
+  const DeferredArray* deferred = presented_deferred(array);
+  if (deferred == nullptr) return array;
+  storage = presented_result()->elements(*deferred);
+  return storage;
+}
+
+PresentedResult::PresentedResult(const DeferredResult& result) noexcept : previous_(t_presented) {
+  t_presented = &result;
+}
+
+PresentedResult::~PresentedResult() { t_presented = previous_; }
+
+}  // namespace aeroresp::api
