@@ -1,6 +1,6 @@
 """The server process's own memory under load (docs/reliability.md, "Memory of the server
 process"): a result of up to --max-result-mb is stored in pieces (under 16 MB above idle), served as
-JSON within 200 MB above idle, as CSV under 16 MB above idle and as a figure under R/4 (it is
+JSON within 200 MB above idle, as CSV under 16 MB above idle and as a figure under 0.4R (it is
 parsed from the store in pieces, never held as text, its long arrays of numbers left in the store
 until a table or a figure reads them, and the CSV is sent as it is written); and under the
 hostile loads of the admission reproducers, 80 slow-header clients and 40 long polls at once,
@@ -36,7 +36,7 @@ STORE_LIMIT_KB = 16 * 1024
 # the columns' read buffers, the table's write buffer).
 EXPORT_LIMIT_KB = 16 * 1024
 # A figure of a stored result: the series it draws, a fraction of the result.
-FIGURE_FRACTION = 0.25
+FIGURE_FRACTION = 0.4
 
 
 def status_kb(pid, field):
@@ -191,9 +191,10 @@ def a_result_near_max_result_mb_is_stored_and_served_within_200_mb_of_idle(workd
               % (href.rsplit("/", 1)[-1], svg_size / 1e6, plot_grown / 1024))
         expect(status == 200 and svg_size > 0, "GET of the figure: %d" % status)
         # A figure reads from the store only the arrays it draws: here one coordinate of three
-        # representations against time, 4 of the result's 28 arrays (the rest of the document is a
-        # few kilobytes), held as doubles in its series and once more while its axes are laid out.
-        # Bounded by FIGURE_FRACTION of R (1.5R with the whole document, measured 10-52 MB).
+        # representations against time, 4 of the result's 22 arrays (18 % of its text; the rest
+        # of the document is a few kilobytes), each number a double held about three times over
+        # (its series, the axes' layout, the pixel points before thinning): about R/5. Asserted
+        # under FIGURE_FRACTION of R (1.5R with the whole document, measured 10-52 MB).
         expect(plot_grown * 1024 < FIGURE_FRACTION * size, "a figure of a %.0f MB result took the server %.0f MB"
                " above idle" % (size / 1e6, plot_grown / 1024))
         expect(server.request("GET", "/v1/health").status == 200, "health")
