@@ -8,7 +8,9 @@
 #include <cstring>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 
 namespace aeroresp::api {
@@ -33,6 +35,22 @@ class ResultTextPieces {
   }
   // The bytes the parser has taken so far.
   std::size_t consumed() const noexcept { return offset_ - length_ + position_; }
+  // The bytes from `offset` to the end of the piece in memory (none when it is not there).
+  std::string_view buffered_from(std::size_t offset) const noexcept {
+    const std::size_t start = offset_ - length_;
+    if (offset < start || offset >= offset_) return {};
+    return std::string_view(buffer_.data() + (offset - start), offset_ - offset);
+  }
+  // Goes on from byte `offset` (not before consumed()): the bytes skipped are not read.
+  void skip_to(std::size_t offset) {
+    const std::size_t start = offset_ - length_;
+    if (offset < offset_) {
+      position_ = offset - start;
+      return;
+    }
+    offset_ = offset;
+    fill();
+  }
 
  private:
   void fill() {
@@ -76,6 +94,54 @@ class ResultTextIterator {
   ResultTextPieces* pieces_ = nullptr;
 };
 
+bool is_json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// Where an array of numbers and nulls only ends (the offset of its ']') and how many elements
+// it has, scanned from `after_open` (just after its '['): the piece in memory first, then the
+// store. Nothing for an array holding anything else (a string, an object, an array, true or
+// false) or a text that ends first; nlohmann's parser then reads it as any other. The scan only
+// tells the characters of numbers from the rest: the elements are read as numbers (and checked)
+// when a figure or a table reads the array back.
+struct NumberArrayExtent {
+  std::size_t close = 0;
+  std::size_t count = 0;
+};
+
+std::optional<NumberArrayExtent> scan_number_array(const ResultTextPieces& pieces, const ResultBytes& bytes,
+                                                   std::size_t size, std::size_t after_open) {
+  std::size_t count = 0;
+  bool in_element = false;
+  std::string spill;
+  std::size_t offset = after_open;
+  std::string_view chunk = pieces.buffered_from(offset);
+  for (;;) {
+    if (chunk.empty()) {
+      if (offset >= size) return std::nullopt;
+      spill.resize(std::min(std::size_t{64} << 10, size - offset));
+      if (!bytes(offset, spill.data(), spill.size())) {
+        throw std::runtime_error("the stored result could not be read at byte " + std::to_string(offset));
+      }
+      chunk = spill;
+    }
+    for (std::size_t i = 0; i < chunk.size(); ++i) {
+      const char c = chunk[i];
+      if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E' || c == 'n' ||
+          c == 'u' || c == 'l') {
+        if (!in_element) ++count;
+        in_element = true;
+      } else if (c == ',' || is_json_space(c)) {
+        in_element = false;
+      } else if (c == ']') {
+        return NumberArrayExtent{offset + i, count};
+      } else {
+        return std::nullopt;
+      }
+    }
+    offset += chunk.size();
+    chunk = {};
+  }
+}
+
 // One step from a container to a member: a key of an object or an index of an array.
 struct PathStep {
   bool is_index = false;
@@ -86,11 +152,14 @@ struct PathStep {
 // Builds the document as nlohmann's own DOM parser does (the last of duplicate keys wins), but
 // gives every array back its spare capacity when it ends (a history of 10^5 samples grown by
 // doubling would otherwise hold up to twice its size) and leaves out the long arrays of numbers:
-// once an array of numbers and nulls reaches min_deferred elements its elements are dropped and
-// only counted; should anything else follow, they are read back from the text.
+// an array of numbers and nulls with at least min_deferred elements is found by a scan of its
+// characters and skipped, its elements never lexed (nor read from the store) by the parser; an
+// array the scan does not take (it ends early, or is not numbers only) is parsed, and once its
+// numbers and nulls reach min_deferred they are dropped and only counted; should anything else
+// follow, they are read back from the text.
 class DeferringDocumentBuilder {
  public:
-  DeferringDocumentBuilder(json& root, const ResultTextPieces& pieces, const ResultBytes& bytes, std::size_t size,
+  DeferringDocumentBuilder(json& root, ResultTextPieces& pieces, const ResultBytes& bytes, std::size_t size,
                            std::size_t min_deferred)
       : root_(root), pieces_(pieces), bytes_(bytes), size_(size), min_deferred_(min_deferred) {}
 
@@ -115,8 +184,19 @@ class DeferringDocumentBuilder {
     return true;
   }
   bool start_array(std::size_t) {
-    // The parser has taken the '[' and nothing after it.
-    open(json::array(), pieces_.consumed() - 1);
+    // The parser has taken the '[' and nothing after it: it reads the ']' next when the array
+    // is skipped.
+    const std::size_t begin = pieces_.consumed() - 1;
+    open(json::array(), begin);
+    Open& array = open_.back();
+    if (array.mode == Mode::scalars) {
+      const std::optional<NumberArrayExtent> extent = scan_number_array(pieces_, bytes_, size_, begin + 1);
+      if (extent && extent->count >= min_deferred_) {
+        array.mode = Mode::counting;
+        array.count = extent->count;
+        pieces_.skip_to(extent->close);
+      }
+    }
     return true;
   }
   bool end_array() {
@@ -215,7 +295,7 @@ class DeferringDocumentBuilder {
   }
 
   json& root_;
-  const ResultTextPieces& pieces_;
+  ResultTextPieces& pieces_;
   const ResultBytes& bytes_;
   std::size_t size_, min_deferred_;
   std::vector<Open> open_;
@@ -223,8 +303,6 @@ class DeferringDocumentBuilder {
   std::string key_;
   json* member_ = nullptr;
 };
-
-bool is_json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
 // One number or null of a left-out array (`length` characters, NUL-terminated) as nlohmann's
 // lexer reads it: an integer without a fraction or exponent (signed when negative, unsigned

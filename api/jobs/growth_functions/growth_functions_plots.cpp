@@ -52,10 +52,12 @@ std::optional<ForcePick> parse_name(std::string_view name, std::size_t modes) {
   return std::nullopt;
 }
 
-const json* force_values(const json& forces, const ForcePick& pick) {
+// The force's values; Q's element `pick.mode` is read through `storage` when Q is an array of
+// numbers left in a large stored result (the pointer is then into `storage`).
+const json* force_values(const json& forces, const ForcePick& pick, json& storage) {
   if (!forces.contains(pick.key)) return nullptr;
-  const json& v = forces.at(pick.key);
-  if (pick.key != "Q") return &v;
+  if (pick.key != "Q") return &forces.at(pick.key);
+  const json& v = whole_array(forces.at(pick.key), storage);
   if (!v.is_array() || v.size() < static_cast<std::size_t>(pick.mode)) return nullptr;
   return &v.at(static_cast<std::size_t>(pick.mode - 1));
 }
@@ -103,13 +105,15 @@ std::optional<Figure> growth_function_figure(const json& result, std::string_vie
     const json& forces = series.at(code);
     if (forces.contains("delta")) {
       // II for an impulse is a delta at tau = 0: it has a weight, not a history to draw.
-      if (const json* weight = force_values(forces.at("delta"), *pick); weight && weight->is_number()) {
+      json storage;
+      if (const json* weight = force_values(forces.at("delta"), *pick, storage); weight && weight->is_number()) {
         figure.notes.push_back(code + ": a delta at t = 0 of weight " + engineering(weight->get<double>()) + " (" +
                                units.value("delta", std::string("N*s per (m/s)*s")) + ")");
       }
       continue;
     }
-    const json* values = force_values(forces, *pick);
+    json storage;
+    const json* values = force_values(forces, *pick, storage);
     if (values == nullptr) continue;
     Series s;
     s.label = code;
@@ -126,7 +130,8 @@ std::optional<Figure> growth_function_figure(const json& result, std::string_vie
                                       events.at("total_immersion_s").get<double>(), "total immersion"});
   }
   if (result.value("input", "step") == "step") {
-    if (const json* steady = force_values(member(result, "steady_state"), *pick);
+    json storage;
+    if (const json* steady = force_values(member(result, "steady_state"), *pick, storage);
         steady && steady->is_number()) {
       figure.reference_lines.push_back(
           {ReferenceLine::Orientation::Horizontal, steady->get<double>(), "steady state"});

@@ -1,5 +1,7 @@
 #include "api/jobs/growth_functions/growth_functions_tables.hpp"
 
+#include "api/outputs/deferred_result.hpp"
+
 namespace aeroresp::api::csv {
 
 std::vector<Table> growth_functions_tables(const json& result) {
@@ -17,7 +19,8 @@ std::vector<Table> growth_functions_tables(const json& result) {
         columns.push_back(doubles(member(forces, key)));
       }
       std::size_t m = 1;
-      for (const json& q : member(forces, "Q")) {
+      json q_storage;  // an array left in a large stored result
+      for (const json& q : whole_array(member(forces, "Q"), q_storage)) {
         header.push_back(with_unit(code + " Q" + std::to_string(m++), units.value("Q", std::string())));
         columns.push_back(doubles(q));
       }
@@ -42,7 +45,8 @@ std::vector<Table> growth_functions_tables(const json& result) {
         w.end_row();
       }
       std::size_t m = 1;
-      for (const json& q : member(forces, "Q")) {
+      json q_storage;  // an array left in a large stored result
+      for (const json& q : whole_array(member(forces, "Q"), q_storage)) {
         w.field(code);
         w.field("Q" + std::to_string(m++));
         w.field(kind);
