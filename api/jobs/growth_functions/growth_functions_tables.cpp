@@ -1,21 +1,10 @@
 #include "api/jobs/growth_functions/growth_functions_tables.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-#include <utility>
+#include "api/outputs/deferred_result.hpp"
 
-#include "api/outputs/plots/plot_labels.hpp"
+namespace aeroresp::api::csv {
 
-namespace aeroresp::api {
-
-using namespace csv;
-using nlohmann::json;
-using plots::coordinate_unit;
-using plots::member;
-using plots::representation_order;
-
-std::vector<csv::Table> growth_functions_tables(const json& result) {
+std::vector<Table> growth_functions_tables(const json& result) {
   std::vector<Table> tables;
   tables.push_back({"series", [&result](CsvWriter& w) {
     const json& units = member(result, "units");
@@ -30,7 +19,8 @@ std::vector<csv::Table> growth_functions_tables(const json& result) {
         columns.push_back(doubles(member(forces, key)));
       }
       std::size_t m = 1;
-      for (const json& q : member(forces, "Q")) {
+      json q_storage;  // an array left in a large stored result
+      for (const json& q : whole_array(member(forces, "Q"), q_storage)) {
         header.push_back(with_unit(code + " Q" + std::to_string(m++), units.value("Q", std::string())));
         columns.push_back(doubles(q));
       }
@@ -55,7 +45,8 @@ std::vector<csv::Table> growth_functions_tables(const json& result) {
         w.end_row();
       }
       std::size_t m = 1;
-      for (const json& q : member(forces, "Q")) {
+      json q_storage;  // an array left in a large stored result
+      for (const json& q : whole_array(member(forces, "Q"), q_storage)) {
         w.field(code);
         w.field("Q" + std::to_string(m++));
         w.field(kind);
@@ -89,4 +80,4 @@ std::vector<csv::Table> growth_functions_tables(const json& result) {
   return tables;
 }
 
-}  // namespace aeroresp::api
+}  // namespace aeroresp::api::csv
