@@ -88,58 +88,71 @@ SampledModes MachBoxLiftingSurface::sample(const std::vector<PlanformMode>& mode
   return out;
 }
 
-LiftingSurfaceSolution MachBoxLiftingSurface::solve(const SampledModes& modes, double omega,
-                                                    const LocalPistonThickness& thickness) const {
-  if (!(omega >= 0.0) || !std::isfinite(omega)) throw std::invalid_argument("lifting surface: omega/U must be >= 0");
-  if (modes.center_w.rows() != static_cast<Eigen::Index>(wing_boxes_.size()))
-    throw std::invalid_argument("lifting surface: modes were sampled on another grid");
-  const MachBoxGrid& g = grid_;
-  const int n = modes.count, columns = g.columns;
-  const cd i_omega(0.0, omega);
-  const double scaled_frequency = omega * g.mach * g.mach / (g.beta * g.beta) * g.dx_m;
-  const Eigen::MatrixXcd table = mach_box_influence(g.rows, 2 * columns, scaled_frequency, g.mach);
-  const double scale = -g.dx_m / (std::numbers::pi * g.beta);
+namespace {
 
-  // Upwash W/U = -(i omega w + dw/dx) on the wing; solved elsewhere.
-  using RowMajor = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajor upwash = RowMajor::Zero(g.box_count(), n);  // a box's motions side by side
-  for (std::size_t b = 0; b < wing_boxes_.size(); ++b) {
+// A box's motions side by side, boxes in grid order.
+using UpwashRows = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Upwash W/U = -(i omega w + dw/dx) on the wing boxes; zero elsewhere until the march solves it.
+UpwashRows wing_upwash(const MachBoxGrid& g, const std::vector<int>& wing_boxes, const SampledModes& modes, cd i_omega) {
+  UpwashRows upwash = UpwashRows::Zero(g.box_count(), modes.count);
+  for (std::size_t b = 0; b < wing_boxes.size(); ++b) {
     const auto e = static_cast<Eigen::Index>(b);
-    upwash.row(wing_boxes_[b]) = -(i_omega * modes.center_w.row(e).cast<cd>() + modes.center_w_x.row(e).cast<cd>());
+    upwash.row(wing_boxes[b]) = -(i_omega * modes.center_w.row(e).cast<cd>() + modes.center_w_x.row(e).cast<cd>());
   }
-  LiftingSurfaceSolution out;
+  return upwash;
+}
+
+// The columns of each row whose upwash is not zero so far (wing boxes and the disturbed
+// diaphragm and wake boxes); the rest of the grid is undisturbed and is skipped as a source.
+struct SourceColumns {
+  std::vector<int> first, last;
+  void add(int row, int column) {
+    first[row] = std::min(first[row], column);
+    last[row] = std::max(last[row], column);
+  }
+};
+
+// The influence at box (row, column) of the sources in its forward Mach cone: rows up to this
+// one, |column offset| <= row offset, and the mirrored half's boxes at offset column + source + 1.
+void mach_cone_sum(const MachBoxGrid& g, const Eigen::MatrixXcd& table, const UpwashRows& upwash,
+                   const SourceColumns& sources, int row, int column, Eigen::RowVectorXcd& sum) {
+  const auto n = static_cast<int>(upwash.cols());
+  sum.setZero();
+  for (int source_row = 0; source_row <= row; ++source_row) {
+    const int m = row - source_row;
+    const int lo = std::max(sources.first[source_row], column - m);
+    const int hi = std::min(sources.last[source_row], column + m);
+    for (int sc = lo; sc <= hi; ++sc) {
+      const int mirrored = column + sc + 1;
+      const cd c = table(m, std::abs(column - sc)) + (mirrored <= m ? table(m, mirrored) : cd(0.0));
+      const cd* w = upwash.data() + static_cast<std::ptrdiff_t>(g.index(source_row, sc)) * n;
+      for (int j = 0; j < n; ++j) sum(j) += c * w[j];
+    }
+  }
+}
+
+// Marches the grid row by row: the potential of every wing box from its Mach cone, and off the
+// wing the upwash that gives the prescribed potential (zero on the diaphragm, the trailing
+// edge's carried downstream in the wake). Fills out.potential and out.strip_potential_te.
+void march_potential(const MachBoxGrid& g, const Eigen::MatrixXcd& table, double scale, cd i_omega, UpwashRows& upwash,
+                     LiftingSurfaceSolution& out) {
+  const int n = static_cast<int>(upwash.cols()), columns = g.columns;
   out.potential = Eigen::MatrixXcd::Zero(g.box_count(), n);
   out.strip_potential_te = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(g.strips.size()), n);
   std::vector<bool> te_known(g.strips.size(), false);
-  // Columns of each row whose upwash is not zero (wing boxes and the disturbed diaphragm and
-  // wake boxes); the rest of the grid is undisturbed and is skipped as a source.
-  std::vector<int> first_source(static_cast<std::size_t>(g.rows), columns), last_source(static_cast<std::size_t>(g.rows), -1);
+  SourceColumns sources{std::vector<int>(static_cast<std::size_t>(g.rows), columns),
+                        std::vector<int>(static_cast<std::size_t>(g.rows), -1)};
   Eigen::RowVectorXcd sum(n);
   int reach = -1;  // the outermost column a disturbance can have reached (one column per row)
   for (int row = 0; row < g.rows; ++row) {
-    if (row > 0) reach = std::max(reach, last_source[row - 1]) + 1;
+    if (row > 0) reach = std::max(reach, sources.last[row - 1]) + 1;
     for (int column = 0; column < columns; ++column) {
       const int r = g.index(row, column);
-      if (column > reach && g.region[r] != BoxRegion::Wing && g.region[r] != BoxRegion::Wake) continue;
-      // Sources in the forward Mach cone: rows up to this one, |column offset| <= row offset,
-      // and the mirrored half's boxes at offset column + source + 1.
-      sum.setZero();
-      if (g.region[r] == BoxRegion::Wing) {
-        first_source[row] = std::min(first_source[row], column);
-        last_source[row] = std::max(last_source[row], column);
-      }
-      for (int source_row = 0; source_row <= row; ++source_row) {
-        const int m = row - source_row;
-        const int lo = std::max(first_source[source_row], column - m);
-        const int hi = std::min(last_source[source_row], column + m);
-        for (int sc = lo; sc <= hi; ++sc) {
-          const int mirrored = column + sc + 1;
-          const cd c = table(m, std::abs(column - sc)) + (mirrored <= m ? table(m, mirrored) : cd(0.0));
-          const cd* w = upwash.data() + static_cast<std::ptrdiff_t>(g.index(source_row, sc)) * n;
-          for (int j = 0; j < n; ++j) sum(j) += c * w[j];
-        }
-      }
       const BoxRegion region = g.region[r];
+      if (column > reach && region != BoxRegion::Wing && region != BoxRegion::Wake) continue;
+      if (region == BoxRegion::Wing) sources.add(row, column);
+      mach_cone_sum(g, table, upwash, sources, row, column, sum);
       if (region == BoxRegion::Wing) {
         out.potential.row(r) = scale * sum;
         continue;
@@ -157,62 +170,82 @@ LiftingSurfaceSolution MachBoxLiftingSurface::solve(const SampledModes& modes, d
       }
       upwash.row(r) = (target / scale - sum) / table(0, 0);
       out.potential.row(r) = target;
-      if (upwash.row(r).cwiseAbs().maxCoeff() > 0.0) {
-        first_source[row] = std::min(first_source[row], column);
-        last_source[row] = std::max(last_source[row], column);
-      }
+      if (upwash.row(r).cwiseAbs().maxCoeff() > 0.0) sources.add(row, column);
     }
   }
   for (std::size_t s = 0; s < g.strips.size(); ++s) {
     if (!te_known[s]) out.strip_potential_te.row(static_cast<Eigen::Index>(s)) =
                           trailing_edge_potential(g, g.strips[s], out.potential, static_cast<int>(s));
   }
+}
 
-  // F_i = -2 rho Int [ i omega phi w_i + U phi_x w_i ] dA, by parts along each strip
-  // (phi = 0 at the leading edge): Int phi_x w_i dx = phi_te w_i(te) - Int phi w_i,x dx,
-  // and the chord integrals by the trapezoidal rule through the nodes.
-  out.Q = Eigen::MatrixXcd::Zero(n, n);
+// One strip's generalized forces Q_ij: F_i = -2 rho Int [ i omega phi w_i + U phi_x w_i ] dA,
+// by parts along the strip (phi = 0 at the leading edge): Int phi_x w_i dx = phi_te w_i(te) -
+// Int phi w_i,x dx, and the chord integrals by the trapezoidal rule through the nodes `x`.
+Eigen::MatrixXcd strip_generalized_forces(const MachBoxGrid& g, std::size_t s, const std::vector<double>& x,
+                                          const Eigen::MatrixXd& w, const Eigen::MatrixXd& w_x,
+                                          const LiftingSurfaceSolution& out, cd i_omega,
+                                          const LocalPistonThickness& thickness) {
+  const MachBoxStrip& strip = g.strips[s];
+  const auto n = out.potential.cols();
+  const auto nodes = static_cast<Eigen::Index>(x.size());
+  Eigen::MatrixXcd phi = Eigen::MatrixXcd::Zero(nodes, n);
+  if (strip.first_row >= 0) {
+    for (int i = strip.first_row; i <= strip.last_row; ++i)
+      phi.row(i - strip.first_row + 1) = out.potential.row(g.index(i, static_cast<int>(s)));
+  }
+  phi.row(nodes - 1) = out.strip_potential_te.row(static_cast<Eigen::Index>(s));
+  // The local piston factor f(x) = 1 + kappa dz_t/dx of the thickness (1 for the flat plate):
+  // Int f (i omega phi + phi_x) w dx = i omega Int f phi w + f_te phi_te w_te - Int f phi w_x
+  //   + (f_front - f_aft) phi(x_r) w(x_r), the last term from f's step at the ridge x_r.
+  const double chord = strip.trailing_edge_x_m - strip.leading_edge_x_m;
+  const double kappa = 0.5 * (thickness.gamma + 1.0) * g.mach;
+  const double r = thickness.ridge_chord_fraction;
+  const bool thick = thickness.thickness_ratio > 0.0 && chord > 0.0;
+  const double f_front = thick ? 1.0 + kappa * thickness.thickness_ratio / (2.0 * r) : 1.0;
+  const double f_aft = thick ? 1.0 - kappa * thickness.thickness_ratio / (2.0 * (1.0 - r)) : 1.0;
+  const double x_ridge = strip.leading_edge_x_m + r * chord;
+  Eigen::VectorXd weight = Eigen::VectorXd::Zero(nodes);  // trapezoidal weights, times f
+  for (Eigen::Index p = 0; p + 1 < nodes; ++p) {
+    const double h = 0.5 * (x[p + 1] - x[p]);
+    const double f = 0.5 * (x[p] + x[p + 1]) < x_ridge ? f_front : f_aft;
+    weight(p) += h * f;
+    weight(p + 1) += h * f;
+  }
+  const Eigen::MatrixXcd with_shape = w.transpose().cast<cd>() * weight.asDiagonal() * phi;
+  const Eigen::MatrixXcd with_slope = w_x.transpose().cast<cd>() * weight.asDiagonal() * phi;
+  Eigen::MatrixXcd boundary = f_aft * w.row(nodes - 1).transpose().cast<cd>() * phi.row(nodes - 1);
+  if (thick) {
+    Eigen::Index p = 0;
+    while (p + 2 < nodes && x[p + 1] < x_ridge) ++p;
+    const double t = std::clamp((x_ridge - x[p]) / std::max(1e-300, x[p + 1] - x[p]), 0.0, 1.0);
+    const Eigen::RowVectorXcd phi_r = (1.0 - t) * phi.row(p) + t * phi.row(p + 1);
+    const Eigen::RowVectorXd w_r = (1.0 - t) * w.row(p) + t * w.row(p + 1);
+    boundary += (f_front - f_aft) * w_r.transpose().cast<cd>() * phi_r;
+  }
+  return (-4.0 * g.dy_m) * (i_omega * with_shape + boundary - with_slope);
+}
+
+}  // namespace
+
+LiftingSurfaceSolution MachBoxLiftingSurface::solve(const SampledModes& modes, double omega,
+                                                    const LocalPistonThickness& thickness) const {
+  if (!(omega >= 0.0) || !std::isfinite(omega)) throw std::invalid_argument("lifting surface: omega/U must be >= 0");
+  if (modes.center_w.rows() != static_cast<Eigen::Index>(wing_boxes_.size()))
+    throw std::invalid_argument("lifting surface: modes were sampled on another grid");
+  const MachBoxGrid& g = grid_;
+  const cd i_omega(0.0, omega);
+  const double scaled_frequency = omega * g.mach * g.mach / (g.beta * g.beta) * g.dx_m;
+  const Eigen::MatrixXcd table = mach_box_influence(g.rows, 2 * g.columns, scaled_frequency, g.mach);
+  const double scale = -g.dx_m / (std::numbers::pi * g.beta);
+
+  UpwashRows upwash = wing_upwash(g, wing_boxes_, modes, i_omega);
+  LiftingSurfaceSolution out;
+  march_potential(g, table, scale, i_omega, upwash, out);
+  out.Q = Eigen::MatrixXcd::Zero(modes.count, modes.count);
   for (std::size_t s = 0; s < g.strips.size(); ++s) {
-    const MachBoxStrip& strip = g.strips[s];
-    const std::vector<double> x = strip_nodes(static_cast<int>(s));
-    const auto nodes = static_cast<Eigen::Index>(x.size());
-    Eigen::MatrixXcd phi = Eigen::MatrixXcd::Zero(nodes, n);
-    if (strip.first_row >= 0) {
-      for (int i = strip.first_row; i <= strip.last_row; ++i)
-        phi.row(i - strip.first_row + 1) = out.potential.row(g.index(i, static_cast<int>(s)));
-    }
-    phi.row(nodes - 1) = out.strip_potential_te.row(static_cast<Eigen::Index>(s));
-    // The local piston factor f(x) = 1 + kappa dz_t/dx of the thickness (1 for the flat plate):
-    // Int f (i omega phi + phi_x) w dx = i omega Int f phi w + f_te phi_te w_te - Int f phi w_x
-    //   + (f_front - f_aft) phi(x_r) w(x_r), the last term from f's step at the ridge x_r.
-    const double chord = strip.trailing_edge_x_m - strip.leading_edge_x_m;
-    const double kappa = 0.5 * (thickness.gamma + 1.0) * g.mach;
-    const double r = thickness.ridge_chord_fraction;
-    const bool thick = thickness.thickness_ratio > 0.0 && chord > 0.0;
-    const double f_front = thick ? 1.0 + kappa * thickness.thickness_ratio / (2.0 * r) : 1.0;
-    const double f_aft = thick ? 1.0 - kappa * thickness.thickness_ratio / (2.0 * (1.0 - r)) : 1.0;
-    const double x_ridge = strip.leading_edge_x_m + r * chord;
-    Eigen::VectorXd weight = Eigen::VectorXd::Zero(nodes);  // trapezoidal weights, times f
-    for (Eigen::Index p = 0; p + 1 < nodes; ++p) {
-      const double h = 0.5 * (x[p + 1] - x[p]);
-      const double f = 0.5 * (x[p] + x[p + 1]) < x_ridge ? f_front : f_aft;
-      weight(p) += h * f;
-      weight(p + 1) += h * f;
-    }
-    const Eigen::MatrixXd& w = modes.node_w[s];
-    const Eigen::MatrixXd& w_x = modes.node_w_x[s];
-    const Eigen::MatrixXcd with_shape = w.transpose().cast<cd>() * weight.asDiagonal() * phi;
-    const Eigen::MatrixXcd with_slope = w_x.transpose().cast<cd>() * weight.asDiagonal() * phi;
-    Eigen::MatrixXcd boundary = f_aft * w.row(nodes - 1).transpose().cast<cd>() * phi.row(nodes - 1);
-    if (thick) {
-      Eigen::Index p = 0;
-      while (p + 2 < nodes && x[p + 1] < x_ridge) ++p;
-      const double t = std::clamp((x_ridge - x[p]) / std::max(1e-300, x[p + 1] - x[p]), 0.0, 1.0);
-      const Eigen::RowVectorXcd phi_r = (1.0 - t) * phi.row(p) + t * phi.row(p + 1);
-      const Eigen::RowVectorXd w_r = (1.0 - t) * w.row(p) + t * w.row(p + 1);
-      boundary += (f_front - f_aft) * w_r.transpose().cast<cd>() * phi_r;
-    }
-    Eigen::MatrixXcd q = (-4.0 * g.dy_m) * (i_omega * with_shape + boundary - with_slope);
+    Eigen::MatrixXcd q = strip_generalized_forces(g, s, strip_nodes(static_cast<int>(s)), modes.node_w[s],
+                                                  modes.node_w_x[s], out, i_omega, thickness);
     out.Q += q;
     out.strip_Q.push_back(std::move(q));
   }
