@@ -3,9 +3,7 @@
 #include <cmath>
 
 namespace aeroresp::api {
-namespace {
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-}  // namespace
 
 statistics::EnvelopeSelection envelope_selection_from_job(const nlohmann::json& job) {
   statistics::EnvelopeSelection s;

@@ -13,6 +13,9 @@
 
 namespace aeroresp::api {
 
+// A number of a result, null where it is not finite (the reason stands beside it).
+nlohmann::json finite_or_null(double x);
+
 // job["selection"] (optional) -> the automatic envelope selection's parameters.
 statistics::EnvelopeSelection envelope_selection_from_job(const nlohmann::json& job);
 nlohmann::json extreme_point_json(const statistics::ExtremePoint& p);

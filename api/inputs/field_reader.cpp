@@ -9,13 +9,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string quoted(std::string_view key) {
-  std::string out(1, '\'');
-  out += key;
-  out += '\'';
-  return out;
-}
-
 double finite_number(const json& v, const std::string& pointer, std::string_view what) {
   if (!v.is_number()) invalid_value(pointer, std::string(what) + " must be a number, not " + std::string(v.type_name()));
   const double d = v.get<double>();
@@ -49,6 +42,13 @@ std::int64_t bounded_integer(const json& v, const std::string& pointer, std::str
 }
 
 }  // namespace
+
+std::string quoted(std::string_view key) {
+  std::string out(1, '\'');
+  out += key;
+  out += '\'';
+  return out;
+}
 
 void invalid_value(std::string pointer, std::string detail) {
   throw_problem("invalid-value", std::move(detail), std::move(pointer));

@@ -28,6 +28,9 @@
 
 namespace aeroresp::api {
 
+// 'key' for a message (built by appending: GCC 12 warns falsely on "'" + std::string(...), bug 105329).
+std::string quoted(std::string_view key);
+
 // 422 "invalid-value" at `pointer`: the one signature (pointer first, like the problem it makes).
 [[noreturn]] void invalid_value(std::string pointer, std::string detail);
 

@@ -1,10 +1,9 @@
 #include "api/inputs/surface_catalog.hpp"
 
-#include <map>
-#include <mutex>
-#include <set>
-#include <stdexcept>
+#include <string>
+#include <utility>
 
+#include "api/inputs/lazy_catalog.hpp"
 #include "api/resources.hpp"
 
 namespace aeroresp::api {
@@ -12,57 +11,14 @@ namespace {
 
 constexpr std::string_view kSurfaceCatalogPrefix = "api/catalog/surfaces/";
 
-// Read entry by entry as jobs name them (api/catalog/surfaces/<name>.json first); the list of
-// names, or a name no file is called by, reads them all. Map nodes never move: pointers stay valid.
-class SurfaceCatalogEntries {
- public:
-  const nlohmann::json* find(std::string_view name) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
-    if (!all_read_) {
-      const std::string file = std::string(kSurfaceCatalogPrefix) + std::string(name) + ".json";
-      if (resource(file)) {
-        read(file);
-        if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
-      }
-      read_all();
-    }
-    const auto it = entries_.find(name);
-    return it == entries_.end() ? nullptr : &it->second;
-  }
+std::pair<std::string, nlohmann::json> read_catalog_surface(std::string_view resource_name) {
+  nlohmann::json document = nlohmann::json::parse(*resource(resource_name));
+  std::string name = document.at("name").get<std::string>();
+  return {std::move(name), std::move(document)};
+}
 
-  std::vector<std::string> names() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    read_all();
-    std::vector<std::string> out;
-    for (const auto& [name, document] : entries_) out.push_back(name);
-    return out;
-  }
-
- private:
-  void read(std::string_view resource_name) {
-    if (read_.find(resource_name) != read_.end()) return;
-    nlohmann::json document = nlohmann::json::parse(*resource(resource_name));
-    const std::string name = document.at("name").get<std::string>();
-    if (!entries_.emplace(name, std::move(document)).second) {
-      throw std::logic_error("surface catalog name '" + name + "' appears twice");
-    }
-    read_.emplace(resource_name);
-  }
-  void read_all() {
-    if (all_read_) return;
-    for (const std::string_view resource_name : resource_names(kSurfaceCatalogPrefix)) read(resource_name);
-    all_read_ = true;
-  }
-
-  std::mutex mutex_;
-  std::map<std::string, nlohmann::json, std::less<>> entries_;
-  std::set<std::string, std::less<>> read_;  // resources parsed so far
-  bool all_read_ = false;
-};
-
-SurfaceCatalogEntries& surface_entries() {
-  static SurfaceCatalogEntries entries;
+LazyCatalog<nlohmann::json>& surface_entries() {
+  static LazyCatalog<nlohmann::json> entries(kSurfaceCatalogPrefix, &read_catalog_surface);
   return entries;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/lazy_catalog.hpp"
 #include "api/validation/problem.hpp"
 #include "api/validation/problem_types.hpp"
 #include "api/resources.hpp"
@@ -254,58 +255,15 @@ struct CatalogEntry {
 
 constexpr std::string_view kVehicleCatalogPrefix = "api/catalog/vehicles/";
 
-// The catalog is read entry by entry as jobs name them: a job that names one vehicle parses
-// that one (its file is api/catalog/vehicles/<name>.json); the list of names, or a name no file
-// is called by, reads them all. Entries never move once made (std::map nodes), so the pointers
-// handed out stay valid.
-class VehicleCatalog {
- public:
-  const CatalogEntry* find(std::string_view name) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
-    if (!all_read_) {
-      const std::string file = std::string(kVehicleCatalogPrefix) + std::string(name) + ".json";
-      if (resource(file)) {
-        read(file);
-        if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
-      }
-      read_all();
-    }
-    const auto it = entries_.find(name);
-    return it == entries_.end() ? nullptr : &it->second;
-  }
+std::pair<std::string, CatalogEntry> read_catalog_vehicle(std::string_view resource_name) {
+  auto doc = json::parse(*resource(resource_name));
+  auto v = std::make_shared<vehicle::Vehicle>(parse_vehicle(doc, ""));
+  std::string name = v->name;
+  return {std::move(name), CatalogEntry{std::move(doc), std::move(v)}};
+}
 
-  std::vector<std::string> names() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    read_all();
-    std::vector<std::string> out;
-    for (const auto& [name, entry] : entries_) out.push_back(name);
-    return out;
-  }
-
- private:
-  void read(std::string_view resource_name) {
-    if (read_.find(resource_name) != read_.end()) return;
-    auto doc = json::parse(*resource(resource_name));
-    auto v = std::make_shared<vehicle::Vehicle>(parse_vehicle(doc, ""));
-    std::string key = v->name;
-    entries_.emplace(std::move(key), CatalogEntry{std::move(doc), std::move(v)});
-    read_.emplace(resource_name);
-  }
-  void read_all() {
-    if (all_read_) return;
-    for (const std::string_view name : resource_names(kVehicleCatalogPrefix)) read(name);
-    all_read_ = true;
-  }
-
-  std::mutex mutex_;
-  std::map<std::string, CatalogEntry, std::less<>> entries_;
-  std::set<std::string, std::less<>> read_;  // resources parsed so far
-  bool all_read_ = false;
-};
-
-VehicleCatalog& catalog() {
-  static VehicleCatalog entries;
+LazyCatalog<CatalogEntry>& catalog() {
+  static LazyCatalog<CatalogEntry> entries(kVehicleCatalogPrefix, &read_catalog_vehicle);
   return entries;
 }
 
@@ -379,14 +337,17 @@ std::shared_ptr<const vehicle::Vehicle> resolve_job_vehicle(const json& job) {
 }
 
 const vehicle::VehicleBand& resolve_band(const vehicle::Vehicle& v, const json& job, std::string_view field) {
-  const double t = job.at(std::string(field)).get<double>();
+  return resolve_band_at(v, job.at(std::string(field)).get<double>(), "/" + std::string(field));
+}
+
+const vehicle::VehicleBand& resolve_band_at(const vehicle::Vehicle& v, double t, const std::string& pointer) {
   if (const auto* band = v.band_at(t)) return *band;
   std::ostringstream times;
   for (const auto& b : v.bands) times << (times.tellp() > 0 ? ", " : "") << b.flight_time_s;
   std::ostringstream asked;
   asked << t;
   throw_problem("unknown-band", "vehicle '" + v.name + "' has no band at flight time " + asked.str() + " s (bands: " + times.str() + " s)",
-                "/" + std::string(field));
+                pointer);
 }
 
 }  // namespace aeroresp::api

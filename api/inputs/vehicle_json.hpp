@@ -25,8 +25,10 @@ const nlohmann::json* catalog_vehicle_document(std::string_view name);          
 // The vehicle a job names at job["vehicle"] (catalog name or inline object): 404
 // "unknown-vehicle" for an unknown name.
 std::shared_ptr<const vehicle::Vehicle> resolve_job_vehicle(const nlohmann::json& job);
-// The band at job[field] (a flight time): 404 "unknown-band" listing the available times.
+// The band at job[field] (a flight time): 422 "unknown-band" listing the available times.
 const vehicle::VehicleBand& resolve_band(const vehicle::Vehicle& v, const nlohmann::json& job,
                                          std::string_view field = "flight_time_s");
+// The band at `flight_time_s`, read at `pointer` (e.g. "/flight_times_s/2"): the same problem.
+const vehicle::VehicleBand& resolve_band_at(const vehicle::Vehicle& v, double flight_time_s, const std::string& pointer);
 
 }  // namespace aeroresp::api

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/lazy_catalog.hpp"
 #include "api/validation/problem.hpp"
 #include "api/resources.hpp"
 #include "api/inputs/wind_text.hpp"
@@ -33,13 +34,6 @@ std::string element_pointer(const std::string& pointer, std::string_view key, st
   return append_json_pointer(append_json_pointer(pointer, key), std::to_string(index));
 }
 
-// 'key', built by appending (GCC 12 warns falsely on "'" + std::string(...), bug 105329).
-std::string quoted_key(std::string_view key) {
-  std::string out(1, '\'');
-  out += key;
-  out += '\'';
-  return out;
-}
 
 std::string join(std::initializer_list<std::string_view> words) {
   std::string out;
@@ -79,7 +73,7 @@ std::string text_or(const json& obj, const std::string& pointer, std::string_vie
   const FieldReader reader(obj, pointer);
   if (!reader.has(key)) return fallback;
   std::string text = reader.text(key);
-  if (text.empty()) invalid_value(reader.at(key), quoted_key(key) + " must be a non-empty string");
+  if (text.empty()) invalid_value(reader.at(key), quoted(key) + " must be a non-empty string");
   return text;
 }
 
@@ -109,7 +103,7 @@ double in_wind_range(double value, const std::string& pointer, std::string_view 
 }
 
 double wind_ranged(const json& obj, const std::string& pointer, std::string_view key, double lo, double hi) {
-  return in_wind_range(wind_number(obj, pointer, key), append_json_pointer(pointer, key), quoted_key(key), lo, hi);
+  return in_wind_range(wind_number(obj, pointer, key), append_json_pointer(pointer, key), quoted(key), lo, hi);
 }
 
 double wind_ranged_or(const json& obj, const std::string& pointer, std::string_view key, double fallback, double lo,
@@ -303,7 +297,7 @@ wind::WindProfile parse_speed_direction(const json& j, const std::string& p) {
 
 std::string_view text_field(const json& j, const std::string& p, std::string_view key, std::string_view what) {
   const json& text = wind_member(j, p, key);
-  if (!text.is_string()) invalid_value(append_json_pointer(p, key), quoted_key(key) + " must be a string holding the " + std::string(what));
+  if (!text.is_string()) invalid_value(append_json_pointer(p, key), quoted(key) + " must be a string holding the " + std::string(what));
   return text.get_ref<const std::string&>();
 }
 
@@ -444,63 +438,25 @@ struct WindCatalogEntry {
   std::shared_ptr<const wind::WindProfile> profile;
 };
 
-// Read entry by entry as jobs name them (api/catalog/winds/<name>.json first); the list of
-// names, or a name no file is called by, reads them all. Map nodes never move: pointers stay valid.
-class WindCatalog {
- public:
-  const WindCatalogEntry* find(std::string_view name) {
-    const std::lock_guard<std::recursive_mutex> lock(mutex_);
-    if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
-    if (!all_read_) {
-      const std::string file = std::string(kCatalogPrefix) + std::string(name) + ".json";
-      if (resource(file)) {
-        read(file);
-        if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
-      }
-      read_all();
-    }
-    const auto it = entries_.find(name);
-    return it == entries_.end() ? nullptr : &it->second;
+std::pair<std::string, WindCatalogEntry> read_catalog_wind(std::string_view resource_name) {
+  auto doc = json::parse(*resource(resource_name));
+  std::string name = doc.value("name", std::string());
+  if (name.empty()) {
+    // The file's stem, for a document that does not name itself.
+    name = std::string(resource_name.substr(kCatalogPrefix.size()));
+    name = name.substr(0, name.rfind(".json"));
   }
+  // A generator model (its amplitude a required input) is a document, not a profile.
+  std::shared_ptr<const wind::WindProfile> profile;
+  if (!doc.contains("generator_model")) profile = std::make_shared<const wind::WindProfile>(parse_wind(doc, ""));
+  return {std::move(name), WindCatalogEntry{std::move(doc), std::move(profile)}};
+}
 
-  std::vector<std::string> names() {
-    const std::lock_guard<std::recursive_mutex> lock(mutex_);
-    read_all();
-    std::vector<std::string> out;
-    for (const auto& [name, entry] : entries_) out.push_back(name);
-    return out;
-  }
-
- private:
-  void read(std::string_view resource_name) {
-    if (read_.find(resource_name) != read_.end()) return;
-    auto doc = json::parse(*resource(resource_name));
-    std::string name = doc.value("name", std::string());
-    if (name.empty()) {
-      // The file's stem, for a document that does not name itself.
-      name = std::string(resource_name.substr(kCatalogPrefix.size()));
-      name = name.substr(0, name.rfind(".json"));
-    }
-    // A generator model (its amplitude a required input) is a document, not a profile.
-    std::shared_ptr<const wind::WindProfile> profile;
-    if (!doc.contains("generator_model")) profile = std::make_shared<const wind::WindProfile>(parse_wind(doc, ""));
-    entries_.emplace(std::move(name), WindCatalogEntry{std::move(doc), std::move(profile)});
-    read_.emplace(resource_name);
-  }
-  void read_all() {
-    if (all_read_) return;
-    for (const std::string_view name : resource_names(kCatalogPrefix)) read(name);
-    all_read_ = true;
-  }
-
-  std::recursive_mutex mutex_;  // a builder wind may name another catalog wind
-  std::map<std::string, WindCatalogEntry, std::less<>> entries_;
-  std::set<std::string, std::less<>> read_;  // resources parsed so far
-  bool all_read_ = false;
-};
+// A builder wind may name another catalog wind: its reading looks that one up (recursive lock).
+using WindCatalog = LazyCatalog<WindCatalogEntry, std::recursive_mutex>;
 
 WindCatalog& wind_catalog() {
-  static WindCatalog catalog;
+  static WindCatalog catalog(kCatalogPrefix, &read_catalog_wind);
   return catalog;
 }
 

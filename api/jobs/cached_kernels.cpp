@@ -6,7 +6,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "api/inputs/vehicle_json.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/response/band_wind_response.hpp"
 
@@ -109,19 +108,69 @@ json settings_material(const dynamics::GustEntryOptions& s) {
 
 }  // namespace
 
-json band_key_material(const json& job, double flight_time_s) {
-  const json& named = job.at("vehicle");
-  const json* document = named.is_string() ? catalog_vehicle_document(named.get<std::string>()) : &named;
-  if (document == nullptr) return json{{"vehicle", named}};  // resolve_job_vehicle has already refused it
-  json material = {{"body", document->value("body", json())}};
-  for (const auto& band : document->value("bands", json::array())) {
-    if (band.value("flight_time_s", -1.0) == flight_time_s) {
-      material["band"] = band;
-      return material;
-    }
+namespace {
+
+json spline_material(const numerics::CubicSpline& spline) {
+  return {{"knots", spline.knots()}, {"values", spline.values()}};
+}
+
+json band_fields_material(const vehicle::VehicleBand& b) {
+  json modes = json::array();
+  for (const auto& m : b.bending_modes) {
+    modes.push_back({{"frequency_hz", m.frequency_hz},
+                     {"damping_ratio", m.damping_ratio},
+                     {"generalized_mass_kg", m.generalized_mass_kg},
+                     {"shape", {{"stations_m", m.shape.stations_m()}, {"deflections", m.shape.deflections()}}},
+                     {"bending_moment_nm", spline_material(m.bending_moment_nm)}});
   }
-  material["bands"] = document->value("bands", json());  // no exact entry: depend on them all
+  json slosh = json::array();
+  for (const auto& s : b.slosh_modes) {
+    slosh.push_back({s.mass_kg, s.station_m, s.frequency_hz, s.damping_ratio});
+  }
+  const auto& c = b.control;
+  const auto& e = b.engine;
+  const auto& r = b.rk4_schedule;
+  json window = nullptr;
+  if (b.wind_window) {
+    const auto& w = *b.wind_window;
+    window = {w.from_s, w.to_s, w.altitude_from_m, w.altitude_to_m, w.response_increment_m};
+  }
+  return {{"flight_time_s", b.flight_time_s},
+          {"valid_s", {b.valid_from_s, b.valid_to_s}},
+          {"altitude_m", b.altitude_m},
+          {"mach", b.mach},
+          {"velocity_mps", b.velocity_mps},
+          {"dynamic_pressure_pa", b.dynamic_pressure_pa},
+          {"mass_kg", b.mass_kg},
+          {"pitch_inertia_kgm2", b.pitch_inertia_kgm2},
+          {"cg_station_m", b.cg_station_m},
+          {"thrust_n", b.thrust_n},
+          {"swivel_thrust_fraction", b.swivel_thrust_fraction},
+          {"gimbal_station_m", b.gimbal_station_m},
+          {"gravity_mps2", b.gravity_mps2},
+          {"bending_modes", std::move(modes)},
+          {"slosh_modes", std::move(slosh)},
+          {"control", {{"a0", c.a0}, {"a1", c.a1}, {"b0", c.b0}, {"abar", c.abar},
+                       {"sensor_stations_m", {c.attitude_sensor_station_m, c.flow_sensor_station_m}}}},
+          {"engine", {{"mass_kg", e.mass_kg}, {"first_moment_kgm", e.first_moment_kgm}, {"inertia_kgm2", e.inertia_kgm2},
+                      {"compliance_stiffness_nm_per_rad",
+                       e.compliance_stiffness_nm_per_rad ? json(*e.compliance_stiffness_nm_per_rad) : json(nullptr)},
+                      {"compliance_damping_nms_per_rad", e.compliance_damping_nms_per_rad}}},
+          {"rk4_schedule", {r.dt1_s, r.t1_s, r.dt2_s, r.t2_s, r.dt3_s}},
+          {"wind_window", std::move(window)}};
+}
+
+json stations_material(const std::vector<vehicle::NamedStation>& stations) {
+  json material = json::array();
+  for (const auto& s : stations) material.push_back({s.name, s.station_m});
   return material;
+}
+
+}  // namespace
+
+json band_key_material(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band) {
+  return {{"body", {{"stations_m", vehicle.body.stations_m()}, {"radii_m", vehicle.body.radii_m()}}},
+          {"band", band_fields_material(band)}};
 }
 
 std::string encode_gust_entry_response(const dynamics::GustEntryResponse& r) {
@@ -233,8 +282,7 @@ BandKernelSize band_kernel_size(const vehicle::Vehicle& vehicle, const vehicle::
   return band_kernel_size(vehicle, band, settings);
 }
 
-response::ImpulseResponses cached_band_impulse_responses(JobContext& context, const json& job,
-                                                         const vehicle::Vehicle& vehicle,
+response::ImpulseResponses cached_band_impulse_responses(JobContext& context, const vehicle::Vehicle& vehicle,
                                                          const vehicle::VehicleBand& band,
                                                          const std::vector<aero::Representation>& reps,
                                                          double duration_s,
@@ -242,7 +290,7 @@ response::ImpulseResponses cached_band_impulse_responses(JobContext& context, co
                                                          const std::function<void(std::size_t)>& on_kernel) {
   auto settings = kernel_settings;
   settings.duration_s = 10.0 * std::ceil((duration_s + 1e-9) / 10.0);
-  const json band_material = band_key_material(job, band.flight_time_s);
+  const json band_material = band_key_material(vehicle, band);
   // The model and growth functions are built only if some kernel has to be computed.
   std::optional<dynamics::SecondOrderModel> model;
   std::optional<dynamics::LinearSystem> system;
@@ -266,6 +314,16 @@ response::ImpulseResponses cached_band_impulse_responses(JobContext& context, co
     if (on_kernel) on_kernel(i + 1);
   }
   return kernels;
+}
+
+response::ImpulseResponses cached_band_impulse_responses(JobContext& context, const json& /*job*/,
+                                                         const vehicle::Vehicle& vehicle,
+                                                         const vehicle::VehicleBand& band,
+                                                         const std::vector<aero::Representation>& reps,
+                                                         double duration_s,
+                                                         const dynamics::GustEntryOptions& kernel_settings,
+                                                         const std::function<void(std::size_t)>& on_kernel) {
+  return cached_band_impulse_responses(context, vehicle, band, reps, duration_s, kernel_settings, on_kernel);
 }
 
 std::string encode_prepared_kernels(const std::vector<response::PreparedKernel>& kernels) {
@@ -304,8 +362,8 @@ std::optional<std::vector<response::PreparedKernel>> decode_prepared_kernels(std
   return kernels;
 }
 
-response::BandKernelBank cached_band_kernel_bank(JobContext& context, const json& job,
-                                                 const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
+response::BandKernelBank cached_band_kernel_bank(JobContext& context, const vehicle::Vehicle& vehicle,
+                                                 const vehicle::VehicleBand& band,
                                                  const std::vector<aero::Representation>& reps,
                                                  const std::vector<std::string>& coordinates,
                                                  const response::WindResponseOptions& settings,
@@ -317,13 +375,11 @@ response::BandKernelBank cached_band_kernel_bank(JobContext& context, const json
   kernel_settings.duration_s = 10.0 * std::ceil((needed_s + 1e-9) / 10.0);  // as cached_band_impulse_responses
   json codes = json::array();
   for (const auto rep : reps) codes.push_back(aero::representation_code(rep));
-  const json& named = job.at("vehicle");
-  const json* document = named.is_string() ? catalog_vehicle_document(named.get<std::string>()) : &named;
   const std::string material = json{{"version", kKernelCacheVersion},
                                     {"format", kPreparedKernelsFormat},
                                     {"what", "band_kernel_bank"},
-                                    {"vehicle", band_key_material(job, band.flight_time_s)},
-                                    {"stations", document == nullptr ? json() : document->value("stations", json())},
+                                    {"vehicle", band_key_material(vehicle, band)},
+                                    {"stations", stations_material(vehicle.stations)},
                                     {"representations", codes},
                                     {"coordinates", coordinates},
                                     {"start_altitude_m", start_altitude_m},
@@ -343,7 +399,7 @@ response::BandKernelBank cached_band_kernel_bank(JobContext& context, const json
     }
   }
   const auto kernels =
-      cached_band_impulse_responses(context, job, vehicle, band, reps, needed_s, settings.kernel, on_kernel);
+      cached_band_impulse_responses(context, vehicle, band, reps, needed_s, settings.kernel, on_kernel);
   response::BandKernelBank bank(vehicle, band, reps, coordinates, settings, kernels, start_altitude_m);
   context.cache_store("band_kernel_bank", material, encode_prepared_kernels(bank.prepared()));
   return bank;

@@ -1,9 +1,11 @@
 #pragma once
 // The expensive, reusable parts of jobs — impulsive/indicial responses of a band's coupled model
 // and growth-function histories — looked up in and stored to the job's cache. The key
-// material is canonical JSON of everything the numbers depend on: the body and the band's own
-// entry of the vehicle document (never the vehicle's name), the representation, the input and
-// every numerical setting, plus a format version to bump when the core's numbers change.
+// material is canonical JSON of everything the numbers depend on, built from the parsed values
+// (never from the request's text, nor the vehicle's name): the body and the band as the core
+// holds them, the representation, the input and every numerical setting, plus a format version
+// to bump when the core's numbers change. Equal vehicles give equal keys however they were
+// written (a catalog name or the same document inline, a default left out or given).
 
 #include <cstdint>
 #include <functional>
@@ -27,9 +29,11 @@ namespace aeroresp::api {
 inline constexpr int kKernelCacheVersion = 3;  // 2: impulsive responses keep their rates (accelerations);
                                               // 3: the free response in blocks, exponentials shared (rounding)
 
-// {"body": ..., "band": <the band's entry in the document>} of the job's vehicle (catalog or
-// inline), for the band at `flight_time_s`.
-nlohmann::json band_key_material(const nlohmann::json& job, double flight_time_s);
+// {"body": {"stations_m", "radii_m"}, "band": <every field of the parsed band>}: everything a
+// band's kernels and growth functions depend on (the mode shapes as normalised at the gimbal,
+// the moment tables, slosh, control, engine, step schedule and window), each double written so
+// that it reads back bit for bit.
+nlohmann::json band_key_material(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band);
 
 dynamics::GustEntryResponse cached_gust_entry_response(
     JobContext& context, const nlohmann::json& band_material, aero::Representation representation,
@@ -41,6 +45,12 @@ dynamics::GustEntryResponse cached_gust_entry_response(
 // whole 10 s so that records of other lengths share entries (a longer kernel's first part is
 // the same numbers). `on_kernel(done)` is called as each representation is ready.
 response::ImpulseResponses cached_band_impulse_responses(
+    JobContext& context, const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
+    const std::vector<aero::Representation>& reps, double duration_s,
+    const dynamics::GustEntryOptions& kernel_settings, const std::function<void(std::size_t)>& on_kernel = {});
+// The same for a caller that still passes its job document beside the parsed vehicle (ignored:
+// the key comes from `vehicle` and `band`).
+response::ImpulseResponses cached_band_impulse_responses(
     JobContext& context, const nlohmann::json& job, const vehicle::Vehicle& vehicle,
     const vehicle::VehicleBand& band, const std::vector<aero::Representation>& reps, double duration_s,
     const dynamics::GustEntryOptions& kernel_settings, const std::function<void(std::size_t)>& on_kernel = {});
@@ -49,12 +59,12 @@ response::ImpulseResponses cached_band_impulse_responses(
 // the sampled kernels' spectra, end weights and settle times), through the cache, so that a
 // cached band costs one profile of an ensemble. On a miss the impulsive responses come through
 // cached_band_impulse_responses (`on_kernel` as there) and the prepared kernels are stored. The
-// key holds every input of the preparation: the band's vehicle material and the vehicle's named
+// key holds every input of the preparation: the band's material and the vehicle's named
 // stations (load indicators), the representations and coordinates in order, the start altitude,
 // the convolution step and settle fraction, the kernels' settings and the entry's format.
 // Throws as response::BandKernelBank does.
 response::BandKernelBank cached_band_kernel_bank(
-    JobContext& context, const nlohmann::json& job, const vehicle::Vehicle& vehicle,
+    JobContext& context, const vehicle::Vehicle& vehicle,
     const vehicle::VehicleBand& band, const std::vector<aero::Representation>& reps,
     const std::vector<std::string>& coordinates, const response::WindResponseOptions& settings,
     double start_altitude_m, const std::function<void(std::size_t)>& on_kernel = {});

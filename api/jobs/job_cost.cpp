@@ -41,14 +41,14 @@ JobEstimate estimate_job(const json& job) {
   const std::string kind = job.at("kind").get<std::string>();
   const JobKind* found = find_job_kind(kind);
   if (found != nullptr && found->estimate != nullptr) {
-    JobEstimate e = guarded(found->estimate, job);
+    JobEstimate estimate = guarded(found->estimate, job);
     // Every job holds its request and builds its result: at least their memory. A non-finite
     // figure (an overflowed product of sizes) is an estimate beyond every limit.
-    e.memory_bytes += result_memory_bytes(e.result_bytes) + 4.0 * static_cast<double>(job.dump().size());
-    for (double* x : {&e.work, &e.result_bytes, &e.memory_bytes}) {
+    estimate.memory_bytes += result_memory_bytes(estimate.result_bytes) + 4.0 * static_cast<double>(job.dump().size());
+    for (double* x : {&estimate.work, &estimate.result_bytes, &estimate.memory_bytes}) {
       if (!std::isfinite(*x)) *x = std::numeric_limits<double>::infinity();
     }
-    return e;
+    return estimate;
   }
   return JobEstimate{};
 }

@@ -14,6 +14,7 @@
 // size in bytes of the compact result JSON. Both are estimates to within a small factor: they
 // are meant to refuse what is orders of magnitude too large, not to schedule.
 
+#include <cstddef>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -30,6 +31,9 @@ struct JobEstimate {
   std::string work_pointer;
   std::string size_pointer;
   std::string memory_pointer;  // empty: the size_pointer's
+  // A kind whose work splits (wind_ensemble: its profiles) gives the number of units the service
+  // may divide among shard jobs (shard_jobs, api/jobs/job_runner.hpp); 0: the job never splits.
+  std::size_t shard_units = 0;
 };
 
 // Every estimator's sizes come from the document alone (counts, spans and steps), never from

@@ -67,7 +67,7 @@ std::vector<JobKind> make_registry() {
        {"lifting_surface"}, &estimate_lifting_surface_job},
       {"wind_ensemble", "Penetration statistics over many wind profiles: summaries, percentiles, ratio distributions",
        &run_wind_ensemble_job, &plots::wind_ensemble_plots, &from_result<plots::wind_ensemble_figure>,
-       &wind_ensemble_tables, {"wind_ensemble", "wind_ensemble_trajectory"}, &estimate_wind_ensemble_job, &split_wind_ensemble_job},
+       &wind_ensemble_tables, {"wind_ensemble", "wind_ensemble_trajectory"}, &estimate_wind_ensemble_job},
       {"turbulence_response", "Continuous turbulence (von Karman, Dryden) with penetration: |H|, PSDs, rms, N0, exceedance",
        &run_turbulence_response_job, &plots::turbulence_response_plots,
        &from_result<plots::turbulence_response_figure>, &turbulence_response_tables, {"turbulence_response"},

@@ -40,12 +40,11 @@ struct JobKind {
   // Example jobs, api/examples/<name>.json; the first is the kind's own (<kind>.json).
   std::vector<std::string_view> examples;
   // The work and result size of a schema-valid job, with every range check its run makes, before
-  // it is queued (api/jobs/job_cost.hpp). A kind without one is admitted at its schema.
+  // it is queued (api/jobs/job_cost.hpp). A kind without one is admitted at its schema. A kind
+  // whose work splits says into how many units (JobEstimate::shard_units): the service queues
+  // shard jobs of them (api::shard_jobs) and the parent runs with their results in
+  // "shard_results".
   JobEstimate (*estimate)(const nlohmann::json& job) = nullptr;
-  // A kind whose work splits: the shard requests of a valid job for at most
-  // `per_shard` units each (empty: run it whole). The service queues them as shard jobs; the
-  // parent then runs with their results in "shard_results". Null: never split.
-  std::vector<nlohmann::json> (*split)(const nlohmann::json& job, std::size_t per_shard) = nullptr;
 
   std::string job_schema() const { return "schemas/" + std::string(name) + ".job.schema.json"; }
   std::string result_schema() const { return "schemas/" + std::string(name) + ".result.schema.json"; }

@@ -1,5 +1,6 @@
 #include "api/jobs/job_runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -177,6 +178,17 @@ std::string checked_result_text(const nlohmann::json& result, double max_result_
                   "");
   }
   return text;
+}
+
+std::vector<nlohmann::json> shard_jobs(const nlohmann::json& job, std::size_t units, std::size_t per_shard) {
+  std::vector<nlohmann::json> shards;
+  if (per_shard == 0 || units <= per_shard) return shards;
+  for (std::size_t first = 0; first < units; first += per_shard) {
+    nlohmann::json shard = job;
+    shard["shard"] = {{"first", first}, {"count", std::min(per_shard, units - first)}};
+    shards.push_back(std::move(shard));
+  }
+  return shards;
 }
 
 nlohmann::json run_job(const nlohmann::json& job) {

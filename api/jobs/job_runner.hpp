@@ -40,6 +40,11 @@ std::string checked_result_text(const nlohmann::json& result, double max_result_
 // workers of the server's unit tests): 422 "non-finite-result" naming the member.
 void require_finite_result(const nlohmann::json& result);
 
+// The shard requests of a job of `units` units (JobEstimate::shard_units) for at most
+// `per_shard` units each: the job plus "shard": {"first", "count"}, in order; empty when it
+// does not split (units <= per_shard, or per_shard 0).
+std::vector<nlohmann::json> shard_jobs(const nlohmann::json& job, std::size_t units, std::size_t per_shard);
+
 // Without a progress sink or cache (the CLI without --cache, tests).
 nlohmann::json run_job(const nlohmann::json& job);
 

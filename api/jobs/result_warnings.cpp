@@ -41,7 +41,12 @@ void add_unstable_band_warning(json& warnings, const dynamics::Stability& s, dou
 
 void add_vehicle_warnings(json& warnings, const json& job, const vehicle::Vehicle& v,
                           const std::vector<const vehicle::VehicleBand*>& bands) {
-  if (!job.contains("vehicle") || !job.at("vehicle").is_object()) return;
+  add_vehicle_warnings(warnings, job.contains("vehicle") && job.at("vehicle").is_object(), v, bands);
+}
+
+void add_vehicle_warnings(json& warnings, bool inline_vehicle, const vehicle::Vehicle& v,
+                          const std::vector<const vehicle::VehicleBand*>& bands) {
+  if (!inline_vehicle) return;
   std::vector<const vehicle::VehicleBand*> seen;
   for (const auto* band : bands) {
     if (band == nullptr || std::find(seen.begin(), seen.end(), band) != seen.end()) continue;

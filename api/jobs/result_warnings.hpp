@@ -35,6 +35,9 @@ void add_unstable_band_warning(nlohmann::json& warnings, const dynamics::Stabili
 // /vehicle/bands/<i>/<field> for an inline vehicle. A catalog vehicle is checked by its tests.
 void add_vehicle_warnings(nlohmann::json& warnings, const nlohmann::json& job, const vehicle::Vehicle& vehicle,
                           const std::vector<const vehicle::VehicleBand*>& bands);
+// The same for a setup that has read the job: `inline_vehicle` whether job["vehicle"] is an object.
+void add_vehicle_warnings(nlohmann::json& warnings, bool inline_vehicle, const vehicle::Vehicle& vehicle,
+                          const std::vector<const vehicle::VehicleBand*>& bands);
 
 // What a bending_moment@S coordinate holds and leaves out (the mode-displacement moment is the
 // bending modes' share only), for the result's `descriptions`; nothing for other names.

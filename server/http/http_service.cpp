@@ -217,7 +217,7 @@ std::string invalid_utf8_part(const Request& req) {
 
 // The envelope, the kind's schema, every range check of the kind and its cost, as `aeroresp run`
 // makes them: a bad value is a 4xx here and never a failed job.
-void validate_job(const json& job, const api::JobLimits& limits) { api::validate_job(job, limits); }
+api::JobEstimate validate_job(const json& job, const api::JobLimits& limits) { return api::validate_job(job, limits); }
 
 json HttpService::job_json(const JobRecord& job) const {
   json object = job.to_json();
@@ -535,16 +535,13 @@ void HttpService::submit_job(const Request& req, Response& res) {
   }
 
   const json job = api::parse_job_text(req.body);
-  server::validate_job(job, options_.job_limits);
+  // The job is read once here: the estimate's reading also says into how many units it splits.
+  const api::JobEstimate estimate = server::validate_job(job, options_.job_limits);
   const std::string kind = job.at("kind").get<std::string>();
 
   // The queue limit is checked in the insert's transaction: 16 clients racing for the last
   // places cannot take the queue past it (a burst once got 52 admitted under --max-queue 50).
-  const api::JobKind* descriptor = api::find_job_kind(kind);
-  const std::vector<json> shards =
-      descriptor != nullptr && descriptor->split != nullptr && options_.shard_units > 0
-          ? descriptor->split(job, options_.shard_units)
-          : std::vector<json>();
+  const std::vector<json> shards = api::shard_jobs(job, estimate.shard_units, options_.shard_units);
   // Every shard is a queued job: an ensemble of more shards than the queue holds could never be
   // queued, so a 429 would send its client back for ever.
   if (!shards.empty() && shards.size() >= options_.max_queued_jobs) {

@@ -37,7 +37,7 @@ struct HttpServiceOptions {
   double max_wait_s = 60.0;               // upper bound of POST /v1/jobs?wait=S
   // POST /v1/jobs answers 429 (Retry-After) while this many jobs are queued.
   std::size_t max_queued_jobs = 100000;
-  // A job whose kind splits (api::JobKind::split) into more than this many units per shard is
+  // A job whose estimate splits (api::JobEstimate::shard_units) into more than this many units is
   // queued as shard jobs and a parent that aggregates them; 0: never split.
   std::size_t shard_units = 100;
   // POST /v1/jobs refuses (422 "job-too-large") a job whose estimated work or result size is
@@ -106,6 +106,6 @@ class HttpService {
 // Checks a job before it is queued (api::validate_job): the envelope schema, a known kind, the
 // kind's schema, every range check of the kind, and its cost against `limits`. Throws
 // api::ProblemError (422 "invalid-value", "job-too-large", ...; 404 for unknown catalog names).
-void validate_job(const nlohmann::json& job, const api::JobLimits& limits = {});
+api::JobEstimate validate_job(const nlohmann::json& job, const api::JobLimits& limits = {});
 
 }  // namespace aeroresp::server

@@ -177,9 +177,9 @@ JobEstimate estimate_extremes_job(const json& job) {
   if (job.contains("reference") && !sets.contains(reference)) {
     invalid_extremes("reference '" + reference + "' is not one of the sets", "/reference");
   }
-  JobEstimate e;
-  e.work = 10.0;
-  e.result_bytes = 600.0;
+  JobEstimate estimate;
+  estimate.work = 10.0;
+  estimate.result_bytes = 600.0;
   for (const auto& [rep, coordinates] : sets.items()) {
     for (const auto& [coordinate, entry] : coordinates.items()) {
       const std::string pointer = append_json_pointer(append_json_pointer("/sets", rep), coordinate);
@@ -196,20 +196,20 @@ JobEstimate estimate_extremes_job(const json& job) {
           invalid_extremes(issue->what, at);
         }
         n = static_cast<double>(points.size());
-        e.work += 2.0 * n;
+        estimate.work += 2.0 * n;
       } else {
         const std::vector<double> altitude = finite_numbers(entry.at("altitude_m")), values = finite_numbers(entry.at("values"));
         check_record(altitude, values, pointer);
         n = static_cast<double>(values.size());
-        e.work += 1.0 * n + 4.0e-3 * n * n;
+        estimate.work += 1.0 * n + 4.0e-3 * n * n;
       }
       // Its points (~80 bytes), excursions (~20) and statistics; a ratio row.
-      e.result_bytes += 600.0 + 110.0 * n + 250.0;
-      e.memory_bytes += 200.0 * n;  // the record's vectors, the candidates and the kept points
+      estimate.result_bytes += 600.0 + 110.0 * n + 250.0;
+      estimate.memory_bytes += 200.0 * n;  // the record's vectors, the candidates and the kept points
     }
   }
-  e.work_pointer = e.size_pointer = "/sets";
-  return e;
+  estimate.work_pointer = estimate.size_pointer = "/sets";
+  return estimate;
 }
 
 }  // namespace aeroresp::api

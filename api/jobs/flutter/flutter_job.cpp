@@ -714,16 +714,16 @@ JobEstimate estimate_flutter_job(const json& job) {
   const double points = setup.method == "k" ? std::clamp(2.0 * static_cast<double>(setup.range.count), 50.0, 4000.0)
                                             : static_cast<double>(setup.range.count);
   const double per_point_us = 10.0;  // per branch-point and n^2, encoding included (calibrated)
-  JobEstimate e;
-  e.work = static_cast<double>(setup.machs.size()) * points * n * n * per_point_us;
+  JobEstimate estimate;
+  estimate.work = static_cast<double>(setup.machs.size()) * points * n * n * per_point_us;
   // A fixed part measured on the SWS catalog models (about 3 ms, 2026-12-24, release build): the
   // still-air modes, mode identities, participation and the measured comparison; and the
   // structure fit when measured modes are fitted (21 Levenberg-Marquardt starts, each a few
   // eigenproblems per iteration; about 4 ms, run at setup and again in the run).
-  e.work += 3000.0;
+  estimate.work += 3000.0;
   const json& structure_fit = setup.prepared.structure.value("fit", json());
-  if (structure_fit.is_object() && structure_fit.value("fitted", false)) e.work += 10000.0;
-  const double strips_work = e.work;
+  if (structure_fit.is_object() && structure_fit.value("fitted", false)) estimate.work += 10000.0;
+  const double strips_work = estimate.work;
   if (setup.lifting_surface.enabled) {
     // The Mach box march per reduced frequency grows like N^4 (N boxes per semispan: rows and
     // columns both ~N, each box sums its forward cone); p-k tabulates ~60 k per Mach number,
@@ -734,21 +734,21 @@ JobEstimate estimate_flutter_job(const json& job) {
     const double per_k_pairs_us = 1400.0 * std::pow(setup.lifting_surface.spanwise_boxes / 16.0, 4.0);
     for (const double boxes : setup.mach_boxes) {
       const double per_k_us = std::max(per_k_pairs_us, 1.4e-3 * boxes * boxes * std::max(1.0, n * n / 4.0));
-      e.work += (setup.method == "k" ? points : 60.0) * per_k_us;
+      estimate.work += (setup.method == "k" ? points : 60.0) * per_k_us;
     }
-    e.memory_bytes += 64.0 * (setup.mach_boxes.empty() ? 0.0 : *std::max_element(setup.mach_boxes.begin(), setup.mach_boxes.end())) * (n + 4.0);
+    estimate.memory_bytes += 64.0 * (setup.mach_boxes.empty() ? 0.0 : *std::max_element(setup.mach_boxes.begin(), setup.mach_boxes.end())) * (n + 4.0);
   }
   // Per point of the V-g/V-f branches, and a fixed part: the structure (its fit, coupled
   // frequencies, mode identities), each onset's participation, the measured comparison, warnings.
-  e.result_bytes = static_cast<double>(setup.machs.size()) * n * static_cast<double>(setup.range.count) * 150.0 + 6000.0;
-  e.work_pointer = e.size_pointer = setup.machs.size() > 1 && setup.machs.size() * 50 >= static_cast<std::size_t>(setup.range.count)
+  estimate.result_bytes = static_cast<double>(setup.machs.size()) * n * static_cast<double>(setup.range.count) * 150.0 + 6000.0;
+  estimate.work_pointer = estimate.size_pointer = setup.machs.size() > 1 && setup.machs.size() * 50 >= static_cast<std::size_t>(setup.range.count)
                                         ? "/mach" : "/speed/count";
   // The Mach box march dominating: the Mach numbers near 1 (the grid's rows) or the boxes.
-  if (setup.lifting_surface.enabled && e.work > 2.0 * strips_work) {
+  if (setup.lifting_surface.enabled && estimate.work > 2.0 * strips_work) {
     const double most = *std::max_element(setup.mach_boxes.begin(), setup.mach_boxes.end());
-    e.work_pointer = most > 4.0 * std::pow(setup.lifting_surface.spanwise_boxes, 2.0) ? "/mach" : "/lifting_surface_boxes";
+    estimate.work_pointer = most > 4.0 * std::pow(setup.lifting_surface.spanwise_boxes, 2.0) ? "/mach" : "/lifting_surface_boxes";
   }
-  return e;
+  return estimate;
 }
 
 namespace {

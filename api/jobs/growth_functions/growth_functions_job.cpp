@@ -41,23 +41,23 @@ struct GrowthSetup {
 };
 
 GrowthSetup setup_growth_functions(const json& job) {
-  GrowthSetup g;
-  g.vehicle = resolve_job_vehicle(job);
-  const auto& vehicle = g.vehicle;
-  g.band = &resolve_band(*vehicle, job);
-  const double t_end = g.t_end = job.at("t_end_s").get<double>();
-  const double dt = g.dt = job.at("dt_s").get<double>();
+  GrowthSetup setup;
+  setup.vehicle = resolve_job_vehicle(job);
+  const auto& vehicle = setup.vehicle;
+  setup.band = &resolve_band(*vehicle, job);
+  const double t_end = setup.t_end = job.at("t_end_s").get<double>();
+  const double dt = setup.dt = job.at("dt_s").get<double>();
   // A 64-bit read: 2^53 must not wrap to 0 (an endless decimation loop).
-  g.every = static_cast<std::size_t>(FieldReader(job).integer_or("output_every", 1, 1));
-  g.impulse = job.at("input").get<std::string>() == "impulse";
+  setup.every = static_cast<std::size_t>(FieldReader(job).integer_or("output_every", 1, 1));
+  setup.impulse = job.at("input").get<std::string>() == "impulse";
 
-  std::vector<aero::Representation>& reps = g.reps;
+  std::vector<aero::Representation>& reps = setup.reps;
   for (const auto& code : job.value("aero", json::array({"PWLG", "PP", "II"}))) {
     reps.push_back(*aero::parse_representation(code.get<std::string>()));
   }
 
   const bool closed_ok = aero::GrowthFunctions::closed_form_applies(vehicle->body);
-  auto& method = g.method;
+  auto& method = setup.method;
   method = closed_ok ? aero::GrowthMethod::ClosedForm : aero::GrowthMethod::Quadrature;
   if (job.contains("method")) {
     if (job.at("method") == "closed_form") {
@@ -72,7 +72,7 @@ GrowthSetup setup_growth_functions(const json& job) {
       method = aero::GrowthMethod::Quadrature;
     }
   }
-  const double samples = g.samples = std::floor(t_end / dt + 1e-9) + 1.0;
+  const double samples = setup.samples = std::floor(t_end / dt + 1e-9) + 1.0;
   const double limit = method == aero::GrowthMethod::Quadrature ? kMaxQuadratureSamples : kMaxSamples;
   if (samples > limit) {
     throw_problem(422, "invalid-value", "Invalid value",
@@ -80,51 +80,51 @@ GrowthSetup setup_growth_functions(const json& job) {
                       std::to_string(static_cast<long long>(limit)) + " with this method",
                   "/dt_s");
   }
-  if (static_cast<double>(g.every) > samples) {
-    invalid_value("/output_every", "output_every (" + std::to_string(g.every) + ") exceeds the " +
+  if (static_cast<double>(setup.every) > samples) {
+    invalid_value("/output_every", "output_every (" + std::to_string(setup.every) + ") exceeds the " +
                                        std::to_string(static_cast<long long>(samples)) + " samples of the record");
   }
-  return g;
+  return setup;
 }
 
 }  // namespace
 
 JobEstimate estimate_growth_functions_job(const json& job) {
-  const GrowthSetup g = setup_growth_functions(job);
+  const GrowthSetup setup = setup_growth_functions(job);
   // Per representation and sample: N, M and every Q_m, by closed form (about 1.3 us each, encoding included) or by
   // quadrature over the body (about 30 us). Result: every series at every output_every-th sample.
-  const double series = 2.0 + static_cast<double>(g.band->bending_modes.size());
-  const double reps = static_cast<double>(g.reps.size());
+  const double series = 2.0 + static_cast<double>(setup.band->bending_modes.size());
+  const double reps = static_cast<double>(setup.reps.size());
   // What each evaluation sums: the body's regions, and for quadrature the mode shapes' stations
   // (the quadrature nodes follow them). Calibrated on the examples (a few regions, a few hundred
   // stations) and on 35,000-station shapes (33 s).
   double regions = 0.0, stations = 0.0;
-  for (const auto& seg : g.vehicle->body.segments()) regions += seg.carries_wind_force() ? 1.0 : 0.0;
-  for (const auto& mode : g.band->bending_modes) stations = std::max(stations, static_cast<double>(mode.shape.stations_m().size()));
-  const double per_sample_us = g.method == aero::GrowthMethod::Quadrature ? 30.0 * (1.0 + (stations + regions) / 100.0)
+  for (const auto& seg : setup.vehicle->body.segments()) regions += seg.carries_wind_force() ? 1.0 : 0.0;
+  for (const auto& mode : setup.band->bending_modes) stations = std::max(stations, static_cast<double>(mode.shape.stations_m().size()));
+  const double per_sample_us = setup.method == aero::GrowthMethod::Quadrature ? 30.0 * (1.0 + (stations + regions) / 100.0)
                                                                           : 1.3 * (1.0 + regions / 20.0);
-  const double kept = std::floor((g.samples - 1.0) / static_cast<double>(g.every)) + 1.0;
-  JobEstimate e;
-  e.work = g.samples * reps * series * per_sample_us + 50.0 * stations * (regions + 1.0);
-  e.result_bytes = 6000.0 + kept * (reps * series + 1.0) * 22.0 + 200.0 * regions * series;
+  const double kept = std::floor((setup.samples - 1.0) / static_cast<double>(setup.every)) + 1.0;
+  JobEstimate estimate;
+  estimate.work = setup.samples * reps * series * per_sample_us + 50.0 * stations * (regions + 1.0);
+  estimate.result_bytes = 6000.0 + kept * (reps * series + 1.0) * 22.0 + 200.0 * regions * series;
   // Every series at every sample for one representation, its decimated copy and the times.
-  e.memory_bytes = g.samples * (series + 2.0) * 8.0 * 2.0 + kept * reps * series * 8.0;
-  e.work_pointer = "/dt_s";
-  e.size_pointer = "/output_every";
-  return e;
+  estimate.memory_bytes = setup.samples * (series + 2.0) * 8.0 * 2.0 + kept * reps * series * 8.0;
+  estimate.work_pointer = "/dt_s";
+  estimate.size_pointer = "/output_every";
+  return estimate;
 }
 
 json run_growth_functions_job(const json& job, JobContext& context) {
-  const GrowthSetup g = setup_growth_functions(job);
-  const auto& vehicle = g.vehicle;
-  const auto& band = *g.band;
-  const double dt = g.dt;
-  const std::size_t every = g.every;
-  const bool impulse = g.impulse;
+  const GrowthSetup setup = setup_growth_functions(job);
+  const auto& vehicle = setup.vehicle;
+  const auto& band = *setup.band;
+  const double dt = setup.dt;
+  const std::size_t every = setup.every;
+  const bool impulse = setup.impulse;
   const auto input = impulse ? aero::WindInput::Impulse : aero::WindInput::Step;
-  const std::vector<aero::Representation>& reps = g.reps;
-  const aero::GrowthMethod method = g.method;
-  const double samples = g.samples;
+  const std::vector<aero::Representation>& reps = setup.reps;
+  const aero::GrowthMethod method = setup.method;
+  const double samples = setup.samples;
 
   const auto shapes = band.mode_shapes();
   const aero::GrowthFunctions growth(vehicle->body,
@@ -138,7 +138,7 @@ json run_growth_functions_job(const json& job, JobContext& context) {
 
   json series = json::object();
   json steady_times = json::object();
-  const json band_material = band_key_material(job, band.flight_time_s);
+  const json band_material = band_key_material(*vehicle, band);
   for (std::size_t rep_index = 0; rep_index < reps.size(); ++rep_index) {
     const auto rep = reps[rep_index];
     context.progress(static_cast<double>(rep_index) / static_cast<double>(reps.size()));

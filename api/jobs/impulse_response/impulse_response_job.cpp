@@ -5,6 +5,8 @@
 
 #include "api/jobs/cached_kernels.hpp"
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/representations_json.hpp"
+#include "api/jobs/result_json.hpp"
 #include "api/jobs/job_cost.hpp"
 #include "api/validation/problem.hpp"
 #include "api/jobs/result_warnings.hpp"
@@ -36,20 +38,6 @@ const char* event_name(dynamics::EventType t) {
   return "?";
 }
 
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-}  // namespace
-
-namespace {
-
 // Everything the integration needs, read and checked: what the submission-time check runs.
 struct ImpulseSetup {
   std::shared_ptr<const vehicle::Vehicle> vehicle;
@@ -65,18 +53,18 @@ struct ImpulseSetup {
 };
 
 ImpulseSetup setup_impulse_response(const json& job) {
-  ImpulseSetup g;
-  g.vehicle = resolve_job_vehicle(job);
-  g.band = &resolve_band(*g.vehicle, job);
-  const auto& band = *g.band;
-  g.impulse = job.at("input").get<std::string>() == "impulse";
-  const double duration = g.duration = job.value("duration_s", 20.0);
-  const double output_dt = g.output_dt = job.value("output_dt_s", 0.01);
+  ImpulseSetup setup;
+  setup.vehicle = resolve_job_vehicle(job);
+  setup.band = &resolve_band(*setup.vehicle, job);
+  const auto& band = *setup.band;
+  setup.impulse = job.at("input").get<std::string>() == "impulse";
+  const double duration = setup.duration = job.value("duration_s", 20.0);
+  const double output_dt = setup.output_dt = job.value("output_dt_s", 0.01);
   if (duration / output_dt + 1.0 > kMaxOutputSamples) {
     throw_problem(422, "invalid-value", "Invalid value",
                   "duration_s / output_dt_s gives more than 1e6 output samples per coordinate", "/output_dt_s");
   }
-  dynamics::GustEntryOptions& settings = g.settings;
+  dynamics::GustEntryOptions& settings = setup.settings;
   settings.duration_s = duration;
   settings.integrator =
       job.value("integrator", std::string("exact")) == "rk4-paper" ? dynamics::Integrator::Rk4Paper : dynamics::Integrator::Exact;
@@ -86,12 +74,10 @@ ImpulseSetup setup_impulse_response(const json& job) {
   settings.coarse_dt_s = std::min(0.004, output_dt);
   with_parameter_pointer("", [&] { settings.validate(); });
 
-  for (const auto& code : job.value("aero", json::array({"II", "PP", "PWLG"}))) {
-    g.reps.push_back(*aero::parse_representation(code.get<std::string>()));
-  }
+  setup.reps = read_job_representations(job).reps;
 
   try {
-    g.model = dynamics::assemble_equations_of_motion(band, g.vehicle->body);
+    setup.model = dynamics::assemble_equations_of_motion(band, setup.vehicle->body);
   } catch (const std::invalid_argument& e) {
     throw_problem(422, "invalid-value", "Invalid value", e.what(), "/vehicle");
   }
@@ -102,43 +88,43 @@ ImpulseSetup setup_impulse_response(const json& job) {
       const std::string pointer = "/load_indicators/" + std::to_string(c);
       if (!list[c].is_string()) throw_problem(422, "invalid-value", "Invalid value", "a load indicator is a name", pointer);
       const auto name = list[c].get<std::string>();
-      if (g.model.index_of(name) >= 0) {
+      if (setup.model.index_of(name) >= 0) {
         throw_problem(422, "invalid-value", "Invalid value", "'" + name + "' is a model coordinate, reported anyway", pointer);
       }
-      if (const auto problem = response::coordinate_problem(g.model, band, g.vehicle->stations, name)) {
+      if (const auto problem = response::coordinate_problem(setup.model, band, setup.vehicle->stations, name)) {
         throw_problem(422, "invalid-value", "Invalid value", *problem, pointer);
       }
-      g.indicators.push_back(*response::output_coordinate(g.model, band, name, g.vehicle->stations));
+      setup.indicators.push_back(*response::output_coordinate(setup.model, band, name, setup.vehicle->stations));
     }
   }
-  return g;
+  return setup;
 }
 
 }  // namespace
 
 JobEstimate estimate_impulse_response_job(const json& job) {
-  const ImpulseSetup g = setup_impulse_response(job);
+  const ImpulseSetup setup = setup_impulse_response(job);
   // Per representation: the integration (api/jobs/cached_kernels.hpp: steps, states, the body's
   // lifting segments), and the resampling of every coordinate at output_dt_s. Result: every
   // coordinate's history at output_dt_s. Memory: one trajectory at a time, with its encoding.
-  const double reps = static_cast<double>(g.reps.size());
-  const double samples = std::floor(g.duration / g.output_dt) + 1.0;
-  const double coordinates = static_cast<double>(g.model.size() + g.indicators.size());
-  const BandKernelSize kernel = band_kernel_size(*g.vehicle, *g.band, g.settings);
-  JobEstimate e;
-  e.work = reps * (kernel.work + coordinates * samples * 0.5);
+  const double reps = static_cast<double>(setup.reps.size());
+  const double samples = std::floor(setup.duration / setup.output_dt) + 1.0;
+  const double coordinates = static_cast<double>(setup.model.size() + setup.indicators.size());
+  const BandKernelSize kernel = band_kernel_size(*setup.vehicle, *setup.band, setup.settings);
+  JobEstimate estimate;
+  estimate.work = reps * (kernel.work + coordinates * samples * 0.5);
   // Turning points (include_events): at most two per period of the fastest mode (and the control
   // roots, a few Hz), about 60 bytes each.
   double fastest_hz = 5.0;
-  for (const auto& mode : g.band->bending_modes) fastest_hz = std::max(fastest_hz, mode.frequency_hz);
-  for (const auto& mode : g.band->slosh_modes) fastest_hz = std::max(fastest_hz, mode.frequency_hz);
-  const double events = job.value("include_events", true) ? 2.0 * fastest_hz * g.duration + 8.0 : 0.0;
-  e.result_bytes = 8000.0 + reps * coordinates * (samples * 22.0 + 400.0 + events * 60.0);
-  e.memory_bytes = kernel.memory_bytes * 1.5 + reps * coordinates * samples * 8.0;
-  e.work_pointer = "/duration_s";
-  e.size_pointer = "/output_dt_s";
-  e.memory_pointer = g.settings.integrator == dynamics::Integrator::Rk4Paper ? "/rk4_refinement" : "/duration_s";
-  return e;
+  for (const auto& mode : setup.band->bending_modes) fastest_hz = std::max(fastest_hz, mode.frequency_hz);
+  for (const auto& mode : setup.band->slosh_modes) fastest_hz = std::max(fastest_hz, mode.frequency_hz);
+  const double events = job.value("include_events", true) ? 2.0 * fastest_hz * setup.duration + 8.0 : 0.0;
+  estimate.result_bytes = 8000.0 + reps * coordinates * (samples * 22.0 + 400.0 + events * 60.0);
+  estimate.memory_bytes = kernel.memory_bytes * 1.5 + reps * coordinates * samples * 8.0;
+  estimate.work_pointer = "/duration_s";
+  estimate.size_pointer = "/output_dt_s";
+  estimate.memory_pointer = setup.settings.integrator == dynamics::Integrator::Rk4Paper ? "/rk4_refinement" : "/duration_s";
+  return estimate;
 }
 
 namespace {
@@ -150,9 +136,9 @@ struct RepresentationJson {
        deltas = json::object();
 };
 
-RepresentationJson representation_json(const ImpulseSetup& g, const dynamics::GustEntryResponse& r,
+RepresentationJson representation_json(const ImpulseSetup& setup, const dynamics::GustEntryResponse& r,
                                        const std::vector<double>& output_times, bool with_events) {
-  const dynamics::SecondOrderModel& model = g.model;
+  const dynamics::SecondOrderModel& model = setup.model;
   const auto n = static_cast<Eigen::Index>(model.size());
   const auto& traj = r.trajectory;
   RepresentationJson out;
@@ -175,12 +161,12 @@ RepresentationJson representation_json(const ImpulseSetup& g, const dynamics::Gu
   }
   // Load indicators: y = c x + a z'' (+ d for a step wind) for t > 0; an impulse's deltas
   // (an acceleration's, the flow angle's) are reported apart, as weights at t = 0.
-  for (const auto& indicator : g.indicators) {
-    auto k = response::output_history(r, indicator, g.output_dt, output_times.size(), !g.impulse);
+  for (const auto& indicator : setup.indicators) {
+    auto k = response::output_history(r, indicator, setup.output_dt, output_times.size(), !setup.impulse);
     double peak = 0.0;
     for (const double v : k.samples) peak = std::max(peak, std::abs(v));
     out.decay[indicator.name] = peak > 0.0 ? std::abs(k.samples.back()) / peak : 0.0;
-    if (g.impulse) out.deltas[indicator.name] = k.delta;
+    if (setup.impulse) out.deltas[indicator.name] = k.delta;
     out.responses[indicator.name] = std::move(k.samples);
   }
   return out;
@@ -220,52 +206,52 @@ std::vector<double> output_times_of(double duration, double output_dt) {
 }  // namespace
 
 json run_impulse_response_job(const json& job, JobContext& context) {
-  const ImpulseSetup g = setup_impulse_response(job);
-  const auto& band = *g.band;
-  const auto input = g.impulse ? aero::WindInput::Impulse : aero::WindInput::Step;
-  const dynamics::SecondOrderModel& model = g.model;
+  const ImpulseSetup setup = setup_impulse_response(job);
+  const auto& band = *setup.band;
+  const auto input = setup.impulse ? aero::WindInput::Impulse : aero::WindInput::Step;
+  const dynamics::SecondOrderModel& model = setup.model;
   const auto sys = model.state_space();
-  const aero::GrowthFunctions growth = dynamics::band_growth_functions(*g.vehicle, band);
-  const std::vector<double> output_times = output_times_of(g.duration, g.output_dt);
+  const aero::GrowthFunctions growth = dynamics::band_growth_functions(*setup.vehicle, band);
+  const std::vector<double> output_times = output_times_of(setup.duration, setup.output_dt);
   const bool with_events = job.value("include_events", true);
 
-  const json band_material = band_key_material(job, band.flight_time_s);
+  const json band_material = band_key_material(*setup.vehicle, band);
   json responses = json::object(), events = json::object(), decay = json::object(), initial = json::object();
   json impulse_deltas = json::object();
-  for (std::size_t rep_index = 0; rep_index < g.reps.size(); ++rep_index) {
-    const auto rep = g.reps[rep_index];
+  for (std::size_t rep_index = 0; rep_index < setup.reps.size(); ++rep_index) {
+    const auto rep = setup.reps[rep_index];
     const std::string code(aero::representation_code(rep));
-    const auto r = cached_gust_entry_response(context, band_material, rep, input, g.settings, [&] {
-      return dynamics::gust_entry_response(model, sys, growth, rep, input, g.settings);
+    const auto r = cached_gust_entry_response(context, band_material, rep, input, setup.settings, [&] {
+      return dynamics::gust_entry_response(model, sys, growth, rep, input, setup.settings);
     });
-    RepresentationJson part = representation_json(g, r, output_times, with_events);
-    if (!g.indicators.empty() && g.impulse) impulse_deltas[code] = std::move(part.deltas);
+    RepresentationJson part = representation_json(setup, r, output_times, with_events);
+    if (!setup.indicators.empty() && setup.impulse) impulse_deltas[code] = std::move(part.deltas);
     responses[code] = std::move(part.responses);
     decay[code] = std::move(part.decay);
     initial[code] = std::move(part.initial);
     if (with_events) events[code] = std::move(part.events);
-    context.progress(static_cast<double>(rep_index + 1) / static_cast<double>(g.reps.size() + 1));
+    context.progress(static_cast<double>(rep_index + 1) / static_cast<double>(setup.reps.size() + 1));
   }
 
   // An unstable band's histories are reported (they show the growth); its steady state is none.
   const dynamics::Stability stability = band_stability(model);
   json warnings = json::array();
-  add_vehicle_warnings(warnings, job, *g.vehicle, {g.band});
+  add_vehicle_warnings(warnings, job, *setup.vehicle, {setup.band});
   add_unstable_band_warning(warnings, stability, band.flight_time_s, "/flight_time_s");
   json descriptions = json::object();
   std::vector<std::string> indicator_names;
-  for (const auto& indicator : g.indicators) indicator_names.push_back(indicator.name);
+  for (const auto& indicator : setup.indicators) indicator_names.push_back(indicator.name);
   add_bending_moment_notes(descriptions, warnings, indicator_names, "/load_indicators");
 
-  const std::string per = g.impulse ? "per (m/s)*s of wind" : "per (m/s) of wind";
+  const std::string per = setup.impulse ? "per (m/s)*s of wind" : "per (m/s) of wind";
   json units = {{"time_s", "s"}};
   for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit + " " + per;
   json result = {
       {"kind", "impulse_response"},
-      {"vehicle", g.vehicle->name},
+      {"vehicle", setup.vehicle->name},
       {"flight_time_s", band.flight_time_s},
-      {"input", g.impulse ? "impulse" : "step"},
-      {"integrator", g.settings.integrator == dynamics::Integrator::Exact ? "exact" : "rk4-paper"},
+      {"input", setup.impulse ? "impulse" : "step"},
+      {"integrator", setup.settings.integrator == dynamics::Integrator::Exact ? "exact" : "rk4-paper"},
       {"units", units},
       {"time_s", output_times},
       {"responses", std::move(responses)},
@@ -278,15 +264,15 @@ json run_impulse_response_job(const json& job, JobContext& context) {
   };
   if (!descriptions.empty()) result["descriptions"] = std::move(descriptions);
   if (with_events) result["events"] = std::move(events);
-  if (!g.indicators.empty()) {
+  if (!setup.indicators.empty()) {
     json units = json::object();
-    for (const auto& indicator : g.indicators) units[indicator.name] = indicator.unit + " " + per;
+    for (const auto& indicator : setup.indicators) units[indicator.name] = indicator.unit + " " + per;
     result["load_indicator_units"] = std::move(units);
-    if (g.impulse) result["load_indicator_deltas"] = std::move(impulse_deltas);
+    if (setup.impulse) result["load_indicator_deltas"] = std::move(impulse_deltas);
   }
   if (job.value("include_state_space", false)) {
     result["state_space"] = {{"states", model.state_names()}, {"inputs", model.inputs},
-                             {"F", matrix_json(sys.F)}, {"G", matrix_json(sys.G)}};
+                             {"F", matrix_rows_json(sys.F)}, {"G", matrix_rows_json(sys.G)}};
   }
   return result;
 }

@@ -10,6 +10,7 @@
 #include "api/inputs/field_reader.hpp"
 #include "api/validation/problem.hpp"
 #include "api/inputs/surface_catalog.hpp"
+#include "api/jobs/result_json.hpp"
 #include "core/flutter/assumed_modes.hpp"
 #include "core/unsteady_aero/lifting_surface_aerodynamics.hpp"
 #include "core/lifting_surface/mach_box_lifting_surface.hpp"
@@ -110,16 +111,6 @@ Described describe_surface(const json& job) {
 
 std::string edge_kind(double tan_sweep, double beta) { return std::abs(tan_sweep) < beta ? "supersonic" : "subsonic"; }
 
-json matrix_rows_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
 struct SteadyCoefficients {
   double cl_alpha, cm_alpha, x_cp;
 };
@@ -204,18 +195,18 @@ JobEstimate estimate_lifting_surface_job(const json& job) {
   const double boxes = static_cast<double>(setup.size.boxes());
   const double solves = static_cast<double>(setup.ks.size()) + 1.3;
   const double motions = setup.modes_kind == "model" ? static_cast<double>(setup.described.modes->modes().size()) : 2.0;
-  JobEstimate e;
-  e.work = 1000.0 + solves * 1.4e-3 * boxes * boxes;
+  JobEstimate estimate;
+  estimate.work = 1000.0 + solves * 1.4e-3 * boxes * boxes;
   // Per reduced frequency: Q and A (motions^2), and the pressure jump of each motion along at
   // most five strips of `rows` boxes; the span load, a strip each.
-  e.result_bytes = 6000.0 + static_cast<double>(setup.boxes) * 120.0 +
+  estimate.result_bytes = 6000.0 + static_cast<double>(setup.boxes) * 120.0 +
                    static_cast<double>(setup.ks.size()) *
                        (motions * motions * 90.0 + motions * 5.0 * static_cast<double>(setup.size.rows) * 62.0);
   // The grid, its influence coefficients (one per box offset) and a pressure jump per motion.
-  e.memory_bytes = boxes * 64.0 * (motions + 8.0);
-  e.work_pointer = setup.ks.size() > 20 ? "/reduced_frequencies" : "/boxes";
-  e.size_pointer = "/reduced_frequencies";
-  return e;
+  estimate.memory_bytes = boxes * 64.0 * (motions + 8.0);
+  estimate.work_pointer = setup.ks.size() > 20 ? "/reduced_frequencies" : "/boxes";
+  estimate.size_pointer = "/reduced_frequencies";
+  return estimate;
 }
 
 namespace {

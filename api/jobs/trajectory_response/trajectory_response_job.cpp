@@ -6,6 +6,7 @@
 
 #include "api/inputs/extremes_json.hpp"
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/representations_json.hpp"
 #include "api/inputs/vehicle_json.hpp"
 #include "api/inputs/wind_json.hpp"
 #include "api/validation/problem.hpp"
@@ -49,14 +50,10 @@ TrajectoryRequest read_trajectory_request(const json& job) {
   TrajectoryRequest r;
   r.vehicle = resolve_job_vehicle(job);
   r.wind = resolve_wind(job.at("wind"), "/wind");
-  for (const auto& code : job.value("aero", json::array({"II", "PP", "PWLG"}))) {
-    r.reps.push_back(*aero::parse_representation(code.get<std::string>()));
-    r.codes.push_back(code.get<std::string>());
-  }
-  r.reference = job.value("reference", std::string("PWLG"));
-  if (std::find(r.codes.begin(), r.codes.end(), r.reference) == r.codes.end()) {
-    invalid_value("/reference", "the reference representation '" + r.reference + "' is not among the representations run (aero)");
-  }
+  JobRepresentations representations = read_job_representations_and_reference(job);
+  r.reps = std::move(representations.reps);
+  r.codes = std::move(representations.codes);
+  r.reference = std::move(representations.reference);
   if (r.vehicle->bands.empty()) invalid_value("/vehicle", "the vehicle has no bands");
   const auto& band = first_band_of(*r.vehicle);
   if (job.contains("coordinates")) {
@@ -100,11 +97,7 @@ TrajectoryRequest read_trajectory_request(const json& job) {
     if (r.settings.to_s > last + 1e-9) {
       invalid_value("/flight_time_s/to", "the flight must end by the vehicle's last band (" + json(last).dump() + " s)");
     }
-    if (r.settings.frozen_at_s && r.vehicle->band_at(*r.settings.frozen_at_s) == nullptr) {
-      throw_problem(404, "unknown-band", "Unknown flight-time band",
-                    "vehicle '" + r.vehicle->name + "' has no band at flight time " + json(*r.settings.frozen_at_s).dump() + " s",
-                    "/coefficients/frozen_at_s");
-    }
+    if (r.settings.frozen_at_s) (void)resolve_band_at(*r.vehicle, *r.settings.frozen_at_s, "/coefficients/frozen_at_s");
     // The wind must cover the altitudes flown (the refusal names the time its top is reached).
     response::check_trajectory_wind(*r.vehicle, *r.wind, r.settings);
   } catch (const ParameterError& e) {
@@ -195,22 +188,22 @@ JobEstimate estimate_trajectory_response_job(const json& job) {
   const auto size = response::trajectory_size(r.settings);
   const double reps = static_cast<double>(r.reps.size()), coords = static_cast<double>(r.coordinates.size());
   const double per_step = trajectory_step_work(*r.vehicle, r.reps.size());
-  JobEstimate e;
-  e.work = trajectory_flight_work(*r.vehicle, r.settings, r.reps.size());
-  e.result_bytes = 4000.0 + static_cast<double>(size.outputs) * (reps * coords + 2.0) * 22.0 + reps * coords * 300.0;
+  JobEstimate estimate;
+  estimate.work = trajectory_flight_work(*r.vehicle, r.settings, r.reps.size());
+  estimate.result_bytes = 4000.0 + static_cast<double>(size.outputs) * (reps * coords + 2.0) * 22.0 + reps * coords * 300.0;
   if (r.compare_frozen) {
     // Each overlay band flies at most the flight's altitude range at its own velocity.
     for (const auto* b : overlay_bands(r)) {
       const auto window = response::band_window(*b);
       const double duration = (window.to_m - response::table_altitude_m(*r.vehicle, r.settings.from_s)) / b->velocity_mps;
       const double steps = std::max(0.0, duration) / size.step_s;
-      e.work += steps * per_step;
-      e.result_bytes += (window.to_m - window.from_m) / (b->velocity_mps * r.settings.output_dt_s) * (reps * coords + 2.0) * 22.0;
+      estimate.work += steps * per_step;
+      estimate.result_bytes += (window.to_m - window.from_m) / (b->velocity_mps * r.settings.output_dt_s) * (reps * coords + 2.0) * 22.0;
     }
   }
-  e.work_pointer = "/flight_time_s";
-  e.size_pointer = "/output_dt_s";
-  return e;
+  estimate.work_pointer = "/flight_time_s";
+  estimate.size_pointer = "/output_dt_s";
+  return estimate;
 }
 
 json run_trajectory_response_job(const json& job, JobContext& context) {

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "api/jobs/cached_kernels.hpp"
+#include "api/inputs/extremes_json.hpp"
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/representations_json.hpp"
 #include "api/validation/problem.hpp"
 #include "api/validation/problem_types.hpp"
 #include "api/jobs/result_warnings.hpp"
@@ -26,10 +28,6 @@ namespace {
 
 using nlohmann::json;
 using aero::Representation;
-
-[[noreturn]] void invalid_turbulence(const std::string& detail, const std::string& pointer) {
-  throw_problem(422, "invalid-value", "Invalid value", detail, pointer);
-}
 
 // sigma_mps or scale_m: a number, or {"altitude_m": [...], "values": [...]} read at the band's
 // altitude by the core's rules (wind::AltitudeTable).
@@ -49,17 +47,15 @@ std::vector<std::string> default_coordinates(const vehicle::VehicleBand& band) {
   return c;
 }
 
-json json_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
 // The check of H three ways (response::check_frequency_response) on the band's cached
 // impulsive responses.
-json check_json(JobContext& context, const json& job, const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
+json check_json(JobContext& context, const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                 const std::vector<Representation>& reps, const std::vector<std::string>& coordinates,
                 const std::vector<double>& grid) {
   using response::FrequencyResponseCheck;
   dynamics::GustEntryOptions kernel;
   const auto kernels =
-      cached_band_impulse_responses(context, job, vehicle, band, reps, FrequencyResponseCheck::kRecordS, kernel);
+      cached_band_impulse_responses(context, vehicle, band, reps, FrequencyResponseCheck::kRecordS, kernel);
   const FrequencyResponseCheck check = response::check_frequency_response(vehicle, band, reps, coordinates, grid, kernels);
   json time_domain = json::object(), resolvent = json::object();
   for (const auto rep : reps) {
@@ -75,118 +71,84 @@ json check_json(JobContext& context, const json& job, const vehicle::Vehicle& ve
           {"agrees", check.agrees}};
 }
 
-// The request read and checked before any response is computed, band by band: shared by the
-// run and the estimate, so both refuse the same input at the same pointer.
-struct TurbulenceBand {
-  const vehicle::VehicleBand* band = nullptr;
-  std::vector<std::string> coordinates;
-  wind::TurbulenceSpectrum spectrum;
-  std::size_t states = 0;
-};
-
-struct TurbulenceSetup {
-  std::shared_ptr<const vehicle::Vehicle> vehicle;
-  std::vector<Representation> reps;
-  std::string reference_code;
-  Representation reference{};
-  wind::TurbulenceForm form{};
-  double f_from = 0.0, f_to = 0.0;
-  std::size_t count = 0;
-  bool logarithmic = true;
-  std::vector<double> grid;
-  double duration_s = 0.0, probability = 0.0;
-  bool with_spectra = true, verify = true;
-  std::size_t stride = 1;
-  std::vector<TurbulenceBand> bands;
-};
+}  // namespace
 
 TurbulenceSetup setup_turbulence_response(const json& job) {
-  TurbulenceSetup t;
-  t.vehicle = resolve_job_vehicle(job);
-  for (const auto& code : job.value("aero", json::array({"II", "PP", "PWLG"}))) {
-    t.reps.push_back(*aero::parse_representation(code.get<std::string>()));
-  }
-  t.reference_code = job.value("reference", std::string("PWLG"));
-  t.reference = *aero::parse_representation(t.reference_code);
-  if (std::find(t.reps.begin(), t.reps.end(), t.reference) == t.reps.end()) {
-    invalid_turbulence("the reference representation '" + t.reference_code + "' is not among the representations run (aero)",
-            "/reference");
-  }
+  TurbulenceSetup setup;
+  setup.vehicle = resolve_job_vehicle(job);
+  setup.inline_vehicle = job.at("vehicle").is_object();
+  const JobRepresentations representations = read_job_representations_and_reference(job);
+  setup.reps = representations.reps;
+  setup.reference_code = representations.reference;
+  setup.reference = *aero::parse_representation(setup.reference_code);
   const json& spec = job.at("spectrum");
-  t.form = *wind::parse_turbulence_form(spec.value("form", std::string("von_karman")));
+  setup.form = *wind::parse_turbulence_form(spec.value("form", std::string("von_karman")));
   const json& fq = job.at("frequency_hz");
-  t.f_from = fq.at("from").get<double>();
-  t.f_to = fq.at("to").get<double>();
-  if (!(t.f_to > t.f_from)) invalid_turbulence("frequency_hz.to must exceed frequency_hz.from", "/frequency_hz/to");
-  t.count = fq.value("count", std::size_t{2000});
-  t.logarithmic = fq.value("spacing", std::string("log")) == "log";
-  t.grid = response::frequency_grid(t.f_from, t.f_to, t.count, t.logarithmic);
+  setup.f_from = fq.at("from").get<double>();
+  setup.f_to = fq.at("to").get<double>();
+  if (!(setup.f_to > setup.f_from)) invalid_value("/frequency_hz/to", "frequency_hz.to must exceed frequency_hz.from");
+  setup.count = fq.value("count", std::size_t{2000});
+  setup.logarithmic = fq.value("spacing", std::string("log")) == "log";
+  setup.grid = response::frequency_grid(setup.f_from, setup.f_to, setup.count, setup.logarithmic);
   const json exceedance = job.value("exceedance", json::object());
-  t.duration_s = exceedance.value("duration_s", 10.0);
-  t.probability = exceedance.value("probability", 0.01);
-  t.with_spectra = job.value("include_spectra", true);
-  t.stride = job.value("output_stride", std::size_t{1});
-  t.verify = job.value("verify", true);
+  setup.duration_s = exceedance.value("duration_s", 10.0);
+  setup.probability = exceedance.value("probability", 0.01);
+  setup.with_spectra = job.value("include_spectra", true);
+  setup.stride = job.value("output_stride", std::size_t{1});
+  setup.verify = job.value("verify", true);
+  if (job.contains("coordinates")) setup.asked_coordinates = job.at("coordinates").get<std::vector<std::string>>();
   const auto& times = job.at("flight_times_s");
   for (std::size_t b = 0; b < times.size(); ++b) {
     TurbulenceBand tb;
-    tb.band = t.vehicle->band_at(times[b].get<double>());
-    if (tb.band == nullptr) {
-      throw_problem("unknown-band", "vehicle '" + t.vehicle->name + "' has no band at flight time " + times[b].dump() + " s",
-                    "/flight_times_s/" + std::to_string(b));
-    }
-    tb.coordinates = job.contains("coordinates") ? job.at("coordinates").get<std::vector<std::string>>()
-                                                 : default_coordinates(*tb.band);
-    const auto model = dynamics::assemble_equations_of_motion(*tb.band, t.vehicle->body);
+    tb.band = &resolve_band_at(*setup.vehicle, times[b].get<double>(), "/flight_times_s/" + std::to_string(b));
+    tb.coordinates = setup.asked_coordinates ? *setup.asked_coordinates : default_coordinates(*tb.band);
+    const auto model = dynamics::assemble_equations_of_motion(*tb.band, setup.vehicle->body);
     tb.states = 2 * static_cast<std::size_t>(model.size());
     // Each coordinate on its own, so a missing one is named by its index, not found in a message.
     for (std::size_t i = 0; i < tb.coordinates.size(); ++i) {
       try {
-        (void)response::output_map(model, *tb.band, {tb.coordinates[i]}, t.vehicle->stations);
+        (void)response::output_map(model, *tb.band, {tb.coordinates[i]}, setup.vehicle->stations);
       } catch (const std::invalid_argument& e) {
-        invalid_turbulence(e.what(), "/coordinates/" + std::to_string(i));
+        invalid_value("/coordinates/" + std::to_string(i), e.what());
       }
     }
-    tb.spectrum = {t.form, spectrum_parameter(spec.at("sigma_mps"), tb.band->altitude_m, "/spectrum/sigma_mps"),
+    tb.spectrum = {setup.form, spectrum_parameter(spec.at("sigma_mps"), tb.band->altitude_m, "/spectrum/sigma_mps"),
                    spectrum_parameter(spec.at("scale_m"), tb.band->altitude_m, "/spectrum/scale_m")};
     with_parameter_pointer("/spectrum", [&] { tb.spectrum.validate(); });
-    t.bands.push_back(std::move(tb));
+    setup.bands.push_back(std::move(tb));
   }
-  return t;
+  return setup;
 }
 
-}  // namespace
-
-JobEstimate estimate_turbulence_response_job(const json& job) {
-  const TurbulenceSetup t = setup_turbulence_response(job);
+JobEstimate estimate_turbulence_response(const TurbulenceSetup& setup) {
   // Per band, representation and frequency: the forcing transform and a modal solve of the
   // band's states for the outputs (about 1.2 us); the check, a 60 s impulsive response per
   // representation and 16 frequencies three ways (about 0.17 s), dominates the example.
   // Calibrated on the example (3 bands, 2,000 frequencies: 1.57 s; 20,000: 1.77 s).
-  JobEstimate e;
-  e.result_bytes = 4000.0;
-  const double reps = static_cast<double>(t.reps.size());
-  const double kept = t.with_spectra ? std::ceil(static_cast<double>(t.count) / static_cast<double>(t.stride)) : 0.0;
+  JobEstimate estimate;
+  estimate.result_bytes = 4000.0;
+  const double reps = static_cast<double>(setup.reps.size());
+  const double kept = setup.with_spectra ? std::ceil(static_cast<double>(setup.count) / static_cast<double>(setup.stride)) : 0.0;
   double segments = 0.0;
-  for (const auto& seg : t.vehicle->body.segments()) segments += seg.carries_wind_force() ? 1.0 : 0.0;
-  for (const TurbulenceBand& tb : t.bands) {
+  for (const auto& seg : setup.vehicle->body.segments()) segments += seg.carries_wind_force() ? 1.0 : 0.0;
+  for (const TurbulenceBand& tb : setup.bands) {
     const double n = static_cast<double>(tb.states);
     const double outputs = static_cast<double>(tb.coordinates.size());
     // The forcing transform sums the body's lifting regions at every frequency.
-    e.work += reps * static_cast<double>(t.count) * (0.7 + 0.012 * n * outputs) * (1.0 + segments / 20.0) +
+    estimate.work += reps * static_cast<double>(setup.count) * (0.7 + 0.012 * n * outputs) * (1.0 + segments / 20.0) +
               n * n * n * 0.05 + 5000.0;
-    if (t.verify) {
+    if (setup.verify) {
       // The check's 60 s impulsive responses (api/jobs/cached_kernels.hpp) and its 16 frequencies.
-      const BandKernelSize kernel = band_kernel_size(*t.vehicle, *tb.band, response::FrequencyResponseCheck::kRecordS);
-      e.work += reps * (kernel.work + 50000.0);
-      e.memory_bytes = std::max(e.memory_bytes, reps * kernel.memory_bytes);
+      const BandKernelSize kernel = band_kernel_size(*setup.vehicle, *tb.band, response::FrequencyResponseCheck::kRecordS);
+      estimate.work += reps * (kernel.work + 50000.0);
+      estimate.memory_bytes = std::max(estimate.memory_bytes, reps * kernel.memory_bytes);
     }
-    e.memory_bytes += reps * outputs * static_cast<double>(t.count) * 8.0 * 6.0;
-    e.result_bytes += reps * outputs * 900.0 + kept * (2.0 + reps * outputs * 3.0) * 24.0;
+    estimate.memory_bytes += reps * outputs * static_cast<double>(setup.count) * 8.0 * 6.0;
+    estimate.result_bytes += reps * outputs * 900.0 + kept * (2.0 + reps * outputs * 3.0) * 24.0;
   }
-  e.work_pointer = "/frequency_hz/count";
-  e.size_pointer = t.with_spectra ? "/output_stride" : "/frequency_hz/count";
-  return e;
+  estimate.work_pointer = "/frequency_hz/count";
+  estimate.size_pointer = setup.with_spectra ? "/output_stride" : "/frequency_hz/count";
+  return estimate;
 }
 
 namespace {
@@ -198,32 +160,32 @@ struct SpectralStatisticsJson {
        levels = json::object(), abs_levels = json::object(), frequency_response = json::object(), psd = json::object();
 };
 
-SpectralStatisticsJson spectral_statistics_json(const response::BandTurbulenceResponse& r, const TurbulenceSetup& t) {
+SpectralStatisticsJson spectral_statistics_json(const response::BandTurbulenceResponse& r, const TurbulenceSetup& setup) {
   SpectralStatisticsJson out;
   for (const auto& [rep, spectra] : r.representations) {
     const std::string code(aero::representation_code(rep));
     for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
       const auto& name = r.outputs.names[i];
       const auto& st = spectra.statistics[i];
-      const double level = statistics::level_exceeded(st.rms, st.zero_crossing_rate_hz, t.duration_s, t.probability);
-      out.rms[code][name] = json_or_null(st.rms);
-      out.zero_crossing_rate[code][name] = json_or_null(st.zero_crossing_rate_hz);
-      out.levels[code][name] = json_or_null(level);
+      const double level = statistics::level_exceeded(st.rms, st.zero_crossing_rate_hz, setup.duration_s, setup.probability);
+      out.rms[code][name] = finite_or_null(st.rms);
+      out.zero_crossing_rate[code][name] = finite_or_null(st.zero_crossing_rate_hz);
+      out.levels[code][name] = finite_or_null(level);
       // |y|: a crossing of +y or of -y, twice the rate for the symmetric Gaussian response.
-      out.abs_levels[code][name] = json_or_null(
-          statistics::level_exceeded(st.rms, 2.0 * st.zero_crossing_rate_hz, t.duration_s, t.probability));
-      out.statistics[code][name] = {{"rms", json_or_null(st.rms)},
+      out.abs_levels[code][name] = finite_or_null(
+          statistics::level_exceeded(st.rms, 2.0 * st.zero_crossing_rate_hz, setup.duration_s, setup.probability));
+      out.statistics[code][name] = {{"rms", finite_or_null(st.rms)},
                                     {"variance_in_grid", st.m0.in_grid},
                                     {"variance_below_grid", st.m0.below_grid},
-                                    {"variance_above_grid", json_or_null(st.m0.above_grid)},
+                                    {"variance_above_grid", finite_or_null(st.m0.above_grid)},
                                     {"variance_quadrature_error", st.m0.quadrature_error},
-                                    {"tail_exponent", json_or_null(st.tail_exponent)},
-                                    {"zero_crossing_rate_hz", json_or_null(st.zero_crossing_rate_hz)},
+                                    {"tail_exponent", finite_or_null(st.tail_exponent)},
+                                    {"zero_crossing_rate_hz", finite_or_null(st.zero_crossing_rate_hz)},
                                     {"zero_crossing_rate_in_grid_only", st.zero_crossing_rate_in_grid_only},
-                                    {"level_exceeded", json_or_null(level)}};
-      if (!t.with_spectra) continue;
+                                    {"level_exceeded", finite_or_null(level)}};
+      if (!setup.with_spectra) continue;
       std::vector<double> mag, phase, psd;
-      for (std::size_t k = 0; k < t.grid.size(); k += t.stride) {
+      for (std::size_t k = 0; k < setup.grid.size(); k += setup.stride) {
         const auto h = spectra.frequency_response(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k));
         mag.push_back(std::abs(h));
         phase.push_back(std::arg(h) * 180.0 / std::numbers::pi);
@@ -237,49 +199,49 @@ SpectralStatisticsJson spectral_statistics_json(const response::BandTurbulenceRe
 }
 
 // The rms and exceedance-level ratios against the reference representation.
-json ratios_json(const response::BandTurbulenceResponse& r, const TurbulenceSetup& t) {
+json ratios_json(const response::BandTurbulenceResponse& r, const TurbulenceSetup& setup) {
   json ratio_rms = json::object(), ratio_level = json::object();
-  const auto& ref = r.representations.at(t.reference);
+  const auto& ref = r.representations.at(setup.reference);
   for (const auto& [rep, spectra] : r.representations) {
     const std::string code(aero::representation_code(rep));
     for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
       const auto& name = r.outputs.names[i];
       const double a = spectra.statistics[i].rms, e = ref.statistics[i].rms;
-      ratio_rms[code][name] = json_or_null(a / e);
-      const double la = statistics::level_exceeded(a, spectra.statistics[i].zero_crossing_rate_hz, t.duration_s, t.probability);
-      const double le = statistics::level_exceeded(e, ref.statistics[i].zero_crossing_rate_hz, t.duration_s, t.probability);
-      ratio_level[code][name] = le > 0.0 ? json_or_null(la / le) : json(nullptr);
+      ratio_rms[code][name] = finite_or_null(a / e);
+      const double la = statistics::level_exceeded(a, spectra.statistics[i].zero_crossing_rate_hz, setup.duration_s, setup.probability);
+      const double le = statistics::level_exceeded(e, ref.statistics[i].zero_crossing_rate_hz, setup.duration_s, setup.probability);
+      ratio_level[code][name] = le > 0.0 ? finite_or_null(la / le) : json(nullptr);
     }
   }
-  return {{"reference", t.reference_code}, {"rms", std::move(ratio_rms)}, {"level_exceeded", std::move(ratio_level)}};
+  return {{"reference", setup.reference_code}, {"rms", std::move(ratio_rms)}, {"level_exceeded", std::move(ratio_level)}};
 }
 
 // Whether instantaneous immersion suffices, per coordinate and mode (response::immersion_adequacy).
-json adequacy_json(const response::BandTurbulenceResponse& r, const TurbulenceSetup& t) {
+json adequacy_json(const response::BandTurbulenceResponse& r, const TurbulenceSetup& setup) {
   json table = json::array();
-  for (const auto& row : response::immersion_adequacy(r, t.reference)) {
+  for (const auto& row : response::immersion_adequacy(r, setup.reference)) {
     json mode_rows = json::array();
     for (const auto& m : row.modes) {
       mode_rows.push_back({{"mode", m.mode},
                            {"frequency_hz", m.frequency_hz},
-                           {"magnitude_ratio", json_or_null(m.magnitude_ratio)},
-                           {"phase_difference_deg", json_or_null(m.phase_difference_deg)},
-                           {"relative_difference", json_or_null(m.relative_difference)},
+                           {"magnitude_ratio", finite_or_null(m.magnitude_ratio)},
+                           {"phase_difference_deg", finite_or_null(m.phase_difference_deg)},
+                           {"relative_difference", finite_or_null(m.relative_difference)},
                            {"suffices", m.suffices}});
     }
     table.push_back({{"coordinate", row.coordinate},
-                     {"rms_ratio", json_or_null(row.rms_ratio)},
+                     {"rms_ratio", finite_or_null(row.rms_ratio)},
                      {"first_difference_hz", row.first_difference_hz ? json(*row.first_difference_hz) : json(nullptr)},
                      {"suffices", row.suffices},
                      {"modes", std::move(mode_rows)}});
   }
-  return {{"reference", t.reference_code}, {"tolerance", response::kImmersionTolerance}, {"rows", std::move(table)}};
+  return {{"reference", setup.reference_code}, {"tolerance", response::kImmersionTolerance}, {"rows", std::move(table)}};
 }
 
-json band_json(JobContext& context, const json& job, const TurbulenceSetup& t, const TurbulenceBand& tb,
+json band_json(JobContext& context, const TurbulenceSetup& setup, const TurbulenceBand& tb,
                const response::BandTurbulenceResponse& r) {
   const vehicle::VehicleBand& band = *tb.band;
-  SpectralStatisticsJson s = spectral_statistics_json(r, t);
+  SpectralStatisticsJson s = spectral_statistics_json(r, setup);
   json steady = json::object();
   for (std::size_t i = 0; i < r.outputs.names.size(); ++i) {
     steady[r.outputs.names[i]] = r.steady_state[i] ? json(*r.steady_state[i]) : json(nullptr);
@@ -291,27 +253,27 @@ json band_json(JobContext& context, const json& job, const TurbulenceSetup& t, c
               {"velocity_mps", band.velocity_mps},
               {"mach", band.mach},
               {"dynamic_pressure_pa", band.dynamic_pressure_pa},
-              {"spectrum", {{"form", wind::turbulence_form_code(t.form)},
+              {"spectrum", {{"form", wind::turbulence_form_code(setup.form)},
                             {"sigma_mps", tb.spectrum.sigma_mps},
                             {"scale_m", tb.spectrum.scale_m},
                             {"zero_frequency_psd", tb.spectrum.zero_frequency_psd(band.velocity_mps)}}},
               {"rms", std::move(s.rms)},
               {"zero_crossing_rate_hz", std::move(s.zero_crossing_rate)},
-              {"exceedance", {{"duration_s", t.duration_s}, {"probability", t.probability}, {"level", std::move(s.levels)},
+              {"exceedance", {{"duration_s", setup.duration_s}, {"probability", setup.probability}, {"level", std::move(s.levels)},
                               {"abs_level", std::move(s.abs_levels)}}},
               {"statistics", std::move(s.statistics)},
-              {"ratios", ratios_json(r, t)},
+              {"ratios", ratios_json(r, setup)},
               {"steady_state", std::move(steady)},
               {"modes", std::move(modes)}};
-  if (t.reference != Representation::InstantaneousImmersion &&
+  if (setup.reference != Representation::InstantaneousImmersion &&
       r.representations.count(Representation::InstantaneousImmersion) > 0) {
-    out["adequacy"] = adequacy_json(r, t);
+    out["adequacy"] = adequacy_json(r, setup);
   }
-  if (t.verify) out["check"] = check_json(context, job, *t.vehicle, band, t.reps, tb.coordinates, t.grid);
-  if (t.with_spectra) {
+  if (setup.verify) out["check"] = check_json(context, *setup.vehicle, band, setup.reps, tb.coordinates, setup.grid);
+  if (setup.with_spectra) {
     std::vector<double> f_out, s_out;
-    for (std::size_t k = 0; k < t.grid.size(); k += t.stride) {
-      f_out.push_back(t.grid[k]);
+    for (std::size_t k = 0; k < setup.grid.size(); k += setup.stride) {
+      f_out.push_back(setup.grid[k]);
       s_out.push_back(r.input_psd[k]);
     }
     out["frequency_hz"] = std::move(f_out);
@@ -350,22 +312,21 @@ void withhold_turbulence_statistics(json& band, const std::string& reason) {
 
 }  // namespace
 
-json run_turbulence_response_job(const json& job, JobContext& context) {
-  const TurbulenceSetup t = setup_turbulence_response(job);
+json run_turbulence_response(const TurbulenceSetup& setup, JobContext& context) {
   json bands = json::array();
   json units = json::object();
   json warnings = json::array();
   std::vector<const vehicle::VehicleBand*> used;
-  for (const TurbulenceBand& tb : t.bands) used.push_back(tb.band);
-  add_vehicle_warnings(warnings, job, *t.vehicle, used);
-  for (std::size_t b = 0; b < t.bands.size(); ++b) {
-    const TurbulenceBand& tb = t.bands[b];
+  for (const TurbulenceBand& tb : setup.bands) used.push_back(tb.band);
+  add_vehicle_warnings(warnings, setup.inline_vehicle, *setup.vehicle, used);
+  for (std::size_t b = 0; b < setup.bands.size(); ++b) {
+    const TurbulenceBand& tb = setup.bands[b];
     const response::BandTurbulenceResponse r =
-        response::band_turbulence_response(*t.vehicle, *tb.band, tb.spectrum, t.reps, tb.coordinates, t.grid);
+        response::band_turbulence_response(*setup.vehicle, *tb.band, tb.spectrum, setup.reps, tb.coordinates, setup.grid);
     for (std::size_t i = 0; i < r.outputs.names.size(); ++i) units[r.outputs.names[i]] = r.outputs.units[i];
-    json band = band_json(context, job, t, tb, r);
+    json band = band_json(context, setup, tb, r);
     const dynamics::Stability stability =
-        band_stability(dynamics::assemble_equations_of_motion(*tb.band, t.vehicle->body));
+        band_stability(dynamics::assemble_equations_of_motion(*tb.band, setup.vehicle->body));
     band["stability"] = stability_json(stability);
     if (!stability.stable) {
       const std::string pointer = "/flight_times_s/" + std::to_string(b);
@@ -373,25 +334,30 @@ json run_turbulence_response_job(const json& job, JobContext& context) {
       withhold_turbulence_statistics(band, unstable_reason(stability, tb.band->flight_time_s));
     }
     bands.push_back(std::move(band));
-    context.progress(static_cast<double>(b + 1) / static_cast<double>(t.bands.size()));
+    context.progress(static_cast<double>(b + 1) / static_cast<double>(setup.bands.size()));
   }
   json descriptions = json::object();
-  if (job.contains("coordinates")) {
-    add_bending_moment_notes(descriptions, warnings, job.at("coordinates").get<std::vector<std::string>>(),
-                             "/coordinates");
-  }
+  if (setup.asked_coordinates) add_bending_moment_notes(descriptions, warnings, *setup.asked_coordinates, "/coordinates");
   json result = {{"kind", "turbulence_response"},
           {"warnings", std::move(warnings)},
-          {"vehicle", t.vehicle->name},
+          {"vehicle", setup.vehicle->name},
           {"normalisation",
            "one-sided: int_0^inf S(f) df = sigma^2, S(f) = Phi(2 pi f / U) 2 pi / U (frozen turbulence at the band "
            "velocity U); PSDs in unit^2/Hz, H per (m/s) of lateral wind"},
-          {"frequency_grid", {{"from_hz", t.f_from}, {"to_hz", t.f_to}, {"count", t.count},
-                              {"spacing", t.logarithmic ? "log" : "linear"}, {"output_stride", t.stride}}},
+          {"frequency_grid", {{"from_hz", setup.f_from}, {"to_hz", setup.f_to}, {"count", setup.count},
+                              {"spacing", setup.logarithmic ? "log" : "linear"}, {"output_stride", setup.stride}}},
           {"units", std::move(units)},
           {"bands", std::move(bands)}};
   if (!descriptions.empty()) result["descriptions"] = std::move(descriptions);
   return result;
+}
+
+JobEstimate estimate_turbulence_response_job(const json& job) {
+  return estimate_turbulence_response(setup_turbulence_response(job));
+}
+
+json run_turbulence_response_job(const json& job, JobContext& context) {
+  return run_turbulence_response(setup_turbulence_response(job), context);
 }
 
 }  // namespace aeroresp::api

@@ -9,7 +9,9 @@
 #include <string>
 #include <string_view>
 
+#include "api/inputs/extremes_json.hpp"
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/representations_json.hpp"
 #include "api/jobs/trajectory_response/trajectory_response_job.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/jobs/wind_ensemble/wind_ensemble_job.hpp"
@@ -35,20 +37,6 @@ constexpr std::string_view kMomentPrefix = "bending_moment@";
 // The per-profile values a part keeps of each (coordinate, representation).
 const char* const kTrajectoryValues[] = {"observed_max", "observed_abs_max", "time_s"};
 
-json trajectory_finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
-struct EnvelopePlan {
-  std::shared_ptr<const vehicle::Vehicle> vehicle;
-  std::vector<aero::Representation> reps;
-  std::vector<std::string> codes, coordinates;
-  std::vector<std::string> envelope;  // the load indicators enveloped, in coordinate order
-  std::vector<std::string> skipped;   // named stations whose moment cannot be given, and why
-  std::string reference;
-  response::TrajectorySettings settings;
-  std::vector<const vehicle::VehicleBand*> bands;  // the bands the flight's coefficients come from
-  double start_altitude_m = 0.0, end_altitude_m = 0.0;
-};
-
 const vehicle::VehicleBand& earliest_band(const vehicle::Vehicle& v) {
   const vehicle::VehicleBand* first = &v.bands.front();
   for (const auto& b : v.bands) {
@@ -57,93 +45,84 @@ const vehicle::VehicleBand& earliest_band(const vehicle::Vehicle& v) {
   return *first;
 }
 
+}  // namespace
+
 EnvelopePlan make_envelope_plan(const json& job) {
-  EnvelopePlan p;
-  p.vehicle = resolve_job_vehicle(job);
-  for (const auto& code : job.value("aero", json::array({"II", "PP", "PWLG"}))) {
-    p.reps.push_back(*aero::parse_representation(code.get<std::string>()));
-    p.codes.push_back(code.get<std::string>());
-  }
-  p.reference = job.value("reference", std::string("PWLG"));
-  if (std::find(p.codes.begin(), p.codes.end(), p.reference) == p.codes.end()) {
-    invalid_value("/reference", "the reference representation '" + p.reference + "' is not among the representations run (aero)");
-  }
-  if (p.vehicle->bands.empty()) invalid_value("/vehicle", "the vehicle has no bands");
+  EnvelopePlan plan;
+  plan.vehicle = resolve_job_vehicle(job);
+  JobRepresentations representations = read_job_representations_and_reference(job);
+  plan.reps = std::move(representations.reps);
+  plan.codes = std::move(representations.codes);
+  plan.reference = std::move(representations.reference);
+  if (plan.vehicle->bands.empty()) invalid_value("/vehicle", "the vehicle has no bands");
   if (job.contains("flight_times_s")) {
     invalid_value("/flight_times_s", "a trajectory ensemble flies flight_time_s {from, to}, not frozen bands");
   }
   if (!job.value("keep_histories", json::array()).empty()) {
     invalid_value("/keep_histories", "a trajectory ensemble keeps no histories: run trajectory_response with the profile's wind");
   }
-  const auto& band = earliest_band(*p.vehicle);
-  const auto model = dynamics::assemble_equations_of_motion(band, p.vehicle->body);
+  const auto& band = earliest_band(*plan.vehicle);
+  const auto model = dynamics::assemble_equations_of_motion(band, plan.vehicle->body);
   const json asked = job.value("coordinates", json::array());
   for (std::size_t c = 0; c < asked.size(); ++c) {
     const std::string name = asked[c].get<std::string>();
-    if (const auto problem = response::coordinate_problem(model, band, p.vehicle->stations, name)) {
+    if (const auto problem = response::coordinate_problem(model, band, plan.vehicle->stations, name)) {
       invalid_value("/coordinates/" + std::to_string(c), *problem);
     }
-    p.coordinates.push_back(name);
+    plan.coordinates.push_back(name);
   }
   // The bending moment at every named station, after the coordinates asked.
-  for (const auto& station : p.vehicle->stations) {
+  for (const auto& station : plan.vehicle->stations) {
     const std::string name = std::string(kMomentPrefix) + station.name;
-    if (std::find(p.coordinates.begin(), p.coordinates.end(), name) != p.coordinates.end()) continue;
-    if (const auto problem = response::coordinate_problem(model, band, p.vehicle->stations, name)) {
-      p.skipped.push_back(station.name + ": " + *problem);
+    if (std::find(plan.coordinates.begin(), plan.coordinates.end(), name) != plan.coordinates.end()) continue;
+    if (const auto problem = response::coordinate_problem(model, band, plan.vehicle->stations, name)) {
+      plan.skipped.push_back(station.name + ": " + *problem);
       continue;
     }
-    p.coordinates.push_back(name);
+    plan.coordinates.push_back(name);
   }
-  for (const auto& c : p.coordinates) {
-    if (response::load_indicator_unit(c)) p.envelope.push_back(c);
+  for (const auto& c : plan.coordinates) {
+    if (response::load_indicator_unit(c)) plan.envelope.push_back(c);
   }
-  if (p.envelope.empty()) {
+  if (plan.envelope.empty()) {
     invalid_value("/coordinates", "the vehicle names no station and no load indicator is asked: the load envelope would be empty");
   }
 
   const auto& flight = job.at("flight_time_s");
-  p.settings.from_s = flight.at("from").get<double>();
-  p.settings.to_s = flight.at("to").get<double>();
-  p.settings.output_dt_s = job.value("output_dt_s", 0.05);
+  plan.settings.from_s = flight.at("from").get<double>();
+  plan.settings.to_s = flight.at("to").get<double>();
+  plan.settings.output_dt_s = job.value("output_dt_s", 0.05);
   if (job.contains("coefficients") && job.at("coefficients").is_object()) {
-    p.settings.frozen_at_s = job.at("coefficients").at("frozen_at_s").get<double>();
+    plan.settings.frozen_at_s = job.at("coefficients").at("frozen_at_s").get<double>();
   }
-  // An unknown band is 404, as for the other kinds (before the size, which also needs the band).
-  if (p.settings.frozen_at_s) {
-    const auto* frozen = p.vehicle->band_at(*p.settings.frozen_at_s);
-    if (frozen == nullptr) {
-      throw_problem(404, "unknown-band", "Unknown flight-time band",
-                    "vehicle '" + p.vehicle->name + "' has no band at flight time " +
-                        json(*p.settings.frozen_at_s).dump() + " s",
-                    "/coefficients/frozen_at_s");
-    }
-    p.bands.push_back(frozen);
+  // An unknown band is refused as for the other kinds (before the size, which also needs the band).
+  if (plan.settings.frozen_at_s) {
+    plan.bands.push_back(&resolve_band_at(*plan.vehicle, *plan.settings.frozen_at_s, "/coefficients/frozen_at_s"));
   } else {
     // The bands on either side of every time flown.
-    for (const auto& b : p.vehicle->bands) p.bands.push_back(&b);
+    for (const auto& b : plan.vehicle->bands) plan.bands.push_back(&b);
   }
   try {
-    const auto size = response::trajectory_size(p.settings);
-    double first = p.vehicle->bands.front().flight_time_s, last = first;
-    for (const auto& b : p.vehicle->bands) {
+    const auto size = response::trajectory_size(plan.settings);
+    double first = plan.vehicle->bands.front().flight_time_s, last = first;
+    for (const auto& b : plan.vehicle->bands) {
       first = std::min(first, b.flight_time_s);
       last = std::max(last, b.flight_time_s);
     }
-    if (p.settings.from_s < first - 1e-9 || p.settings.from_s > last) {
+    if (plan.settings.from_s < first - 1e-9 || plan.settings.from_s > last) {
       invalid_value("/flight_time_s/from", "the flight must start within the vehicle's bands (" + json(first).dump() + "-" +
                                                json(last).dump() + " s): coefficients are interpolated, never extrapolated");
     }
-    if (p.settings.to_s > last + 1e-9) {
+    if (plan.settings.to_s > last + 1e-9) {
       invalid_value("/flight_time_s/to", "the flight must end by the vehicle's last band (" + json(last).dump() + " s)");
     }
-    const double end = p.settings.from_s + static_cast<double>(size.steps) * size.step_s;
-    p.start_altitude_m = response::table_altitude_m(*p.vehicle, p.settings.from_s);
-    p.end_altitude_m = response::flown_altitude_m(*p.vehicle, p.settings, end);
+    const double end = plan.settings.from_s + static_cast<double>(size.steps) * size.step_s;
+    plan.start_altitude_m = response::table_altitude_m(*plan.vehicle, plan.settings.from_s);
+    plan.end_altitude_m = response::flown_altitude_m(*plan.vehicle, plan.settings, end);
   } catch (const ParameterError& e) {
     rethrow_parameter_error(e, "");
   }
-  return p;
+  return plan;
 }
 
 // Every profile must cover the altitudes flown: checked before any work, naming the profile.
@@ -160,6 +139,8 @@ void check_flight_coverage(const EnsembleWinds& winds, const EnvelopePlan& plan)
     if (winds.source() == "generator") break;  // every profile on the one grid
   }
 }
+
+namespace {
 
 // The largest value, the largest |value| and its time of one history; NaN for a history that
 // is not finite.
@@ -216,13 +197,13 @@ std::pair<std::string, json> envelope_station(const vehicle::Vehicle& vehicle, c
 
 bool is_trajectory_ensemble(const json& job) { return job.value("dynamics", std::string("bands")) == "trajectory"; }
 
-json run_trajectory_ensemble_profiles(const json& job, std::size_t first, std::size_t count, JobContext& context) {
-  const EnvelopePlan plan = make_envelope_plan(job);
-  const EnsembleWinds winds(job.at("winds"), "/winds");
+json run_trajectory_ensemble_profiles(const WindEnsembleSetup& setup, std::size_t first, std::size_t count,
+                                      JobContext& context) {
+  const EnvelopePlan& plan = *setup.trajectory;
+  const EnsembleWinds& winds = setup.profiles();
   if (first > winds.count() || count > winds.count() - first) {
     throw std::invalid_argument("profile range beyond the ensemble");
   }
-  check_flight_coverage(winds, plan);
   // (coordinate, representation) -> value name -> per-profile values, in profile order.
   std::map<std::string, std::map<std::string, std::map<std::string, std::vector<double>>>> channels;
   json unbounded = json::array(), stability = json::array(), band_times = json::array();
@@ -277,7 +258,7 @@ json run_trajectory_ensemble_profiles(const json& job, std::size_t first, std::s
       json values = json::object();
       for (const char* name : kTrajectoryValues) {
         json a = json::array();
-        for (double x : channels[c][code][name]) a.push_back(trajectory_finite_or_null(x));
+        for (double x : channels[c][code][name]) a.push_back(finite_or_null(x));
         values[name] = std::move(a);
       }
       coords[c][code] = std::move(values);
@@ -300,11 +281,11 @@ json run_trajectory_ensemble_profiles(const json& job, std::size_t first, std::s
             {"steps", steps}}}};
 }
 
-json aggregate_trajectory_ensemble(const json& job, const std::vector<json>& parts) {
-  const EnvelopePlan plan = make_envelope_plan(job);
-  const EnsembleWinds winds(job.at("winds"), "/winds");
-  const double confidence = job.value("confidence", 0.95);
-  const std::vector<double> percents = job.value("percentiles", std::vector<double>{50.0, 95.0, 99.0, 99.865});
+json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::vector<json>& parts) {
+  const EnvelopePlan& plan = *setup.trajectory;
+  const EnsembleWinds& winds = setup.profiles();
+  const double confidence = setup.aggregate.confidence;
+  const std::vector<double>& percents = setup.aggregate.percents;
 
   std::vector<const json*> ordered;
   for (const json& part : parts) ordered.push_back(&part);
@@ -327,7 +308,7 @@ json aggregate_trajectory_ensemble(const json& job, const std::vector<json>& par
   if (count != winds.count()) throw std::invalid_argument("ensemble parts do not cover every profile");
 
   json warnings = json::array();
-  add_vehicle_warnings(warnings, job, *plan.vehicle, plan.bands);
+  add_vehicle_warnings(warnings, setup.inline_vehicle, *plan.vehicle, plan.bands);
   json descriptions = json::object();
   add_bending_moment_notes(descriptions, warnings, plan.coordinates, "/coordinates");
   for (const auto& why : plan.skipped) {
@@ -458,27 +439,26 @@ json aggregate_trajectory_ensemble(const json& job, const std::vector<json>& par
   return result;
 }
 
-JobEstimate estimate_trajectory_ensemble_job(const json& job) {
-  const EnvelopePlan plan = make_envelope_plan(job);
-  const EnsembleWinds winds(job.at("winds"), "/winds");
-  check_flight_coverage(winds, plan);
+JobEstimate estimate_trajectory_ensemble(const WindEnsembleSetup& setup) {
+  const EnvelopePlan& plan = *setup.trajectory;
+  const EnsembleWinds& winds = setup.profiles();
   const auto size = response::trajectory_size(plan.settings);
   const double profiles = static_cast<double>(winds.count());
   const double reps = static_cast<double>(plan.reps.size());
   const double coordinates = static_cast<double>(plan.coordinates.size());
   const double outputs = static_cast<double>(size.outputs);
-  JobEstimate e;
+  JobEstimate estimate;
   // Every profile flown through the trajectory (the trajectory_response job's count per flight).
-  e.work = winds.generation_work() + profiles * trajectory_flight_work(*plan.vehicle, plan.settings, plan.reps.size());
+  estimate.work = winds.generation_work() + profiles * trajectory_flight_work(*plan.vehicle, plan.settings, plan.reps.size());
   // One flight's histories at a time (with the integrator's copies), and three values per
   // profile, coordinate and representation in the part and the result's tree.
-  e.memory_bytes = winds.generation_memory_bytes() + outputs * (reps * coordinates + 2.0) * 8.0 * 3.0 +
+  estimate.memory_bytes = winds.generation_memory_bytes() + outputs * (reps * coordinates + 2.0) * 8.0 * 3.0 +
                    profiles * reps * coordinates * 3.0 * 8.0 * 6.0;
-  e.result_bytes = 8000.0 + profiles * (reps * coordinates * 3.0 * 24.0 + 40.0) +
-                   coordinates * reps * 2.0 * (600.0 + 200.0 * static_cast<double>(job.value("percentiles", json::array({0, 0, 0, 0})).size()));
-  e.work_pointer = winds.source() == "generator" ? "/winds/generator/count" : "/winds";
-  e.size_pointer = e.work_pointer;
-  return e;
+  estimate.result_bytes = 8000.0 + profiles * (reps * coordinates * 3.0 * 24.0 + 40.0) +
+                   coordinates * reps * 2.0 * (600.0 + 200.0 * static_cast<double>(setup.aggregate.percents.size()));
+  estimate.work_pointer = winds.source() == "generator" ? "/winds/generator/count" : "/winds";
+  estimate.size_pointer = estimate.work_pointer;
+  return estimate;
 }
 
 }  // namespace aeroresp::api

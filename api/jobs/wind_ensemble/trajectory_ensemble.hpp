@@ -17,14 +17,21 @@
 
 #include "api/jobs/job_context.hpp"
 #include "api/jobs/job_cost.hpp"
+#include "api/jobs/wind_ensemble/wind_ensemble_setup.hpp"
 
 namespace aeroresp::api {
 
 bool is_trajectory_ensemble(const nlohmann::json& job);
 
-nlohmann::json run_trajectory_ensemble_profiles(const nlohmann::json& job, std::size_t first, std::size_t count,
+// The trajectory's plan of the job (its part of setup_wind_ensemble).
+EnvelopePlan make_envelope_plan(const nlohmann::json& job);
+// Every profile must cover the altitudes flown: 422 naming the first that does not.
+void check_flight_coverage(const EnsembleWinds& winds, const EnvelopePlan& plan);
+
+// `setup.trajectory` is set.
+nlohmann::json run_trajectory_ensemble_profiles(const WindEnsembleSetup& setup, std::size_t first, std::size_t count,
                                                 JobContext& context);
-nlohmann::json aggregate_trajectory_ensemble(const nlohmann::json& job, const std::vector<nlohmann::json>& parts);
-JobEstimate estimate_trajectory_ensemble_job(const nlohmann::json& job);
+nlohmann::json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::vector<nlohmann::json>& parts);
+JobEstimate estimate_trajectory_ensemble(const WindEnsembleSetup& setup);
 
 }  // namespace aeroresp::api

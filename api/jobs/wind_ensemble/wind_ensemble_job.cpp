@@ -11,6 +11,7 @@
 #include "api/jobs/cached_kernels.hpp"
 #include "api/inputs/extremes_json.hpp"
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/representations_json.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/jobs/wind_ensemble/trajectory_ensemble.hpp"
 #include "api/outputs/plots/plot_labels.hpp"
@@ -51,31 +52,15 @@ const char* const kRatios[] = {"average_ratio", "observed_max_ratio", "expected_
 const char* const kRatioWords[] = {"average", "observed maximum", "expected maximum"};
 const char* const kMaxima[] = {"observed_max", "expected_max", "observed_abs_max"};
 
-json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 double number_or_nan(const json& x) { return x.is_number() ? x.get<double>() : kNaN; }
 
-// What the job asks for, resolved once.
-struct Plan {
-  std::shared_ptr<const vehicle::Vehicle> vehicle;
-  std::vector<const vehicle::VehicleBand*> bands;
-  std::vector<aero::Representation> reps;
-  std::vector<std::string> codes, coordinates;
-  std::string reference;
-  statistics::PairingOptions pairing;
-  std::vector<dynamics::Stability> stability;  // per band
-};
-
-Plan make_plan(const json& job) {
-  Plan p;
-  p.vehicle = resolve_job_vehicle(job);
-  for (const auto& code : job.value("aero", json::array({"II", "PP", "PWLG"}))) {
-    p.reps.push_back(*aero::parse_representation(code.get<std::string>()));
-    p.codes.push_back(code.get<std::string>());
-  }
-  p.reference = job.value("reference", std::string("PWLG"));
-  if (std::find(p.codes.begin(), p.codes.end(), p.reference) == p.codes.end()) {
-    invalid_value("/reference", "the reference representation '" + p.reference + "' is not among the representations run (aero)");
-  }
+BandEnsemblePlan make_band_plan(const json& job) {
+  BandEnsemblePlan plan;
+  plan.vehicle = resolve_job_vehicle(job);
+  JobRepresentations representations = read_job_representations_and_reference(job);
+  plan.reps = std::move(representations.reps);
+  plan.codes = std::move(representations.codes);
+  plan.reference = std::move(representations.reference);
   for (const char* field : {"flight_time_s", "coefficients", "output_dt_s"}) {
     if (job.contains(field)) {
       invalid_value(std::string("/") + field, std::string(field) + " belongs to \"dynamics\": \"trajectory\"; the bands' ensemble runs flight_times_s");
@@ -83,32 +68,27 @@ Plan make_plan(const json& job) {
   }
   const auto& times = job.at("flight_times_s");
   for (std::size_t b = 0; b < times.size(); ++b) {
-    const auto* band = p.vehicle->band_at(times[b].get<double>());
-    if (band == nullptr) {
-      throw_problem("unknown-band", "vehicle '" + p.vehicle->name + "' has no band at flight time " + times[b].dump() + " s",
-                    "/flight_times_s/" + std::to_string(b));
-    }
-    p.bands.push_back(band);
+    plan.bands.push_back(&resolve_band_at(*plan.vehicle, times[b].get<double>(), "/flight_times_s/" + std::to_string(b)));
   }
   for (const auto& c : job.value("coordinates", json::array({"eta1", "eta2", "xi1", "beta_c"}))) {
-    p.coordinates.push_back(c.get<std::string>());
+    plan.coordinates.push_back(c.get<std::string>());
   }
   // A coordinate the band's model lacks (eta7 of a 4-mode band) is the request's fault.
-  for (const auto* band : p.bands) {
-    const auto model = dynamics::assemble_equations_of_motion(*band, p.vehicle->body);
-    p.stability.push_back(band_stability(model));
-    for (std::size_t c = 0; c < p.coordinates.size(); ++c) {
-      if (const auto problem = response::coordinate_problem(model, *band, p.vehicle->stations, p.coordinates[c])) {
+  for (const auto* band : plan.bands) {
+    const auto model = dynamics::assemble_equations_of_motion(*band, plan.vehicle->body);
+    plan.stability.push_back(band_stability(model));
+    for (std::size_t c = 0; c < plan.coordinates.size(); ++c) {
+      if (const auto problem = response::coordinate_problem(model, *band, plan.vehicle->stations, plan.coordinates[c])) {
         invalid_value("/coordinates/" + std::to_string(c), *problem + " (band " + std::to_string(band->flight_time_s) + " s)");
       }
     }
   }
-  p.pairing = wind_pairing_settings_from_job(job);
-  return p;
+  plan.pairing = wind_pairing_settings_from_job(job);
+  return plan;
 }
 
 // Every profile must cover every band's window: checked before any work, naming the profile.
-void check_coverage(const EnsembleWinds& winds, const Plan& plan) {
+void check_coverage(const EnsembleWinds& winds, const BandEnsemblePlan& plan) {
   for (const auto* band : plan.bands) {
     const auto w = response::band_window(*band);
     const auto fail = [&](std::size_t i, std::pair<double, double> covered) {
@@ -152,7 +132,7 @@ using Reasons = std::map<std::string, std::map<std::string, std::map<std::string
 
 // The kernels, one set per band for the longest record any profile needs (so every shard of a
 // job uses the same kernels).
-std::vector<response::ImpulseResponses> ensemble_kernels(const json& job, const Plan& plan, const EnsembleWinds& winds,
+std::vector<response::ImpulseResponses> ensemble_kernels(const BandEnsemblePlan& plan, const EnsembleWinds& winds,
                                                          const response::WindResponseOptions& options,
                                                          JobContext& context) {
   const std::vector<double> starts = winds.start_altitudes_m();
@@ -161,7 +141,7 @@ std::vector<response::ImpulseResponses> ensemble_kernels(const json& job, const 
     const auto* band = plan.bands[b];
     const auto grid = response::convolution_grid(*band, response::band_window(*band), starts.front(), options.max_step_s);
     const double needed_s = static_cast<double>(grid.samples - 1) * grid.step_s;
-    kernels.push_back(cached_band_impulse_responses(context, job, *plan.vehicle, *band, plan.reps, needed_s,
+    kernels.push_back(cached_band_impulse_responses(context, *plan.vehicle, *band, plan.reps, needed_s,
                                                     options.kernel));
     context.progress(0.2 * static_cast<double>(b + 1) / static_cast<double>(plan.bands.size()));
   }
@@ -172,7 +152,7 @@ std::vector<response::ImpulseResponses> ensemble_kernels(const json& job, const 
 // many starts keeps a few (memory stays bounded).
 class EnsembleBanks {
  public:
-  EnsembleBanks(const Plan& plan, const response::WindResponseOptions& options,
+  EnsembleBanks(const BandEnsemblePlan& plan, const response::WindResponseOptions& options,
                 const std::vector<response::ImpulseResponses>& kernels)
       : plan_(plan), options_(options), kernels_(kernels), banks_(plan.bands.size()) {}
 
@@ -186,7 +166,7 @@ class EnsembleBanks {
   }
 
  private:
-  const Plan& plan_;
+  const BandEnsemblePlan& plan_;
   const response::WindResponseOptions& options_;
   const std::vector<response::ImpulseResponses>& kernels_;
   std::vector<std::map<double, response::BandKernelBank>> banks_;
@@ -231,7 +211,7 @@ struct PartConvergence {
 
 // A part's band: the channels' per-profile values in profile order, the first reasons and what
 // the part saw of the band's convergence.
-json part_band_json(const Plan& plan, std::size_t b, Channels& channels, const Reasons& reasons, bool converged,
+json part_band_json(const BandEnsemblePlan& plan, std::size_t b, Channels& channels, const Reasons& reasons, bool converged,
                     std::size_t count, const PartConvergence& convergence) {
   const auto* band = plan.bands[b];
   const auto w = response::band_window(*band);
@@ -241,7 +221,7 @@ json part_band_json(const Plan& plan, std::size_t b, Channels& channels, const R
       json values = json::object();
       for (const auto& [name, v] : channels[c][rep]) {
         json a = json::array();
-        for (double x : v) a.push_back(number_or_null(x));
+        for (double x : v) a.push_back(finite_or_null(x));
         values[name] = std::move(a);
       }
       json first_reasons = json::object();
@@ -271,17 +251,17 @@ json part_band_json(const Plan& plan, std::size_t b, Channels& channels, const R
 
 }  // namespace
 
-json run_wind_ensemble_profiles(const json& job, std::size_t first, std::size_t count, JobContext& context) {
-  if (is_trajectory_ensemble(job)) return run_trajectory_ensemble_profiles(job, first, count, context);
-  const Plan plan = make_plan(job);
-  const EnsembleWinds winds(job.at("winds"), "/winds");
+json run_wind_ensemble_profiles(const WindEnsembleSetup& setup, std::size_t first, std::size_t count,
+                                JobContext& context) {
+  if (setup.trajectory) return run_trajectory_ensemble_profiles(setup, first, count, context);
+  const BandEnsemblePlan& plan = *setup.bands;
+  const EnsembleWinds& winds = setup.profiles();
   if (first > winds.count() || count > winds.count() - first) {
     throw std::invalid_argument("profile range beyond the ensemble");
   }
-  check_coverage(winds, plan);
-  const std::set<std::string> keep = kept_ids(job, winds);
+  const std::set<std::string>& keep = setup.keep;
   const response::WindResponseOptions options;
-  const std::vector<response::ImpulseResponses> kernels = ensemble_kernels(job, plan, winds, options, context);
+  const std::vector<response::ImpulseResponses> kernels = ensemble_kernels(plan, winds, options, context);
   EnsembleBanks banks(plan, options, kernels);
 
   std::vector<Channels> channels(plan.bands.size());
@@ -381,23 +361,6 @@ json ensemble_percentiles_json(const std::vector<double>& values, const std::vec
 
 namespace {
 
-struct AggregateOptions {
-  double confidence = 0.95;
-  std::vector<double> percents;
-  std::size_t resamples = 1000;
-  std::uint64_t bootstrap_seed = 1;
-};
-
-AggregateOptions aggregate_options(const json& job) {
-  AggregateOptions a;
-  a.confidence = job.value("confidence", 0.95);
-  a.percents = job.value("percentiles", std::vector<double>{50.0, 95.0, 99.0, 99.865});
-  const json bootstrap = job.value("bootstrap", json::object());
-  a.resamples = bootstrap.value("resamples", std::size_t{1000});
-  a.bootstrap_seed = bootstrap.value("seed", std::uint64_t{1});
-  return a;
-}
-
 // The parts in profile order, with what they hold besides the bands.
 struct ConcatenatedParts {
   std::vector<json> ordered;
@@ -454,7 +417,7 @@ struct RatioAggregate {
   json distribution, summary_line;
 };
 
-RatioAggregate ratio_aggregate(const Plan& plan, const AggregateOptions& a, std::size_t b, const std::string& c,
+RatioAggregate ratio_aggregate(const BandEnsemblePlan& plan, const EnsembleAggregateOptions& a, std::size_t b, const std::string& c,
                                const std::string& rep, int k, const ChannelValues& channel) {
   const double t = plan.bands[b]->flight_time_s;
   static const std::vector<double> kNone;
@@ -498,7 +461,7 @@ RatioAggregate ratio_aggregate(const Plan& plan, const AggregateOptions& a, std:
 }
 
 // One band of the aggregate; its summary lines are appended to `summary`.
-json band_aggregate(const Plan& plan, const AggregateOptions& a, const ConcatenatedParts& parts, std::size_t b,
+json band_aggregate(const BandEnsemblePlan& plan, const EnsembleAggregateOptions& a, const ConcatenatedParts& parts, std::size_t b,
                     json& summary) {
   const json& head = parts.ordered.front().at("bands").at(b);
   bool converged = true;
@@ -527,7 +490,7 @@ json band_aggregate(const Plan& plan, const AggregateOptions& a, const Concatena
       json entry = json::object();
       for (const char* name : kValues) {
         json values = json::array();
-        for (double x : channel.values[name]) values.push_back(number_or_null(x));
+        for (double x : channel.values[name]) values.push_back(finite_or_null(x));
         entry[name] = std::move(values);
       }
       json maxima = json::object();
@@ -537,7 +500,7 @@ json band_aggregate(const Plan& plan, const AggregateOptions& a, const Concatena
         json ratios = json::object();
         for (int k = 0; k < 3; ++k) {
           json values = json::array();
-          for (double x : channel.values[kRatios[k]]) values.push_back(number_or_null(x));
+          for (double x : channel.values[kRatios[k]]) values.push_back(finite_or_null(x));
           entry[kRatios[k]] = std::move(values);
           RatioAggregate r = ratio_aggregate(plan, a, b, c, rep, k, channel);
           ratios[kRatios[k]] = std::move(r.distribution);
@@ -565,16 +528,16 @@ json band_aggregate(const Plan& plan, const AggregateOptions& a, const Concatena
 
 }  // namespace
 
-json aggregate_wind_ensemble(const json& job, const std::vector<json>& parts) {
-  if (is_trajectory_ensemble(job)) return aggregate_trajectory_ensemble(job, parts);
-  const Plan plan = make_plan(job);
-  const AggregateOptions a = aggregate_options(job);
+json aggregate_wind_ensemble(const WindEnsembleSetup& setup, const std::vector<json>& parts) {
+  if (setup.trajectory) return aggregate_trajectory_ensemble(setup, parts);
+  const BandEnsemblePlan& plan = *setup.bands;
+  const EnsembleAggregateOptions& a = setup.aggregate;
   ConcatenatedParts concatenated = concatenate_parts(parts);
   json bands = json::array(), summary = json::array();
   for (std::size_t b = 0; b < plan.bands.size(); ++b) bands.push_back(band_aggregate(plan, a, concatenated, b, summary));
-  const EnsembleWinds winds(job.at("winds"), "/winds");
+  const EnsembleWinds& winds = setup.profiles();
   json warnings = json::array();
-  add_vehicle_warnings(warnings, job, *plan.vehicle, plan.bands);
+  add_vehicle_warnings(warnings, setup.inline_vehicle, *plan.vehicle, plan.bands);
   for (std::size_t b = 0; b < plan.bands.size(); ++b) {
     add_unstable_band_warning(warnings, plan.stability[b], plan.bands[b]->flight_time_s,
                               "/flight_times_s/" + std::to_string(b));
@@ -599,21 +562,19 @@ json aggregate_wind_ensemble(const json& job, const std::vector<json>& parts) {
   return result;
 }
 
-JobEstimate estimate_wind_ensemble_job(const json& job) {
-  if (is_trajectory_ensemble(job)) return estimate_trajectory_ensemble_job(job);
-  // The same reads and checks as the run before its first convolution.
-  const Plan plan = make_plan(job);
-  const EnsembleWinds winds(job.at("winds"), "/winds");
-  check_coverage(winds, plan);
-  const std::set<std::string> keep = kept_ids(job, winds);
+JobEstimate estimate_wind_ensemble(const WindEnsembleSetup& setup) {
+  if (setup.trajectory) return estimate_trajectory_ensemble(setup);
+  const BandEnsemblePlan& plan = *setup.bands;
+  const EnsembleWinds& winds = setup.profiles();
+  const std::set<std::string>& keep = setup.keep;
   const response::WindResponseOptions settings;
   const double profiles = static_cast<double>(winds.count());
   const double reps = static_cast<double>(plan.reps.size());
   const double coordinates = static_cast<double>(plan.coordinates.size());
-  JobEstimate e;
-  e.result_bytes = 12000.0;
-  e.work = winds.generation_work();
-  e.memory_bytes = winds.generation_memory_bytes();
+  JobEstimate estimate;
+  estimate.result_bytes = 12000.0;
+  estimate.work = winds.generation_work();
+  estimate.memory_bytes = winds.generation_memory_bytes();
   for (const auto* band : plan.bands) {
     const auto grid = response::convolution_grid(*band, response::band_window(*band), winds.start_altitudes_m().front(),
                                                  settings.max_step_s);
@@ -622,56 +583,81 @@ JobEstimate estimate_wind_ensemble_job(const json& job) {
     // convolution per coordinate and representation and the paired statistics of its window.
     const BandKernelSize kernel =
         band_kernel_size(*plan.vehicle, *band, static_cast<double>(grid.samples - 1) * grid.step_s);
-    e.work += reps * kernel.work;
-    e.work += profiles * reps * coordinates * samples * kPerProfileSampleUs;
+    estimate.work += reps * kernel.work;
+    estimate.work += profiles * reps * coordinates * samples * kPerProfileSampleUs;
     // Memory: a band's kernels, a profile's records per coordinate, every profile's figures.
-    e.memory_bytes = std::max(e.memory_bytes, reps * (kernel.memory_bytes + coordinates * samples * 8.0 * 6.0)) +
+    estimate.memory_bytes = std::max(estimate.memory_bytes, reps * (kernel.memory_bytes + coordinates * samples * 8.0 * 6.0)) +
                      profiles * reps * coordinates * 7.0 * 8.0 * 4.0;
     // Per profile, band, coordinate and representation: 5 values (the |y| maximum among them) and
     // 3 ratios; per band and coordinate the percentiles, convergence and settle time; the kept
     // profiles' histories in full.
-    e.result_bytes += profiles * reps * coordinates * 8.0 * 24.0 + coordinates * reps * 4800.0 + profiles * 40.0;
-    e.result_bytes += static_cast<double>(keep.size()) * static_cast<double>(grid.window_samples().size()) *
+    estimate.result_bytes += profiles * reps * coordinates * 8.0 * 24.0 + coordinates * reps * 4800.0 + profiles * 40.0;
+    estimate.result_bytes += static_cast<double>(keep.size()) * static_cast<double>(grid.window_samples().size()) *
                       (reps * coordinates + 1.0) * 22.0;
   }
-  e.work_pointer = winds.source() == "generator" ? "/winds/generator/count" : "/winds";
-  e.size_pointer = keep.empty() ? e.work_pointer : "/keep_histories";
-  return e;
+  estimate.work_pointer = winds.source() == "generator" ? "/winds/generator/count" : "/winds";
+  estimate.size_pointer = keep.empty() ? estimate.work_pointer : "/keep_histories";
+  return estimate;
+}
+
+namespace {
+
+EnsembleAggregateOptions aggregate_options(const json& job) {
+  EnsembleAggregateOptions a;
+  a.confidence = job.value("confidence", 0.95);
+  a.percents = job.value("percentiles", std::vector<double>{50.0, 95.0, 99.0, 99.865});
+  const json bootstrap = job.value("bootstrap", json::object());
+  a.resamples = bootstrap.value("resamples", std::size_t{1000});
+  a.bootstrap_seed = bootstrap.value("seed", std::uint64_t{1});
+  return a;
+}
+
+}  // namespace
+
+WindEnsembleSetup setup_wind_ensemble(const json& job) {
+  WindEnsembleSetup setup;
+  setup.inline_vehicle = job.at("vehicle").is_object();
+  if (is_trajectory_ensemble(job)) {
+    setup.trajectory = make_envelope_plan(job);
+    setup.winds.emplace(job.at("winds"), "/winds");
+    check_flight_coverage(*setup.winds, *setup.trajectory);
+  } else {
+    setup.bands = make_band_plan(job);
+    setup.winds.emplace(job.at("winds"), "/winds");
+    check_coverage(*setup.winds, *setup.bands);
+    setup.keep = kept_ids(job, *setup.winds);
+  }
+  setup.aggregate = aggregate_options(job);
+  return setup;
+}
+
+JobEstimate estimate_wind_ensemble_job(const json& job) {
+  const WindEnsembleSetup setup = setup_wind_ensemble(job);
+  JobEstimate estimate = estimate_wind_ensemble(setup);
+  estimate.shard_units = setup.profiles().count();  // a shard is a range of profiles
+  return estimate;
 }
 
 json run_wind_ensemble_job(const json& request, JobContext& context) {
   json job = request;
   job.erase("shard");
   job.erase("shard_results");
+  const WindEnsembleSetup setup = setup_wind_ensemble(job);
   if (request.contains("shard")) {
     const auto& shard = request.at("shard");
-    return run_wind_ensemble_profiles(job, shard.at("first").get<std::size_t>(), shard.at("count").get<std::size_t>(),
+    return run_wind_ensemble_profiles(setup, shard.at("first").get<std::size_t>(), shard.at("count").get<std::size_t>(),
                                       context);
   }
+  std::vector<json> parts;
   if (request.contains("shard_results")) {
-    const auto& parts = request.at("shard_results");
-    json result = aggregate_wind_ensemble(job, std::vector<json>(parts.begin(), parts.end()));
-    context.progress(1.0);
-    return result;
+    const auto& shard_results = request.at("shard_results");
+    parts.assign(shard_results.begin(), shard_results.end());
+  } else {
+    parts.push_back(run_wind_ensemble_profiles(setup, 0, setup.profiles().count(), context));
   }
-  const EnsembleWinds winds(job.at("winds"), "/winds");
-  json part = run_wind_ensemble_profiles(job, 0, winds.count(), context);
-  json result = aggregate_wind_ensemble(job, {std::move(part)});
+  json result = aggregate_wind_ensemble(setup, parts);
   context.progress(1.0);
   return result;
-}
-
-std::vector<json> split_wind_ensemble_job(const json& job, std::size_t per_shard) {
-  const EnsembleWinds winds(job.at("winds"), "/winds");
-  const std::size_t count = winds.count();
-  std::vector<json> shards;
-  if (per_shard == 0 || count <= per_shard) return shards;
-  for (std::size_t first = 0; first < count; first += per_shard) {
-    json shard = job;
-    shard["shard"] = {{"first", first}, {"count", std::min(per_shard, count - first)}};
-    shards.push_back(std::move(shard));
-  }
-  return shards;
 }
 
 }  // namespace aeroresp::api

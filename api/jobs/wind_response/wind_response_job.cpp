@@ -6,6 +6,7 @@
 #include "api/jobs/cached_kernels.hpp"
 #include "api/inputs/extremes_json.hpp"
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/representations_json.hpp"
 #include "api/validation/problem.hpp"
 #include "api/validation/problem_types.hpp"
 #include "api/jobs/result_warnings.hpp"
@@ -23,14 +24,14 @@ using nlohmann::json;
 // The band's responses to the wind through the prepared kernels of the cache (the route of an
 // ensemble, api/jobs/cached_kernels.hpp); progress advances from `progress_from` by 80 % of
 // `progress_span` as the kernels are ready (the convolutions and statistics are the rest).
-response::BandWindResponse wind_band_response(JobContext& context, const json& job, const vehicle::Vehicle& vehicle,
+response::BandWindResponse wind_band_response(JobContext& context, const vehicle::Vehicle& vehicle,
                                          const vehicle::VehicleBand& band, const wind::WindProfile& wind,
                                          const std::vector<aero::Representation>& reps,
                                          const std::vector<std::string>& coordinates,
                                          const response::WindResponseOptions& settings, double progress_from,
                                          double progress_span) {
   response::require_band_wind_inputs(vehicle, band, wind, coordinates);  // names the altitudes or the coordinate
-  auto bank = cached_band_kernel_bank(context, job, vehicle, band, reps, coordinates, settings, wind.min_altitude_m(),
+  auto bank = cached_band_kernel_bank(context, vehicle, band, reps, coordinates, settings, wind.min_altitude_m(),
                                       [&](std::size_t done) {
                                         context.progress(progress_from + progress_span * 0.8 *
                                                                              static_cast<double>(done) /
@@ -54,15 +55,9 @@ WindResponseRequest read_wind_response_request(const json& job, bool generate = 
   WindResponseRequest r;
   r.vehicle = resolve_job_vehicle(job);
   if (generate) r.wind = resolve_wind(job.at("wind"), "/wind");
-  for (const auto& code : job.value("aero", json::array({"II", "PP", "PWLG"}))) {
-    r.reps.push_back(*aero::parse_representation(code.get<std::string>()));
-  }
-  r.reference = job.value("reference", std::string("PWLG"));
-  bool reference_run = false;
-  for (auto rep : r.reps) reference_run = reference_run || aero::representation_code(rep) == r.reference;
-  if (!reference_run) {
-    invalid_value("/reference", "the reference representation '" + r.reference + "' is not among the representations run (aero)");
-  }
+  const JobRepresentations representations = read_job_representations_and_reference(job);
+  r.reps = representations.reps;
+  r.reference = representations.reference;
   r.with_histories = job.value("include_responses", true);
   return r;
 }
@@ -77,19 +72,15 @@ JobEstimate estimate_wind_response_job(const json& job) {
   const auto& reps = request.reps;
   const bool with_histories = request.with_histories;
   const response::WindResponseOptions settings;
-  JobEstimate e;
-  e.result_bytes = 4000.0;
-  e.work = wind.work;
-  e.memory_bytes = wind.memory_bytes;
+  JobEstimate estimate;
+  estimate.result_bytes = 4000.0;
+  estimate.work = wind.work;
+  estimate.memory_bytes = wind.memory_bytes;
   double kernel_memory = 0.0;
   const auto& times = job.at("flight_times_s");
   for (std::size_t b = 0; b < times.size(); ++b) {
     const std::string band_pointer = "/flight_times_s/" + std::to_string(b);
-    const auto* band = vehicle->band_at(times[b].get<double>());
-    if (band == nullptr) {
-      throw_problem("unknown-band", "vehicle '" + vehicle->name + "' has no band at flight time " + times[b].dump() + " s",
-                    band_pointer);
-    }
+    const auto* band = &resolve_band_at(*vehicle, times[b].get<double>(), band_pointer);
     const auto model = dynamics::assemble_equations_of_motion(*band, vehicle->body);
     double coordinates = 0.0;
     if (job.contains("coordinates")) {
@@ -115,23 +106,23 @@ JobEstimate estimate_wind_response_job(const json& job) {
     // convolutions by FFT of the record per coordinate and representation; statistics linear in
     // the window.
     const BandKernelSize kernel = band_kernel_size(*vehicle, *band, static_cast<double>(grid.samples - 1) * grid.step_s);
-    e.work += static_cast<double>(reps.size()) *
+    estimate.work += static_cast<double>(reps.size()) *
               (kernel.work + coordinates * samples * std::log2(samples + 2.0) * 0.05);
     // One band's kernels at once, and its FFT buffers and histories per coordinate.
     kernel_memory = std::max(kernel_memory, static_cast<double>(reps.size()) * (kernel.memory_bytes +
                                                                                  coordinates * samples * 8.0 * 6.0));
     if (with_histories) {
-      e.result_bytes += static_cast<double>(grid.window_samples().size()) * (static_cast<double>(reps.size()) * coordinates + 1.0) * 22.0;
+      estimate.result_bytes += static_cast<double>(grid.window_samples().size()) * (static_cast<double>(reps.size()) * coordinates + 1.0) * 22.0;
     }
-    e.result_bytes += static_cast<double>(reps.size()) * coordinates * 2000.0;
+    estimate.result_bytes += static_cast<double>(reps.size()) * coordinates * 2000.0;
   }
-  e.memory_bytes += kernel_memory;
-  e.work_pointer = "/flight_times_s";
-  e.size_pointer = with_histories ? "/include_responses" : "/flight_times_s";
+  estimate.memory_bytes += kernel_memory;
+  estimate.work_pointer = "/flight_times_s";
+  estimate.size_pointer = with_histories ? "/include_responses" : "/flight_times_s";
   // A spectral model's generation: its components and its realization shifts.
-  if (wind.profile == nullptr && wind.work > 0.5 * e.work) e.work_pointer = "/wind/model/" + wind.work_field;
-  if (wind.profile == nullptr && wind.memory_bytes > 0.5 * e.memory_bytes) e.memory_pointer = "/wind/model/" + wind.memory_field;
-  return e;
+  if (wind.profile == nullptr && wind.work > 0.5 * estimate.work) estimate.work_pointer = "/wind/model/" + wind.work_field;
+  if (wind.profile == nullptr && wind.memory_bytes > 0.5 * estimate.memory_bytes) estimate.memory_pointer = "/wind/model/" + wind.memory_field;
+  return estimate;
 }
 
 json run_wind_response_job(const json& job, JobContext& context) {
@@ -150,10 +141,7 @@ json run_wind_response_job(const json& job, JobContext& context) {
   const auto& times = job.at("flight_times_s");
   for (std::size_t b = 0; b < times.size(); ++b) {
     const std::string band_pointer = "/flight_times_s/" + std::to_string(b);
-    const auto* band = vehicle->band_at(times[b].get<double>());
-    if (band == nullptr) {
-      throw_problem("unknown-band", "vehicle '" + vehicle->name + "' has no band at flight time " + times[b].dump() + " s", band_pointer);
-    }
+    const auto* band = &resolve_band_at(*vehicle, times[b].get<double>(), band_pointer);
     std::vector<std::string> coordinates;
     if (job.contains("coordinates")) {
       for (const auto& c : job.at("coordinates")) coordinates.push_back(c.get<std::string>());
@@ -167,7 +155,7 @@ json run_wind_response_job(const json& job, JobContext& context) {
     response::BandWindResponse r;
     try {
       const response::WindResponseOptions settings;
-      r = wind_band_response(context, job, *vehicle, *band, *wind, reps, coordinates, settings,
+      r = wind_band_response(context, *vehicle, *band, *wind, reps, coordinates, settings,
                         static_cast<double>(b) / static_cast<double>(times.size()), 1.0 / static_cast<double>(times.size()));
     } catch (const ParameterError& e) {
       rethrow_parameter_error(e, "");

@@ -22,36 +22,46 @@ namespace aeroresp::server {
 
 namespace {
 
+// The jobs table's columns written once for v1 and for v6's rebuild (which keeps every column
+// and moves result last): those up to request, and those v1 has after result.
+#define AERORESP_JOBS_COLUMNS_TO_REQUEST \
+  "  seq              INTEGER PRIMARY KEY AUTOINCREMENT,\n" \
+  "  id               TEXT    NOT NULL UNIQUE,\n" \
+  "  kind             TEXT    NOT NULL,\n" \
+  "  status           TEXT    NOT NULL\n" \
+  "                   CHECK (status IN ('queued', 'running', 'succeeded', 'failed', 'cancelled')),\n" \
+  "  progress         REAL    NOT NULL DEFAULT 0 CHECK (progress >= 0 AND progress <= 1),\n" \
+  "  priority         INTEGER NOT NULL DEFAULT 0,\n" \
+  "  submitted_at     TEXT    NOT NULL,\n" \
+  "  started_at       TEXT,\n" \
+  "  finished_at      TEXT,\n" \
+  "  request          TEXT    NOT NULL,\n"
+#define AERORESP_JOBS_COLUMNS_AFTER_RESULT \
+  "  error            TEXT,\n" \
+  "  idempotency_key  TEXT,\n" \
+  "  attempts         INTEGER NOT NULL DEFAULT 0,\n" \
+  "  cancel_requested INTEGER NOT NULL DEFAULT 0"
+// The queue's and the idempotency key's indexes (v1, again after v6's rebuild); the leases'
+// (v3) and the shards' (v4).
+#define AERORESP_JOBS_QUEUE_INDEXES \
+  "CREATE INDEX jobs_queue ON jobs (status, priority DESC, seq);\n" \
+  "CREATE UNIQUE INDEX jobs_idempotency_key ON jobs (idempotency_key)\n" \
+  "  WHERE idempotency_key IS NOT NULL;\n"
+#define AERORESP_JOBS_LEASE_INDEX "CREATE INDEX jobs_leases ON jobs (lease_expires_ms) WHERE status = 'running';\n"
+#define AERORESP_JOBS_SHARD_INDEXES \
+  "CREATE INDEX jobs_parent ON jobs (parent, shard) WHERE parent IS NOT NULL;\n" \
+  "CREATE INDEX jobs_sharded ON jobs (status) WHERE shards_total > 0;\n"
+
 // Schema migrations, in order: entry i takes the database from version i to i + 1. Append new
-// ones; never edit a released one (files in the field are already past it).
+// ones; never change what a released one does (files in the field are already past it).
 constexpr std::array<const char*, 6> kMigrations = {
     // v1. seq is AUTOINCREMENT so it never repeats: it is the submission order. The queue
     // index matches claim_next's ORDER BY exactly, so claiming is an index seek.
-    R"sql(
-CREATE TABLE jobs (
-  seq              INTEGER PRIMARY KEY AUTOINCREMENT,
-  id               TEXT    NOT NULL UNIQUE,
-  kind             TEXT    NOT NULL,
-  status           TEXT    NOT NULL
-                   CHECK (status IN ('queued', 'running', 'succeeded', 'failed', 'cancelled')),
-  progress         REAL    NOT NULL DEFAULT 0 CHECK (progress >= 0 AND progress <= 1),
-  priority         INTEGER NOT NULL DEFAULT 0,
-  submitted_at     TEXT    NOT NULL,
-  started_at       TEXT,
-  finished_at      TEXT,
-  request          TEXT    NOT NULL,
-  result           TEXT,
-  error            TEXT,
-  idempotency_key  TEXT,
-  attempts         INTEGER NOT NULL DEFAULT 0,
-  cancel_requested INTEGER NOT NULL DEFAULT 0
-);
-CREATE INDEX jobs_queue ON jobs (status, priority DESC, seq);
-CREATE UNIQUE INDEX jobs_idempotency_key ON jobs (idempotency_key)
-  WHERE idempotency_key IS NOT NULL;
-)sql",
-    // v2. The impulse-response / growth-function cache (server/result_cache.*): key is the kind
-    // and a hash of the canonical material, which is kept to rule out collisions; last_used
+    "CREATE TABLE jobs (\n" AERORESP_JOBS_COLUMNS_TO_REQUEST
+    "  result           TEXT,\n" AERORESP_JOBS_COLUMNS_AFTER_RESULT "\n"
+    ");\n" AERORESP_JOBS_QUEUE_INDEXES,
+    // v2. The impulse-response / growth-function cache (server/store/result_cache.*): key is the
+    // kind and a hash of the canonical material, which is kept to rule out collisions; last_used
     // (ms since the epoch) orders the least-recently-used eviction.
     R"sql(
 CREATE TABLE cache_entries (
@@ -68,21 +78,14 @@ CREATE INDEX cache_entries_lru ON cache_entries (last_used);
 )sql",
     // v3. Claims record the node and a lease expiry (ms since the epoch); attempts is
     // the fencing token of the claim's writes.
-    R"sql(
-ALTER TABLE jobs ADD COLUMN node TEXT;
-ALTER TABLE jobs ADD COLUMN lease_expires_ms INTEGER;
-CREATE INDEX jobs_leases ON jobs (lease_expires_ms) WHERE status = 'running';
-)sql",
+    "ALTER TABLE jobs ADD COLUMN node TEXT;\n"
+    "ALTER TABLE jobs ADD COLUMN lease_expires_ms INTEGER;\n" AERORESP_JOBS_LEASE_INDEX,
     // v4. Shards: a parent counts its shards and those not yet succeeded
     // (claimable at 0); a shard names its parent and its index.
-    R"sql(
-ALTER TABLE jobs ADD COLUMN parent TEXT;
-ALTER TABLE jobs ADD COLUMN shard INTEGER;
-ALTER TABLE jobs ADD COLUMN shards_total INTEGER NOT NULL DEFAULT 0;
-ALTER TABLE jobs ADD COLUMN shards_pending INTEGER NOT NULL DEFAULT 0;
-CREATE INDEX jobs_parent ON jobs (parent, shard) WHERE parent IS NOT NULL;
-CREATE INDEX jobs_sharded ON jobs (status) WHERE shards_total > 0;
-)sql",
+    "ALTER TABLE jobs ADD COLUMN parent TEXT;\n"
+    "ALTER TABLE jobs ADD COLUMN shard INTEGER;\n"
+    "ALTER TABLE jobs ADD COLUMN shards_total INTEGER NOT NULL DEFAULT 0;\n"
+    "ALTER TABLE jobs ADD COLUMN shards_pending INTEGER NOT NULL DEFAULT 0;\n" AERORESP_JOBS_SHARD_INDEXES,
     // v5. Stored bytes carry a checksum checked on every read (server/store/stored_checksum.hpp; NULL
     // for results written before); why a job last went back to the queue; attempts that do not
     // count towards --max-attempts (a result that met a full disk).
@@ -97,24 +100,8 @@ ALTER TABLE cache_entries ADD COLUMN checksum TEXT;
     // keeps a zeroblob unmaterialized only when no column after it holds data, so anywhere else
     // the row's record would be built in memory at the result's full size. Columns added later
     // must come through a rebuild like this one, never ALTER TABLE ADD COLUMN (which appends).
-    R"sql(
-CREATE TABLE jobs_v6 (
-  seq              INTEGER PRIMARY KEY AUTOINCREMENT,
-  id               TEXT    NOT NULL UNIQUE,
-  kind             TEXT    NOT NULL,
-  status           TEXT    NOT NULL
-                   CHECK (status IN ('queued', 'running', 'succeeded', 'failed', 'cancelled')),
-  progress         REAL    NOT NULL DEFAULT 0 CHECK (progress >= 0 AND progress <= 1),
-  priority         INTEGER NOT NULL DEFAULT 0,
-  submitted_at     TEXT    NOT NULL,
-  started_at       TEXT,
-  finished_at      TEXT,
-  request          TEXT    NOT NULL,
-  error            TEXT,
-  idempotency_key  TEXT,
-  attempts         INTEGER NOT NULL DEFAULT 0,
-  cancel_requested INTEGER NOT NULL DEFAULT 0,
-  node             TEXT,
+    "CREATE TABLE jobs_v6 (\n" AERORESP_JOBS_COLUMNS_TO_REQUEST AERORESP_JOBS_COLUMNS_AFTER_RESULT ",\n"
+    R"sql(  node             TEXT,
   lease_expires_ms INTEGER,
   parent           TEXT,
   shard            INTEGER,
@@ -133,14 +120,14 @@ INSERT INTO jobs_v6 (seq, id, kind, status, progress, priority, submitted_at, st
          shards_total, shards_pending, result_checksum, requeued, spared_attempts, result FROM jobs;
 DROP TABLE jobs;
 ALTER TABLE jobs_v6 RENAME TO jobs;
-CREATE INDEX jobs_queue ON jobs (status, priority DESC, seq);
-CREATE UNIQUE INDEX jobs_idempotency_key ON jobs (idempotency_key)
-  WHERE idempotency_key IS NOT NULL;
-CREATE INDEX jobs_leases ON jobs (lease_expires_ms) WHERE status = 'running';
-CREATE INDEX jobs_parent ON jobs (parent, shard) WHERE parent IS NOT NULL;
-CREATE INDEX jobs_sharded ON jobs (status) WHERE shards_total > 0;
-)sql",
+)sql" AERORESP_JOBS_QUEUE_INDEXES AERORESP_JOBS_LEASE_INDEX AERORESP_JOBS_SHARD_INDEXES,
 };
+
+#undef AERORESP_JOBS_COLUMNS_TO_REQUEST
+#undef AERORESP_JOBS_COLUMNS_AFTER_RESULT
+#undef AERORESP_JOBS_QUEUE_INDEXES
+#undef AERORESP_JOBS_LEASE_INDEX
+#undef AERORESP_JOBS_SHARD_INDEXES
 
 // Column list shared by every read; result is last so a cheap read can replace it by NULL.
 constexpr const char* kColumns =

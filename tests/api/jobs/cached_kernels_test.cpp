@@ -3,12 +3,14 @@
 
 #include "api/jobs/cached_kernels.hpp"
 
+#include <functional>
 #include <map>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "api/jobs/job_runner.hpp"
+#include "api/validation/problem.hpp"
 #include "api/inputs/vehicle_json.hpp"
 #include "tests/support/memory_result_cache.hpp"
 
@@ -100,6 +102,83 @@ TEST(CachedKernels, AChangedBandParameterMissesEvenUnderTheSameName) {
   }
   JobContext unrelated({}, &cache);
   EXPECT_EQ(run_job(impulse_job(vehicle), unrelated).at("cache"), (json{{"hits", 1}, {"misses", 0}}));
+}
+
+// Every number of the vehicle document that reaches the parsed band or body is in the band's key
+// material: perturbing any one (where the vehicle still parses) changes the key, except the
+// fields the model never reads (the band's atmosphere and axial acceleration, documentation
+// beside the given speed and dynamic pressure), which must not split entries.
+void perturb_each_number(json& value, const std::string& path, const std::function<void(const std::string&)>& check) {
+  if (value.is_number()) {
+    const json kept = value;
+    value = value.get<double>() * 1.013 + 1e-3;
+    check(path);
+    value = kept;
+  } else if (value.is_structured()) {
+    if (value.is_object()) {
+      for (auto& [key, member] : value.items()) perturb_each_number(member, path + "/" + key, check);
+    } else {
+      for (std::size_t i = 0; i < value.size(); ++i) perturb_each_number(value[i], path + "/" + std::to_string(i), check);
+    }
+  }
+}
+
+TEST(CachedKernels, TheKeyFollowsEveryParsedNumberOfTheBandAndTheBody) {
+  json document = *catalog_vehicle_document("saturn-c5-like");
+  std::size_t band_index = 0;
+  while (document.at("bands").at(band_index).at("flight_time_s") != 70) ++band_index;
+  const auto material_of = [](const json& doc) {
+    const vehicle::Vehicle v = parse_vehicle(doc, "/vehicle");
+    return band_key_material(v, *v.band_at(70.0)).dump();
+  };
+  const std::string original = material_of(document);
+  std::size_t changed = 0, refused = 0;
+  std::vector<std::string> unchanged;
+  const auto check = [&](const std::string& path) {
+    std::string material;
+    try {
+      material = material_of(document);
+    } catch (const ProblemError&) {
+      ++refused;  // a value the vehicle's rules refuse
+      return;
+    }
+    if (material != original) ++changed; else unchanged.push_back(path);
+  };
+  perturb_each_number(document.at("body"), "/body", check);
+  perturb_each_number(document.at("bands").at(band_index), "/band", check);
+  const std::vector<std::string> never_read = {"/band/density_kgpm3", "/band/speed_of_sound_mps",
+                                               "/band/axial_acceleration_mps2"};
+  EXPECT_EQ(unchanged, never_read);
+  EXPECT_GT(changed, 100u) << refused << " refused";
+  // Another band's numbers are not this band's key.
+  for (auto& band : document.at("bands")) {
+    if (band.at("flight_time_s") == 80) band.at("mass_kg") = band.at("mass_kg").get<double>() * 1.01;
+  }
+  EXPECT_EQ(material_of(document), original);
+}
+
+// Equal vehicles give equal keys however they are written: the catalog's vehicle by name and
+// the same document inline share one entry.
+TEST(CachedKernels, ACatalogNameAndTheSameVehicleInlineShareEntries) {
+  aeroresp::testing::MemoryResultCache cache;
+  JobContext by_name({}, &cache), inline_document({}, &cache);
+  const json first = run_job(impulse_job("saturn-c5-like"), by_name);
+  const json second = run_job(impulse_job(*catalog_vehicle_document("saturn-c5-like")), inline_document);
+  EXPECT_EQ(first.at("cache"), (json{{"hits", 0}, {"misses", 1}}));
+  EXPECT_EQ(second.at("cache"), (json{{"hits", 1}, {"misses", 0}}));
+  EXPECT_EQ(first.at("responses"), second.at("responses"));
+}
+
+// A prepared bank's key holds the named stations: a moved station is another entry.
+TEST(CachedKernels, AMovedStationIsAnotherPreparedEntry) {
+  aeroresp::testing::MemoryResultCache cache;
+  json vehicle = *catalog_vehicle_document("saturn-c5-like");
+  json job = {{"kind", "wind_response"}, {"vehicle", vehicle}, {"flight_times_s", {70}}, {"aero", {"PWLG"}},
+              {"wind", "profile-1-like"}, {"coordinates", {"eta1"}}};
+  JobContext first({}, &cache), moved({}, &cache);
+  run_job(job, first);
+  job["vehicle"]["stations"][0]["station_m"] = job["vehicle"]["stations"][0]["station_m"].get<double>() + 0.5;
+  EXPECT_EQ(run_job(job, moved).at("cache"), (json{{"hits", 1}, {"misses", 1}}));  // the bank; the PWLG kernel hits
 }
 
 TEST(CachedKernels, NumericsArePartOfTheKey) {

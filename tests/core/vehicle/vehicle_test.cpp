@@ -23,6 +23,16 @@ std::string refusal(const vehicle::VehicleBand& band, double body_length_m) {
   return "";
 }
 
+// The same for a whole vehicle (paths relative to it).
+std::string refusal(const vehicle::Vehicle& v) {
+  try {
+    v.validate();
+  } catch (const ParameterError& e) {
+    return e.path() + ": " + e.what();
+  }
+  return "";
+}
+
 vehicle::VehicleBand valid_band() {
   vehicle::VehicleBand b;
   b.altitude_m = 8000.0;
@@ -90,32 +100,15 @@ TEST(VehicleBandValidate, TheFlightStateAloneIgnoresTheModes) {
 
 TEST(VehicleValidate, BandsAndStationsArePointedAtByIndex) {
   vehicle::Vehicle v = *testing::catalog_vehicle("saturn-c5-like");
-  EXPECT_NO_THROW(v.validate());
+  EXPECT_EQ(refusal(v), "");
   const double length = v.body.length_m();
   v.bands.at(1).mass_kg = -5.0;
-  try {
-    v.validate();
-    FAIL() << "a negative mass passed";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.path(), "/bands/1/mass_kg");
-  }
+  EXPECT_EQ(refusal(v), "/bands/1/mass_kg: 'mass_kg' must be > 0");
   v.bands.at(1).mass_kg = 1.0e6;
   v.stations = {{"fwd_skirt", 10.0}, {"aft", length + 1.0}};
-  try {
-    v.validate();
-    FAIL() << "a station off the body passed";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.path(), "/stations/1/station_m");
-    EXPECT_STREQ(e.what(), "the station must lie on the body (0 to L)");
-  }
+  EXPECT_EQ(refusal(v), "/stations/1/station_m: the station must lie on the body (0 to L)");
   v.stations = {{"a", 10.0}, {"a", 20.0}};
-  try {
-    v.validate();
-    FAIL() << "two stations of one name passed";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.path(), "/stations/1/name");
-    EXPECT_STREQ(e.what(), "two stations are named 'a'");
-  }
+  EXPECT_EQ(refusal(v), "/stations/1/name: two stations are named 'a'");
   v.stations = {{"a b", 10.0}};
   EXPECT_THROW(v.validate(), ParameterError);
   v.stations = {{"", 10.0}};

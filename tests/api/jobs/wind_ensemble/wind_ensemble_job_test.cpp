@@ -108,7 +108,7 @@ TEST_F(WindEnsembleJob, EachProfileIsTheWindResponseOfItsWind) {
 // Split into parts in any way, the aggregate is the same bit for bit (summaries merged in
 // profile order, bootstrap seeded per statistic).
 TEST_F(WindEnsembleJob, AggregateDoesNotDependOnHowProfilesAreSplit) {
-  const json job = ensemble_job();
+  const WindEnsembleSetup job = setup_wind_ensemble(ensemble_job());
   JobContext context({}, &cache_);
   const json whole = aggregate_wind_ensemble(job, {run_wind_ensemble_profiles(job, 0, 6, context)});
   const json split = aggregate_wind_ensemble(
@@ -215,8 +215,11 @@ TEST_F(WindEnsembleJob, AListedProfileWithoutItsUnitIsRefusedAtTheUnit) {
 // them, give the unsplit result; a user cannot send the service's own members.
 TEST_F(WindEnsembleJob, ShardRequestsRunThroughRunJobGiveTheWholeResult) {
   const json job = ensemble_job();
-  EXPECT_TRUE(split_wind_ensemble_job(job, 6).empty());  // not more than a shard: run whole
-  const auto shards = split_wind_ensemble_job(job, 4);
+  const JobEstimate estimate = estimate_job(job);
+  EXPECT_EQ(estimate.shard_units, 6u);  // the profiles
+  EXPECT_TRUE(shard_jobs(job, estimate.shard_units, 6).empty());  // not more than a shard: run whole
+  EXPECT_TRUE(shard_jobs(job, estimate.shard_units, 0).empty());  // the service never splits
+  const auto shards = shard_jobs(job, estimate.shard_units, 4);
   ASSERT_EQ(shards.size(), 2u);
   EXPECT_EQ(shards[1].at("shard"), json({{"first", 4}, {"count", 2}}));
   json parent = job;

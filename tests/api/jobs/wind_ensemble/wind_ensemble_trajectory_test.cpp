@@ -186,7 +186,7 @@ TEST_F(WindEnsembleTrajectory, OneProfileEnvelopeIsTheTrajectorysObservedAbsMax)
 TEST_F(WindEnsembleTrajectory, ShardsAggregateToTheWholeRunBitForBit) {
   const json job = trajectory_ensemble_job();
   json whole = run(job);
-  const std::vector<json> shards = split_wind_ensemble_job(job, 2);
+  const std::vector<json> shards = shard_jobs(job, estimate_job(job).shard_units, 2);
   ASSERT_EQ(shards.size(), 3u);  // 2 + 2 + 1 profiles
   json parts = json::array();
   // In reverse order, each through its text as the store keeps it.
