@@ -22,6 +22,7 @@
 #include "core/response/immersion_adequacy.hpp"
 #include "core/response/impulse_response_transform.hpp"
 #include "core/response/turbulence_response.hpp"
+#include "core/statistics/spectral_statistics.hpp"
 
 namespace aeroresp::api {
 namespace {
@@ -86,13 +87,15 @@ TurbulenceSetup setup_turbulence_response(const json& job) {
   const json& fq = job.at("frequency_hz");
   setup.f_from = fq.at("from").get<double>();
   setup.f_to = fq.at("to").get<double>();
-  if (!(setup.f_to > setup.f_from)) invalid_value("/frequency_hz/to", "frequency_hz.to must exceed frequency_hz.from");
   setup.count = fq.value("count", std::size_t{2000});
   setup.logarithmic = fq.value("spacing", std::string("log")) == "log";
-  setup.grid = response::frequency_grid(setup.f_from, setup.f_to, setup.count, setup.logarithmic);
+  setup.grid = with_parameter_pointer("/frequency_hz", [&] {
+    return response::frequency_grid(setup.f_from, setup.f_to, setup.count, setup.logarithmic);
+  });
   const json exceedance = job.value("exceedance", json::object());
   setup.duration_s = exceedance.value("duration_s", 10.0);
   setup.probability = exceedance.value("probability", 0.01);
+  with_parameter_pointer("/exceedance", [&] { statistics::validate_exceedance(setup.duration_s, setup.probability); });
   setup.with_spectra = job.value("include_spectra", true);
   setup.stride = job.value("output_stride", std::size_t{1});
   setup.verify = job.value("verify", true);
