@@ -24,6 +24,7 @@
 #include "api/jobs/job_kinds.hpp"
 #include "api/jobs/job_runner.hpp"
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 
 namespace {
 
@@ -103,7 +104,7 @@ std::string dump(const nlohmann::json& value, bool pretty) {
 }
 
 [[noreturn]] void usage_problem(std::string detail) {
-  aeroresp::api::throw_problem(400, "usage", "Bad command line", detail + "\n" + std::string(kUsage));
+  aeroresp::api::throw_problem("usage", detail + "\n" + std::string(kUsage));
 }
 
 std::string read_all(std::istream& in) {
@@ -114,25 +115,21 @@ std::string read_job_text(const std::string& path) {
   if (path == "-") {
     std::string text = read_all(std::cin);
     if (std::cin.bad()) {
-      aeroresp::api::throw_problem(400, "unreadable-file", "Cannot read the job file",
-                                   "reading standard input failed");
+      aeroresp::api::throw_problem("unreadable-file", "reading standard input failed");
     }
     return text;
   }
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    aeroresp::api::throw_problem(400, "unreadable-file", "Cannot read the job file",
-                                 "'" + path + "' is a directory");
+    aeroresp::api::throw_problem("unreadable-file", "'" + path + "' is a directory");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    aeroresp::api::throw_problem(400, "unreadable-file", "Cannot read the job file",
-                                 "cannot open '" + path + "': " + std::strerror(errno));
+    aeroresp::api::throw_problem("unreadable-file", "cannot open '" + path + "': " + std::strerror(errno));
   }
   std::string text = read_all(in);
   if (in.bad()) {
-    aeroresp::api::throw_problem(400, "unreadable-file", "Cannot read the job file",
-                                 "reading '" + path + "' failed");
+    aeroresp::api::throw_problem("unreadable-file", "reading '" + path + "' failed");
   }
   return text;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/validation/utf8_text.hpp"
 
 namespace aeroresp::api {
@@ -15,7 +16,7 @@ namespace {
 using json = nlohmann::json;
 
 struct Failure {
-  std::string slug, title, detail, pointer;
+  std::string slug, detail, pointer;  // slug: a type of the problem table
 };
 
 // nlohmann's DOM builder behind a SAX front that counts values and depth and keeps the path
@@ -42,8 +43,7 @@ class LimitedDomBuilder {
     // RFC 8259 §4 leaves duplicate names to the reader; last-wins would hide what the sender
     // meant (a second "vehicle" silently replacing the first), so a repeated name is refused.
     if (!frame.keys.insert(name).second) {
-      failure_ = Failure{"duplicate-key", "Duplicate key in JSON",
-                         "the object has the key '" + echo_text(name, 80) +
+      failure_ = Failure{"duplicate-key", "the object has the key '" + echo_text(name, 80) +
                              "' more than once; each key may appear once",
                          pointer()};
       return false;
@@ -68,7 +68,7 @@ class LimitedDomBuilder {
       detail = "JSON syntax error at byte " + std::to_string(position);
       if (!last_token.empty()) detail += " near '" + echo_text(last_token, 40) + "'";
     }
-    failure_ = Failure{"malformed-json", "Job is not valid JSON", std::move(detail), ""};
+    failure_ = Failure{"malformed-json", std::move(detail), ""};
     return false;
   }
 
@@ -85,8 +85,7 @@ class LimitedDomBuilder {
   bool begin_value() {
     if (!frames_.empty() && frames_.back().is_array) ++frames_.back().elements;
     if (++values_ > limits_.max_values) {
-      failure_ = Failure{"json-too-many-values", "JSON has too many values",
-                         "the JSON text has more than " + std::to_string(limits_.max_values) +
+      failure_ = Failure{"json-too-many-values", "the JSON text has more than " + std::to_string(limits_.max_values) +
                              " values (arrays, objects, numbers, strings ...); this is the first one beyond",
                          pointer()};
       return false;
@@ -97,8 +96,7 @@ class LimitedDomBuilder {
   bool begin_container(bool is_array) {
     if (!begin_value()) return false;
     if (frames_.size() >= limits_.max_depth) {
-      failure_ = Failure{"json-too-deep", "JSON nested too deeply",
-                         "arrays and objects nest more than " + std::to_string(limits_.max_depth) +
+      failure_ = Failure{"json-too-deep", "arrays and objects nest more than " + std::to_string(limits_.max_depth) +
                              " levels deep; this one is the first beyond",
                          pointer()};
       return false;
@@ -129,15 +127,14 @@ class LimitedDomBuilder {
 json read_json(std::string_view text, const JsonReadLimits& limits) {
   const std::size_t valid = valid_utf8_prefix(text);
   if (valid != text.size()) {
-    throw_problem(400, "malformed-json", "Job is not valid JSON",
-                  "the text is not valid UTF-8 at byte " + std::to_string(valid + 1));
+    throw_problem("malformed-json", "the text is not valid UTF-8 at byte " + std::to_string(valid + 1));
   }
   json root;
   LimitedDomBuilder builder(root, limits);
   const bool ok = json::sax_parse(text.begin(), text.end(), &builder, json::input_format_t::json, true, false);
   if (!ok || builder.failure()) {
-    if (const std::optional<Failure>& f = builder.failure()) throw_problem(400, f->slug, f->title, f->detail, f->pointer);
-    throw_problem(400, "malformed-json", "Job is not valid JSON", "the JSON text could not be read");
+    if (const std::optional<Failure>& f = builder.failure()) throw_problem(f->slug, f->detail, f->pointer);
+    throw_problem("malformed-json", "the JSON text could not be read");
   }
   return root;
 }

@@ -331,8 +331,7 @@ std::shared_ptr<const vehicle::Vehicle> resolve_job_vehicle(const json& job) {
     if (!found) {
       std::ostringstream names;
       for (const auto& n : catalog_vehicle_names()) names << (names.tellp() > 0 ? ", " : "") << n;
-      throw_problem(404, "unknown-vehicle", "Unknown vehicle",
-                    "no catalog vehicle named '" + v.get<std::string>() + "' (known: " + names.str() + ")", "/vehicle");
+      throw_problem("unknown-vehicle", "no catalog vehicle named '" + v.get<std::string>() + "' (known: " + names.str() + ")", "/vehicle");
     }
     return found;
   }

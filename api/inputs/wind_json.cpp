@@ -16,6 +16,7 @@
 #include "api/inputs/field_reader.hpp"
 #include "api/inputs/lazy_catalog.hpp"
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/resources.hpp"
 #include "api/inputs/wind_text.hpp"
 #include "core/wind/wind_direction.hpp"
@@ -49,19 +50,6 @@ void check_known_wind_fields(const json& obj, const std::string& pointer, std::i
       invalid_value(append_json_pointer(pointer, key), "unknown field '" + key + "' (known: " + join(known) + ")");
     }
   }
-}
-
-// Shorthands for FieldReader(obj, pointer): the one reader of fields, with the specs' rules on top.
-const json& wind_member(const json& obj, const std::string& pointer, std::string_view key) {
-  return FieldReader(obj, pointer).member(key);
-}
-
-double wind_number(const json& obj, const std::string& pointer, std::string_view key) {
-  return FieldReader(obj, pointer).number(key);
-}
-
-double wind_number_or(const json& obj, const std::string& pointer, std::string_view key, double fallback) {
-  return FieldReader(obj, pointer).number_or(key, fallback);
 }
 
 int wind_integer_or(const json& obj, const std::string& pointer, std::string_view key, int fallback) {
@@ -103,7 +91,7 @@ double in_wind_range(double value, const std::string& pointer, std::string_view 
 }
 
 double wind_ranged(const json& obj, const std::string& pointer, std::string_view key, double lo, double hi) {
-  return in_wind_range(wind_number(obj, pointer, key), append_json_pointer(pointer, key), quoted(key), lo, hi);
+  return in_wind_range(FieldReader(obj, pointer).number(key), append_json_pointer(pointer, key), quoted(key), lo, hi);
 }
 
 double wind_ranged_or(const json& obj, const std::string& pointer, std::string_view key, double fallback, double lo,
@@ -296,7 +284,7 @@ wind::WindProfile parse_speed_direction(const json& j, const std::string& p) {
 }
 
 std::string_view text_field(const json& j, const std::string& p, std::string_view key, std::string_view what) {
-  const json& text = wind_member(j, p, key);
+  const json& text = FieldReader(j, p).member(key);
   if (!text.is_string()) invalid_value(append_json_pointer(p, key), quoted(key) + " must be a string holding the " + std::string(what));
   return text.get_ref<const std::string&>();
 }
@@ -361,7 +349,7 @@ wind::WindProfile parse_builder(const json& j, const std::string& p) {
                               "ramp_fraction", "from_m", "to_m", "step_m"});
     const auto grid = parse_grid(j, p);
     const double amplitude = wind_speed_or(j, p, "amplitude_mps", 9.0), wavelength = wind_length(j, p, "wavelength_m");
-    const double start = wind_altitude(j, p, "start_altitude_m"), ramp = wind_number_or(j, p, "ramp_fraction", 0.1);
+    const double start = wind_altitude(j, p, "start_altitude_m"), ramp = FieldReader(j, p).number_or("ramp_fraction", 0.1);
     const int cycles = wind_integer_or(j, p, "cycles", 1);
     return with_field_pointer(
         j, p, [&] { return wind::quasi_square_wave_gust(grid, amplitude, wavelength, start, cycles, ramp); });
@@ -378,7 +366,7 @@ wind::WindProfile parse_builder(const json& j, const std::string& p) {
 wind::SpectralWindModel read_spectral_model(const json& j, const std::string& p) {
   check_known_wind_fields(j, p, {"model"});
   const std::string mp = append_json_pointer(p, "model");
-  const json& given = wind_member(j, p, "model");
+  const json& given = FieldReader(j, p).member("model");
   if (!given.is_object()) invalid_value(mp, "'model' must be an object of spectral-model parameters");
   const json m = expand_spectral_model(given, mp);
   check_known_wind_fields(m, mp, {"seed", "from_m", "to_m", "step_m", "component", "peak_mps", "peak_altitude_m",
@@ -396,7 +384,7 @@ wind::SpectralWindModel read_spectral_model(const json& j, const std::string& p)
                   "'shear_interval_m' (default 1000 m), in m/s; no published value is built in "
                   "(docs/physics/wind-shear-calibration.md)");
   }
-  const json& seed = wind_member(m, mp, "seed");
+  const json& seed = FieldReader(m, mp).member("seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<std::int64_t>() >= 0)) {
     invalid_value(append_json_pointer(mp, "seed"), "'seed' must be a non-negative integer");
   }
@@ -417,7 +405,7 @@ wind::SpectralWindModel read_spectral_model(const json& j, const std::string& p)
   s.components = wind_integer_or(m, mp, "components", s.components);
   model.max_realization_shift_m =
       wind_ranged_or(m, mp, "max_realization_shift_m", model.max_realization_shift_m, 0.0, 1e12);
-  s.structure_exponent = wind_number_or(m, mp, "structure_exponent", s.structure_exponent);
+  s.structure_exponent = FieldReader(m, mp).number_or("structure_exponent", s.structure_exponent);
   s.shear_rms_mps = wind_ranged_or(m, mp, "shear_rms_mps", s.shear_rms_mps, 0.0, 100.0);
   if (m.contains("shear_rms_mps") && !(s.shear_rms_mps > 0.0)) {
     invalid_value(append_json_pointer(mp, "shear_rms_mps"), "'shear_rms_mps' must be > 0");
@@ -525,8 +513,7 @@ std::shared_ptr<const wind::WindProfile> resolve_wind(const json& spec, const st
                            "(docs/physics/wind-shear-calibration.md)");
   }
   if (!profile) {
-    throw_problem(404, "unknown-wind", "Unknown wind profile",
-                  "no catalog wind profile named '" + name + "'; known: " + catalog_list(), pointer);
+    throw_problem("unknown-wind", "no catalog wind profile named '" + name + "'; known: " + catalog_list(), pointer);
   }
   return profile;
 }
@@ -555,8 +542,7 @@ json expand_spectral_model(const json& model, const std::string& pointer) {
     else if (doc->contains("model")) parameters = &doc->at("model");
   }
   if (parameters == nullptr) {
-    throw_problem(404, "unknown-wind", "Unknown wind",
-                  "no catalog wind with a spectral model named " + base.dump() + "; known: " + catalog_list(), bp);
+    throw_problem("unknown-wind", "no catalog wind with a spectral model named " + base.dump() + "; known: " + catalog_list(), bp);
   }
   json out = *parameters;
   for (const auto& [key, value] : model.items()) {

@@ -5,15 +5,12 @@
 #include <charconv>
 #include <cmath>
 
+#include "api/inputs/field_reader.hpp"
 #include "api/validation/problem.hpp"
 #include "core/wind/wind_direction.hpp"
 
 namespace aeroresp::api {
 namespace {
-
-[[noreturn]] void invalid_wind_text(const std::string& pointer, const std::string& detail) {
-  throw_problem(422, "invalid-value", "Invalid value", detail, pointer);
-}
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -99,12 +96,12 @@ std::vector<Field> split_csv(std::string_view line, std::size_t line_number, con
         value += line[i++];
       }
       if (!closed) {
-        invalid_wind_text(where, "line " + std::to_string(line_number) + ", column " + std::to_string(start) +
+        invalid_value(where, "line " + std::to_string(line_number) + ", column " + std::to_string(start) +
                            ": a quoted field is not closed on its line");
       }
       while (i < line.size() && is_blank(line[i])) ++i;
       if (i < line.size() && line[i] != ',') {
-        invalid_wind_text(where, "line " + std::to_string(line_number) + ", column " + std::to_string(i + 1) +
+        invalid_value(where, "line " + std::to_string(line_number) + ", column " + std::to_string(i + 1) +
                            ": unexpected text after a quoted field");
       }
     } else {
@@ -283,24 +280,24 @@ WindTextOptions wind_text_options(const nlohmann::json& spec, const std::string&
   options.heading_pointer = at(pointer, "heading_deg");
   options.max_gap_pointer = at(pointer, "max_gap_m");
   if (const auto h = spec.find("heading_deg"); h != spec.end()) {
-    if (!h->is_number() || !std::isfinite(h->get<double>())) invalid_wind_text(options.heading_pointer, "'heading_deg' must be a finite number");
+    if (!h->is_number() || !std::isfinite(h->get<double>())) invalid_value(options.heading_pointer, "'heading_deg' must be a finite number");
     options.heading_deg = h->get<double>();
   }
   if (const auto c = spec.find("component"); c != spec.end()) {
-    if (!c->is_string() || c->get<std::string>().empty()) invalid_wind_text(at(pointer, "component"), "'component' must be a non-empty string");
+    if (!c->is_string() || c->get<std::string>().empty()) invalid_value(at(pointer, "component"), "'component' must be a non-empty string");
     options.component = c->get<std::string>();
   }
   if (const auto g = spec.find("max_gap_m"); g != spec.end()) {
-    if (!g->is_number() || !(g->get<double>() > 0.0)) invalid_wind_text(options.max_gap_pointer, "'max_gap_m' must be > 0");
+    if (!g->is_number() || !(g->get<double>() > 0.0)) invalid_value(options.max_gap_pointer, "'max_gap_m' must be > 0");
     options.max_gap_m = g->get<double>();
   }
   if (const auto u = spec.find("altitude_unit"); u != spec.end()) {
     options.altitude_unit = u->is_string() ? parse_altitude_unit(u->get<std::string>()) : std::nullopt;
-    if (!options.altitude_unit) invalid_wind_text(at(pointer, "altitude_unit"), "'altitude_unit' must be one of " + altitude_unit_choices());
+    if (!options.altitude_unit) invalid_value(at(pointer, "altitude_unit"), "'altitude_unit' must be one of " + altitude_unit_choices());
   }
   if (const auto u = spec.find("speed_unit"); u != spec.end()) {
     options.speed_unit = u->is_string() ? parse_speed_unit(u->get<std::string>()) : std::nullopt;
-    if (!options.speed_unit) invalid_wind_text(at(pointer, "speed_unit"), "'speed_unit' must be one of " + speed_unit_choices());
+    if (!options.speed_unit) invalid_value(at(pointer, "speed_unit"), "'speed_unit' must be one of " + speed_unit_choices());
   }
   return options;
 }
@@ -323,7 +320,7 @@ WindTextTable read_wind_csv_text(std::string_view text, const std::string& where
       return;
     }
     if (fields.size() != table.header.size()) {
-      invalid_wind_text(where, "line " + std::to_string(number) + ": expected " + std::to_string(table.header.size()) +
+      invalid_value(where, "line " + std::to_string(number) + ": expected " + std::to_string(table.header.size()) +
                          " comma-separated fields (as the header on line " + std::to_string(table.header.front().line) +
                          "), got " + std::to_string(fields.size()) + ": '" + std::string(trim(line)) + "'");
     }
@@ -331,7 +328,7 @@ WindTextTable read_wind_csv_text(std::string_view text, const std::string& where
     for (const Field& f : fields) row.cells.push_back(cell(f, number));
     table.rows.push_back(std::move(row));
   });
-  if (!header_seen) invalid_wind_text(where, "the CSV is empty: expected a header naming the columns (e.g. altitude_m,wind_mps) and data rows");
+  if (!header_seen) invalid_value(where, "the CSV is empty: expected a header naming the columns (e.g. altitude_m,wind_mps) and data rows");
   return table;
 }
 
@@ -358,7 +355,7 @@ WindTextTable read_wind_sounding_text(std::string_view text, const std::string& 
     // Field -> header column: in order when complete, else by where the field ends.
     std::vector<std::optional<WindTextCell>> cells(header_fields.size());
     if (fields.size() > header_fields.size()) {
-      invalid_wind_text(where, "line " + std::to_string(number) + ": " + std::to_string(fields.size()) +
+      invalid_value(where, "line " + std::to_string(number) + ": " + std::to_string(fields.size()) +
                          " fields but the header on line " + std::to_string(table.header.front().line) + " names " +
                          std::to_string(header_fields.size()) + " columns");
     }
@@ -374,7 +371,7 @@ WindTextTable read_wind_sounding_text(std::string_view text, const std::string& 
           }
         }
         if (column == header_fields.size() || cells[column]) {
-          invalid_wind_text(where, "line " + std::to_string(number) + ", column " + std::to_string(fields[k].start) +
+          invalid_value(where, "line " + std::to_string(number) + ", column " + std::to_string(fields[k].start) +
                              ": cannot tell which header column '" + fields[k].text +
                              "' belongs to (the row has fewer fields than the header and is not aligned under it; "
                              "write missing values as -9999 or //)");
@@ -395,7 +392,7 @@ WindTextTable read_wind_sounding_text(std::string_view text, const std::string& 
     table.rows.push_back({number, std::move(cells)});
   });
   if (table.header.empty()) {
-    invalid_wind_text(where, "no header line naming a height column (HGHT, height, altitude, altitude_ft, ...) was found");
+    invalid_value(where, "no header line naming a height column (HGHT, height, altitude, altitude_ft, ...) was found");
   }
   return table;
 }
@@ -428,7 +425,7 @@ ClassifiedColumns classify_columns(const WindTextTable& table, bool with_profile
     auto& slot = by_role[static_cast<std::size_t>(name.role)];
     const WindTextCell& h = table.header[c];
     if (slot) {
-      invalid_wind_text(where, "line " + std::to_string(h.line) + ", column " + std::to_string(h.column) + " (" + h.text +
+      invalid_value(where, "line " + std::to_string(h.line) + ", column " + std::to_string(h.column) + " (" + h.text +
                          "): a second " + role_name(name.role) + " column (the first is '" +
                          table.header[*slot].text + "')");
     }
@@ -442,7 +439,7 @@ ClassifiedColumns classify_columns(const WindTextTable& table, bool with_profile
             (parse_altitude_unit(*unit) && parse_altitude_unit(*unit) == parse_altitude_unit(u.text)) ||
             (parse_speed_unit(*unit) && parse_speed_unit(*unit) == parse_speed_unit(u.text));
         if (!same) {
-          invalid_wind_text(where, describe_cell(table, c, u) + "the units row says '" + u.text + "' but the name says '" +
+          invalid_value(where, describe_cell(table, c, u) + "the units row says '" + u.text + "' but the name says '" +
                              *unit + "'");
         }
       }
@@ -459,28 +456,28 @@ WindColumns choose_wind_columns(const WindTextTable& table, const ClassifiedColu
   const std::string header_line = "line " + std::to_string(table.header.front().line) + ": ";
   WindColumns columns;
   if (!classified.role(Role::Altitude)) {
-    invalid_wind_text(where, header_line + "no altitude column in the header (altitude_m, altitude_ft, height, HGHT, ...)");
+    invalid_value(where, header_line + "no altitude column in the header (altitude_m, altitude_ft, height, HGHT, ...)");
   }
   columns.altitude = *classified.role(Role::Altitude);
   if (with_profile) {
-    if (!classified.role(Role::Profile)) invalid_wind_text(where, header_line + "no 'profile' column in the header (it names each row's profile)");
+    if (!classified.role(Role::Profile)) invalid_value(where, header_line + "no 'profile' column in the header (it names each row's profile)");
     columns.profile = classified.role(Role::Profile);
   }
   if (classified.role(Role::Speed) || classified.role(Role::Direction)) {
     if (!classified.role(Role::Speed) || !classified.role(Role::Direction)) {
-      invalid_wind_text(where, header_line + "a " + std::string(classified.role(Role::Speed) ? "speed" : "direction") +
+      invalid_value(where, header_line + "a " + std::string(classified.role(Role::Speed) ? "speed" : "direction") +
                          " column needs a " + (classified.role(Role::Speed) ? "direction" : "speed") + " column too");
     }
     columns.speed = classified.role(Role::Speed);
     columns.direction = classified.role(Role::Direction);
   } else if (classified.role(Role::U) || classified.role(Role::V)) {
-    if (!classified.role(Role::U) || !classified.role(Role::V)) invalid_wind_text(where, header_line + "u and v columns come together");
+    if (!classified.role(Role::U) || !classified.role(Role::V)) invalid_value(where, header_line + "u and v columns come together");
     columns.u = classified.role(Role::U);
     columns.v = classified.role(Role::V);
   } else if (classified.role(Role::Wind)) {
     columns.wind = classified.role(Role::Wind);
   } else {
-    invalid_wind_text(where, header_line + "no wind columns in the header: expected speed and direction (speed_kt, "
+    invalid_value(where, header_line + "no wind columns in the header: expected speed and direction (speed_kt, "
                                  "direction_deg; SKNT, DRCT), u and v (u_mps, v_mps), or one component (wind_mps)");
   }
 
@@ -498,16 +495,16 @@ void resolve_column_units(const WindTextTable& table, const ClassifiedColumns& c
     std::optional<wind::AltitudeUnit> unit;
     if (text_unit) {
       unit = parse_altitude_unit(*text_unit);
-      if (!unit) invalid_wind_text(where, header_at(columns.altitude) + "unknown altitude unit '" + *text_unit + "' (one of " + altitude_unit_choices() + ")");
+      if (!unit) invalid_value(where, header_at(columns.altitude) + "unknown altitude unit '" + *text_unit + "' (one of " + altitude_unit_choices() + ")");
       if (options.altitude_unit && *options.altitude_unit != *unit) {
-        invalid_wind_text(where, header_at(columns.altitude) + "the text gives altitudes in '" + *text_unit +
+        invalid_value(where, header_at(columns.altitude) + "the text gives altitudes in '" + *text_unit +
                            "' but altitude_unit says otherwise");
       }
     } else {
       unit = options.altitude_unit;
     }
     if (!unit) {
-      invalid_wind_text(where, header_at(columns.altitude) + "the altitude unit is not given: name the column altitude_m or "
+      invalid_value(where, header_at(columns.altitude) + "the altitude unit is not given: name the column altitude_m or "
                                                    "altitude_ft, add a units row, or set altitude_unit");
     }
     columns.metres_per_altitude_unit = wind::metres_per(*unit);
@@ -522,34 +519,34 @@ void resolve_column_units(const WindTextTable& table, const ClassifiedColumns& c
     std::optional<wind::SpeedUnit> unit;
     if (text_unit) {
       unit = parse_speed_unit(*text_unit);
-      if (!unit) invalid_wind_text(where, header_at(c) + "unknown speed unit '" + *text_unit + "' (one of " + speed_unit_choices() + ")");
+      if (!unit) invalid_value(where, header_at(c) + "unknown speed unit '" + *text_unit + "' (one of " + speed_unit_choices() + ")");
       if (options.speed_unit && *options.speed_unit != *unit) {
-        invalid_wind_text(where, header_at(c) + "the text gives speeds in '" + *text_unit + "' but speed_unit says otherwise");
+        invalid_value(where, header_at(c) + "the text gives speeds in '" + *text_unit + "' but speed_unit says otherwise");
       }
     } else {
       unit = options.speed_unit;
     }
     if (!unit) {
-      invalid_wind_text(where, header_at(c) + "the speed unit is not given: name the column with it (speed_kt, wind_mps, "
+      invalid_value(where, header_at(c) + "the speed unit is not given: name the column with it (speed_kt, wind_mps, "
                                     "u_fts), add a units row, or set speed_unit");
     }
-    if (speed_unit && *speed_unit != *unit) invalid_wind_text(where, header_at(c) + "u and v in different units");
+    if (speed_unit && *speed_unit != *unit) invalid_value(where, header_at(c) + "u and v in different units");
     speed_unit = unit;
   }
   columns.metres_per_second_per_speed_unit = wind::metres_per_second_per(*speed_unit);
   if (columns.direction) {
     const std::optional<std::string> text_unit = unit_text(*columns.direction);
     if (text_unit && lower(*text_unit) != "deg" && lower(*text_unit) != "degrees") {
-      invalid_wind_text(where, header_at(*columns.direction) + "directions are in degrees (deg), not '" + *text_unit + "'");
+      invalid_value(where, header_at(*columns.direction) + "directions are in degrees (deg), not '" + *text_unit + "'");
     }
   }
   if ((columns.speed || columns.u) && !options.heading_deg) {
-    invalid_wind_text(options.heading_pointer, "'heading_deg' is required with " +
+    invalid_value(options.heading_pointer, "'heading_deg' is required with " +
                                          std::string(columns.speed ? "speed and direction" : "u and v") +
                                          " columns: the profile is the component toward that azimuth");
   }
   if (columns.wind && options.heading_deg) {
-    invalid_wind_text(options.heading_pointer, "'heading_deg' applies to speed/direction or u/v columns; '" +
+    invalid_value(options.heading_pointer, "'heading_deg' applies to speed/direction or u/v columns; '" +
                                          table.header[*columns.wind].text + "' is already a component");
   }
 }
@@ -586,20 +583,20 @@ wind::WindProfile wind_profile_from_rows(const WindTextTable& table, const WindC
           complete = false;
           break;
         }
-        invalid_wind_text(where, context + "line " + std::to_string(row.line) + " (" + table.header[c].text +
+        invalid_value(where, context + "line " + std::to_string(row.line) + " (" + table.header[c].text +
                            "): the value is missing");
       }
       if (!parse_number(value->text, point[k]) || !std::isfinite(point[k])) {
-        invalid_wind_text(where, context + describe_cell(table, c, *value) + "expected a number, got '" + value->text + "'");
+        invalid_value(where, context + describe_cell(table, c, *value) + "expected a number, got '" + value->text + "'");
       }
     }
     if (!complete) continue;
     for (std::size_t k = 0; k < needed.size(); ++k) values[k].push_back(point[k]);
     used_rows.push_back(r);
   }
-  if (row_indices.empty()) invalid_wind_text(where, context + "no data rows: the text is empty after its header");
+  if (row_indices.empty()) invalid_value(where, context + "no data rows: the text is empty after its header");
   if (used_rows.size() < 2) {
-    invalid_wind_text(where, context + "at least two data rows with an altitude and a wind are needed, got " +
+    invalid_value(where, context + "at least two data rows with an altitude and a wind are needed, got " +
                        std::to_string(used_rows.size()));
   }
   std::vector<double> altitude_m = values[0];
@@ -628,15 +625,15 @@ wind::WindProfile wind_profile_from_rows(const WindTextTable& table, const WindC
     if (columns.u) return wind::from_components(std::move(altitude_m), scaled(1), scaled(2), *options.heading_deg, options.max_gap_m);
     return wind::WindProfile(std::move(altitude_m), scaled(1), options.component.value_or("W-E"), options.max_gap_m);
   } catch (const wind::WindProfileError& e) {
-    if (e.field() == "max_gap_m") invalid_wind_text(options.max_gap_pointer, e.what());
+    if (e.field() == "max_gap_m") invalid_value(options.max_gap_pointer, e.what());
     const std::optional<std::size_t> column = column_of_field(e.field());
     if (e.has_index() && column) {
       const WindTextRow& row = table.rows[used_rows[e.index()]];
-      if (row.cells[*column]) invalid_wind_text(where, context + describe_cell(table, *column, *row.cells[*column]) + e.what());
+      if (row.cells[*column]) invalid_value(where, context + describe_cell(table, *column, *row.cells[*column]) + e.what());
     }
-    invalid_wind_text(where, context + e.what());
+    invalid_value(where, context + e.what());
   } catch (const std::invalid_argument& e) {
-    invalid_wind_text(options.heading_pointer, e.what());
+    invalid_value(options.heading_pointer, e.what());
   }
 }
 

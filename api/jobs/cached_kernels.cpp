@@ -166,6 +166,18 @@ json stations_material(const std::vector<vehicle::NamedStation>& stations) {
   return material;
 }
 
+// The value the cache holds for `kind` and `material`, decoded; else computed and stored.
+template <typename Value, typename Decode, typename Encode>
+Value cached_or_computed(std::string_view kind, JobContext& context, const std::string& material,
+                         const std::function<Value()>& compute, Decode decode, Encode encode) {
+  if (auto bytes = context.cache_find(kind, material)) {
+    if (auto decoded = decode(*bytes)) return std::move(*decoded);
+  }
+  Value value = compute();
+  context.cache_store(kind, material, encode(value));
+  return value;
+}
+
 }  // namespace
 
 json band_key_material(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band) {
@@ -247,12 +259,8 @@ dynamics::GustEntryResponse cached_gust_entry_response(JobContext& context, cons
                                     {"input", input == aero::WindInput::Impulse ? "impulse" : "step"},
                                     {"settings", settings_material(settings)}}
                                    .dump();
-  if (auto bytes = context.cache_find("gust_entry_response", material)) {
-    if (auto decoded = decode_gust_entry_response(*bytes)) return std::move(*decoded);
-  }
-  auto response = compute();
-  context.cache_store("gust_entry_response", material, encode_gust_entry_response(response));
-  return response;
+  return cached_or_computed("gust_entry_response", context, material, compute, decode_gust_entry_response,
+                            encode_gust_entry_response);
 }
 
 BandKernelSize band_kernel_size(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
@@ -417,12 +425,7 @@ aero::GrowthSeries cached_growth_series(JobContext& context, const json& band_ma
                                     {"dt_s", dt_s},
                                     {"samples", samples}}
                                    .dump();
-  if (auto bytes = context.cache_find("growth_series", material)) {
-    if (auto decoded = decode_growth_series(*bytes)) return std::move(*decoded);
-  }
-  auto series = compute();
-  context.cache_store("growth_series", material, encode_growth_series(series));
-  return series;
+  return cached_or_computed("growth_series", context, material, compute, decode_growth_series, encode_growth_series);
 }
 
 }  // namespace aeroresp::api

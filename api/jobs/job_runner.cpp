@@ -9,6 +9,7 @@
 #include <iostream>
 #include <string>
 
+#include "api/inputs/field_reader.hpp"
 #include "api/inputs/json_reader.hpp"
 #include "api/validation/problem.hpp"
 #include "api/validation/problem_types.hpp"
@@ -67,12 +68,12 @@ nlohmann::json run_handler(JobHandler handler, const nlohmann::json& job, JobCon
   } catch (const ParameterError& e) {
     // A core parameter out of range is the request's fault even where a handler did not map
     // it: its path is relative to the job (the core's names are the job's).
-    throw_problem(422, "invalid-value", "Invalid value", e.what(), e.path());
+    rethrow_parameter_error(e, "");
   } catch (const std::exception& e) {
     // A handler is expected to raise problems for bad input; anything else is our fault.
     throw_internal_error(e.what());
   } catch (...) {
-    throw_problem(500, "internal", "Internal error", "unknown exception while running the job");
+    throw_problem("internal", "unknown exception while running the job");
   }
 }
 
@@ -83,10 +84,8 @@ const JobKind& validate_job_request(const nlohmann::json& job) {
     const auto it = job.find("kind");
     if (it != job.end() && it->is_string() && !it->get<std::string>().empty() &&
         find_job_kind(it->get<std::string>()) == nullptr) {
-      throw_problem(422, "unknown-kind", "Unknown job kind",
-                    "job kind '" + echo_text(it->get<std::string>()) + "' is not known; known kinds: " +
-                        job_kind_names_text(),
-                    "/kind");
+      throw_problem("unknown-kind", "job kind '" + echo_text(it->get<std::string>()) + "' is not known; known kinds: " +
+                        job_kind_names_text(), "/kind");
     }
   }
   validate_against_schema(job, kJobEnvelopeSchema);

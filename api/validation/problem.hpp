@@ -43,8 +43,9 @@ class ProblemError : public std::runtime_error {
   Problem problem_;
 };
 
-// Prefer throw_problem(slug, detail, pointer) of api/validation/problem_types.hpp; for a slug of the problem
-// table the table's status and title are used whatever is passed here.
+// The older form, left only for the server's routes (server/http): every other caller uses
+// throw_problem(slug, detail, pointer) of api/validation/problem_types.hpp. For a slug of the
+// problem table the table's status and title are used whatever is passed here.
 [[noreturn]] void throw_problem(int status, std::string_view type_slug, std::string_view title,
                                 std::string detail, std::string pointer = "");
 

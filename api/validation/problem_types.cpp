@@ -18,6 +18,8 @@ constexpr std::array kProblemTypes = {
     ProblemType{"job-cancelled", 409, "Job cancelled"},
     ProblemType{"job-not-finished", 409, "Job not finished"},
     ProblemType{"job-too-large", 422, "Job too large"},
+    ProblemType{"json-too-deep", 400, "JSON nested too deeply"},
+    ProblemType{"json-too-many-values", 400, "JSON has too many values"},
     ProblemType{"length-required", 411, "Length required"},
     ProblemType{"malformed-json", 400, "Job is not valid JSON"},
     ProblemType{"method-not-allowed", 405, "Method not allowed"},

@@ -31,6 +31,7 @@
 #include <valijson/validator.hpp>
 
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/resources.hpp"
 
 namespace aeroresp::api {
@@ -39,7 +40,7 @@ namespace {
 constexpr std::string_view kSchemaDirectory = "schemas/";
 
 [[noreturn]] void throw_internal(std::string detail) {
-  throw_problem(500, "internal", "Internal error", std::move(detail));
+  throw_problem("internal", std::move(detail));
 }
 
 nlohmann::json parse_embedded_json(std::string_view resource_name) {
@@ -1038,7 +1039,7 @@ void validate_against_schema(const nlohmann::json& document, std::string_view sc
         detail += " '" + findings[i].pointer + "': " + sentence(findings[i].message);
       }
     }
-    throw_problem(422, "schema-violation", "Job does not match its schema", std::move(detail), primary.pointer);
+    throw_problem("schema-violation", std::move(detail), primary.pointer);
   }
 
   std::vector<Violation> violations;
@@ -1065,8 +1066,7 @@ void validate_against_schema(const nlohmann::json& document, std::string_view sc
     }
     detail += ".";
   }
-  throw_problem(422, "schema-violation", "Job does not match its schema", std::move(detail),
-                primary.pointer);
+  throw_problem("schema-violation", std::move(detail), primary.pointer);
 }
 
 }  // namespace aeroresp::api

@@ -6,16 +6,12 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/number_text.hpp"
 #include "core/parameter_error.hpp"
 
 namespace aeroresp::flutter {
 namespace {
 
-std::string shown(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", x);
-  return text;
-}
 
 }  // namespace
 
@@ -29,13 +25,13 @@ void SpeedRange::validate(double reference_speed_mps) const {
   require_parameter(from > 0.0 && std::isfinite(from), "/speed/from", "speed.from must be positive");
   if (!(to > from) || !std::isfinite(to)) {
     throw ParameterError("/speed/to", to == from ? "empty speed range: speed.to must exceed speed.from"
-                                                 : "speed.from (" + shown(from) + ") exceeds speed.to (" + shown(to) + ")");
+                                                 : "speed.from (" + number_text(from) + ") exceeds speed.to (" + number_text(to) + ")");
   }
   require_parameter(count >= 2, "/speed/count", "a speed range needs at least 2 speeds");
   require_parameter(count <= 20000, "/speed/count", "a speed range has at most 20000 speeds");
   if (!(to <= 1000.0 * reference_speed_mps)) {
-    throw ParameterError("/speed/to", "speed.to (" + shown(to) + ") exceeds 1000 reference speeds b_ref omega_ref (" +
-                                          shown(1000.0 * reference_speed_mps) +
+    throw ParameterError("/speed/to", "speed.to (" + number_text(to) + ") exceeds 1000 reference speeds b_ref omega_ref (" +
+                                          number_text(1000.0 * reference_speed_mps) +
                                           "): the reduced frequency would fall below 1e-3");
   }
 }

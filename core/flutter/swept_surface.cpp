@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <numbers>
+#include <utility>
 
 #include "core/numerics/gauss_legendre.hpp"
 #include "core/parameter_error.hpp"
@@ -175,14 +176,21 @@ Eigen::MatrixXcd SurfaceAerodynamics::operator()(double reduced_frequency_k, dou
 FlutterModel swept_surface_model(const SweptSurface& surface, const AssumedModes& modes, const Eigen::MatrixXd& stiffness,
                                  const Eigen::VectorXd& structural_damping_g, double reference_frequency_rad_s,
                                  const SurfaceAerodynamicsOptions& options) {
+  auto aerodynamics = std::make_shared<const SurfaceAerodynamics>(surface, modes, options);
+  return surface_flutter_model(surface, modes, stiffness, structural_damping_g, reference_frequency_rad_s,
+                               [aerodynamics](double k, double mach) { return (*aerodynamics)(k, mach); });
+}
+
+FlutterModel surface_flutter_model(const SweptSurface& surface, const AssumedModes& modes, const Eigen::MatrixXd& stiffness,
+                                   const Eigen::VectorXd& structural_damping_g, double reference_frequency_rad_s,
+                                   std::function<Eigen::MatrixXcd(double reduced_frequency, double mach)> aerodynamic_matrix) {
   FlutterModel model;
   model.mass = generalized_mass(surface.beam(), modes);
   model.stiffness = stiffness;
   model.structural_damping_g = structural_damping_g;
   model.reference_semichord_m = surface.reference_semichord_m();
   model.reference_frequency_rad_s = reference_frequency_rad_s;
-  auto aerodynamics = std::make_shared<const SurfaceAerodynamics>(surface, modes, options);
-  model.aerodynamic_matrix = [aerodynamics](double k, double mach) { return (*aerodynamics)(k, mach); };
+  model.aerodynamic_matrix = std::move(aerodynamic_matrix);
   for (const AssumedMode& m : modes.modes()) model.coordinate_names.push_back(m.name());
   model.validate();
   return model;

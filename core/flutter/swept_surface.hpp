@@ -23,6 +23,7 @@
 // follow from eq. 1's H and A of the pitch mode and need no separate code.
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "core/flutter/assumed_modes.hpp"
@@ -114,5 +115,11 @@ class SurfaceAerodynamics {
 FlutterModel swept_surface_model(const SweptSurface& surface, const AssumedModes& modes, const Eigen::MatrixXd& stiffness,
                                  const Eigen::VectorXd& structural_damping_g, double reference_frequency_rad_s,
                                  const SurfaceAerodynamicsOptions& options);
+
+// The same model with the aerodynamic matrix of any theory of the surface (strip theory above,
+// the Mach box lifting surface in core/unsteady_aero/lifting_surface_aerodynamics.hpp).
+FlutterModel surface_flutter_model(const SweptSurface& surface, const AssumedModes& modes, const Eigen::MatrixXd& stiffness,
+                                   const Eigen::VectorXd& structural_damping_g, double reference_frequency_rad_s,
+                                   std::function<Eigen::MatrixXcd(double reduced_frequency, double mach)> aerodynamic_matrix);
 
 }  // namespace aeroresp::flutter

@@ -9,6 +9,7 @@
 #include <utility>
 #include <stdexcept>
 
+#include "core/number_text.hpp"
 #include "core/parameter_error.hpp"
 
 namespace aeroresp::statistics {
@@ -18,17 +19,7 @@ namespace {
 using Type = ExtremePoint::Type;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string metres(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g m", x);
-  return buffer;
-}
-
-std::string number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
+std::string metres(double x) { return number_text(x) + " m"; }
 
 // Where `p` sits in the record: the sample nearest its altitude (a plateau's point is at the
 // middle of its run, whose value it has).
@@ -286,13 +277,13 @@ double guarded_ratio(double value, double reference, double reference_mean_excur
   }
   const double swing = std::isfinite(reference_mean_excursion) ? reference_mean_excursion : 0.0;
   if (reference == 0.0 || std::abs(reference) < min_fraction * swing) {
-    reason = "the reference's " + what + " (" + number(reference) + ") is too near zero to divide by: below " +
-             number(min_fraction) + " x its mean excursion (" + number(swing) + ")";
+    reason = "the reference's " + what + " (" + number_text(reference) + ") is too near zero to divide by: below " +
+             number_text(min_fraction) + " x its mean excursion (" + number_text(swing) + ")";
     return kNaN;
   }
   const double r = value / reference;
   if (!std::isfinite(r) || !(r > 0.0)) {
-    reason = "the " + what + " and the reference's (" + number(value) + ", " + number(reference) +
+    reason = "the " + what + " and the reference's (" + number_text(value) + ", " + number_text(reference) +
              ") differ in sign: no ratio";
     return kNaN;
   }

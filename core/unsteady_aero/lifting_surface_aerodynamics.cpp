@@ -85,17 +85,9 @@ Eigen::MatrixXcd LiftingSurfaceAerodynamics::operator()(double k, double mach) c
 FlutterModel lifting_surface_flutter_model(const SweptSurface& surface, const AssumedModes& modes,
                                            const Eigen::MatrixXd& stiffness, const Eigen::VectorXd& structural_damping_g,
                                            double reference_frequency_rad_s, const LiftingSurfaceOptions& options) {
-  FlutterModel model;
-  model.mass = generalized_mass(surface.beam(), modes);
-  model.stiffness = stiffness;
-  model.structural_damping_g = structural_damping_g;
-  model.reference_semichord_m = surface.reference_semichord_m();
-  model.reference_frequency_rad_s = reference_frequency_rad_s;
   auto aerodynamics = std::make_shared<const LiftingSurfaceAerodynamics>(surface, modes, options);
-  model.aerodynamic_matrix = [aerodynamics](double k, double mach) { return (*aerodynamics)(k, mach); };
-  for (const AssumedMode& m : modes.modes()) model.coordinate_names.push_back(m.name());
-  model.validate();
-  return model;
+  return surface_flutter_model(surface, modes, stiffness, structural_damping_g, reference_frequency_rad_s,
+                               [aerodynamics](double k, double mach) { return (*aerodynamics)(k, mach); });
 }
 
 }  // namespace aeroresp::flutter

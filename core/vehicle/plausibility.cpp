@@ -5,14 +5,10 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/number_text.hpp"
+
 namespace aeroresp::vehicle {
 namespace {
-
-std::string plausibility_number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", x);
-  return text;
-}
 
 // Simpson's rule of f over [a, b] with `intervals` (even) steps.
 template <class F>
@@ -45,15 +41,15 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
   std::vector<PlausibilityFinding> out;
   const double length = body.length_m(), radius = max_radius_m(body), mass = band.mass_kg;
   const double volume = envelope_volume_m3(body);
-  const std::string band_words = " (band " + plausibility_number(band.flight_time_s) + " s)";
+  const std::string band_words = " (band " + number_text(band.flight_time_s) + " s)";
   if (volume > 0.0 && mass > 0.0) {
     const double density = mass / volume;
     if (density < limits.min_density_kgpm3 || density > limits.max_density_kgpm3) {
-      out.push_back({"mass_kg", "mass " + plausibility_number(mass) + " kg in the body's envelope of " +
-                                    plausibility_number(volume) + " m^3 is a mean density of " +
-                                    plausibility_number(density) + " kg/m^3, outside " +
-                                    plausibility_number(limits.min_density_kgpm3) + "-" +
-                                    plausibility_number(limits.max_density_kgpm3) +
+      out.push_back({"mass_kg", "mass " + number_text(mass) + " kg in the body's envelope of " +
+                                    number_text(volume) + " m^3 is a mean density of " +
+                                    number_text(density) + " kg/m^3, outside " +
+                                    number_text(limits.min_density_kgpm3) + "-" +
+                                    number_text(limits.max_density_kgpm3) +
                                     " kg/m^3 for a vehicle: is the mass in kg (not tonnes)?" + band_words});
     }
   }
@@ -63,11 +59,11 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
     const double k_max = std::hypot(arm, radius), k_min = limits.min_gyration_fraction * length;
     if (k > k_max || k < k_min) {
       out.push_back({"pitch_inertia_kgm2",
-                     "pitch inertia " + plausibility_number(band.pitch_inertia_kgm2) + " kg m^2 over mass " +
-                         plausibility_number(mass) + " kg is a radius of gyration of " + plausibility_number(k) +
-                         " m; a body " + plausibility_number(length) + " m long with its c.g. at " +
-                         plausibility_number(band.cg_station_m) + " m allows " + plausibility_number(k_min) + "-" +
-                         plausibility_number(k_max) + " m: are the inertia (kg m^2) and the mass (kg) in SI units?" +
+                     "pitch inertia " + number_text(band.pitch_inertia_kgm2) + " kg m^2 over mass " +
+                         number_text(mass) + " kg is a radius of gyration of " + number_text(k) +
+                         " m; a body " + number_text(length) + " m long with its c.g. at " +
+                         number_text(band.cg_station_m) + " m allows " + number_text(k_min) + "-" +
+                         number_text(k_max) + " m: are the inertia (kg m^2) and the mass (kg) in SI units?" +
                          band_words});
     }
   }
@@ -85,12 +81,12 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
       const double f_min = limits.min_bending_speed_mps * radius / (length * length);
       const double f_max = limits.max_bending_speed_mps * radius / (length * length);
       out.push_back({"bending_modes/" + std::to_string(lowest) + "/frequency_hz",
-                     "the lowest bending frequency " + plausibility_number(f) + " Hz is outside " +
-                         plausibility_number(f_min) + "-" + plausibility_number(f_max) + " Hz for a body " +
-                         plausibility_number(length) + " m long of radius " + plausibility_number(radius) +
-                         " m (f_1 L^2 / R_max = " + plausibility_number(c) + " m/s, a free-free tube gives " +
-                         plausibility_number(limits.min_bending_speed_mps) + "-" +
-                         plausibility_number(limits.max_bending_speed_mps) + "): is it in Hz (not rad/s)?" +
+                     "the lowest bending frequency " + number_text(f) + " Hz is outside " +
+                         number_text(f_min) + "-" + number_text(f_max) + " Hz for a body " +
+                         number_text(length) + " m long of radius " + number_text(radius) +
+                         " m (f_1 L^2 / R_max = " + number_text(c) + " m/s, a free-free tube gives " +
+                         number_text(limits.min_bending_speed_mps) + "-" +
+                         number_text(limits.max_bending_speed_mps) + "): is it in Hz (not rad/s)?" +
                          band_words});
     }
   }
@@ -102,9 +98,9 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
     const double bound = mass * y_max * y_max;
     if (mode.generalized_mass_kg > bound * 1.0001) {
       out.push_back({"bending_modes/" + std::to_string(i) + "/generalized_mass_kg",
-                     "generalized mass " + plausibility_number(mode.generalized_mass_kg) + " kg exceeds the band's mass " +
-                         plausibility_number(mass) + " kg times the shape's largest square " +
-                         plausibility_number(y_max * y_max) + " (T = int Y^2 dm): is the band's mass_kg in kg?" +
+                     "generalized mass " + number_text(mode.generalized_mass_kg) + " kg exceeds the band's mass " +
+                         number_text(mass) + " kg times the shape's largest square " +
+                         number_text(y_max * y_max) + " (T = int Y^2 dm): is the band's mass_kg in kg?" +
                          band_words});
     }
   }
@@ -113,18 +109,18 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
     slosh_total += band.slosh_modes[i].mass_kg;
     if (band.slosh_modes[i].mass_kg >= mass) {
       out.push_back({"slosh_modes/" + std::to_string(i) + "/mass_kg",
-                     "slosh mass " + plausibility_number(band.slosh_modes[i].mass_kg) + " kg is not below the band's mass " +
-                         plausibility_number(mass) + " kg" + band_words});
+                     "slosh mass " + number_text(band.slosh_modes[i].mass_kg) + " kg is not below the band's mass " +
+                         number_text(mass) + " kg" + band_words});
     }
   }
   if (band.slosh_modes.size() > 1 && slosh_total >= mass &&
       std::none_of(band.slosh_modes.begin(), band.slosh_modes.end(), [&](const SloshMode& s) { return s.mass_kg >= mass; })) {
-    out.push_back({"slosh_modes", "the slosh masses sum to " + plausibility_number(slosh_total) +
-                                      " kg, not below the band's mass " + plausibility_number(mass) + " kg" + band_words});
+    out.push_back({"slosh_modes", "the slosh masses sum to " + number_text(slosh_total) +
+                                      " kg, not below the band's mass " + number_text(mass) + " kg" + band_words});
   }
   if (band.engine.mass_kg >= mass && band.engine.mass_kg > 0.0) {
-    out.push_back({"engine/mass_kg", "engine mass " + plausibility_number(band.engine.mass_kg) +
-                                         " kg is not below the band's mass " + plausibility_number(mass) + " kg" +
+    out.push_back({"engine/mass_kg", "engine mass " + number_text(band.engine.mass_kg) +
+                                         " kg is not below the band's mass " + number_text(mass) + " kg" +
                                          band_words});
   }
   return out;
@@ -152,17 +148,17 @@ std::vector<PlausibilityFinding> inconsistent_mode_data(const geometry::BodyOfRe
       // The frequency the table and the generalized mass imply (where the table's stiffness is positive).
       const std::string implied =
           from_table > 0.0
-              ? ", the frequency of " + plausibility_number(std::sqrt(from_table / mode.generalized_mass_kg) /
+              ? ", the frequency of " + number_text(std::sqrt(from_table / mode.generalized_mass_kg) /
                                                             (2.0 * std::numbers::pi)) + " Hz"
               : "";
       out.push_back({"bending_modes/" + std::to_string(i) + "/bending_moment",
                      "mode " + std::to_string(i + 1) + "'s moment table gives a generalized stiffness int M Y'' dx = " +
-                         plausibility_number(from_table) + " N/m, " + plausibility_number(ratio) +
-                         " times omega^2 T = " + plausibility_number(stiffness) + " N/m of its frequency " +
-                         plausibility_number(mode.frequency_hz) + " Hz and generalized mass" + implied +
+                         number_text(from_table) + " N/m, " + number_text(ratio) +
+                         " times omega^2 T = " + number_text(stiffness) + " N/m of its frequency " +
+                         number_text(mode.frequency_hz) + " Hz and generalized mass" + implied +
                          ": the table belongs to another frequency or shape, so bending_moment@ of this mode is "
                          "inconsistent (give the table that goes with the frequency, M = EI Y'')" +
-                         " (band " + plausibility_number(band.flight_time_s) + " s)"});
+                         " (band " + number_text(band.flight_time_s) + " s)"});
     }
   }
   return out;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "api/inputs/field_reader.hpp"
 #include "api/validation/problem.hpp"
 #include "core/statistics/extreme_excursions.hpp"
 #include "core/statistics/ratio_table.hpp"
@@ -16,10 +17,6 @@ namespace {
 
 using nlohmann::json;
 using statistics::ExtremePoint;
-
-[[noreturn]] void invalid_extremes(std::string detail, std::string pointer) {
-  throw_problem(422, "invalid-value", "Invalid value", std::move(detail), std::move(pointer));
-}
 
 
 // A point's type from its neighbours: above every neighbour is a MAX, below every one a MIN.
@@ -47,13 +44,27 @@ std::vector<ExtremePoint> parse_user_points(const json& list, const std::string&
     } else if (list.size() >= 2) {
       const auto inferred = type_from_neighbours(values, k);
       if (!inferred) {
-        invalid_extremes("cannot tell whether point " + std::to_string(k) +
-                    " is a MAX or a MIN: it is not above or below all its neighbours; give \"type\"",
-                at);
+        invalid_value(at, "cannot tell whether point " + std::to_string(k) +
+                    " is a MAX or a MIN: it is not above or below all its neighbours; give \"type\"");
       }
       point.type = *inferred;
     }
     points.push_back(point);
+  }
+  return points;
+}
+
+// The points a user selected, read and checked as a selection (the pointer names the point
+// and field at fault).
+std::vector<ExtremePoint> read_selected_points(const json& list, const std::string& pointer) {
+  std::vector<ExtremePoint> points = parse_user_points(list, pointer);
+  if (const auto issue = statistics::find_selection_issue(points)) {
+    std::string at = pointer;
+    if (issue->index != statistics::SelectionIssue::npos) {
+      at = append_json_pointer(at, std::to_string(issue->index));
+      if (!issue->field.empty()) at = append_json_pointer(at, issue->field);
+    }
+    invalid_value(at, issue->what);
   }
   return points;
 }
@@ -68,17 +79,16 @@ std::vector<double> finite_numbers(const json& list) {
 // Checks the sampled record field by field, so the problem points at the sample.
 void check_record(const std::vector<double>& altitude, const std::vector<double>& values, const std::string& pointer) {
   if (altitude.size() != values.size()) {
-    invalid_extremes("values has " + std::to_string(values.size()) + " samples but altitude_m has " +
-                std::to_string(altitude.size()),
-            pointer + "/values");
+    invalid_value(pointer + "/values", "values has " + std::to_string(values.size()) + " samples but altitude_m has " +
+                std::to_string(altitude.size()));
   }
-  if (values.size() < 3) invalid_extremes("a sampled response needs at least 3 samples", pointer + "/values");
+  if (values.size() < 3) invalid_value(pointer + "/values", "a sampled response needs at least 3 samples");
   for (std::size_t k = 0; k < values.size(); ++k) {
     const std::string index = std::to_string(k);
-    if (!std::isfinite(altitude[k])) invalid_extremes("altitude_m " + index + " is not finite", pointer + "/altitude_m/" + index);
-    if (!std::isfinite(values[k])) invalid_extremes("value " + index + " is not finite", pointer + "/values/" + index);
+    if (!std::isfinite(altitude[k])) invalid_value(pointer + "/altitude_m/" + index, "altitude_m " + index + " is not finite");
+    if (!std::isfinite(values[k])) invalid_value(pointer + "/values/" + index, "value " + index + " is not finite");
     if (k > 0 && !(altitude[k] > altitude[k - 1])) {
-      invalid_extremes("altitude_m must increase strictly; sample " + index + " does not", pointer + "/altitude_m/" + index);
+      invalid_value(pointer + "/altitude_m/" + index, "altitude_m must increase strictly; sample " + index + " does not");
     }
   }
 }
@@ -92,7 +102,7 @@ json run_extremes_job(const json& job, JobContext& /*context*/) {
   const std::string reference = job.value("reference", std::string("PWLG"));
   const json& sets = job.at("sets");
   if (reference_given && !sets.contains(reference)) {
-    invalid_extremes("reference '" + reference + "' is not one of the sets", "/reference");
+    invalid_value("/reference", "reference '" + reference + "' is not one of the sets");
   }
 
   statistics::BandStatistics per_band;
@@ -106,16 +116,7 @@ json run_extremes_job(const json& job, JobContext& /*context*/) {
       // sample), else of the given points.
       double abs_max = 0.0;
       if (entry.contains("points")) {
-        const std::string points_pointer = pointer + "/points";
-        points = parse_user_points(entry.at("points"), points_pointer);
-        if (const auto issue = statistics::find_selection_issue(points)) {
-          std::string at = points_pointer;
-          if (issue->index != statistics::SelectionIssue::npos) {
-            at = append_json_pointer(at, std::to_string(issue->index));
-            if (!issue->field.empty()) at = append_json_pointer(at, issue->field);
-          }
-          invalid_extremes(issue->what, at);
-        }
+        points = read_selected_points(entry.at("points"), pointer + "/points");
         for (const auto& p : points) abs_max = std::max(abs_max, std::abs(p.value));
         provenance = {{"selected_by", "user"}};
       } else {
@@ -125,10 +126,9 @@ json run_extremes_job(const json& job, JobContext& /*context*/) {
         const auto candidates = statistics::local_extremes(altitude, values, selection.include_record_ends);
         points = statistics::filter_envelope_extremes(candidates, selection);
         if (points.size() < 3) {
-          invalid_extremes("the response has " + std::to_string(candidates.size()) +
+          invalid_value(pointer, "the response has " + std::to_string(candidates.size()) +
                       " turning points; the line fit needs at least 3 envelope extremes (2 excursions): "
-                      "give a longer window or choose the points",
-                  pointer);
+                      "give a longer window or choose the points");
         }
         provenance = {{"selected_by", "automatic"}, {"candidate_count", candidates.size()}};
       }
@@ -157,9 +157,8 @@ json run_extremes_job(const json& job, JobContext& /*context*/) {
   for (const auto& [rep, coordinates] : per_band) {
     for (const auto& [coordinate, stats] : coordinates) {
       if (!base.contains(coordinate)) {
-        invalid_extremes("'" + coordinate + "' of " + rep + " has no counterpart in the reference '" + reference +
-                    "' to take ratios to",
-                append_json_pointer(append_json_pointer("/sets", rep), coordinate));
+        invalid_value(append_json_pointer(append_json_pointer("/sets", rep), coordinate), "'" + coordinate + "' of " + rep + " has no counterpart in the reference '" + reference +
+                    "' to take ratios to");
       }
     }
   }
@@ -175,7 +174,7 @@ JobEstimate estimate_extremes_job(const json& job) {
   const std::string reference = job.value("reference", std::string("PWLG"));
   const json& sets = job.at("sets");
   if (job.contains("reference") && !sets.contains(reference)) {
-    invalid_extremes("reference '" + reference + "' is not one of the sets", "/reference");
+    invalid_value("/reference", "reference '" + reference + "' is not one of the sets");
   }
   JobEstimate estimate;
   estimate.work = 10.0;
@@ -185,16 +184,7 @@ JobEstimate estimate_extremes_job(const json& job) {
       const std::string pointer = append_json_pointer(append_json_pointer("/sets", rep), coordinate);
       double n = 0.0;
       if (entry.contains("points")) {
-        const std::string points_pointer = pointer + "/points";
-        const std::vector<ExtremePoint> points = parse_user_points(entry.at("points"), points_pointer);
-        if (const auto issue = statistics::find_selection_issue(points)) {
-          std::string at = points_pointer;
-          if (issue->index != statistics::SelectionIssue::npos) {
-            at = append_json_pointer(at, std::to_string(issue->index));
-            if (!issue->field.empty()) at = append_json_pointer(at, issue->field);
-          }
-          invalid_extremes(issue->what, at);
-        }
+        const std::vector<ExtremePoint> points = read_selected_points(entry.at("points"), pointer + "/points");
         n = static_cast<double>(points.size());
         estimate.work += 2.0 * n;
       } else {

@@ -14,6 +14,7 @@
 #include "api/inputs/field_reader.hpp"
 #include "api/jobs/job_cost.hpp"
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/jobs/result_warnings.hpp"
 #include "api/inputs/surface_catalog.hpp"
 #include "core/flutter/assumed_modes.hpp"
@@ -650,8 +651,7 @@ FlutterSetup setup_flutter(const json& job) {
     if (catalog == nullptr) {
       std::string known;
       for (const std::string& n : surface_catalog_names()) known += (known.empty() ? "" : ", ") + n;
-      throw_problem(404, "unknown-surface", "Unknown surface",
-                    "no catalog surface '" + catalog_name + "'; known: " + known, "/model/catalog");
+      throw_problem("unknown-surface", "no catalog surface '" + catalog_name + "'; known: " + known, "/model/catalog");
     }
     json surface = catalog->at("surface");
     for (const char* key : {"g", "modes", "strips", "aero_chord", "fit"}) {

@@ -62,10 +62,8 @@ GrowthSetup setup_growth_functions(const json& job) {
   if (job.contains("method")) {
     if (job.at("method") == "closed_form") {
       if (!closed_ok) {
-        throw_problem(422, "invalid-value", "Invalid value",
-                      "the closed form (CR-326 App. II) covers expanding conic regions only and this body has a "
-                      "contracting one; use \"quadrature\"",
-                      "/method");
+        invalid_value("/method", "the closed form (CR-326 App. II) covers expanding conic regions only and this body has a "
+                      "contracting one; use \"quadrature\"");
       }
       method = aero::GrowthMethod::ClosedForm;
     } else {
@@ -75,10 +73,8 @@ GrowthSetup setup_growth_functions(const json& job) {
   const double samples = setup.samples = std::floor(t_end / dt + 1e-9) + 1.0;
   const double limit = method == aero::GrowthMethod::Quadrature ? kMaxQuadratureSamples : kMaxSamples;
   if (samples > limit) {
-    throw_problem(422, "invalid-value", "Invalid value",
-                  "t_end_s / dt_s gives " + json(samples).dump() + " samples; at most " +
-                      std::to_string(static_cast<long long>(limit)) + " with this method",
-                  "/dt_s");
+    invalid_value("/dt_s", "t_end_s / dt_s gives " + json(samples).dump() + " samples; at most " +
+                      std::to_string(static_cast<long long>(limit)) + " with this method");
   }
   if (static_cast<double>(setup.every) > samples) {
     invalid_value("/output_every", "output_every (" + std::to_string(setup.every) + ") exceeds the " +

@@ -42,10 +42,6 @@ double gust_lump_count(const geometry::BodyOfRevolution& body, double max_lump_l
   return lumps;
 }
 
-[[noreturn]] void invalid_gust_sweep(std::string detail, std::string pointer) {
-  throw_problem(422, "invalid-value", "Invalid value", std::move(detail), std::move(pointer));
-}
-
 struct Sweep {
   std::string pointer;  // "/wavelength_m" or "/lb_over_lg"
   std::vector<double> wavelengths_m;
@@ -54,9 +50,9 @@ struct Sweep {
 std::vector<double> evenly_spaced(const json& spec, const std::string& pointer) {
   const double from = spec.at("from").get<double>(), to = spec.at("to").get<double>();
   const auto count = static_cast<std::size_t>(FieldReader(spec, pointer).integer("count", 1, 20000));
-  if (from > to) invalid_gust_sweep("sweep 'from' (" + spec.at("from").dump() + ") exceeds 'to' (" + spec.at("to").dump() + ")", pointer + "/from");
-  if (count == 1 && from != to) invalid_gust_sweep("a sweep of count 1 needs from = to", pointer + "/count");
-  if (count > 1 && from == to) invalid_gust_sweep("a sweep of " + std::to_string(count) + " values needs from < to", pointer + "/to");
+  if (from > to) invalid_value(pointer + "/from", "sweep 'from' (" + spec.at("from").dump() + ") exceeds 'to' (" + spec.at("to").dump() + ")");
+  if (count == 1 && from != to) invalid_value(pointer + "/count", "a sweep of count 1 needs from = to");
+  if (count > 1 && from == to) invalid_value(pointer + "/to", "a sweep of " + std::to_string(count) + " values needs from < to");
   std::vector<double> v(count);
   for (std::size_t i = 0; i < count; ++i) v[i] = count == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
   return v;
@@ -188,9 +184,8 @@ GustSweepSetup setup_gust_sweep(const json& job) {
   // Read as a 64-bit integer: 2^31 or 2^53 must not wrap into a valid (or negative) index.
   const std::int64_t mode_asked = FieldReader(job).integer("mode", 1);
   if (mode_asked > static_cast<std::int64_t>(band.bending_modes.size())) {
-    invalid_gust_sweep("band " + json(band.flight_time_s).dump() + " s has " + std::to_string(band.bending_modes.size()) +
-                " bending modes, not " + std::to_string(mode_asked),
-            "/mode");
+    invalid_value("/mode", "band " + json(band.flight_time_s).dump() + " s has " + std::to_string(band.bending_modes.size()) +
+                " bending modes, not " + std::to_string(mode_asked));
   }
   const int mode_number = g.mode_number = static_cast<int>(mode_asked);
   g.method = job.value("method", std::string("single_mode"));
@@ -199,14 +194,13 @@ GustSweepSetup setup_gust_sweep(const json& job) {
   const auto& reps = g.reps;
   if (!coupled) {
     if (reps.size() != 1 || reps[0] == aero::Representation::PenetrationWithLiftGrowth) {
-      invalid_gust_sweep("single_mode takes one of PP or II (the report's loads are quasi-steady: no lift growth)", "/aero");
+      invalid_value("/aero", "single_mode takes one of PP or II (the report's loads are quasi-steady: no lift growth)");
     }
   } else {
     for (const char* field : {"separated_flow", "fins", "entry_state", "solution"}) {
       if (job.contains(field)) {
-        invalid_gust_sweep(std::string(field) + " is part of the single-mode model only; the coupled model's forcing is the "
-                                     "attached-flow slender-body growth functions",
-                "/" + std::string(field));
+        invalid_value("/" + std::string(field), std::string(field) + " is part of the single-mode model only; the coupled model's forcing is the "
+                                     "attached-flow slender-body growth functions");
       }
     }
   }
@@ -222,19 +216,17 @@ GustSweepSetup setup_gust_sweep(const json& job) {
   if (!(g.lumps <= kMaxGustLumps)) {
     char count[32];
     std::snprintf(count, sizeof count, "%.4g", g.lumps);
-    invalid_gust_sweep("max_lump_length_m cuts the body into " + std::string(count) + " lumps; at most " +
-                           std::to_string(static_cast<long long>(kMaxGustLumps)) + ": give a longer one",
-                       "/max_lump_length_m");
+    invalid_value("/max_lump_length_m", "max_lump_length_m cuts the body into " + std::string(count) + " lumps; at most " +
+                           std::to_string(static_cast<long long>(kMaxGustLumps)) + ": give a longer one");
   }
   g.model = with_parameter_pointer("", [&] {
     return gust::single_mode_gust_model(vehicle->body, mode, mode_number, flow, g.config);
   });
   const auto& model = g.model;
   if (!(model.damping.total() > 0.0 && model.damping.total() < 1.0)) {
-    invalid_gust_sweep("total damping zeta_T = " + std::to_string(model.damping.total()) + " (structural " +
+    invalid_value(job.contains("separated_flow") ? "/separated_flow" : "/mode", "total damping zeta_T = " + std::to_string(model.damping.total()) + " (structural " +
                 std::to_string(model.damping.structural) + ", aerodynamic " + std::to_string(model.damping.aerodynamic) +
-                ") is not in (0, 1): the mode is aeroelastically unstable here and has no bounded gust response",
-            job.contains("separated_flow") ? "/separated_flow" : "/mode");
+                ") is not in (0, 1): the mode is aeroelastically unstable here and has no bounded gust response");
   }
 
   g.sweep = sweep_from_job(job, lb);
@@ -249,7 +241,7 @@ GustSweepSetup setup_gust_sweep(const json& job) {
   }
   if (coupled) {
     if (sweep.wavelengths_m.size() > kMaxCoupledWavelengths) {
-      invalid_gust_sweep("the coupled method takes at most " + std::to_string(kMaxCoupledWavelengths) + " wavelengths", sweep.pointer + "/count");
+      invalid_value(sweep.pointer + "/count", "the coupled method takes at most " + std::to_string(kMaxCoupledWavelengths) + " wavelengths");
     }
     auto& cs = g.cs;
     if (job.contains("coupled")) {
@@ -261,20 +253,19 @@ GustSweepSetup setup_gust_sweep(const json& job) {
       record = std::max(record, gust::coupled_record_s({settings.amplitude_mps, l, settings.cycles, flow.velocity_mps}, cs));
     }
     if (record > kMaxCoupledRecordS) {
-      invalid_gust_sweep("the longest wavelength needs a " + std::to_string(record) + " s record (cycles L_g/U + tail); at most " +
-                  std::to_string(kMaxCoupledRecordS) + " s",
-              sweep.pointer);
+      invalid_value(sweep.pointer, "the longest wavelength needs a " + std::to_string(record) + " s record (cycles L_g/U + tail); at most " +
+                  std::to_string(kMaxCoupledRecordS) + " s");
     }
     g.record = record;
     const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle->body);
     if (job.contains("coordinates")) {
       const auto& list = job.at("coordinates");
-      if (!list.is_array() || list.empty()) invalid_gust_sweep("'coordinates' must be a non-empty array of names", "/coordinates");
+      if (!list.is_array() || list.empty()) invalid_value("/coordinates", "'coordinates' must be a non-empty array of names");
       for (std::size_t c = 0; c < list.size(); ++c) {
         const std::string pointer = "/coordinates/" + std::to_string(c);
-        if (!list[c].is_string()) invalid_gust_sweep("a coordinate is a name", pointer);
+        if (!list[c].is_string()) invalid_value(pointer, "a coordinate is a name");
         const auto name = list[c].get<std::string>();
-        if (const auto problem = response::coordinate_problem(model_eom, band, vehicle->stations, name)) invalid_gust_sweep(*problem, pointer);
+        if (const auto problem = response::coordinate_problem(model_eom, band, vehicle->stations, name)) invalid_value(pointer, *problem);
         g.coordinates.push_back(name);
       }
     } else {
@@ -283,7 +274,7 @@ GustSweepSetup setup_gust_sweep(const json& job) {
       }
     }
   } else if (job.contains("coordinates")) {
-    invalid_gust_sweep("'coordinates' are reported by the coupled method only", "/coordinates");
+    invalid_value("/coordinates", "'coordinates' are reported by the coupled method only");
   }
   return g;
 }

@@ -61,8 +61,7 @@ ImpulseSetup setup_impulse_response(const json& job) {
   const double duration = setup.duration = job.value("duration_s", 20.0);
   const double output_dt = setup.output_dt = job.value("output_dt_s", 0.01);
   if (duration / output_dt + 1.0 > kMaxOutputSamples) {
-    throw_problem(422, "invalid-value", "Invalid value",
-                  "duration_s / output_dt_s gives more than 1e6 output samples per coordinate", "/output_dt_s");
+    invalid_value("/output_dt_s", "duration_s / output_dt_s gives more than 1e6 output samples per coordinate");
   }
   dynamics::GustEntryOptions& settings = setup.settings;
   settings.duration_s = duration;
@@ -79,20 +78,20 @@ ImpulseSetup setup_impulse_response(const json& job) {
   try {
     setup.model = dynamics::assemble_equations_of_motion(band, setup.vehicle->body);
   } catch (const std::invalid_argument& e) {
-    throw_problem(422, "invalid-value", "Invalid value", e.what(), "/vehicle");
+    invalid_value("/vehicle", e.what());
   }
   if (job.contains("load_indicators")) {
     const auto& list = job.at("load_indicators");
-    if (!list.is_array()) throw_problem(422, "invalid-value", "Invalid value", "'load_indicators' must be an array of names", "/load_indicators");
+    if (!list.is_array()) invalid_value("/load_indicators", "'load_indicators' must be an array of names");
     for (std::size_t c = 0; c < list.size(); ++c) {
       const std::string pointer = "/load_indicators/" + std::to_string(c);
-      if (!list[c].is_string()) throw_problem(422, "invalid-value", "Invalid value", "a load indicator is a name", pointer);
+      if (!list[c].is_string()) invalid_value(pointer, "a load indicator is a name");
       const auto name = list[c].get<std::string>();
       if (setup.model.index_of(name) >= 0) {
-        throw_problem(422, "invalid-value", "Invalid value", "'" + name + "' is a model coordinate, reported anyway", pointer);
+        invalid_value(pointer, "'" + name + "' is a model coordinate, reported anyway");
       }
       if (const auto problem = response::coordinate_problem(setup.model, band, setup.vehicle->stations, name)) {
-        throw_problem(422, "invalid-value", "Invalid value", *problem, pointer);
+        invalid_value(pointer, *problem);
       }
       setup.indicators.push_back(*response::output_coordinate(setup.model, band, name, setup.vehicle->stations));
     }

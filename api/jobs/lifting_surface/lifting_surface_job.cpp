@@ -9,6 +9,7 @@
 
 #include "api/inputs/field_reader.hpp"
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/inputs/surface_catalog.hpp"
 #include "api/jobs/result_json.hpp"
 #include "core/flutter/assumed_modes.hpp"
@@ -99,8 +100,7 @@ Described describe_surface(const json& job) {
   if (document == nullptr) {
     std::string known;
     for (const std::string& n : surface_catalog_names()) known += (known.empty() ? "" : ", ") + n;
-    throw_problem(404, "unknown-surface", "Unknown surface", "no catalog surface '" + name + "'; known: " + known,
-                  "/model/catalog");
+    throw_problem("unknown-surface", "no catalog surface '" + name + "'; known: " + known, "/model/catalog");
   }
   json surface = document->at("surface");
   if (model.contains("modes")) surface["modes"] = model.at("modes");

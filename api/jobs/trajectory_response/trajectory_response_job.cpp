@@ -38,14 +38,6 @@ struct TrajectoryRequest {
   bool compare_frozen = false;
 };
 
-const vehicle::VehicleBand& first_band_of(const vehicle::Vehicle& v) {
-  const vehicle::VehicleBand* first = &v.bands.front();
-  for (const auto& b : v.bands) {
-    if (b.flight_time_s < first->flight_time_s) first = &b;
-  }
-  return *first;
-}
-
 TrajectoryRequest read_trajectory_request(const json& job) {
   TrajectoryRequest r;
   r.vehicle = resolve_job_vehicle(job);
@@ -55,7 +47,7 @@ TrajectoryRequest read_trajectory_request(const json& job) {
   r.codes = std::move(representations.codes);
   r.reference = std::move(representations.reference);
   if (r.vehicle->bands.empty()) invalid_value("/vehicle", "the vehicle has no bands");
-  const auto& band = first_band_of(*r.vehicle);
+  const auto& band = earliest_band(*r.vehicle);
   if (job.contains("coordinates")) {
     for (const auto& c : job.at("coordinates")) r.coordinates.push_back(c.get<std::string>());
   } else {
@@ -85,18 +77,7 @@ TrajectoryRequest read_trajectory_request(const json& job) {
   try {
     const auto size = response::trajectory_size(r.settings);
     (void)size;
-    double first = r.vehicle->bands.front().flight_time_s, last = first;
-    for (const auto& b : r.vehicle->bands) {
-      first = std::min(first, b.flight_time_s);
-      last = std::max(last, b.flight_time_s);
-    }
-    if (r.settings.from_s < first - 1e-9 || r.settings.from_s > last) {
-      invalid_value("/flight_time_s/from", "the flight must start within the vehicle's bands (" + json(first).dump() + "-" +
-                                               json(last).dump() + " s): coefficients are interpolated, never extrapolated");
-    }
-    if (r.settings.to_s > last + 1e-9) {
-      invalid_value("/flight_time_s/to", "the flight must end by the vehicle's last band (" + json(last).dump() + " s)");
-    }
+    check_flight_within_bands(*r.vehicle, r.settings);
     if (r.settings.frozen_at_s) (void)resolve_band_at(*r.vehicle, *r.settings.frozen_at_s, "/coefficients/frozen_at_s");
     // The wind must cover the altitudes flown (the refusal names the time its top is reached).
     response::check_trajectory_wind(*r.vehicle, *r.wind, r.settings);
@@ -167,11 +148,34 @@ namespace {
 // Per step and representation: four stages of an n x n product and the penetration forces
 // (some tens of wind intervals over the kernel's reach, two bands).
 double trajectory_step_work(const vehicle::Vehicle& vehicle, std::size_t representations) {
-  const auto& band = first_band_of(vehicle);
+  const auto& band = earliest_band(vehicle);
   const double states = 2.0 * static_cast<double>(dynamics::assemble_equations_of_motion(band, vehicle.body).size());
   return static_cast<double>(representations) * (states * states * 4.0 / 1000.0 + 3.0);
 }
 }  // namespace
+
+const vehicle::VehicleBand& earliest_band(const vehicle::Vehicle& v) {
+  const vehicle::VehicleBand* first = &v.bands.front();
+  for (const auto& b : v.bands) {
+    if (b.flight_time_s < first->flight_time_s) first = &b;
+  }
+  return *first;
+}
+
+void check_flight_within_bands(const vehicle::Vehicle& vehicle, const response::TrajectorySettings& settings) {
+  double first = vehicle.bands.front().flight_time_s, last = first;
+  for (const auto& b : vehicle.bands) {
+    first = std::min(first, b.flight_time_s);
+    last = std::max(last, b.flight_time_s);
+  }
+  if (settings.from_s < first - 1e-9 || settings.from_s > last) {
+    invalid_value("/flight_time_s/from", "the flight must start within the vehicle's bands (" + json(first).dump() + "-" +
+                                             json(last).dump() + " s): coefficients are interpolated, never extrapolated");
+  }
+  if (settings.to_s > last + 1e-9) {
+    invalid_value("/flight_time_s/to", "the flight must end by the vehicle's last band (" + json(last).dump() + " s)");
+  }
+}
 
 double trajectory_flight_work(const vehicle::Vehicle& vehicle, const response::TrajectorySettings& settings,
                               std::size_t representations) {

@@ -14,6 +14,13 @@ namespace aeroresp::api {
 nlohmann::json run_trajectory_response_job(const nlohmann::json& job, JobContext& context);
 JobEstimate estimate_trajectory_response_job(const nlohmann::json& job);
 
+// The band of the earliest flight time (where a flight's state and growth functions start).
+const vehicle::VehicleBand& earliest_band(const vehicle::Vehicle& vehicle);
+
+// 422 at /flight_time_s/from or /to unless the flight starts within the vehicle's bands and ends
+// by its last one (the coefficients are interpolated, never extrapolated).
+void check_flight_within_bands(const vehicle::Vehicle& vehicle, const response::TrajectorySettings& settings);
+
 // The work (~microseconds) of one flight of `representations` representations through a wind:
 // what estimate_trajectory_response_job counts per flight, and wind_ensemble per profile.
 double trajectory_flight_work(const vehicle::Vehicle& vehicle, const response::TrajectorySettings& settings,

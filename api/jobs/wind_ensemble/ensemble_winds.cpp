@@ -7,6 +7,7 @@
 
 #include "api/inputs/field_reader.hpp"
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/inputs/wind_json.hpp"
 #include "api/inputs/wind_profile_set.hpp"
 #include "core/statistics/ensemble_statistics.hpp"
@@ -47,8 +48,7 @@ EnsembleWinds::EnsembleWinds(const json& winds, const std::string& pointer) : po
     if (model_spec.is_string()) {
       const json* doc = catalog_wind_document(model_spec.get<std::string>());
       if (doc == nullptr || !(doc->contains("model") || doc->contains("generator_model"))) {
-        throw_problem(404, "unknown-wind", "Unknown wind",
-                      "no catalog wind with a spectral model named " + model_spec.dump(), gp + "/model");
+        throw_problem("unknown-wind", "no catalog wind with a spectral model named " + model_spec.dump(), gp + "/model");
       }
       // A generator model lacks its amplitude: the probe below names the missing field.
       model_ = doc->contains("model") ? doc->at("model") : doc->at("generator_model");

@@ -37,23 +37,11 @@ constexpr std::string_view kMomentPrefix = "bending_moment@";
 // The per-profile values a part keeps of each (coordinate, representation).
 const char* const kTrajectoryValues[] = {"observed_max", "observed_abs_max", "time_s"};
 
-const vehicle::VehicleBand& earliest_band(const vehicle::Vehicle& v) {
-  const vehicle::VehicleBand* first = &v.bands.front();
-  for (const auto& b : v.bands) {
-    if (b.flight_time_s < first->flight_time_s) first = &b;
-  }
-  return *first;
-}
-
 }  // namespace
 
 EnvelopePlan make_envelope_plan(const json& job) {
   EnvelopePlan plan;
-  plan.vehicle = resolve_job_vehicle(job);
-  JobRepresentations representations = read_job_representations_and_reference(job);
-  plan.reps = std::move(representations.reps);
-  plan.codes = std::move(representations.codes);
-  plan.reference = std::move(representations.reference);
+  read_plan_vehicle_and_representations(job, plan);
   if (plan.vehicle->bands.empty()) invalid_value("/vehicle", "the vehicle has no bands");
   if (job.contains("flight_times_s")) {
     invalid_value("/flight_times_s", "a trajectory ensemble flies flight_time_s {from, to}, not frozen bands");
@@ -104,18 +92,7 @@ EnvelopePlan make_envelope_plan(const json& job) {
   }
   try {
     const auto size = response::trajectory_size(plan.settings);
-    double first = plan.vehicle->bands.front().flight_time_s, last = first;
-    for (const auto& b : plan.vehicle->bands) {
-      first = std::min(first, b.flight_time_s);
-      last = std::max(last, b.flight_time_s);
-    }
-    if (plan.settings.from_s < first - 1e-9 || plan.settings.from_s > last) {
-      invalid_value("/flight_time_s/from", "the flight must start within the vehicle's bands (" + json(first).dump() + "-" +
-                                               json(last).dump() + " s): coefficients are interpolated, never extrapolated");
-    }
-    if (plan.settings.to_s > last + 1e-9) {
-      invalid_value("/flight_time_s/to", "the flight must end by the vehicle's last band (" + json(last).dump() + " s)");
-    }
+    check_flight_within_bands(*plan.vehicle, plan.settings);
     const double end = plan.settings.from_s + static_cast<double>(size.steps) * size.step_s;
     plan.start_altitude_m = response::table_altitude_m(*plan.vehicle, plan.settings.from_s);
     plan.end_altitude_m = response::flown_altitude_m(*plan.vehicle, plan.settings, end);

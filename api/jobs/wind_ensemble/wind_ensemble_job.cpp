@@ -56,11 +56,7 @@ double number_or_nan(const json& x) { return x.is_number() ? x.get<double>() : k
 
 BandEnsemblePlan make_band_plan(const json& job) {
   BandEnsemblePlan plan;
-  plan.vehicle = resolve_job_vehicle(job);
-  JobRepresentations representations = read_job_representations_and_reference(job);
-  plan.reps = std::move(representations.reps);
-  plan.codes = std::move(representations.codes);
-  plan.reference = std::move(representations.reference);
+  read_plan_vehicle_and_representations(job, plan);
   for (const char* field : {"flight_time_s", "coefficients", "output_dt_s"}) {
     if (job.contains(field)) {
       invalid_value(std::string("/") + field, std::string(field) + " belongs to \"dynamics\": \"trajectory\"; the bands' ensemble runs flight_times_s");
@@ -312,17 +308,14 @@ json run_wind_ensemble_profiles(const WindEnsembleSetup& setup, std::size_t firs
 
 namespace {
 
+// A number as %g prints it (a flight time, a percentage).
 std::string short_time(double t) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", t);
   return text;
 }
 
-std::string confidence_words(double confidence) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", 100.0 * confidence);
-  return text;
-}
+std::string confidence_words(double confidence) { return short_time(100.0 * confidence); }
 
 json maxima_json(const std::vector<double>& values, const std::vector<double>& percents, double confidence) {
   std::vector<double> finite;

@@ -9,10 +9,13 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "api/inputs/representations_json.hpp"
+#include "api/inputs/vehicle_json.hpp"
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "core/aero/growth_functions.hpp"
 #include "core/dynamics/modal_analysis.hpp"
@@ -21,6 +24,17 @@
 #include "core/vehicle/vehicle.hpp"
 
 namespace aeroresp::api {
+
+// The vehicle and the representations (their codes and the reference) a plan of either dynamics
+// starts from: BandEnsemblePlan's and EnvelopePlan's first members.
+template <typename Plan>
+void read_plan_vehicle_and_representations(const nlohmann::json& job, Plan& plan) {
+  plan.vehicle = resolve_job_vehicle(job);
+  JobRepresentations representations = read_job_representations_and_reference(job);
+  plan.reps = std::move(representations.reps);
+  plan.codes = std::move(representations.codes);
+  plan.reference = std::move(representations.reference);
+}
 
 // "dynamics": "bands" (the default): every profile through frozen bands.
 struct BandEnsemblePlan {

@@ -73,11 +73,11 @@ TEST(Problem, ToJsonOmitsEmptyPointer) {
 
 TEST(Problem, ThrowProblemCarriesEverything) {
   const Problem p = problem_from(
-      [] { throw_problem(404, "unknown-vehicle", "Unknown vehicle", "no 'x'", "/vehicle"); });
+      [] { throw_problem("unknown-vehicle", "no 'x'", "/vehicle"); });
   expect_problem(p, 404, "unknown-vehicle", "/vehicle");
   EXPECT_EQ(p.detail, "no 'x'");
   try {
-    throw_problem(404, "unknown-vehicle", "Unknown vehicle", "no 'x'", "/vehicle");
+    throw_problem("unknown-vehicle", "no 'x'", "/vehicle");
   } catch (const std::runtime_error& e) {  // usable as a plain exception too
     EXPECT_NE(std::string(e.what()).find("no 'x'"), std::string::npos);
   }
@@ -275,7 +275,7 @@ TEST(SchemaValidation, SafeFromSeveralThreads) {
 
 json throws_out_of_range(const json&, JobContext&) { throw std::out_of_range("spline abscissa 3.5 beyond 3"); }
 json throws_problem(const json&, JobContext&) {
-  throw_problem(422, "invalid-value", "Invalid value", "dt_s too large", "/dt_s");
+  throw_problem("invalid-value", "dt_s too large", "/dt_s");
 }
 json throws_int(const json&, JobContext&) { throw 42; }
 json echoes(const json& job, JobContext&) { return job; }
