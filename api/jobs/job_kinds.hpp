@@ -1,11 +1,12 @@
 #pragma once
-// The job kinds the service runs, one descriptor per kind, all registered in one place
-// (api/jobs/job_kinds.cpp). The runner, the server's request validation, the plots, the CSV export,
+// The job kinds the service runs, one descriptor per kind: each kind's row lives in its folder
+// (<kind>_job_kind() in api/jobs/<kind>/<kind>_job.cpp), and api/jobs/job_kinds.cpp lists the rows
+// in their order. The runner, the server's request validation, the plots, the CSV export,
 // the dashboard's examples follow from it; the kind lists of schemas/job.schema.json and
 // tests/fuzz/job.dict are written from it by scripts/generate-kind-lists (`aeroresp kinds`), and
 // api/openapi.yaml's Kind enum by scripts/bundle-openapi from the schema files.
 //
-// A kind lives in its own folder api/jobs/<kind>/ (run, plots, tables); its request and result
+// A kind lives in its own folder api/jobs/<kind>/ (run, estimate and row, plots, tables); its request and result
 // schemas are schemas/<kind>.job.schema.json and schemas/<kind>.result.schema.json.
 
 #include <optional>
@@ -49,6 +50,26 @@ struct JobKind {
   std::string job_schema() const { return "schemas/" + std::string(name) + ".job.schema.json"; }
   std::string result_schema() const { return "schemas/" + std::string(name) + ".result.schema.json"; }
 };
+
+// A figure drawn from the result alone, in the registry's signature (the request unused).
+template <std::optional<plots::Figure> (*Draw)(const nlohmann::json&, std::string_view)>
+std::optional<plots::Figure> figure_from_result(const nlohmann::json& /*request*/, const nlohmann::json& result,
+                                                std::string_view name) {
+  return Draw(result, name);
+}
+
+// Each kind's row, written in its folder (api/jobs/<kind>/<kind>_job.cpp); job_kind_registry()
+// lists them.
+JobKind growth_functions_job_kind();
+JobKind impulse_response_job_kind();
+JobKind extremes_job_kind();
+JobKind wind_response_job_kind();
+JobKind gust_sweep_job_kind();
+JobKind flutter_job_kind();
+JobKind lifting_surface_job_kind();
+JobKind wind_ensemble_job_kind();
+JobKind turbulence_response_job_kind();
+JobKind trajectory_response_job_kind();
 
 // Every kind, in the order listings and problems name them.
 const std::vector<JobKind>& job_kind_registry();

@@ -9,6 +9,9 @@
 
 #include "api/inputs/field_reader.hpp"
 #include "api/validation/problem.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/extremes/extremes_plots.hpp"
+#include "api/jobs/extremes/extremes_tables.hpp"
 #include "core/statistics/extreme_excursions.hpp"
 #include "core/statistics/ratio_table.hpp"
 
@@ -17,7 +20,6 @@ namespace {
 
 using nlohmann::json;
 using statistics::ExtremePoint;
-
 
 // A point's type from its neighbours: above every neighbour is a MAX, below every one a MIN.
 std::optional<ExtremePoint::Type> type_from_neighbours(const std::vector<double>& values, std::size_t k) {
@@ -200,6 +202,12 @@ JobEstimate estimate_extremes_job(const json& job) {
   }
   estimate.work_pointer = estimate.size_pointer = "/sets";
   return estimate;
+}
+
+JobKind extremes_job_kind() {
+  return {"extremes", "Envelope extremes and ratios of given response points (CR-326 §IV)",
+          &run_extremes_job, &plots::extremes_plots, &plots::extremes_figure, &extremes_tables,
+          {"extremes"}, &estimate_extremes_job};
 }
 
 }  // namespace aeroresp::api

@@ -17,6 +17,9 @@
 #include "api/validation/problem_types.hpp"
 #include "api/jobs/result_warnings.hpp"
 #include "api/inputs/surface_catalog.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/flutter/flutter_plots.hpp"
+#include "api/jobs/flutter/flutter_tables.hpp"
 #include "core/flutter/assumed_modes.hpp"
 #include "core/flutter/flutter_solution.hpp"
 #include "core/unsteady_aero/lifting_surface_aerodynamics.hpp"
@@ -966,6 +969,12 @@ json run_flutter_job(const json& job, JobContext& context) {
     result["computed_vs_measured"] = computed_vs_measured(setup.catalog->at("measured"), boundary, prepared.structure);
   }
   return result;
+}
+
+JobKind flutter_job_kind() {
+  return {"flutter", "Flutter of typical sections and swept surfaces, k and p-k (MIT/WADC 1957)",
+          &run_flutter_job, &plots::flutter_plots, &figure_from_result<plots::flutter_figure>, &flutter_tables,
+          {"flutter", "flutter_flap", "flutter_surface"}, &estimate_flutter_job};
 }
 
 }  // namespace aeroresp::api

@@ -9,6 +9,9 @@
 #include "api/validation/problem.hpp"
 #include "api/jobs/result_warnings.hpp"
 #include "api/inputs/vehicle_json.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/growth_functions/growth_functions_plots.hpp"
+#include "api/jobs/growth_functions/growth_functions_tables.hpp"
 #include "core/aero/growth_functions.hpp"
 
 namespace aeroresp::api {
@@ -195,6 +198,12 @@ json run_growth_functions_job(const json& job, JobContext& context) {
         {"steady_s", std::move(steady_times)}}},
       {"mode_fits", std::move(fits)},
   };
+}
+
+JobKind growth_functions_job_kind() {
+  return {"growth_functions", "Growth functions of N, M and Q_m for a unit step or impulse wind (CR-326 §III.B)",
+          &run_growth_functions_job, &plots::growth_function_plots, &figure_from_result<plots::growth_function_figure>, &growth_functions_tables,
+          {"growth_functions", "growth_functions_impulse"}, &estimate_growth_functions_job};
 }
 
 }  // namespace aeroresp::api

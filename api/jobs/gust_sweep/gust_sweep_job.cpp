@@ -14,6 +14,9 @@
 #include "api/validation/problem.hpp"
 #include "api/jobs/result_warnings.hpp"
 #include "api/inputs/vehicle_json.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/gust_sweep/gust_sweep_plots.hpp"
+#include "api/jobs/gust_sweep/gust_sweep_tables.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/gust/coupled_gust_sweep.hpp"
 #include "core/response/output_coordinates.hpp"
@@ -517,6 +520,12 @@ json run_gust_sweep_job(const json& job, JobContext& context) {
     result["coupled"] = std::move(coupled->settings);
   }
   return result;
+}
+
+JobKind gust_sweep_job_kind() {
+  return {"gust_sweep", "Sinusoidal gust wavelength sweeps for resonance (Lockheed N-3C-70-2)",
+          &run_gust_sweep_job, &plots::gust_sweep_plots, &figure_from_result<plots::gust_sweep_figure>, &gust_sweep_tables,
+          {"gust_sweep", "gust_sweep_coupled"}, &estimate_gust_sweep_job};
 }
 
 }  // namespace aeroresp::api

@@ -11,6 +11,9 @@
 #include "api/validation/problem.hpp"
 #include "api/jobs/result_warnings.hpp"
 #include "api/inputs/vehicle_json.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/impulse_response/impulse_response_plots.hpp"
+#include "api/jobs/impulse_response/impulse_response_tables.hpp"
 #include "core/aero/growth_functions.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
@@ -274,6 +277,12 @@ json run_impulse_response_job(const json& job, JobContext& context) {
                              {"F", matrix_rows_json(sys.F)}, {"G", matrix_rows_json(sys.G)}};
   }
   return result;
+}
+
+JobKind impulse_response_job_kind() {
+  return {"impulse_response", "Impulsive or indicial responses of a band's coupled model (CR-326 §III.C)",
+          &run_impulse_response_job, &plots::response_plots, &figure_from_result<plots::response_figure>, &impulse_response_tables,
+          {"impulse_response"}, &estimate_impulse_response_job};
 }
 
 }  // namespace aeroresp::api

@@ -12,6 +12,9 @@
 #include "api/validation/problem_types.hpp"
 #include "api/inputs/surface_catalog.hpp"
 #include "api/jobs/result_json.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/lifting_surface/lifting_surface_plots.hpp"
+#include "api/jobs/lifting_surface/lifting_surface_tables.hpp"
 #include "core/flutter/assumed_modes.hpp"
 #include "core/unsteady_aero/lifting_surface_aerodynamics.hpp"
 #include "core/lifting_surface/mach_box_lifting_surface.hpp"
@@ -373,6 +376,12 @@ json run_lifting_surface_job(const json& job, JobContext& context) {
           {"modes", names},
           {"generalized_forces", forces},
           {"pressure_jump", pressure}};
+}
+
+JobKind lifting_surface_job_kind() {
+  return {"lifting_surface", "Unsteady supersonic lifting-surface aerodynamics by the Mach box method",
+          &run_lifting_surface_job, &plots::lifting_surface_plots, &figure_from_result<plots::lifting_surface_figure>, &lifting_surface_tables,
+          {"lifting_surface"}, &estimate_lifting_surface_job};
 }
 
 }  // namespace aeroresp::api

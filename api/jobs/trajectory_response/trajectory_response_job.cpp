@@ -10,6 +10,9 @@
 #include "api/inputs/vehicle_json.hpp"
 #include "api/inputs/wind_json.hpp"
 #include "api/validation/problem.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/trajectory_response/trajectory_response_plots.hpp"
+#include "api/jobs/trajectory_response/trajectory_response_tables.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/parameter_error.hpp"
 #include "core/response/band_wind_response.hpp"
@@ -370,6 +373,12 @@ json run_trajectory_response_job(const json& job, JobContext& context) {
   result["warnings"] = std::move(warnings);
   context.progress(1.0);
   return result;
+}
+
+JobKind trajectory_response_job_kind() {
+  return {"trajectory_response", "Flight through a wind with coefficients interpolated along the trajectory (or frozen at a band)",
+          &run_trajectory_response_job, &plots::trajectory_response_plots, &figure_from_result<plots::trajectory_response_figure>, &trajectory_response_tables,
+          {"trajectory_response"}, &estimate_trajectory_response_job};
 }
 
 }  // namespace aeroresp::api

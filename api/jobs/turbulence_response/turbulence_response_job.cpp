@@ -16,6 +16,9 @@
 #include "api/validation/problem_types.hpp"
 #include "api/jobs/result_warnings.hpp"
 #include "api/inputs/vehicle_json.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/turbulence_response/turbulence_response_plots.hpp"
+#include "api/jobs/turbulence_response/turbulence_response_tables.hpp"
 #include "core/dynamics/gust_entry_response.hpp"
 #include "core/response/frequency_response.hpp"
 #include "core/response/frequency_response_check.hpp"
@@ -361,6 +364,12 @@ JobEstimate estimate_turbulence_response_job(const json& job) {
 
 json run_turbulence_response_job(const json& job, JobContext& context) {
   return run_turbulence_response(setup_turbulence_response(job), context);
+}
+
+JobKind turbulence_response_job_kind() {
+  return {"turbulence_response", "Continuous turbulence (von Karman, Dryden) with penetration: |H|, PSDs, rms, N0, exceedance",
+          &run_turbulence_response_job, &plots::turbulence_response_plots, &figure_from_result<plots::turbulence_response_figure>, &turbulence_response_tables,
+          {"turbulence_response"}, &estimate_turbulence_response_job};
 }
 
 }  // namespace aeroresp::api

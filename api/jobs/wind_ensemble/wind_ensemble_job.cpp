@@ -19,6 +19,9 @@
 #include "api/validation/problem_types.hpp"
 #include "api/jobs/result_warnings.hpp"
 #include "api/inputs/vehicle_json.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/wind_ensemble/wind_ensemble_plots.hpp"
+#include "api/jobs/wind_ensemble/wind_ensemble_tables.hpp"
 #include "core/response/output_coordinates.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/response/band_kernel_bank.hpp"
@@ -651,6 +654,12 @@ json run_wind_ensemble_job(const json& request, JobContext& context) {
   json result = aggregate_wind_ensemble(setup, parts);
   context.progress(1.0);
   return result;
+}
+
+JobKind wind_ensemble_job_kind() {
+  return {"wind_ensemble", "Penetration statistics over many wind profiles: summaries, percentiles, ratio distributions",
+          &run_wind_ensemble_job, &plots::wind_ensemble_plots, &figure_from_result<plots::wind_ensemble_figure>, &wind_ensemble_tables,
+          {"wind_ensemble", "wind_ensemble_trajectory"}, &estimate_wind_ensemble_job};
 }
 
 }  // namespace aeroresp::api

@@ -12,6 +12,9 @@
 #include "api/jobs/result_warnings.hpp"
 #include "api/inputs/vehicle_json.hpp"
 #include "api/inputs/wind_json.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/wind_response/wind_response_plots.hpp"
+#include "api/jobs/wind_response/wind_response_tables.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/response/band_wind_response.hpp"
 #include "core/response/output_coordinates.hpp"
@@ -226,6 +229,12 @@ json run_wind_response_job(const json& job, JobContext& context) {
           {"ratios", {{"reference", reference}, {"rows", std::move(rows)}}}};
   if (!descriptions.empty()) result["descriptions"] = std::move(descriptions);
   return result;
+}
+
+JobKind wind_response_job_kind() {
+  return {"wind_response", "Responses to a wind profile over Table II's windows, extremes and ratios (CR-326 §III.D, §IV)",
+          &run_wind_response_job, &plots::wind_response_plots, &figure_from_result<plots::wind_response_figure>, &wind_response_tables,
+          {"wind_response"}, &estimate_wind_response_job};
 }
 
 }  // namespace aeroresp::api
