@@ -127,9 +127,11 @@ TEST(CachedKernels, TheKeyFollowsEveryParsedNumberOfTheBandAndTheBody) {
   json document = *catalog_vehicle_document("saturn-c5-like");
   std::size_t band_index = 0;
   while (document.at("bands").at(band_index).at("flight_time_s") != 70) ++band_index;
-  const auto material_of = [](const json& doc) {
+  // The band by its place (the vehicle keeps the document's order): a perturbed flight time is
+  // still this band, whose key it must change.
+  const auto material_of = [&band_index](const json& doc) {
     const vehicle::Vehicle v = parse_vehicle(doc, "/vehicle");
-    return band_key_material(v, *v.band_at(70.0)).dump();
+    return band_key_material(v, v.bands.at(band_index)).dump();
   };
   const std::string original = material_of(document);
   std::size_t changed = 0, refused = 0;
@@ -146,8 +148,9 @@ TEST(CachedKernels, TheKeyFollowsEveryParsedNumberOfTheBandAndTheBody) {
   };
   perturb_each_number(document.at("body"), "/body", check);
   perturb_each_number(document.at("bands").at(band_index), "/band", check);
-  const std::vector<std::string> never_read = {"/band/density_kgpm3", "/band/speed_of_sound_mps",
-                                               "/band/axial_acceleration_mps2"};
+  // In the order the walk meets them (a JSON object's members by name).
+  const std::vector<std::string> never_read = {"/band/axial_acceleration_mps2", "/band/density_kgpm3",
+                                               "/band/speed_of_sound_mps"};
   EXPECT_EQ(unchanged, never_read);
   EXPECT_GT(changed, 100u) << refused << " refused";
   // Another band's numbers are not this band's key.
