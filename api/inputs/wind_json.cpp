@@ -15,7 +15,9 @@
 #include <utility>
 
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/lazy_catalog.hpp"
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/resources.hpp"
 #include "api/inputs/wind_text.hpp"
 #include "core/wind/wind_direction.hpp"
@@ -34,13 +36,6 @@ std::string element_pointer(const std::string& pointer, std::string_view key, st
   return append_json_pointer(append_json_pointer(pointer, key), std::to_string(index));
 }
 
-// 'key', built by appending (GCC 12 warns falsely on "'" + std::string(...), bug 105329).
-std::string quoted_key(std::string_view key) {
-  std::string out(1, '\'');
-  out += key;
-  out += '\'';
-  return out;
-}
 
 std::string join(std::initializer_list<std::string_view> words) {
   std::string out;
@@ -58,19 +53,6 @@ void check_known_wind_fields(const json& obj, const std::string& pointer, std::i
   }
 }
 
-// Shorthands for FieldReader(obj, pointer): the one reader of fields, with the specs' rules on top.
-const json& wind_member(const json& obj, const std::string& pointer, std::string_view key) {
-  return FieldReader(obj, pointer).member(key);
-}
-
-double wind_number(const json& obj, const std::string& pointer, std::string_view key) {
-  return FieldReader(obj, pointer).number(key);
-}
-
-double wind_number_or(const json& obj, const std::string& pointer, std::string_view key, double fallback) {
-  return FieldReader(obj, pointer).number_or(key, fallback);
-}
-
 int wind_integer_or(const json& obj, const std::string& pointer, std::string_view key, int fallback) {
   return static_cast<int>(FieldReader(obj, pointer).integer_or(key, fallback, std::numeric_limits<int>::min(),
                                                                std::numeric_limits<int>::max()));
@@ -80,7 +62,7 @@ std::string text_or(const json& obj, const std::string& pointer, std::string_vie
   const FieldReader reader(obj, pointer);
   if (!reader.has(key)) return fallback;
   std::string text = reader.text(key);
-  if (text.empty()) invalid_value(reader.at(key), quoted_key(key) + " must be a non-empty string");
+  if (text.empty()) invalid_value(reader.at(key), quoted(key) + " must be a non-empty string");
   return text;
 }
 
@@ -110,7 +92,7 @@ double in_wind_range(double value, const std::string& pointer, std::string_view 
 }
 
 double wind_ranged(const json& obj, const std::string& pointer, std::string_view key, double lo, double hi) {
-  return in_wind_range(wind_number(obj, pointer, key), append_json_pointer(pointer, key), quoted_key(key), lo, hi);
+  return in_wind_range(FieldReader(obj, pointer).number(key), append_json_pointer(pointer, key), quoted(key), lo, hi);
 }
 
 double wind_ranged_or(const json& obj, const std::string& pointer, std::string_view key, double fallback, double lo,
@@ -303,8 +285,8 @@ wind::WindProfile parse_speed_direction(const json& j, const std::string& p) {
 }
 
 std::string_view text_field(const json& j, const std::string& p, std::string_view key, std::string_view what) {
-  const json& text = wind_member(j, p, key);
-  if (!text.is_string()) invalid_value(append_json_pointer(p, key), quoted_key(key) + " must be a string holding the " + std::string(what));
+  const json& text = FieldReader(j, p).member(key);
+  if (!text.is_string()) invalid_value(append_json_pointer(p, key), quoted(key) + " must be a string holding the " + std::string(what));
   return text.get_ref<const std::string&>();
 }
 
@@ -368,7 +350,7 @@ wind::WindProfile parse_builder(const json& j, const std::string& p) {
                               "ramp_fraction", "from_m", "to_m", "step_m"});
     const auto grid = parse_grid(j, p);
     const double amplitude = wind_speed_or(j, p, "amplitude_mps", 9.0), wavelength = wind_length(j, p, "wavelength_m");
-    const double start = wind_altitude(j, p, "start_altitude_m"), ramp = wind_number_or(j, p, "ramp_fraction", 0.1);
+    const double start = wind_altitude(j, p, "start_altitude_m"), ramp = FieldReader(j, p).number_or("ramp_fraction", 0.1);
     const int cycles = wind_integer_or(j, p, "cycles", 1);
     return with_field_pointer(
         j, p, [&] { return wind::quasi_square_wave_gust(grid, amplitude, wavelength, start, cycles, ramp); });
@@ -385,7 +367,7 @@ wind::WindProfile parse_builder(const json& j, const std::string& p) {
 wind::SpectralWindModel read_spectral_model(const json& j, const std::string& p) {
   check_known_wind_fields(j, p, {"model"});
   const std::string mp = append_json_pointer(p, "model");
-  const json& given = wind_member(j, p, "model");
+  const json& given = FieldReader(j, p).member("model");
   if (!given.is_object()) invalid_value(mp, "'model' must be an object of spectral-model parameters");
   const json m = expand_spectral_model(given, mp);
   check_known_wind_fields(m, mp, {"seed", "from_m", "to_m", "step_m", "component", "peak_mps", "peak_altitude_m",
@@ -403,7 +385,7 @@ wind::SpectralWindModel read_spectral_model(const json& j, const std::string& p)
                   "'shear_interval_m' (default 1000 m), in m/s; no published value is built in "
                   "(docs/physics/wind-shear-calibration.md)");
   }
-  const json& seed = wind_member(m, mp, "seed");
+  const json& seed = FieldReader(m, mp).member("seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<std::int64_t>() >= 0)) {
     invalid_value(append_json_pointer(mp, "seed"), "'seed' must be a non-negative integer");
   }
@@ -424,7 +406,7 @@ wind::SpectralWindModel read_spectral_model(const json& j, const std::string& p)
   s.components = wind_integer_or(m, mp, "components", s.components);
   model.max_realization_shift_m =
       wind_ranged_or(m, mp, "max_realization_shift_m", model.max_realization_shift_m, 0.0, 1e12);
-  s.structure_exponent = wind_number_or(m, mp, "structure_exponent", s.structure_exponent);
+  s.structure_exponent = FieldReader(m, mp).number_or("structure_exponent", s.structure_exponent);
   s.shear_rms_mps = wind_ranged_or(m, mp, "shear_rms_mps", s.shear_rms_mps, 0.0, 100.0);
   if (m.contains("shear_rms_mps") && !(s.shear_rms_mps > 0.0)) {
     invalid_value(append_json_pointer(mp, "shear_rms_mps"), "'shear_rms_mps' must be > 0");
@@ -445,63 +427,25 @@ struct WindCatalogEntry {
   std::shared_ptr<const wind::WindProfile> profile;
 };
 
-// Read entry by entry as jobs name them (api/catalog/winds/<name>.json first); the list of
-// names, or a name no file is called by, reads them all. Map nodes never move: pointers stay valid.
-class WindCatalog {
- public:
-  const WindCatalogEntry* find(std::string_view name) {
-    const std::lock_guard<std::recursive_mutex> lock(mutex_);
-    if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
-    if (!all_read_) {
-      const std::string file = std::string(kCatalogPrefix) + std::string(name) + ".json";
-      if (resource(file)) {
-        read(file);
-        if (const auto it = entries_.find(name); it != entries_.end()) return &it->second;
-      }
-      read_all();
-    }
-    const auto it = entries_.find(name);
-    return it == entries_.end() ? nullptr : &it->second;
+std::pair<std::string, WindCatalogEntry> read_catalog_wind(std::string_view resource_name) {
+  auto doc = read_embedded_json(*resource(resource_name));
+  std::string name = doc.value("name", std::string());
+  if (name.empty()) {
+    // The file's stem, for a document that does not name itself.
+    name = std::string(resource_name.substr(kCatalogPrefix.size()));
+    name = name.substr(0, name.rfind(".json"));
   }
+  // A generator model (its amplitude a required input) is a document, not a profile.
+  std::shared_ptr<const wind::WindProfile> profile;
+  if (!doc.contains("generator_model")) profile = std::make_shared<const wind::WindProfile>(parse_wind(doc, ""));
+  return {std::move(name), WindCatalogEntry{std::move(doc), std::move(profile)}};
+}
 
-  std::vector<std::string> names() {
-    const std::lock_guard<std::recursive_mutex> lock(mutex_);
-    read_all();
-    std::vector<std::string> out;
-    for (const auto& [name, entry] : entries_) out.push_back(name);
-    return out;
-  }
-
- private:
-  void read(std::string_view resource_name) {
-    if (read_.find(resource_name) != read_.end()) return;
-    auto doc = read_embedded_json(*resource(resource_name));
-    std::string name = doc.value("name", std::string());
-    if (name.empty()) {
-      // The file's stem, for a document that does not name itself.
-      name = std::string(resource_name.substr(kCatalogPrefix.size()));
-      name = name.substr(0, name.rfind(".json"));
-    }
-    // A generator model (its amplitude a required input) is a document, not a profile.
-    std::shared_ptr<const wind::WindProfile> profile;
-    if (!doc.contains("generator_model")) profile = std::make_shared<const wind::WindProfile>(parse_wind(doc, ""));
-    entries_.emplace(std::move(name), WindCatalogEntry{std::move(doc), std::move(profile)});
-    read_.emplace(resource_name);
-  }
-  void read_all() {
-    if (all_read_) return;
-    for (const std::string_view name : resource_names(kCatalogPrefix)) read(name);
-    all_read_ = true;
-  }
-
-  std::recursive_mutex mutex_;  // a builder wind may name another catalog wind
-  std::map<std::string, WindCatalogEntry, std::less<>> entries_;
-  std::set<std::string, std::less<>> read_;  // resources parsed so far
-  bool all_read_ = false;
-};
+// A builder wind may name another catalog wind: its reading looks that one up (recursive lock).
+using WindCatalog = LazyCatalog<WindCatalogEntry, std::recursive_mutex>;
 
 WindCatalog& wind_catalog() {
-  static WindCatalog catalog;
+  static WindCatalog catalog(kCatalogPrefix, &read_catalog_wind);
   return catalog;
 }
 
@@ -570,8 +514,7 @@ std::shared_ptr<const wind::WindProfile> resolve_wind(const json& spec, const st
                            "(docs/physics/wind-shear-calibration.md)");
   }
   if (!profile) {
-    throw_problem(404, "unknown-wind", "Unknown wind profile",
-                  "no catalog wind profile named '" + name + "'; known: " + catalog_list(), pointer);
+    throw_problem("unknown-wind", "no catalog wind profile named '" + name + "'; known: " + catalog_list(), pointer);
   }
   return profile;
 }
@@ -600,8 +543,7 @@ json expand_spectral_model(const json& model, const std::string& pointer) {
     else if (doc->contains("model")) parameters = &doc->at("model");
   }
   if (parameters == nullptr) {
-    throw_problem(404, "unknown-wind", "Unknown wind",
-                  "no catalog wind with a spectral model named " + base.dump() + "; known: " + catalog_list(), bp);
+    throw_problem("unknown-wind", "no catalog wind with a spectral model named " + base.dump() + "; known: " + catalog_list(), bp);
   }
   json out = *parameters;
   for (const auto& [key, value] : model.items()) {

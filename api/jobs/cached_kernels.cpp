@@ -6,7 +6,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "api/inputs/vehicle_json.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/response/band_wind_response.hpp"
 
@@ -109,26 +108,81 @@ json settings_material(const dynamics::GustEntryOptions& s) {
 
 }  // namespace
 
-json band_key_material(const json& job, double flight_time_s) {
-  const json& named = job.at("vehicle");
-  const json* document = named.is_string() ? catalog_vehicle_document(named.get<std::string>()) : &named;
-  if (document == nullptr) return json{{"vehicle", named}};  // resolve_job_vehicle has already refused it
-  json material = {{"body", document->value("body", json())}};
-  const auto bands = document->find("bands");
-  if (bands == document->end()) {
-    material["bands"] = json();
-    return material;
+namespace {
+
+json spline_material(const numerics::CubicSpline& spline) {
+  return {{"knots", spline.knots()}, {"values", spline.values()}};
+}
+
+json band_fields_material(const vehicle::VehicleBand& b) {
+  json modes = json::array();
+  for (const auto& m : b.bending_modes) {
+    modes.push_back({{"frequency_hz", m.frequency_hz},
+                     {"damping_ratio", m.damping_ratio},
+                     {"generalized_mass_kg", m.generalized_mass_kg},
+                     {"shape", {{"stations_m", m.shape.stations_m()}, {"deflections", m.shape.deflections()}}},
+                     {"bending_moment_nm", spline_material(m.bending_moment_nm)}});
   }
-  if (bands->is_array()) {
-    for (const auto& band : *bands) {
-      if (band.value("flight_time_s", -1.0) == flight_time_s) {
-        material["band"] = band;
-        return material;
-      }
-    }
+  json slosh = json::array();
+  for (const auto& s : b.slosh_modes) {
+    slosh.push_back({s.mass_kg, s.station_m, s.frequency_hz, s.damping_ratio});
   }
-  material["bands"] = *bands;  // no exact entry: depend on them all
+  const auto& c = b.control;
+  const auto& e = b.engine;
+  const auto& r = b.rk4_schedule;
+  json window = nullptr;
+  if (b.wind_window) {
+    const auto& w = *b.wind_window;
+    window = {w.from_s, w.to_s, w.altitude_from_m, w.altitude_to_m, w.response_increment_m};
+  }
+  return {{"flight_time_s", b.flight_time_s},
+          {"valid_s", {b.valid_from_s, b.valid_to_s}},
+          {"altitude_m", b.altitude_m},
+          {"mach", b.mach},
+          {"velocity_mps", b.velocity_mps},
+          {"dynamic_pressure_pa", b.dynamic_pressure_pa},
+          {"mass_kg", b.mass_kg},
+          {"pitch_inertia_kgm2", b.pitch_inertia_kgm2},
+          {"cg_station_m", b.cg_station_m},
+          {"thrust_n", b.thrust_n},
+          {"swivel_thrust_fraction", b.swivel_thrust_fraction},
+          {"gimbal_station_m", b.gimbal_station_m},
+          {"gravity_mps2", b.gravity_mps2},
+          {"bending_modes", std::move(modes)},
+          {"slosh_modes", std::move(slosh)},
+          {"control", {{"a0", c.a0}, {"a1", c.a1}, {"b0", c.b0}, {"abar", c.abar},
+                       {"sensor_stations_m", {c.attitude_sensor_station_m, c.flow_sensor_station_m}}}},
+          {"engine", {{"mass_kg", e.mass_kg}, {"first_moment_kgm", e.first_moment_kgm}, {"inertia_kgm2", e.inertia_kgm2},
+                      {"compliance_stiffness_nm_per_rad",
+                       e.compliance_stiffness_nm_per_rad ? json(*e.compliance_stiffness_nm_per_rad) : json(nullptr)},
+                      {"compliance_damping_nms_per_rad", e.compliance_damping_nms_per_rad}}},
+          {"rk4_schedule", {r.dt1_s, r.t1_s, r.dt2_s, r.t2_s, r.dt3_s}},
+          {"wind_window", std::move(window)}};
+}
+
+json stations_material(const std::vector<vehicle::NamedStation>& stations) {
+  json material = json::array();
+  for (const auto& s : stations) material.push_back({s.name, s.station_m});
   return material;
+}
+
+// The value the cache holds for `kind` and `material`, decoded; else computed and stored.
+template <typename Value, typename Decode, typename Encode>
+Value cached_or_computed(std::string_view kind, JobContext& context, const std::string& material,
+                         const std::function<Value()>& compute, Decode decode, Encode encode) {
+  if (auto bytes = context.cache_find(kind, material)) {
+    if (auto decoded = decode(*bytes)) return std::move(*decoded);
+  }
+  Value value = compute();
+  if (context.has_cache()) context.cache_store(kind, material, encode(value));
+  return value;
+}
+
+}  // namespace
+
+json band_key_material(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band) {
+  return {{"body", {{"stations_m", vehicle.body.stations_m()}, {"radii_m", vehicle.body.radii_m()}}},
+          {"band", band_fields_material(band)}};
 }
 
 std::string encode_gust_entry_response(const dynamics::GustEntryResponse& r) {
@@ -201,18 +255,14 @@ dynamics::GustEntryResponse cached_gust_entry_response(JobContext& context, cons
   // Without a cache the lookup is a miss whatever the key: no key material, no encoding.
   const std::string material = !context.has_cache() ? std::string()
                                : json{{"version", kKernelCacheVersion},
-                                      {"what", "gust_entry_response"},
-                                      {"vehicle", band_material},
-                                      {"representation", aero::representation_code(representation)},
-                                      {"input", input == aero::WindInput::Impulse ? "impulse" : "step"},
-                                      {"settings", settings_material(settings)}}
-                                     .dump();
-  if (auto bytes = context.cache_find("gust_entry_response", material)) {
-    if (auto decoded = decode_gust_entry_response(*bytes)) return std::move(*decoded);
-  }
-  auto response = compute();
-  if (context.has_cache()) context.cache_store("gust_entry_response", material, encode_gust_entry_response(response));
-  return response;
+                                    {"what", "gust_entry_response"},
+                                    {"vehicle", band_material},
+                                    {"representation", aero::representation_code(representation)},
+                                    {"input", input == aero::WindInput::Impulse ? "impulse" : "step"},
+                                    {"settings", settings_material(settings)}}
+                                   .dump();
+  return cached_or_computed("gust_entry_response", context, material, compute, decode_gust_entry_response,
+                            encode_gust_entry_response);
 }
 
 BandKernelSize band_kernel_size(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
@@ -242,8 +292,7 @@ BandKernelSize band_kernel_size(const vehicle::Vehicle& vehicle, const vehicle::
   return band_kernel_size(vehicle, band, settings);
 }
 
-response::ImpulseResponses cached_band_impulse_responses(JobContext& context, const json& job,
-                                                         const vehicle::Vehicle& vehicle,
+response::ImpulseResponses cached_band_impulse_responses(JobContext& context, const vehicle::Vehicle& vehicle,
                                                          const vehicle::VehicleBand& band,
                                                          const std::vector<aero::Representation>& reps,
                                                          double duration_s,
@@ -251,7 +300,7 @@ response::ImpulseResponses cached_band_impulse_responses(JobContext& context, co
                                                          const std::function<void(std::size_t)>& on_kernel) {
   auto settings = kernel_settings;
   settings.duration_s = 10.0 * std::ceil((duration_s + 1e-9) / 10.0);
-  const json band_material = context.has_cache() ? band_key_material(job, band.flight_time_s) : json();
+  const json band_material = context.has_cache() ? band_key_material(vehicle, band) : json();
   // The model and growth functions are built only if some kernel has to be computed.
   std::optional<dynamics::SecondOrderModel> model;
   std::optional<dynamics::LinearSystem> system;
@@ -275,6 +324,16 @@ response::ImpulseResponses cached_band_impulse_responses(JobContext& context, co
     if (on_kernel) on_kernel(i + 1);
   }
   return kernels;
+}
+
+response::ImpulseResponses cached_band_impulse_responses(JobContext& context, const json& /*job*/,
+                                                         const vehicle::Vehicle& vehicle,
+                                                         const vehicle::VehicleBand& band,
+                                                         const std::vector<aero::Representation>& reps,
+                                                         double duration_s,
+                                                         const dynamics::GustEntryOptions& kernel_settings,
+                                                         const std::function<void(std::size_t)>& on_kernel) {
+  return cached_band_impulse_responses(context, vehicle, band, reps, duration_s, kernel_settings, on_kernel);
 }
 
 std::string encode_prepared_kernels(const std::vector<response::PreparedKernel>& kernels) {
@@ -313,36 +372,8 @@ std::optional<std::vector<response::PreparedKernel>> decode_prepared_kernels(std
   return kernels;
 }
 
-namespace {
-
-// The key of a band's prepared kernels (cached_band_kernel_bank's header says what it holds).
-std::string band_kernel_bank_material(const json& job, const vehicle::VehicleBand& band,
-                                      const std::vector<aero::Representation>& reps,
-                                      const std::vector<std::string>& coordinates,
-                                      const response::WindResponseOptions& settings, double start_altitude_m,
-                                      const dynamics::GustEntryOptions& kernel_settings) {
-  json codes = json::array();
-  for (const auto rep : reps) codes.push_back(aero::representation_code(rep));
-  const json& named = job.at("vehicle");
-  const json* document = named.is_string() ? catalog_vehicle_document(named.get<std::string>()) : &named;
-  return json{{"version", kKernelCacheVersion},
-              {"format", kPreparedKernelsFormat},
-              {"what", "band_kernel_bank"},
-              {"vehicle", band_key_material(job, band.flight_time_s)},
-              {"stations", document == nullptr ? json() : document->value("stations", json())},
-              {"representations", codes},
-              {"coordinates", coordinates},
-              {"start_altitude_m", start_altitude_m},
-              {"max_step_s", settings.max_step_s},
-              {"settle_fraction", settings.settle_fraction},
-              {"kernel", settings_material(kernel_settings)}}
-      .dump();
-}
-
-}  // namespace
-
-response::BandKernelBank cached_band_kernel_bank(JobContext& context, const json& job,
-                                                 const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
+response::BandKernelBank cached_band_kernel_bank(JobContext& context, const vehicle::Vehicle& vehicle,
+                                                 const vehicle::VehicleBand& band,
                                                  const std::vector<aero::Representation>& reps,
                                                  const std::vector<std::string>& coordinates,
                                                  const response::WindResponseOptions& settings,
@@ -352,9 +383,21 @@ response::BandKernelBank cached_band_kernel_bank(JobContext& context, const json
   const double needed_s = static_cast<double>(grid.samples - 1) * grid.step_s;
   auto kernel_settings = settings.kernel;
   kernel_settings.duration_s = 10.0 * std::ceil((needed_s + 1e-9) / 10.0);  // as cached_band_impulse_responses
-  const std::string material = context.has_cache() ? band_kernel_bank_material(job, band, reps, coordinates, settings,
-                                                                              start_altitude_m, kernel_settings)
-                                                   : std::string();  // without a cache: a miss, whatever the key
+  json codes = json::array();
+  for (const auto rep : reps) codes.push_back(aero::representation_code(rep));
+  const std::string material = !context.has_cache() ? std::string()  // without a cache: a miss, whatever the key
+                               : json{{"version", kKernelCacheVersion},
+                                    {"format", kPreparedKernelsFormat},
+                                    {"what", "band_kernel_bank"},
+                                    {"vehicle", band_key_material(vehicle, band)},
+                                    {"stations", stations_material(vehicle.stations)},
+                                    {"representations", codes},
+                                    {"coordinates", coordinates},
+                                    {"start_altitude_m", start_altitude_m},
+                                    {"max_step_s", settings.max_step_s},
+                                    {"settle_fraction", settings.settle_fraction},
+                                    {"kernel", settings_material(kernel_settings)}}
+                                   .dump();
   if (auto bytes = context.cache_find("band_kernel_bank", material)) {
     if (auto prepared = decode_prepared_kernels(*bytes)) {
       try {
@@ -367,7 +410,7 @@ response::BandKernelBank cached_band_kernel_bank(JobContext& context, const json
     }
   }
   const auto kernels =
-      cached_band_impulse_responses(context, job, vehicle, band, reps, needed_s, settings.kernel, on_kernel);
+      cached_band_impulse_responses(context, vehicle, band, reps, needed_s, settings.kernel, on_kernel);
   response::BandKernelBank bank(vehicle, band, reps, coordinates, settings, kernels, start_altitude_m);
   if (context.has_cache()) context.cache_store("band_kernel_bank", material, encode_prepared_kernels(bank.prepared()));
   return bank;
@@ -378,20 +421,15 @@ aero::GrowthSeries cached_growth_series(JobContext& context, const json& band_ma
                                         std::size_t samples, const std::function<aero::GrowthSeries()>& compute) {
   const std::string material = !context.has_cache() ? std::string()
                                : json{{"version", kKernelCacheVersion},
-                                      {"what", "growth_series"},
-                                      {"vehicle", band_material},
-                                      {"method", method == aero::GrowthMethod::ClosedForm ? "closed_form" : "quadrature"},
-                                      {"representation", aero::representation_code(representation)},
-                                      {"input", input == aero::WindInput::Impulse ? "impulse" : "step"},
-                                      {"dt_s", dt_s},
-                                      {"samples", samples}}
-                                     .dump();
-  if (auto bytes = context.cache_find("growth_series", material)) {
-    if (auto decoded = decode_growth_series(*bytes)) return std::move(*decoded);
-  }
-  auto series = compute();
-  if (context.has_cache()) context.cache_store("growth_series", material, encode_growth_series(series));
-  return series;
+                                    {"what", "growth_series"},
+                                    {"vehicle", band_material},
+                                    {"method", method == aero::GrowthMethod::ClosedForm ? "closed_form" : "quadrature"},
+                                    {"representation", aero::representation_code(representation)},
+                                    {"input", input == aero::WindInput::Impulse ? "impulse" : "step"},
+                                    {"dt_s", dt_s},
+                                    {"samples", samples}}
+                                   .dump();
+  return cached_or_computed("growth_series", context, material, compute, decode_growth_series, encode_growth_series);
 }
 
 }  // namespace aeroresp::api

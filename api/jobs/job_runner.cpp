@@ -1,5 +1,6 @@
 #include "api/jobs/job_runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -8,6 +9,7 @@
 #include <iostream>
 #include <string>
 
+#include "api/inputs/field_reader.hpp"
 #include "api/inputs/json_reader.hpp"
 #include "api/validation/problem.hpp"
 #include "api/validation/problem_types.hpp"
@@ -66,12 +68,12 @@ nlohmann::json run_handler(JobHandler handler, const nlohmann::json& job, JobCon
   } catch (const ParameterError& e) {
     // A core parameter out of range is the request's fault even where a handler did not map
     // it: its path is relative to the job (the core's names are the job's).
-    throw_problem(422, "invalid-value", "Invalid value", e.what(), e.path());
+    rethrow_parameter_error(e, "");
   } catch (const std::exception& e) {
     // A handler is expected to raise problems for bad input; anything else is our fault.
     throw_internal_error(e.what());
   } catch (...) {
-    throw_problem(500, "internal", "Internal error", "unknown exception while running the job");
+    throw_problem("internal", "unknown exception while running the job");
   }
 }
 
@@ -82,10 +84,8 @@ const JobKind& validate_job_request(const nlohmann::json& job) {
     const auto it = job.find("kind");
     if (it != job.end() && it->is_string() && !it->get<std::string>().empty() &&
         find_job_kind(it->get<std::string>()) == nullptr) {
-      throw_problem(422, "unknown-kind", "Unknown job kind",
-                    "job kind '" + echo_text(it->get<std::string>()) + "' is not known; known kinds: " +
-                        job_kind_names_text(),
-                    "/kind");
+      throw_problem("unknown-kind", "job kind '" + echo_text(it->get<std::string>()) + "' is not known; known kinds: " +
+                        job_kind_names_text(), "/kind");
     }
   }
   validate_against_schema(job, kJobEnvelopeSchema);
@@ -193,6 +193,17 @@ std::string checked_result_text(const nlohmann::json& result, double max_result_
                   "");
   }
   return text;
+}
+
+std::vector<nlohmann::json> shard_jobs(const nlohmann::json& job, std::size_t units, std::size_t per_shard) {
+  std::vector<nlohmann::json> shards;
+  if (per_shard == 0 || units <= per_shard) return shards;
+  for (std::size_t first = 0; first < units; first += per_shard) {
+    nlohmann::json shard = job;
+    shard["shard"] = {{"first", first}, {"count", std::min(per_shard, units - first)}};
+    shards.push_back(std::move(shard));
+  }
+  return shards;
 }
 
 nlohmann::json run_job(const nlohmann::json& job) {

@@ -6,9 +6,13 @@
 
 #include "api/inputs/extremes_json.hpp"
 #include "api/inputs/field_reader.hpp"
+#include "api/inputs/representations_json.hpp"
 #include "api/inputs/vehicle_json.hpp"
 #include "api/inputs/wind_json.hpp"
 #include "api/validation/problem.hpp"
+#include "api/jobs/job_kinds.hpp"
+#include "api/jobs/trajectory_response/trajectory_response_plots.hpp"
+#include "api/jobs/trajectory_response/trajectory_response_tables.hpp"
 #include "core/dynamics/equations_of_motion.hpp"
 #include "core/parameter_error.hpp"
 #include "core/response/band_wind_response.hpp"
@@ -37,28 +41,16 @@ struct TrajectoryRequest {
   bool compare_frozen = false;
 };
 
-const vehicle::VehicleBand& first_band_of(const vehicle::Vehicle& v) {
-  const vehicle::VehicleBand* first = &v.bands.front();
-  for (const auto& b : v.bands) {
-    if (b.flight_time_s < first->flight_time_s) first = &b;
-  }
-  return *first;
-}
-
 TrajectoryRequest read_trajectory_request(const json& job) {
   TrajectoryRequest r;
   r.vehicle = resolve_job_vehicle(job);
   r.wind = resolve_wind(job.at("wind"), "/wind");
-  for (const auto& code : job.value("aero", json::array({"II", "PP", "PWLG"}))) {
-    r.reps.push_back(*aero::parse_representation(code.get<std::string>()));
-    r.codes.push_back(code.get<std::string>());
-  }
-  r.reference = job.value("reference", std::string("PWLG"));
-  if (std::find(r.codes.begin(), r.codes.end(), r.reference) == r.codes.end()) {
-    invalid_value("/reference", "the reference representation '" + r.reference + "' is not among the representations run (aero)");
-  }
+  JobRepresentations representations = read_job_representations_and_reference(job);
+  r.reps = std::move(representations.reps);
+  r.codes = std::move(representations.codes);
+  r.reference = std::move(representations.reference);
   if (r.vehicle->bands.empty()) invalid_value("/vehicle", "the vehicle has no bands");
-  const auto& band = first_band_of(*r.vehicle);
+  const auto& band = earliest_band(*r.vehicle);
   if (job.contains("coordinates")) {
     for (const auto& c : job.at("coordinates")) r.coordinates.push_back(c.get<std::string>());
   } else {
@@ -88,23 +80,8 @@ TrajectoryRequest read_trajectory_request(const json& job) {
   try {
     const auto size = response::trajectory_size(r.settings);
     (void)size;
-    double first = r.vehicle->bands.front().flight_time_s, last = first;
-    for (const auto& b : r.vehicle->bands) {
-      first = std::min(first, b.flight_time_s);
-      last = std::max(last, b.flight_time_s);
-    }
-    if (r.settings.from_s < first - 1e-9 || r.settings.from_s > last) {
-      invalid_value("/flight_time_s/from", "the flight must start within the vehicle's bands (" + json(first).dump() + "-" +
-                                               json(last).dump() + " s): coefficients are interpolated, never extrapolated");
-    }
-    if (r.settings.to_s > last + 1e-9) {
-      invalid_value("/flight_time_s/to", "the flight must end by the vehicle's last band (" + json(last).dump() + " s)");
-    }
-    if (r.settings.frozen_at_s && r.vehicle->band_at(*r.settings.frozen_at_s) == nullptr) {
-      throw_problem(404, "unknown-band", "Unknown flight-time band",
-                    "vehicle '" + r.vehicle->name + "' has no band at flight time " + json(*r.settings.frozen_at_s).dump() + " s",
-                    "/coefficients/frozen_at_s");
-    }
+    check_flight_within_bands(*r.vehicle, r.settings);
+    if (r.settings.frozen_at_s) (void)resolve_band_at(*r.vehicle, *r.settings.frozen_at_s, "/coefficients/frozen_at_s");
     // The wind must cover the altitudes flown (the refusal names the time its top is reached).
     response::check_trajectory_wind(*r.vehicle, *r.wind, r.settings);
   } catch (const ParameterError& e) {
@@ -174,11 +151,34 @@ namespace {
 // Per step and representation: four stages of an n x n product and the penetration forces
 // (some tens of wind intervals over the kernel's reach, two bands).
 double trajectory_step_work(const vehicle::Vehicle& vehicle, std::size_t representations) {
-  const auto& band = first_band_of(vehicle);
+  const auto& band = earliest_band(vehicle);
   const double states = 2.0 * static_cast<double>(dynamics::assemble_equations_of_motion(band, vehicle.body).size());
   return static_cast<double>(representations) * (states * states * 4.0 / 1000.0 + 3.0);
 }
 }  // namespace
+
+const vehicle::VehicleBand& earliest_band(const vehicle::Vehicle& v) {
+  const vehicle::VehicleBand* first = &v.bands.front();
+  for (const auto& b : v.bands) {
+    if (b.flight_time_s < first->flight_time_s) first = &b;
+  }
+  return *first;
+}
+
+void check_flight_within_bands(const vehicle::Vehicle& vehicle, const response::TrajectorySettings& settings) {
+  double first = vehicle.bands.front().flight_time_s, last = first;
+  for (const auto& b : vehicle.bands) {
+    first = std::min(first, b.flight_time_s);
+    last = std::max(last, b.flight_time_s);
+  }
+  if (settings.from_s < first - 1e-9 || settings.from_s > last) {
+    invalid_value("/flight_time_s/from", "the flight must start within the vehicle's bands (" + json(first).dump() + "-" +
+                                             json(last).dump() + " s): coefficients are interpolated, never extrapolated");
+  }
+  if (settings.to_s > last + 1e-9) {
+    invalid_value("/flight_time_s/to", "the flight must end by the vehicle's last band (" + json(last).dump() + " s)");
+  }
+}
 
 double trajectory_flight_work(const vehicle::Vehicle& vehicle, const response::TrajectorySettings& settings,
                               std::size_t representations) {
@@ -195,22 +195,22 @@ JobEstimate estimate_trajectory_response_job(const json& job) {
   const auto size = response::trajectory_size(r.settings);
   const double reps = static_cast<double>(r.reps.size()), coords = static_cast<double>(r.coordinates.size());
   const double per_step = trajectory_step_work(*r.vehicle, r.reps.size());
-  JobEstimate e;
-  e.work = trajectory_flight_work(*r.vehicle, r.settings, r.reps.size());
-  e.result_bytes = 4000.0 + static_cast<double>(size.outputs) * (reps * coords + 2.0) * 22.0 + reps * coords * 300.0;
+  JobEstimate estimate;
+  estimate.work = trajectory_flight_work(*r.vehicle, r.settings, r.reps.size());
+  estimate.result_bytes = 4000.0 + static_cast<double>(size.outputs) * (reps * coords + 2.0) * 22.0 + reps * coords * 300.0;
   if (r.compare_frozen) {
     // Each overlay band flies at most the flight's altitude range at its own velocity.
     for (const auto* b : overlay_bands(r)) {
       const auto window = response::band_window(*b);
       const double duration = (window.to_m - response::table_altitude_m(*r.vehicle, r.settings.from_s)) / b->velocity_mps;
       const double steps = std::max(0.0, duration) / size.step_s;
-      e.work += steps * per_step;
-      e.result_bytes += (window.to_m - window.from_m) / (b->velocity_mps * r.settings.output_dt_s) * (reps * coords + 2.0) * 22.0;
+      estimate.work += steps * per_step;
+      estimate.result_bytes += (window.to_m - window.from_m) / (b->velocity_mps * r.settings.output_dt_s) * (reps * coords + 2.0) * 22.0;
     }
   }
-  e.work_pointer = "/flight_time_s";
-  e.size_pointer = "/output_dt_s";
-  return e;
+  estimate.work_pointer = "/flight_time_s";
+  estimate.size_pointer = "/output_dt_s";
+  return estimate;
 }
 
 json run_trajectory_response_job(const json& job, JobContext& context) {
@@ -373,6 +373,12 @@ json run_trajectory_response_job(const json& job, JobContext& context) {
   result["warnings"] = std::move(warnings);
   context.progress(1.0);
   return result;
+}
+
+JobKind trajectory_response_job_kind() {
+  return {"trajectory_response", "Flight through a wind with coefficients interpolated along the trajectory (or frozen at a band)",
+          &run_trajectory_response_job, &plots::trajectory_response_plots, &figure_from_result<plots::trajectory_response_figure>, &csv::trajectory_response_tables,
+          {"trajectory_response"}, &estimate_trajectory_response_job};
 }
 
 }  // namespace aeroresp::api
