@@ -140,6 +140,26 @@ GrowthFunctions::Moments GrowthFunctions::region_moments(const Region& r, Repres
   return out;
 }
 
+void GrowthFunctions::append_assembled(const std::vector<Moments>& moments, std::vector<double>& modal,
+                                       GrowthSeries& out) const {
+  // assemble()'s sums, term by term in its order (the same values), without a GeneralizedForces.
+  double normal_force = 0.0, moment = 0.0;
+  std::fill(modal.begin(), modal.end(), 0.0);
+  const double scale = 2.0 * flow_.dynamic_pressure_pa / flow_.velocity_mps;
+  for (std::size_t n = 0; n < regions_.size(); ++n) {
+    const auto& r = regions_[n];
+    const auto& p = moments[n].p;
+    normal_force += scale * p[0];
+    moment -= scale * (p[1] + (r.apex_m - cg_station_m_) * p[0]);
+    for (std::size_t m = 0; m < modes_.size(); ++m) {
+      modal[m] += scale * (r.mode_at_apex[m] * p[0] + r.mode_slope_at_apex[m] * p[1] + r.mode_curvature_coefficient[m] * p[2]);
+    }
+  }
+  out.normal_force.push_back(normal_force);
+  out.moment.push_back(moment);
+  for (std::size_t m = 0; m < modes_.size(); ++m) out.modal[m].push_back(modal[m]);
+}
+
 // N = (2q/U) sum P0; M = -(2q/U) sum [P1 + (x_a - x_g) P0]; Q_m = (2q/U) sum [Y(x_a) P0 + Y'(x_a) P1 + c P2].
 GeneralizedForces GrowthFunctions::assemble(const std::vector<Moments>& moments) const {
   GeneralizedForces f;
@@ -198,8 +218,26 @@ GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::s
     out.moment.push_back(f.moment);
     for (std::size_t m = 0; m < modes_.size(); ++m) out.modal[m].push_back(f.modal[m]);
   };
-  if (method_ == GrowthMethod::Quadrature || rep != Representation::PenetrationWithLiftGrowth) {
+  if (method_ == GrowthMethod::Quadrature) {
     for (double t : times) push(at(rep, input, t));
+    return out;
+  }
+  // The closed form: at()'s sums time by time, into the series without a GeneralizedForces
+  // or a vector of moments per time.
+  std::vector<Moments> moments(regions_.size());
+  std::vector<double> modal(modes_.size());
+  if (rep != Representation::PenetrationWithLiftGrowth) {
+    if (rep == Representation::InstantaneousImmersion && input == WindInput::Impulse) {  // a pure delta
+      out.normal_force.assign(times.size(), 0.0);
+      out.moment.assign(times.size(), 0.0);
+      for (auto& q : out.modal) q.assign(times.size(), 0.0);
+      return out;
+    }
+    const GrowthIntegralValues none;
+    for (double t : times) {
+      for (std::size_t n = 0; n < regions_.size(); ++n) moments[n] = region_moments(regions_[n], rep, input, t, &none, &none);
+      append_assembled(moments, modal, out);
+    }
     return out;
   }
   // PWLG closed form: the integral arguments grow with tau, so accumulate G, H, I along the
@@ -210,7 +248,6 @@ GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::s
     start.emplace_back(*r.integrals);
     front.emplace_back(*r.integrals);
   }
-  std::vector<Moments> moments(regions_.size());
   for (double t : times) {
     for (std::size_t n = 0; n < regions_.size(); ++n) {
       const auto& r = regions_[n];
@@ -225,7 +262,7 @@ GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::s
       }
       moments[n] = region_moments(r, rep, input, t, &k_start, &k_front);
     }
-    push(assemble(moments));
+    append_assembled(moments, modal, out);
   }
   return out;
 }

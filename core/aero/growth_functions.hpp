@@ -120,6 +120,8 @@ class GrowthFunctions {
   Moments region_moments(const Region& region, Representation rep, WindInput input, double tau,
                          const GrowthIntegralValues* k_start, const GrowthIntegralValues* k_front) const;
   GeneralizedForces assemble(const std::vector<Moments>& moments) const;
+  // The same sums appended to a series (`modal` scratch of one entry per mode).
+  void append_assembled(const std::vector<Moments>& moments, std::vector<double>& modal, GrowthSeries& out) const;
   GeneralizedForces quadrature_at(Representation rep, WindInput input, double tau) const;
 
   geometry::BodyOfRevolution body_;

@@ -216,8 +216,27 @@ const QuadraticHoldDiscretization& QuadraticHoldCache::at(double h, double t_max
   return *steps_.back();
 }
 
+const QuadraticHoldDiscretization& QuadraticHoldCache::exactly(double h) {
+  for (const auto& d : steps_) {
+    if (d->step_length() == h) return *d;
+  }
+  steps_.push_back(std::make_unique<QuadraticHoldDiscretization>(sys_, h));
+  return *steps_.back();
+}
+
+const QuadraticHoldDiscretization& QuadraticHoldSteps::at(double h, double t_max) {
+  for (const auto* d : seen_) {
+    if (same_step(d->step_length(), h, t_max)) return *d;
+  }
+  seen_.push_back(&store_->exactly(h));
+  return *seen_.back();
+}
+
 const Eigen::MatrixXd& QuadraticHoldCache::stacked_powers(double h, double t_max, Eigen::Index block) {
-  const QuadraticHoldDiscretization& d = at(h, t_max);
+  return stacked_powers_of(at(h, t_max), block);
+}
+
+const Eigen::MatrixXd& QuadraticHoldCache::stacked_powers_of(const QuadraticHoldDiscretization& d, Eigen::Index block) {
   for (const auto& [of, p] : powers_) {
     if (of == &d && p.rows() == block * sys_.states()) return p;
   }

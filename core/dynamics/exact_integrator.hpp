@@ -107,11 +107,36 @@ class QuadraticHoldCache {
   // contiguous. Made once per step and block.
   const Eigen::MatrixXd& stacked_powers(double h, double t_max, Eigen::Index block);
   std::size_t exponentials() const { return steps_.size(); }
+  // The discretization of exactly the step h (bit for bit), built on first use, and the
+  // stacked powers of a discretization of this cache: what QuadraticHoldSteps shares.
+  const QuadraticHoldDiscretization& exactly(double h);
+  const Eigen::MatrixXd& stacked_powers_of(const QuadraticHoldDiscretization& d, Eigen::Index block);
 
  private:
   LinearSystem sys_;
   std::vector<std::unique_ptr<QuadraticHoldDiscretization>> steps_;  // stable addresses
   std::deque<std::pair<const QuadraticHoldDiscretization*, Eigen::MatrixXd>> powers_;  // stable references
+};
+
+// One computation's steps over a cache shared with others (the representations of a band):
+// steps are matched within the tolerance as a cache of this computation's own would match them
+// (the first step it met stands for the later ones within the tolerance), and the stand-in's
+// discretization is the shared cache's for exactly that step. So the discretization of every
+// step, and hence the result, is bit for bit the one computed alone, whatever was computed
+// beside it; steps shared are those exactly equal (a fine step from t = 0, a penetration event
+// that two representations land on alike).
+class QuadraticHoldSteps {
+ public:
+  explicit QuadraticHoldSteps(QuadraticHoldCache& store) : store_(&store) {}
+  const QuadraticHoldDiscretization& at(double h, double t_max);
+  const Eigen::MatrixXd& stacked_powers(double h, double t_max, Eigen::Index block) {
+    return store_->stacked_powers_of(at(h, t_max), block);
+  }
+  std::size_t distinct_steps() const { return seen_.size(); }
+
+ private:
+  QuadraticHoldCache* store_;
+  std::vector<const QuadraticHoldDiscretization*> seen_;
 };
 
 // times strictly ascending; inputs m x (2 times - 1): u(t_0), u(t_0 + h_0/2), u(t_1), ...,

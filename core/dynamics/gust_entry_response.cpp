@@ -95,7 +95,7 @@ constexpr Eigen::Index kFreeResponseBlock = 32;
 
 // Columns start..stop of `states` (column start given) under the quadratic hold: the forced
 // steps x_{k+1} = Phi x_k + Gamma [u_k; u_mid; u_{k+1}], u the interval's half-step inputs.
-void advance_forced(QuadraticHoldCache& steps, const std::vector<double>& grid, std::size_t start, std::size_t stop,
+void advance_forced(QuadraticHoldSteps& steps, const std::vector<double>& grid, std::size_t start, std::size_t stop,
                     const Eigen::MatrixXd& u, Eigen::MatrixXd& states) {
   const Eigen::Index m = u.rows();
   const QuadraticHoldDiscretization* d = nullptr;
@@ -115,7 +115,7 @@ void advance_forced(QuadraticHoldCache& steps, const std::vector<double>& grid, 
 // The same without forcing (an impulse's response after the forces have settled): each run of
 // equal steps in blocks, x_{k+1..k+B} = [Phi; ...; Phi^B] x_k, one product per block rather than
 // one per step (the columns of a block are contiguous).
-void advance_free(QuadraticHoldCache& steps, const std::vector<double>& grid, std::size_t start, std::size_t stop,
+void advance_free(QuadraticHoldSteps& steps, const std::vector<double>& grid, std::size_t start, std::size_t stop,
                   Eigen::MatrixXd& states) {
   const Eigen::Index n = states.rows();
   std::size_t k = start;
@@ -139,6 +139,52 @@ void advance_free(QuadraticHoldCache& steps, const std::vector<double>& grid, st
       ahead.noalias() = powers.topRows(n * block) * states.col(col);
       k += static_cast<std::size_t>(block);
     }
+  }
+}
+
+// Whether F = [0 I; A] and G = [0; B] exactly (a second-order model's state space).
+bool is_second_order(const LinearSystem& sys) {
+  const Eigen::Index n = sys.F.rows();
+  if (n % 2 != 0 || n == 0) return false;
+  const Eigen::Index h = n / 2;
+  return sys.F.topLeftCorner(h, h).isZero(0.0) && sys.F.topRightCorner(h, h).isIdentity(0.0) &&
+         sys.G.topRows(h).isZero(0.0);
+}
+
+// Columns col..col+cols-1 of the rates F x + G u of a second-order system: the upper half is
+// the velocities themselves, the lower half A x + B u. Each lower entry is summed over the
+// states in order, then the inputs' sum added, as the full product F x, then G u, sums them, so
+// the values are those of the full products, bit for bit, at half their multiplications (the
+// upper half's are products with 0 and 1). `u` (m x cols, column stride `u_stride`) or none.
+void second_order_rates(const LinearSystem& sys, const Eigen::MatrixXd& states, Eigen::Index col, Eigen::Index cols,
+                        const double* u, Eigen::Index u_stride, Eigen::MatrixXd& rates) {
+  const Eigen::Index n = sys.F.rows(), h = n / 2, m = sys.G.cols();
+  constexpr Eigen::Index kMaxHalf = 256;
+  if (h > kMaxHalf) throw std::invalid_argument("second_order_rates: too many states");
+  double acc[kMaxHalf], acc_u[kMaxHalf];
+  const double* f = sys.F.data();  // column-major: F(h + i, k) at f[k n + h + i]
+  const double* g = sys.G.data();
+  for (Eigen::Index j = col; j < col + cols; ++j) {
+    const double* x = states.data() + j * n;
+    double* r = rates.data() + j * n;
+    for (Eigen::Index i = 0; i < h; ++i) acc[i] = 0.0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double xk = x[k];
+      const double* fk = f + k * n + h;
+      for (Eigen::Index i = 0; i < h; ++i) acc[i] += fk[i] * xk;
+    }
+    if (u != nullptr) {
+      const double* uj = u + (j - col) * u_stride;
+      for (Eigen::Index i = 0; i < h; ++i) acc_u[i] = 0.0;
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const double uk = uj[k];
+        const double* gk = g + k * n + h;
+        for (Eigen::Index i = 0; i < h; ++i) acc_u[i] += gk[i] * uk;
+      }
+      for (Eigen::Index i = 0; i < h; ++i) acc[i] += acc_u[i];
+    }
+    for (Eigen::Index i = 0; i < h; ++i) r[i] = x[h + i];
+    for (Eigen::Index i = 0; i < h; ++i) r[h + i] = acc[i];
   }
 }
 
@@ -256,13 +302,16 @@ GustEntryResponse gust_entry_response(const SecondOrderModel& model, const Linea
 
   if (settings.integrator == Integrator::Exact && settings.hold == ForcingHold::Quadratic) {
     // Interval by interval into one trajectory allocated once (no pieces to join), the
-    // discretizations shared across intervals. Not across representations: a step matches a
-    // discretization within a tolerance, so a shared cache would give a representation the
-    // first-seen step of another one's grid, and its kernel would then depend on which
-    // representations were computed beside it (a cached kernel must equal a fresh one bit for bit).
-    (void)shared_steps;
-    QuadraticHoldCache own(sys);
-    QuadraticHoldCache& steps = own;
+    // discretizations shared across intervals and, for exactly equal steps, with the other
+    // representations through `shared_steps` (QuadraticHoldSteps: this response's own matching
+    // of steps within the tolerance, so it is bit for bit the one computed alone; a cached
+    // kernel must equal a fresh one). A cache of another system is not used.
+    const bool shareable = shared_steps != nullptr && shared_steps->system().F.rows() == sys.F.rows() &&
+                           shared_steps->system().G.cols() == sys.G.cols() && shared_steps->system().F == sys.F &&
+                           shared_steps->system().G == sys.G;
+    std::optional<QuadraticHoldCache> own;
+    if (!shareable) own.emplace(sys);
+    QuadraticHoldSteps steps(shareable ? *shared_steps : *own);
     Trajectory& tr = out.trajectory;
     const auto n = sys.F.rows(), m = sys.G.cols();
     tr.time_s = grid;
@@ -270,6 +319,7 @@ GustEntryResponse gust_entry_response(const SecondOrderModel& model, const Linea
     tr.rates.resize(n, static_cast<Eigen::Index>(grid.size()));
     tr.states.col(0) = out.initial_state;
     const bool immersion_impulse = rep == Representation::InstantaneousImmersion && input == WindInput::Impulse;
+    const bool second_order = is_second_order(sys);
     std::size_t start = 0;
     bool first = true;
     for (double stop_time : events) {
@@ -297,12 +347,17 @@ GustEntryResponse gust_entry_response(const SecondOrderModel& model, const Linea
       // The rates F x + G u: at an event the interval before's (its left limit), as the state.
       const auto lead = static_cast<Eigen::Index>(first ? 0 : 1);
       const auto col = static_cast<Eigen::Index>(start) + lead, cols = static_cast<Eigen::Index>(stop - start) + 1 - lead;
-      auto rates = tr.rates.middleCols(col, cols);
-      rates.noalias() = sys.F * tr.states.middleCols(col, cols);
-      if (!free && m > 0) {  // u at the grid times: every other column of the half-step inputs
-        const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> at_times(u.data() + 2 * lead * m, m, cols,
-                                                                                   Eigen::OuterStride<>(2 * m));
-        rates.noalias() += sys.G * at_times;
+      if (second_order) {
+        // u at the grid times: every other column of the half-step inputs.
+        second_order_rates(sys, tr.states, col, cols, !free && m > 0 ? u.data() + 2 * lead * m : nullptr, 2 * m, tr.rates);
+      } else {
+        auto rates = tr.rates.middleCols(col, cols);
+        rates.noalias() = sys.F * tr.states.middleCols(col, cols);
+        if (!free && m > 0) {  // u at the grid times: every other column of the half-step inputs
+          const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> at_times(u.data() + 2 * lead * m, m, cols,
+                                                                                     Eigen::OuterStride<>(2 * m));
+          rates.noalias() += sys.G * at_times;
+        }
       }
       first = false;
       start = stop;

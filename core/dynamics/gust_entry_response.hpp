@@ -79,8 +79,8 @@ Eigen::VectorXd input_delta_weights(const SecondOrderModel& model, const aero::G
                                     aero::Representation representation, aero::WindInput input);
 
 // `steps`: the exact integrator's discretizations of `system`, shared with other calls (the
-// representations of a band: one matrix exponential per distinct step for all); a cache of
-// another system is not used.
+// representations of a band: one matrix exponential per exactly equal step for all; the
+// response is bit for bit the one computed without it); a cache of another system is not used.
 GustEntryResponse gust_entry_response(const SecondOrderModel& model, const LinearSystem& system,
                                       const aero::GrowthFunctions& growth, aero::Representation representation,
                                       aero::WindInput input, const GustEntryOptions& settings,

@@ -67,6 +67,7 @@ void BM_ReferenceBandKernelsComputed(benchmark::State& state) {
 }
 
 void BM_ReferenceBandKernelsOnly(benchmark::State& state) {
+  api::keep_freed_memory_for_reuse();  // as the CLI and server do (run alone, it would time page faults)
   const auto& v = *api::catalog_vehicle("saturn-c5-like");
   const auto& band = *v.band_at(kFlightTime);
   const auto wind = reference_wind();

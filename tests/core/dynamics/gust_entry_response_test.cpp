@@ -4,6 +4,8 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "tests/support/catalog_fixtures.hpp"
 #include "core/dynamics/exact_integrator.hpp"
@@ -168,6 +170,36 @@ TEST(GustEntryResponse, ExactAndPaperRungeKuttaAgree) {
                   b.model.coordinates[i].c_str(), int(input), d_paper / peak(exact, i), t_worst, at(exact, i, t_worst),
                   at(paper, i, t_worst), d_fine / peak(exact, i), peak(exact, i));
     }
+  }
+}
+
+TEST(GustEntryResponse, SharedDiscretizationsLeaveEachResponseAsComputedAlone) {
+  // The representations of a band share one exponential per exactly equal step; a response
+  // computed beside others (in either order) must be bit for bit the one computed alone, as a
+  // cached kernel is compared with a fresh one.
+  const auto& b = band70();
+  GustEntryOptions s;
+  s.duration_s = 20.0;
+  std::map<Representation, GustEntryResponse> alone;
+  for (auto rep : {kEntryII, kEntryPP, kEntryPWLG}) alone.emplace(rep, gust_entry_response(b.model, b.sys, b.growth, rep, WindInput::Impulse, s));
+  for (const auto& order : {std::vector{kEntryII, kEntryPP, kEntryPWLG}, std::vector{kEntryPWLG, kEntryPP, kEntryII}}) {
+    QuadraticHoldCache shared(b.sys);
+    for (auto rep : order) {
+      const auto beside = gust_entry_response(b.model, b.sys, b.growth, rep, WindInput::Impulse, s, &shared);
+      const auto& own = alone.at(rep).trajectory;
+      ASSERT_EQ(beside.trajectory.time_s, own.time_s) << aero::representation_code(rep);
+      EXPECT_TRUE(beside.trajectory.states == own.states) << aero::representation_code(rep);
+      EXPECT_TRUE(beside.trajectory.rates == own.rates) << aero::representation_code(rep);
+    }
+    // PP and PWLG take some steps exactly alike (the fine step from t = 0 and the steps around
+    // penetration events they both land on): fewer exponentials than the responses' own.
+    std::size_t own_steps = 0;
+    for (auto rep : order) {
+      QuadraticHoldCache single(b.sys);
+      (void)gust_entry_response(b.model, b.sys, b.growth, rep, WindInput::Impulse, s, &single);
+      own_steps += single.exponentials();
+    }
+    EXPECT_LT(shared.exponentials(), own_steps);
   }
 }
 
