@@ -93,7 +93,9 @@ GrowthFunctions::GrowthFunctions(geometry::BodyOfRevolution body, FlowCondition 
 // penetrated front (0 while the front is inside the region).
 GrowthFunctions::Moments GrowthFunctions::region_moments(const Region& r, Representation rep, WindInput input,
                                                          double tau, const GrowthIntegralValues* k_start,
-                                                         const GrowthIntegralValues* k_front) const {
+                                                         const GrowthIntegralValues* k_front,
+                                                         const GrowthIntegralValues* given_rates_start,
+                                                         const GrowthIntegralValues* given_rates_front) const {
   Moments out;
   const double u = flow_.velocity_mps;
   const auto& s = r.segment;
@@ -122,8 +124,10 @@ GrowthFunctions::Moments GrowthFunctions::region_moments(const Region& r, Repres
   const double mb = r.alpha;
   GrowthIntegralValues rates_start, rates_front;
   if (input == WindInput::Impulse) {
-    if (s.radius_start_m > 0.0) rates_start = r.integrals->integrand((tau - s.x_start_m / u) / e_start);
-    if (!inside) rates_front = r.integrals->integrand((tau - s.x_end_m / u) / e_front);
+    if (s.radius_start_m > 0.0) {
+      rates_start = given_rates_start ? *given_rates_start : r.integrals->integrand((tau - s.x_start_m / u) / e_start);
+    }
+    if (!inside) rates_front = given_rates_front ? *given_rates_front : r.integrals->integrand((tau - s.x_end_m / u) / e_front);
   }
   const GrowthIntegralValues difference = *k_start - *k_front;
   for (int k = 0; k < 3; ++k) {
@@ -263,6 +267,121 @@ GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::s
       moments[n] = region_moments(r, rep, input, t, &k_start, &k_front);
     }
     append_assembled(moments, modal, out);
+  }
+  return out;
+}
+
+GrowthFunctions::KernelTables GrowthFunctions::kernel_tables(Representation rep, std::span<const double> nodes,
+                                                             std::span<const double> interior) const {
+  KernelTables out;
+  std::vector<double> below(nodes.size()), above(nodes.size());
+  for (std::size_t j = 0; j < nodes.size(); ++j) {
+    const double eps = 1e-12 * std::max(1.0, nodes[j]);
+    below[j] = std::max(0.0, nodes[j] - eps);
+    above[j] = nodes[j] + eps;
+  }
+  if (method_ == GrowthMethod::Quadrature || rep != Representation::PenetrationWithLiftGrowth) {
+    out.step_at_nodes = series(rep, WindInput::Step, nodes);
+    out.impulse_below = series(rep, WindInput::Impulse, below);
+    out.impulse_above = series(rep, WindInput::Impulse, above);
+    out.step_at_interior = series(rep, WindInput::Step, interior);
+    return out;
+  }
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (!(nodes[i] >= 0.0) || (i > 0 && nodes[i] < nodes[i - 1])) {
+      throw std::invalid_argument("growth-function times must be >= 0 and ascending");
+    }
+  }
+  // The impulse below each node and the step at the interior times follow their own paths of
+  // G, H, I, as series() takes them. Not one path through nodes and interior times, nor the
+  // value below a node expanded from the node's: the closed form's moments cancel at long
+  // times (the modal forces and the impulse forces by factors of hundreds to thousands, where
+  // the kernel has decayed to 1e-8 of its peak), so each path's own rounding and quadrature
+  // error shows there, and a trajectory through those kernels moves by up to 3e-10 of its
+  // peak with the path (docs/performance.md); the impulse above a node agrees with its own
+  // path's to 1e-14 of the kernel's peak.
+  out.impulse_below = series(rep, WindInput::Impulse, below);
+  out.step_at_interior = series(rep, WindInput::Step, interior);
+  for (GrowthSeries* series : {&out.step_at_nodes, &out.impulse_above}) {
+    series->normal_force.reserve(nodes.size());
+    series->moment.reserve(nodes.size());
+    series->modal.assign(modes_.size(), {});
+    for (auto& q : series->modal) q.reserve(nodes.size());
+  }
+  const double u = flow_.velocity_mps, mach = flow_.mach;
+  std::vector<RunningGrowthIntegrals> start, front;
+  for (const auto& r : regions_) {
+    start.emplace_back(*r.integrals);
+    front.emplace_back(*r.integrals);
+  }
+  // Per region at the present time: G, H, I at the fore end's and the front's arguments.
+  struct AtTime {
+    bool start_on = false, front_on = false;
+    GrowthIntegralValues k_start, k_front;
+  };
+  std::vector<AtTime> now(regions_.size());
+  std::vector<Moments> moments(regions_.size());
+  std::vector<double> modal(modes_.size());
+  const auto step_forces_at = [&](double t, GrowthSeries& into) {
+    for (std::size_t n = 0; n < regions_.size(); ++n) {
+      const auto& r = regions_[n];
+      AtTime& a = now[n];
+      a = AtTime{};
+      if (u * t >= r.segment.x_start_m) {
+        a.start_on = true;
+        a.k_start = r.segment.radius_start_m > 0.0
+                        ? start[n].advance_to((t - r.segment.x_start_m / u) * u / (mach * r.segment.radius_start_m))
+                        : r.integrals->at_infinity();
+        if (u * t >= r.segment.x_end_m) {
+          a.front_on = true;
+          a.k_front = front[n].advance_to((t - r.segment.x_end_m / u) * u / (mach * r.segment.radius_end_m));
+        }
+      }
+      moments[n] = region_moments(r, rep, WindInput::Step, t, &a.k_start, &a.k_front);
+    }
+    append_assembled(moments, modal, into);
+  };
+  // G, H, I and the integrands at an end's arguments at tb next to t, where the end (fore end
+  // of radius `radius` at `x`) has `k_at_t` when `on_at_t`: expanded from t when both
+  // arguments lie in the smooth part (f0 jumps at 0), directly otherwise.
+  const auto one_sided = [&](const Region& r, double x, double radius, double t, double tb, bool on_at_t,
+                             const GrowthIntegralValues& k_at_t, GrowthIntegralValues& k, GrowthIntegralValues& rate) {
+    const double g_t = (t - x / u) * u / (mach * radius), g_b = (tb - x / u) * u / (mach * radius);
+    const double e = mach * radius / u;
+    const double y_t = (t - x / u) / e, y_b = (tb - x / u) / e;  // region_moments' arguments
+    if (on_at_t && g_t > 0.0 && g_b > 0.0 && y_t > 0.0 && y_b > 0.0) {
+      GrowthIntegralValues value, slope;
+      r.integrals->integrand_and_slope(y_t, value, slope);
+      const double dg = g_b - g_t, dy = y_b - y_t;
+      k = {k_at_t.g + dg * value.g, k_at_t.h + dg * value.h, k_at_t.i + dg * value.i};
+      rate = {value.g + dy * slope.g, value.h + dy * slope.h, value.i + dy * slope.i};
+    } else {
+      k = r.integrals->at(g_b);
+      rate = r.integrals->integrand(y_b);
+    }
+  };
+  std::vector<Moments> impulse(regions_.size());
+  const auto impulse_forces_at = [&](double t, double tb, GrowthSeries& into) {
+    for (std::size_t n = 0; n < regions_.size(); ++n) {
+      const auto& r = regions_[n];
+      const auto& seg = r.segment;
+      const AtTime& a = now[n];
+      GrowthIntegralValues k_start, k_front, rate_start, rate_front;
+      if (u * tb >= seg.x_start_m) {
+        if (seg.radius_start_m > 0.0) {
+          one_sided(r, seg.x_start_m, seg.radius_start_m, t, tb, a.start_on, a.k_start, k_start, rate_start);
+        } else {
+          k_start = r.integrals->at_infinity();
+        }
+        if (u * tb >= seg.x_end_m) one_sided(r, seg.x_end_m, seg.radius_end_m, t, tb, a.front_on, a.k_front, k_front, rate_front);
+      }
+      impulse[n] = region_moments(r, rep, WindInput::Impulse, tb, &k_start, &k_front, &rate_start, &rate_front);
+    }
+    append_assembled(impulse, modal, into);
+  };
+  for (std::size_t j = 0; j < nodes.size(); ++j) {
+    step_forces_at(nodes[j], out.step_at_nodes);
+    impulse_forces_at(nodes[j], above[j], out.impulse_above);
   }
   return out;
 }

@@ -73,6 +73,20 @@ class GrowthFunctions {
   GrowthSeries series(Representation representation, WindInput input, std::span<const double> times_s) const;
   GeneralizedForces at(Representation representation, WindInput input, double tau_s) const;
 
+  // The tables of a penetration kernel (core/response/distance_growth_kernel.hpp): the step
+  // forces at ascending `nodes` and at ascending `interior` times, and the impulse forces on
+  // either side of every node, at tau -+ eps, eps = 1e-12 max(1, tau) (the one below clamped at
+  // 0): the one-sided limits at the penetration events. series() at those times, but for PWLG's
+  // closed form the impulse above each node, which comes from the step's pass over the nodes
+  // (G, H, I there and one evaluation of their integrands and slopes, expanded to first order
+  // in eps; the second order is far below rounding) instead of a pass of its own. Throws
+  // std::invalid_argument as series() does.
+  struct KernelTables {
+    GrowthSeries step_at_nodes, impulse_below, impulse_above, step_at_interior;
+  };
+  KernelTables kernel_tables(Representation representation, std::span<const double> nodes,
+                             std::span<const double> interior) const;
+
   // Weights of delta(tau) in the II impulse forces, (II-69)-(II-71); equal to the steady state.
   GeneralizedForces immersion_impulse_weights() const { return steady_state(); }
   // Step forces as tau -> infinity; the same for all three representations (CR-326 App. III).
@@ -117,8 +131,12 @@ class GrowthFunctions {
   struct Moments {
     double p[3] = {0.0, 0.0, 0.0};
   };
+  // `rates_start`, `rates_front`: the integrands at the impulse's arguments when the caller has
+  // them (none: evaluated here).
   Moments region_moments(const Region& region, Representation rep, WindInput input, double tau,
-                         const GrowthIntegralValues* k_start, const GrowthIntegralValues* k_front) const;
+                         const GrowthIntegralValues* k_start, const GrowthIntegralValues* k_front,
+                         const GrowthIntegralValues* rates_start = nullptr,
+                         const GrowthIntegralValues* rates_front = nullptr) const;
   GeneralizedForces assemble(const std::vector<Moments>& moments) const;
   // The same sums appended to a series (`modal` scratch of one entry per mode).
   void append_assembled(const std::vector<Moments>& moments, std::vector<double>& modal, GrowthSeries& out) const;

@@ -31,6 +31,18 @@ GrowthIntegralValues LiftGrowthIntegrals::integrand(double y) const {
   return {one_minus_f0 * w3, one_minus_f0 * w3 * w, one_minus_f0 * w3 * w * w};
 }
 
+void LiftGrowthIntegrals::integrand_and_slope(double y, GrowthIntegralValues& value, GrowthIntegralValues& slope) const {
+  const IndicialLiftValue f0 = luke_indicial_lift(y);
+  const double one_minus_f0 = 1.0 - f0.value;
+  const double w = 1.0 / (1.0 + alpha_ * y);
+  const double w3 = w * w * w;
+  value = {one_minus_f0 * w3, one_minus_f0 * w3 * w, one_minus_f0 * w3 * w * w};
+  // d/dy [(1 - f0) w^p] = -f0' w^p - p alpha (1 - f0) w^(p+1), w' = -alpha w^2.
+  const double a = alpha_ * one_minus_f0;
+  slope = {-f0.derivative * w3 - 3.0 * a * w3 * w, -f0.derivative * w3 * w - 4.0 * a * w3 * w * w,
+           -f0.derivative * w3 * w * w - 5.0 * a * w3 * w * w * w};
+}
+
 double LiftGrowthIntegrals::panel_width(double y) const {
   // Small against the decay lengths of f0 (about 1) and of (1 + a y)^-5 (about (1 + a y)/(5 a)).
   const double weight_scale = (1.0 + alpha_ * y) / (5.0 * alpha_);

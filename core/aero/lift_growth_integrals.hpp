@@ -35,6 +35,8 @@ class LiftGrowthIntegrals {
   double alpha() const { return alpha_; }
   // Integrands G', H', I' (II-44)-(II-46).
   GrowthIntegralValues integrand(double y) const;
+  // The same and their slopes d/dy (from f0 and f0' of one evaluation), for y > 0.
+  void integrand_and_slope(double y, GrowthIntegralValues& value, GrowthIntegralValues& slope) const;
   // Integral from `from` to `to` (to >= from >= 0).
   GrowthIntegralValues between(double from, double to) const;
   GrowthIntegralValues at(double gamma) const { return between(0.0, gamma); }

@@ -68,33 +68,32 @@ DistanceGrowthKernel::DistanceGrowthKernel(const aero::GrowthFunctions& growth, 
   }
   sigma_.push_back(breaks.back());
 
-  // K1 = N_s(sigma/U) at the nodes; K = N_i(sigma/U)/U on each side of them.
-  std::vector<double> tau(sigma_.size()), left(sigma_.size()), right(sigma_.size());
-  for (std::size_t j = 0; j < sigma_.size(); ++j) {
-    tau[j] = sigma_[j] / u;
-    const double eps = 1e-12 * std::max(1.0, tau[j]);
-    left[j] = std::max(0.0, tau[j] - eps);
-    right[j] = tau[j] + eps;
-  }
-  series_into(growth.series(rep, aero::WindInput::Step, tau), k1_, 1.0);
-  series_into(growth.series(rep, aero::WindInput::Impulse, left), k_left_, 1.0 / u);
-  series_into(growth.series(rep, aero::WindInput::Impulse, right), k_right_, 1.0 / u);
-  k_left_.col(0) = k_right_.col(0);
-
-  // S1 = sigma K1 - int_0^sigma K1, the integral by 8-point Gauss-Legendre on each interval
-  // (K1 is smooth between nodes: the events are nodes).
+  // K1 = N_s(sigma/U) at the nodes; K = N_i(sigma/U)/U on each side of them; K1 at the
+  // 8-point Gauss-Legendre nodes of each interval (for S1 below): one pass of the growth
+  // functions over all of them.
+  std::vector<double> tau(sigma_.size());
+  for (std::size_t j = 0; j < sigma_.size(); ++j) tau[j] = sigma_[j] / u;
   const auto& rule = numerics::gauss_legendre(8);
   std::vector<double> gauss_tau;
   gauss_tau.reserve(8 * sigma_.size());
+  std::vector<double> local;
   for (std::size_t j = 0; j + 1 < sigma_.size(); ++j) {
     const double a = sigma_[j], b = sigma_[j + 1];
-    std::vector<double> local;
+    local.clear();
     for (double node : rule.nodes) local.push_back((0.5 * (a + b) + 0.5 * (b - a) * node) / u);
     std::sort(local.begin(), local.end());
     gauss_tau.insert(gauss_tau.end(), local.begin(), local.end());
   }
+  const auto tables = growth.kernel_tables(rep, tau, gauss_tau);
+  series_into(tables.step_at_nodes, k1_, 1.0);
+  series_into(tables.impulse_below, k_left_, 1.0 / u);
+  series_into(tables.impulse_above, k_right_, 1.0 / u);
+  k_left_.col(0) = k_right_.col(0);
+
+  // S1 = sigma K1 - int_0^sigma K1, the integral by 8-point Gauss-Legendre on each interval
+  // (K1 is smooth between nodes: the events are nodes).
   Eigen::MatrixXd at_gauss;
-  series_into(growth.series(rep, aero::WindInput::Step, gauss_tau), at_gauss, 1.0);
+  series_into(tables.step_at_interior, at_gauss, 1.0);
   std::vector<double> sorted_weights(rule.weights.begin(), rule.weights.end());
   {
     // Weights in the order the sorted nodes took (the rule is symmetric, so the same multiset;

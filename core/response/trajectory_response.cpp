@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -72,18 +73,39 @@ struct TrajectoryFlightNode {
 
 namespace {
 
-// The inner product of two mode shapes over the stations both are given on.
-double shape_inner_product(const geometry::ModeShape& a, const geometry::ModeShape& b) {
-  const double lo = std::max(a.stations_m().front(), b.stations_m().front());
-  const double hi = std::min(a.stations_m().back(), b.stations_m().back());
-  constexpr int kSamples = 400;
-  double sum = 0.0;
-  for (int k = 0; k <= kSamples; ++k) {
-    const double x = lo + (hi - lo) * k / kSamples;
-    sum += a.value(x) * b.value(x);
+// The inner products of mode shapes over the stations both are given on, 401 samples; each
+// shape sampled once per range (the spline evaluations were most of the modes' matching).
+class ShapeInnerProducts {
+ public:
+  double operator()(const geometry::ModeShape& a, const geometry::ModeShape& b) {
+    const double lo = std::max(a.stations_m().front(), b.stations_m().front());
+    const double hi = std::min(a.stations_m().back(), b.stations_m().back());
+    const auto& sa = samples(a, lo, hi);
+    const auto& sb = samples(b, lo, hi);
+    double sum = 0.0;
+    for (int k = 0; k <= kSamples; ++k) sum += sa[static_cast<std::size_t>(k)] * sb[static_cast<std::size_t>(k)];
+    return sum;
   }
-  return sum;
-}
+
+ private:
+  static constexpr int kSamples = 400;
+  struct Sampled {
+    const geometry::ModeShape* shape;
+    double lo, hi;
+    std::vector<double> values;
+  };
+  const std::vector<double>& samples(const geometry::ModeShape& shape, double lo, double hi) {
+    for (const auto& s : sampled_) {
+      if (s.shape == &shape && s.lo == lo && s.hi == hi) return s.values;
+    }
+    std::vector<double> values;
+    values.reserve(kSamples + 1);
+    for (int k = 0; k <= kSamples; ++k) values.push_back(shape.value(lo + (hi - lo) * k / kSamples));
+    sampled_.push_back({&shape, lo, hi, std::move(values)});
+    return sampled_.back().values;
+  }
+  std::deque<Sampled> sampled_;  // stable references
+};
 
 // The largest real part of F's roots, the translation drift's root at zero excepted.
 double max_real_part_without_drift(const Eigen::MatrixXd& f) {
@@ -295,6 +317,7 @@ TrajectoryFlight::TrajectoryFlight(const vehicle::Vehicle& vehicle, const std::v
     } else {
       // Match each mode to the previous band's by the shapes' inner products.
       const auto* previous = nodes.back().band;
+      ShapeInnerProducts shape_inner_product;
       for (std::size_t i = 0; i < modes; ++i) {
         std::size_t best = i;
         double best_cosine = 0.0, own = 0.0;

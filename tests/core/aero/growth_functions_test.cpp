@@ -227,6 +227,64 @@ TEST(GrowthFunctions, ImpulsiveForcesJumpAtRegionEntries) {
   EXPECT_GT(g.at(kPWLG, WindInput::Impulse, 15.0 / u).normal_force, 0.0);        // lift still growing
 }
 
+TEST(GrowthFunctions, KernelTablesAreTheSeriesAtTheirTimes) {
+  // The tables a penetration kernel interpolates: the step at the nodes and interior times and
+  // the impulse below each node are series() at those times, bit for bit; the impulse above a
+  // node, expanded from the node's pass (first order in eps = 1e-12 tau), agrees with series()
+  // at tau + eps to 1e-10 of the peak (the closed form's moments cancel at long times, where
+  // each path's rounding shows at ~1e-11). Nodes every 2 m and at the region ends (events).
+  const auto body = c5_body();
+  const GrowthFunctions g(body, c5_flow_70s(), 75.3, beam_like_modes(body));
+  const double u = g.flow().velocity_mps;
+  for (const auto rep : {kPWLG, kPP}) {
+    std::vector<double> sigma;
+    for (double x = 0.0; x < 600.0; x += 2.0) sigma.push_back(x);
+    for (double t : g.events().region_entry_s) sigma.push_back(u * t);
+    for (double t : g.events().region_exit_s) sigma.push_back(u * t);
+    std::sort(sigma.begin(), sigma.end());
+    sigma.erase(std::unique(sigma.begin(), sigma.end(), [](double a, double b) { return b - a < 1e-9; }), sigma.end());
+    std::vector<double> nodes, interior, below, above;
+    for (double x : sigma) {
+      const double tau = x / u, eps = 1e-12 * std::max(1.0, tau);
+      nodes.push_back(tau);
+      below.push_back(std::max(0.0, tau - eps));
+      above.push_back(tau + eps);
+    }
+    for (std::size_t j = 0; j + 1 < nodes.size(); ++j) {
+      for (double f : {0.1, 0.4, 0.7, 0.95}) interior.push_back(nodes[j] + f * (nodes[j + 1] - nodes[j]));
+    }
+    const auto tables = g.kernel_tables(rep, nodes, interior);
+    const auto same = [](const GrowthSeries& a, const GrowthSeries& b) {
+      return a.normal_force == b.normal_force && a.moment == b.moment && a.modal == b.modal;
+    };
+    EXPECT_TRUE(same(tables.step_at_nodes, g.series(rep, WindInput::Step, nodes))) << representation_code(rep);
+    EXPECT_TRUE(same(tables.step_at_interior, g.series(rep, WindInput::Step, interior))) << representation_code(rep);
+    EXPECT_TRUE(same(tables.impulse_below, g.series(rep, WindInput::Impulse, below))) << representation_code(rep);
+    const auto direct = g.series(rep, WindInput::Impulse, above);
+    const auto close = [&](const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+      ASSERT_EQ(a.size(), b.size());
+      const double peak = max_abs(b);
+      ASSERT_GT(peak, 0.0) << what;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_NEAR(a[i], b[i], 1e-10 * peak) << representation_code(rep) << " " << what << " at tau " << nodes[i];
+      }
+    };
+    close(tables.impulse_above.normal_force, direct.normal_force, "N");
+    close(tables.impulse_above.moment, direct.moment, "M");
+    for (std::size_t m = 0; m < direct.modal.size(); ++m) close(tables.impulse_above.modal[m], direct.modal[m], "Q");
+    // The one-sided limits differ where a cone begins behind the nose (the forces jump there).
+    int jumps = 0;
+    for (double t : g.events().region_entry_s) {
+      const auto at = std::find(nodes.begin(), nodes.end(), (u * t) / u);
+      if (t <= 0.0 || at == nodes.end()) continue;
+      const auto j = static_cast<std::size_t>(at - nodes.begin());
+      const double jump = tables.impulse_above.normal_force[j] - tables.impulse_below.normal_force[j];
+      if (std::abs(jump) > 1e-3 * max_abs(direct.normal_force)) ++jumps;
+    }
+    EXPECT_GT(jumps, 0) << representation_code(rep);
+  }
+}
+
 TEST(GrowthFunctions, RejectsClosedFormOnABoatTail) {
   const geometry::BodyOfRevolution boat({0, 2, 10, 12}, {0, 1, 1, 0.8});
   EXPECT_FALSE(GrowthFunctions::closed_form_applies(boat));
