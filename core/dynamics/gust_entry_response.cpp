@@ -241,16 +241,12 @@ void GustEntryOptions::validate() const {
   }
 }
 
-GustEntryResponse gust_entry_response(const SecondOrderModel& model, const LinearSystem& sys,
-                                      const aero::GrowthFunctions& growth, Representation rep, WindInput input,
-                                      const GustEntryOptions& settings, QuadraticHoldCache* shared_steps) {
-  settings.validate();
-  GustEntryResponse out;
-  out.initial_state = sys.G * input_delta_weights(model, growth, rep, input);
-  const double settle = std::min(growth.settle_time_s(rep), settings.duration_s);
-  out.forcing_end_s = settle;
+namespace {
 
-  // Penetration events inside the forcing: the forces are smooth between them.
+// Penetration events inside the forcing (the forces are smooth between them), the forcing's end
+// and the record's end, ascending and distinct.
+std::vector<double> gust_entry_events(const aero::GrowthFunctions& growth, Representation rep, double settle,
+                                      const GustEntryOptions& settings) {
   std::vector<double> events;
   if (rep != Representation::InstantaneousImmersion) {
     const auto e = growth.events();
@@ -263,8 +259,12 @@ GustEntryResponse gust_entry_response(const SecondOrderModel& model, const Linea
   std::sort(events.begin(), events.end());
   events.erase(std::unique(events.begin(), events.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
                events.end());
+  return events;
+}
 
-  // The integration grid before splitting.
+// The integration grid, the events among its points.
+std::vector<double> gust_entry_grid(const aero::GrowthFunctions& growth, Representation rep, double settle,
+                                    const std::vector<double>& events, const GustEntryOptions& settings) {
   std::vector<double> grid;
   if (settings.integrator == Integrator::Exact) {
     // Fine steps through the forcing, refined after each lift-growth onset so that the
@@ -299,73 +299,83 @@ GustEntryResponse gust_entry_response(const SecondOrderModel& model, const Linea
   std::sort(grid.begin(), grid.end());
   grid.erase(std::unique(grid.begin(), grid.end(), [](double a, double b) { return std::abs(a - b) < 1e-10; }),
              grid.end());
+  return grid;
+}
 
-  if (settings.integrator == Integrator::Exact && settings.hold == ForcingHold::Quadratic) {
-    // Interval by interval into one trajectory allocated once (no pieces to join), the
-    // discretizations shared across intervals and, for exactly equal steps, with the other
-    // representations through `shared_steps` (QuadraticHoldSteps: this response's own matching
-    // of steps within the tolerance, so it is bit for bit the one computed alone; a cached
-    // kernel must equal a fresh one). A cache of another system is not used.
-    const bool shareable = shared_steps != nullptr && shared_steps->system().F.rows() == sys.F.rows() &&
-                           shared_steps->system().G.cols() == sys.G.cols() && shared_steps->system().F == sys.F &&
-                           shared_steps->system().G == sys.G;
-    std::optional<QuadraticHoldCache> own;
-    if (!shareable) own.emplace(sys);
-    QuadraticHoldSteps steps(shareable ? *shared_steps : *own);
-    Trajectory& tr = out.trajectory;
-    const auto n = sys.F.rows(), m = sys.G.cols();
-    tr.time_s = grid;
-    tr.states.resize(n, static_cast<Eigen::Index>(grid.size()));
-    tr.rates.resize(n, static_cast<Eigen::Index>(grid.size()));
-    tr.states.col(0) = out.initial_state;
-    const bool immersion_impulse = rep == Representation::InstantaneousImmersion && input == WindInput::Impulse;
-    const bool second_order = is_second_order(sys);
-    std::size_t start = 0;
-    bool first = true;
-    for (double stop_time : events) {
-      std::size_t stop = start;
-      while (stop + 1 < grid.size() && grid[stop + 1] <= stop_time + 1e-10) ++stop;
-      if (stop == start) continue;
-      // An impulse's forces are zero once settled (forcing() evaluates the first time from
-      // above), and II's are deltas only: nothing to hold.
-      const double from = grid[start] + 1e-12 * std::max(1.0, grid[start]);
-      const bool free = input == WindInput::Impulse && (immersion_impulse || from >= settle);
-      Eigen::MatrixXd u;
-      if (free) {
-        advance_free(steps, grid, start, stop, tr.states);
-      } else {
-        std::vector<double> half;  // t_0, t_0 + h/2, t_1, ..., t_end
-        half.reserve(2 * (stop - start) + 1);
-        for (std::size_t k = start; k < stop; ++k) {
-          half.push_back(grid[k]);
-          half.push_back(0.5 * (grid[k] + grid[k + 1]));
-        }
-        half.push_back(grid[stop]);
-        u = forcing(model, growth, rep, input, std::move(half), true, settle);
-        advance_forced(steps, grid, start, stop, u, tr.states);
+// The exact discretization with the quadratic hold, interval by interval into one trajectory
+// allocated once (no pieces to join).
+void march_quadratic_hold(const SecondOrderModel& model, const LinearSystem& sys, const aero::GrowthFunctions& growth,
+                          Representation rep, WindInput input, double settle, const std::vector<double>& events,
+                          const std::vector<double>& grid, QuadraticHoldCache* shared_steps, GustEntryResponse& out) {
+  // The discretizations are shared across intervals and, for exactly equal steps, with the other
+  // representations through `shared_steps` (QuadraticHoldSteps: this response's own matching
+  // of steps within the tolerance, so it is bit for bit the one computed alone; a cached
+  // kernel must equal a fresh one). A cache of another system is not used.
+  const bool shareable = shared_steps != nullptr && shared_steps->system().F.rows() == sys.F.rows() &&
+                         shared_steps->system().G.cols() == sys.G.cols() && shared_steps->system().F == sys.F &&
+                         shared_steps->system().G == sys.G;
+  std::optional<QuadraticHoldCache> own;
+  if (!shareable) own.emplace(sys);
+  QuadraticHoldSteps steps(shareable ? *shared_steps : *own);
+  Trajectory& tr = out.trajectory;
+  const auto n = sys.F.rows(), m = sys.G.cols();
+  tr.time_s = grid;
+  tr.states.resize(n, static_cast<Eigen::Index>(grid.size()));
+  tr.rates.resize(n, static_cast<Eigen::Index>(grid.size()));
+  tr.states.col(0) = out.initial_state;
+  const bool immersion_impulse = rep == Representation::InstantaneousImmersion && input == WindInput::Impulse;
+  const bool second_order = is_second_order(sys);
+  std::size_t start = 0;
+  bool first = true;
+  for (double stop_time : events) {
+    std::size_t stop = start;
+    while (stop + 1 < grid.size() && grid[stop + 1] <= stop_time + 1e-10) ++stop;
+    if (stop == start) continue;
+    // An impulse's forces are zero once settled (forcing() evaluates the first time from
+    // above), and II's are deltas only: nothing to hold.
+    const double from = grid[start] + 1e-12 * std::max(1.0, grid[start]);
+    const bool free = input == WindInput::Impulse && (immersion_impulse || from >= settle);
+    Eigen::MatrixXd u;
+    if (free) {
+      advance_free(steps, grid, start, stop, tr.states);
+    } else {
+      std::vector<double> half;  // t_0, t_0 + h/2, t_1, ..., t_end
+      half.reserve(2 * (stop - start) + 1);
+      for (std::size_t k = start; k < stop; ++k) {
+        half.push_back(grid[k]);
+        half.push_back(0.5 * (grid[k] + grid[k + 1]));
       }
-      // The rates F x + G u: at an event the interval before's (its left limit), as the state.
-      const auto lead = static_cast<Eigen::Index>(first ? 0 : 1);
-      const auto col = static_cast<Eigen::Index>(start) + lead, cols = static_cast<Eigen::Index>(stop - start) + 1 - lead;
-      if (second_order) {
-        // u at the grid times: every other column of the half-step inputs.
-        second_order_rates(sys, tr.states, col, cols, !free && m > 0 ? u.data() + 2 * lead * m : nullptr, 2 * m, tr.rates);
-      } else {
-        auto rates = tr.rates.middleCols(col, cols);
-        rates.noalias() = sys.F * tr.states.middleCols(col, cols);
-        if (!free && m > 0) {  // u at the grid times: every other column of the half-step inputs
-          const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> at_times(u.data() + 2 * lead * m, m, cols,
-                                                                                     Eigen::OuterStride<>(2 * m));
-          rates.noalias() += sys.G * at_times;
-        }
-      }
-      first = false;
-      start = stop;
+      half.push_back(grid[stop]);
+      u = forcing(model, growth, rep, input, std::move(half), true, settle);
+      advance_forced(steps, grid, start, stop, u, tr.states);
     }
-    return out;
+    // The rates F x + G u: at an event the interval before's (its left limit), as the state.
+    const auto lead = static_cast<Eigen::Index>(first ? 0 : 1);
+    const auto col = static_cast<Eigen::Index>(start) + lead, cols = static_cast<Eigen::Index>(stop - start) + 1 - lead;
+    if (second_order) {
+      // u at the grid times: every other column of the half-step inputs.
+      second_order_rates(sys, tr.states, col, cols, !free && m > 0 ? u.data() + 2 * lead * m : nullptr, 2 * m, tr.rates);
+    } else {
+      auto rates = tr.rates.middleCols(col, cols);
+      rates.noalias() = sys.F * tr.states.middleCols(col, cols);
+      if (!free && m > 0) {  // u at the grid times: every other column of the half-step inputs
+        const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> at_times(u.data() + 2 * lead * m, m, cols,
+                                                                                   Eigen::OuterStride<>(2 * m));
+        rates.noalias() += sys.G * at_times;
+      }
+    }
+    first = false;
+    start = stop;
   }
+}
 
-  Eigen::VectorXd x = out.initial_state;
+// The other integrators (first-order hold, RK4 on the schedule) event interval by event
+// interval, the pieces joined.
+Trajectory march_by_pieces(const SecondOrderModel& model, const LinearSystem& sys, const aero::GrowthFunctions& growth,
+                           Representation rep, WindInput input, double settle, const std::vector<double>& events,
+                           const std::vector<double>& grid, const GustEntryOptions& settings,
+                           const Eigen::VectorXd& initial_state) {
+  Eigen::VectorXd x = initial_state;
   std::size_t start = 0;
   std::vector<Trajectory> parts;
   for (double stop_time : events) {
@@ -392,7 +402,26 @@ GustEntryResponse gust_entry_response(const SecondOrderModel& model, const Linea
     parts.push_back(std::move(part));
     start = stop;
   }
-  out.trajectory = concatenate(parts);
+  return concatenate(parts);
+}
+
+}  // namespace
+
+GustEntryResponse gust_entry_response(const SecondOrderModel& model, const LinearSystem& sys,
+                                      const aero::GrowthFunctions& growth, Representation rep, WindInput input,
+                                      const GustEntryOptions& settings, QuadraticHoldCache* shared_steps) {
+  settings.validate();
+  GustEntryResponse out;
+  out.initial_state = sys.G * input_delta_weights(model, growth, rep, input);
+  const double settle = std::min(growth.settle_time_s(rep), settings.duration_s);
+  out.forcing_end_s = settle;
+  const std::vector<double> events = gust_entry_events(growth, rep, settle, settings);
+  const std::vector<double> grid = gust_entry_grid(growth, rep, settle, events, settings);
+  if (settings.integrator == Integrator::Exact && settings.hold == ForcingHold::Quadratic) {
+    march_quadratic_hold(model, sys, growth, rep, input, settle, events, grid, shared_steps, out);
+  } else {
+    out.trajectory = march_by_pieces(model, sys, growth, rep, input, settle, events, grid, settings, out.initial_state);
+  }
   return out;
 }
 

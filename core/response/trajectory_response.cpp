@@ -278,6 +278,118 @@ void check_wind_coverage(const vehicle::Vehicle& vehicle, const TrajectorySettin
 
 }  // namespace
 
+namespace {
+
+// What each band's node is checked and scaled against: the first band's sizes and control time
+// scale, and the signs that carry each mode from band to band (chained).
+struct ModeChain {
+  const vehicle::VehicleBand* previous = nullptr;
+  std::size_t states = 0, inputs = 0, modes = 0;
+  double reference_time_scale = 0.0;
+  std::vector<double> mode_signs;
+};
+
+// Adds a band to the chain: the first sets the sizes; each later one must have the same and its
+// modes are matched to the previous band's by the shapes' inner products.
+void chain_band(ModeChain& chain, const dynamics::SecondOrderModel& model, const vehicle::VehicleBand& band) {
+  const std::size_t modes = chain.modes;
+  if (chain.previous == nullptr) {
+    chain.states = model.size();
+    chain.inputs = model.inputs.size();
+    chain.modes = band.bending_modes.size();
+    chain.reference_time_scale = model.control_time_scale_s;
+    chain.mode_signs.assign(chain.modes, 1.0);
+  } else if (model.size() != chain.states || model.inputs.size() != chain.inputs || band.bending_modes.size() != modes) {
+    throw ParameterError("/vehicle", "the bands at " + seconds_text(chain.previous->flight_time_s) + " s and " +
+                                         seconds_text(band.flight_time_s) +
+                                         " s have models of different sizes: their coefficients cannot be interpolated");
+  } else {
+    const auto* previous = chain.previous;
+    ShapeInnerProducts shape_inner_product;
+    for (std::size_t i = 0; i < modes; ++i) {
+      std::size_t best = i;
+      double best_cosine = 0.0, own = 0.0;
+      for (std::size_t j = 0; j < modes; ++j) {
+        const auto& a = previous->bending_modes[i].shape;
+        const auto& b = band.bending_modes[j].shape;
+        const double cosine = shape_inner_product(a, b) / std::sqrt(shape_inner_product(a, a) * shape_inner_product(b, b));
+        if (std::abs(cosine) > std::abs(best_cosine)) {
+          best_cosine = cosine;
+          best = j;
+        }
+        if (j == i) own = cosine;
+      }
+      if (best != i) {
+        throw ParameterError("/vehicle", "bending mode " + std::to_string(i + 1) + " of the band at " +
+                                             seconds_text(previous->flight_time_s) + " s is most like mode " +
+                                             std::to_string(best + 1) + " of the band at " +
+                                             seconds_text(band.flight_time_s) +
+                                             " s: the modes exchange order, and interpolating them by number would mix them");
+      }
+      if (own < 0.0) chain.mode_signs[i] = -chain.mode_signs[i];
+    }
+  }
+  chain.previous = &band;
+}
+
+// State scale S: a flipped mode's coordinate and rate, the control auxiliaries in the first
+// band's time scale (T^2 beta_c'' and T^4 beta_c'''').
+Eigen::VectorXd flight_state_scale(const dynamics::SecondOrderModel& model, const ModeChain& chain) {
+  const auto n = static_cast<Eigen::Index>(model.size());
+  Eigen::VectorXd s = Eigen::VectorXd::Ones(2 * n);
+  for (std::size_t i = 0; i < chain.modes; ++i) {
+    const Eigen::Index k = 2 + static_cast<Eigen::Index>(i);
+    s[k] = s[n + k] = chain.mode_signs[i];
+  }
+  if (model.has_control && model.control_time_scale_s > 0.0) {
+    const double r = chain.reference_time_scale / model.control_time_scale_s;
+    const int dd = model.index_of("beta_c_dd"), d4 = model.index_of("beta_c_4d");
+    if (dd >= 0) s[dd] = s[n + dd] = r * r;
+    if (d4 >= 0) s[d4] = s[n + d4] = r * r * r * r;
+  }
+  return s;
+}
+
+// One band's model, outputs and kernels in the flight's common units.
+TrajectoryFlightNode prepare_flight_node(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
+                                         const std::vector<aero::Representation>& reps,
+                                         const std::vector<std::string>& coordinates, const TrajectorySettings& settings,
+                                         ModeChain& chain) {
+  TrajectoryFlightNode node;
+  node.band = &band;
+  const auto model = dynamics::assemble_equations_of_motion(band, vehicle.body);
+  const auto sys = model.state_space();
+  const auto n = static_cast<Eigen::Index>(model.size());
+  chain_band(chain, model, band);
+  const Eigen::VectorXd s = flight_state_scale(model, chain);
+  node.force_scale = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(chain.inputs));
+  for (std::size_t i = 0; i < chain.modes; ++i) node.force_scale[2 + static_cast<Eigen::Index>(i)] = chain.mode_signs[i];
+  node.f = s.asDiagonal() * sys.F * s.cwiseInverse().asDiagonal();
+  node.g = s.asDiagonal() * sys.G * node.force_scale.cwiseInverse().asDiagonal();
+  // F = [0 I; A], G = [0; B] (S scales z and z' alike): the integrator takes A and B.
+  node.a = node.f.bottomRows(n);
+  node.b = node.g.bottomRows(n);
+  OutputMap map;
+  try {
+    map = output_map(model, band, coordinates, vehicle.stations);
+  } catch (const std::invalid_argument&) {
+    for (std::size_t c = 0; c < coordinates.size(); ++c) {
+      if (const auto problem = coordinate_problem(model, band, vehicle.stations, coordinates[c])) {
+        throw ParameterError("/coordinates/" + std::to_string(c), *problem);
+      }
+    }
+    throw;
+  }
+  node.state_rows = map.state_rows * s.cwiseInverse().asDiagonal();
+  node.acceleration_rows = map.acceleration_rows * s.head(n).cwiseInverse().asDiagonal();
+  node.feedthrough = map.wind_feedthrough;
+  const aero::GrowthFunctions growth = dynamics::band_growth_functions(vehicle, band);
+  for (const auto rep : reps) node.kernels.emplace_back(growth, rep, settings.kernel_tolerance);
+  return node;
+}
+
+}  // namespace
+
 TrajectoryFlight::TrajectoryFlight(const vehicle::Vehicle& vehicle, const std::vector<aero::Representation>& reps,
                                    const std::vector<std::string>& coordinates, const TrajectorySettings& settings) {
   const CheckedFlight checked = check_flight(vehicle, settings);
@@ -295,91 +407,13 @@ TrajectoryFlight::TrajectoryFlight(const vehicle::Vehicle& vehicle, const std::v
 
   // Each band's model, outputs and kernels in common units.
   auto& nodes = f.nodes;
-  std::vector<double> mode_signs;  // the previous band's, chained
-  double reference_time_scale = 0.0;
-  std::size_t states = 0, inputs = 0, modes = 0;
+  ModeChain chain;
   for (const auto* band : checked.used) {
-    TrajectoryFlightNode node;
-    node.band = band;
-    const auto model = dynamics::assemble_equations_of_motion(*band, vehicle.body);
-    const auto sys = model.state_space();
-    const auto n = static_cast<Eigen::Index>(model.size());
-    if (nodes.empty()) {
-      states = model.size();
-      inputs = model.inputs.size();
-      modes = band->bending_modes.size();
-      reference_time_scale = model.control_time_scale_s;
-      mode_signs.assign(modes, 1.0);
-    } else if (model.size() != states || model.inputs.size() != inputs || band->bending_modes.size() != modes) {
-      throw ParameterError("/vehicle", "the bands at " + seconds_text(nodes.back().band->flight_time_s) + " s and " +
-                                           seconds_text(band->flight_time_s) +
-                                           " s have models of different sizes: their coefficients cannot be interpolated");
-    } else {
-      // Match each mode to the previous band's by the shapes' inner products.
-      const auto* previous = nodes.back().band;
-      ShapeInnerProducts shape_inner_product;
-      for (std::size_t i = 0; i < modes; ++i) {
-        std::size_t best = i;
-        double best_cosine = 0.0, own = 0.0;
-        for (std::size_t j = 0; j < modes; ++j) {
-          const auto& a = previous->bending_modes[i].shape;
-          const auto& b = band->bending_modes[j].shape;
-          const double cosine = shape_inner_product(a, b) / std::sqrt(shape_inner_product(a, a) * shape_inner_product(b, b));
-          if (std::abs(cosine) > std::abs(best_cosine)) {
-            best_cosine = cosine;
-            best = j;
-          }
-          if (j == i) own = cosine;
-        }
-        if (best != i) {
-          throw ParameterError("/vehicle", "bending mode " + std::to_string(i + 1) + " of the band at " +
-                                               seconds_text(previous->flight_time_s) + " s is most like mode " +
-                                               std::to_string(best + 1) + " of the band at " +
-                                               seconds_text(band->flight_time_s) +
-                                               " s: the modes exchange order, and interpolating them by number would mix them");
-        }
-        if (own < 0.0) mode_signs[i] = -mode_signs[i];
-      }
-    }
-    // State scale S: a flipped mode's coordinate and rate, the control auxiliaries in the first
-    // band's time scale (T^2 beta_c'' and T^4 beta_c'''').
-    Eigen::VectorXd s = Eigen::VectorXd::Ones(2 * n);
-    for (std::size_t i = 0; i < modes; ++i) {
-      const Eigen::Index k = 2 + static_cast<Eigen::Index>(i);
-      s[k] = s[n + k] = mode_signs[i];
-    }
-    if (model.has_control && model.control_time_scale_s > 0.0) {
-      const double r = reference_time_scale / model.control_time_scale_s;
-      const int dd = model.index_of("beta_c_dd"), d4 = model.index_of("beta_c_4d");
-      if (dd >= 0) s[dd] = s[n + dd] = r * r;
-      if (d4 >= 0) s[d4] = s[n + d4] = r * r * r * r;
-    }
-    node.force_scale = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(inputs));
-    for (std::size_t i = 0; i < modes; ++i) node.force_scale[2 + static_cast<Eigen::Index>(i)] = mode_signs[i];
-    node.f = s.asDiagonal() * sys.F * s.cwiseInverse().asDiagonal();
-    node.g = s.asDiagonal() * sys.G * node.force_scale.cwiseInverse().asDiagonal();
-    // F = [0 I; A], G = [0; B] (S scales z and z' alike): the integrator takes A and B.
-    node.a = node.f.bottomRows(n);
-    node.b = node.g.bottomRows(n);
-    OutputMap map;
-    try {
-      map = output_map(model, *band, coordinates, vehicle.stations);
-    } catch (const std::invalid_argument&) {
-      for (std::size_t c = 0; c < coordinates.size(); ++c) {
-        if (const auto problem = coordinate_problem(model, *band, vehicle.stations, coordinates[c])) {
-          throw ParameterError("/coordinates/" + std::to_string(c), *problem);
-        }
-      }
-      throw;
-    }
-    node.state_rows = map.state_rows * s.cwiseInverse().asDiagonal();
-    node.acceleration_rows = map.acceleration_rows * s.head(n).cwiseInverse().asDiagonal();
-    node.feedthrough = map.wind_feedthrough;
-    const aero::GrowthFunctions growth = dynamics::band_growth_functions(vehicle, *band);
-    for (const auto rep : reps) node.kernels.emplace_back(growth, rep, settings.kernel_tolerance);
+    nodes.push_back(prepare_flight_node(vehicle, *band, reps, coordinates, settings, chain));
     f.node_times.push_back(band->flight_time_s);
-    nodes.push_back(std::move(node));
   }
+  const std::size_t states = chain.states, inputs = chain.inputs;
+
   if (settings.frozen_at_s) f.node_times = {settings.from_s};
 
   f.n = static_cast<Eigen::Index>(states);

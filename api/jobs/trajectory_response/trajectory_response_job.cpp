@@ -213,31 +213,31 @@ JobEstimate estimate_trajectory_response_job(const json& job) {
   return estimate;
 }
 
-json run_trajectory_response_job(const json& job, JobContext& context) {
-  const TrajectoryRequest r = read_trajectory_request(job);
-  const auto& vehicle = *r.vehicle;
-  const auto& wind = *r.wind;
-  const auto run = [&](const response::TrajectorySettings& s) {
-    try {
-      return response::trajectory_response(vehicle, wind, r.reps, r.coordinates, s);
-    } catch (const ParameterError& e) {
-      rethrow_parameter_error(e, "");
-    } catch (const std::invalid_argument& e) {
-      invalid_value("/vehicle", e.what());
-    }
-  };
-  const auto overlays = r.compare_frozen ? overlay_bands(r) : std::vector<const vehicle::VehicleBand*>();
-  const double runs = 1.0 + static_cast<double>(overlays.size());
-  const response::TrajectoryResponse t = run(r.settings);
-  context.progress(1.0 / runs);
+namespace {
 
-  json warnings = json::array();
+response::TrajectoryResponse fly_trajectory(const TrajectoryRequest& r, const response::TrajectorySettings& s) {
+  try {
+    return response::trajectory_response(*r.vehicle, *r.wind, r.reps, r.coordinates, s);
+  } catch (const ParameterError& e) {
+    rethrow_parameter_error(e, "");
+  } catch (const std::invalid_argument& e) {
+    invalid_value("/vehicle", e.what());
+  }
+}
+
+struct TrajectoryHistories {
   json responses = json::object();
   json maxima = json::array();
+};
+
+// Every history and its maximum, with a warning for a maximum inside the start's transient.
+TrajectoryHistories trajectory_histories(const TrajectoryRequest& r, const response::TrajectoryResponse& t,
+                                         json& warnings) {
+  TrajectoryHistories out;
   for (const auto& code : r.codes) {
     for (const auto& name : r.coordinates) {
       const auto& values = t.responses.at(code).at(name);
-      responses[code][name] = values;
+      out.responses[code][name] = values;
       json row = maxima_row(code, name, values, t.time_s, t.altitude_m);
       if (row["time_s"].is_number() && row["time_s"].get<double>() < r.settings.from_s + kStartTransientS && name != "y0") {
         warnings.push_back({{"code", "maximum-in-start-transient"},
@@ -246,10 +246,15 @@ json run_trajectory_response_job(const json& job, JobContext& context) {
                                            json(row["time_s"].get<double>() - r.settings.from_s).dump() +
                                            " s after the start, where the response still carries the transient of the wind switched on at the start altitude: start the flight earlier"}});
       }
-      maxima.push_back(std::move(row));
+      out.maxima.push_back(std::move(row));
     }
   }
-  // Ratios on the paired extremes of the whole flight, against altitude as the other kinds pair.
+  return out;
+}
+
+// Ratios on the paired extremes of the whole flight, against altitude as the other kinds pair.
+json trajectory_ratio_rows(const json& job, const TrajectoryRequest& r, const response::TrajectoryResponse& t,
+                           json& warnings) {
   const statistics::PairingOptions pairing = wind_pairing_settings_from_job(job);
   json ratio_rows = json::array();
   try {
@@ -261,7 +266,11 @@ json run_trajectory_response_job(const json& job, JobContext& context) {
   } catch (const std::invalid_argument& e) {
     warnings.push_back({{"code", "ratios-not-given"}, {"pointer", "/reference"}, {"detail", e.what()}});
   }
+  return ratio_rows;
+}
 
+// Stability along the flight: each band's frozen roots, whether the flight stayed bounded.
+json trajectory_stability(const TrajectoryRequest& r, const response::TrajectoryResponse& t, json& warnings) {
   json stability_bands = json::array();
   bool frozen_stable = true;
   for (const auto& s : t.stability) {
@@ -289,12 +298,99 @@ json run_trajectory_response_job(const json& job, JobContext& context) {
   if (!t.finite) {
     warnings.push_back({{"code", "not-bounded"}, {"pointer", "/flight_time_s"}, {"detail", "a response history is not finite"}});
   }
+  return {{"bands", std::move(stability_bands)},
+          {"bounded", bounded},
+          {"basis", "bounded: every history finite and every frozen state matrix along the flight stable "
+                    "(a slowly varying system whose frozen roots lie left of the axis stays bounded: Desoer, "
+                    "IEEE Trans. Autom. Control 14, 1969, 780-781)"}};
+}
 
+json trajectory_units(const TrajectoryRequest& r) {
   json units = {{"time_s", "s"}, {"altitude_m", "m"}};
   for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit;
   for (const auto& c : r.coordinates) {
     if (const auto unit = response::load_indicator_unit(c)) units[c] = *unit;
   }
+  return units;
+}
+
+// The frozen bands' responses over their windows of the same wind, their maxima and each
+// coordinate's trajectory maximum against the largest frozen one (`maxima` the trajectory's rows).
+json frozen_band_overlays(const TrajectoryRequest& r, const response::TrajectoryResponse& t,
+                          const std::vector<const vehicle::VehicleBand*>& overlays, const json& maxima,
+                          JobContext& context, double runs) {
+  json bands = json::array();
+  std::map<std::pair<std::string, std::string>, json> frozen_max;  // (rep, coordinate) -> row
+  const double start_m = t.altitude_m.front(), end_m = t.altitude_m.back();
+  std::size_t done = 0;
+  for (const auto* band : overlays) {
+    const auto plan = overlay_run(r, *band, start_m, end_m);
+    if (!plan) continue;
+    const auto f = fly_trajectory(r, plan->settings);
+    std::vector<std::size_t> keep;
+    for (std::size_t k = 0; k < f.altitude_m.size(); ++k) {
+      if (f.altitude_m[k] >= plan->from_m - 1e-9 && f.altitude_m[k] <= plan->to_m + 1e-9) keep.push_back(k);
+    }
+    std::vector<double> altitude, time;
+    for (auto k : keep) {
+      altitude.push_back(f.altitude_m[k]);
+      time.push_back(time_at_altitude(t.time_s, t.altitude_m, f.altitude_m[k]));
+    }
+    json per_rep = json::object();
+    for (const auto& code : r.codes) {
+      for (const auto& name : r.coordinates) {
+        std::vector<double> values;
+        for (auto k : keep) values.push_back(f.responses.at(code).at(name)[k]);
+        json row = maxima_row(code, name, values, time, altitude);
+        auto& best = frozen_max[{code, name}];
+        if (best.is_null() || row["observed_abs_max"].get<double>() > best["observed_abs_max"].get<double>()) {
+          row["flight_time_s"] = band->flight_time_s;
+          best = row;
+        }
+        per_rep[code][name] = std::move(values);
+      }
+    }
+    bands.push_back({{"flight_time_s", band->flight_time_s},
+                     {"window_m", {plan->from_m, plan->to_m}},
+                     {"time_s", std::move(time)},
+                     {"altitude_m", std::move(altitude)},
+                     {"responses", std::move(per_rep)}});
+    context.progress((2.0 + static_cast<double>(done++)) / runs);
+  }
+  json frozen_rows = json::array(), comparison = json::array();
+  for (const auto& code : r.codes) {
+    for (const auto& name : r.coordinates) {
+      const auto found = frozen_max.find({code, name});
+      if (found == frozen_max.end()) continue;
+      frozen_rows.push_back(found->second);
+      const auto& traj = *std::find_if(maxima.begin(), maxima.end(), [&](const json& row) {
+        return row["representation"] == code && row["coordinate"] == name;
+      });
+      const double a = traj["observed_abs_max"].get<double>(), b = found->second["observed_abs_max"].get<double>();
+      comparison.push_back({{"representation", code}, {"coordinate", name}, {"trajectory_abs_max", a},
+                            {"frozen_abs_max", b}, {"ratio", b > 0.0 ? json(a / b) : json()}});
+    }
+  }
+  return {{"bands", std::move(bands)}, {"maxima", {{"rows", std::move(frozen_rows)}}},
+          {"comparison", {{"rows", std::move(comparison)}}}};
+}
+
+}  // namespace
+
+json run_trajectory_response_job(const json& job, JobContext& context) {
+  const TrajectoryRequest r = read_trajectory_request(job);
+  const auto& vehicle = *r.vehicle;
+  const auto& wind = *r.wind;
+  const auto overlays = r.compare_frozen ? overlay_bands(r) : std::vector<const vehicle::VehicleBand*>();
+  const double runs = 1.0 + static_cast<double>(overlays.size());
+  const response::TrajectoryResponse t = fly_trajectory(r, r.settings);
+  context.progress(1.0 / runs);
+
+  // The warnings in the order the parts are written: maxima, ratios, stability.
+  json warnings = json::array();
+  TrajectoryHistories histories = trajectory_histories(r, t, warnings);
+  json ratio_rows = trajectory_ratio_rows(job, r, t, warnings);
+  json stability = trajectory_stability(r, t, warnings);
   json coefficients = r.settings.frozen_at_s ? json({{"frozen_at_s", *r.settings.frozen_at_s}}) : json("interpolated");
   json result = {
       {"kind", "trajectory_response"},
@@ -302,73 +398,15 @@ json run_trajectory_response_job(const json& job, JobContext& context) {
       {"wind", {{"component", wind.component()}, {"altitude_range_m", {wind.min_altitude_m(), wind.max_altitude_m()}}}},
       {"flight_time_s", {{"from", r.settings.from_s}, {"to", r.settings.to_s}}},
       {"coefficients", coefficients},
-      {"units", std::move(units)},
+      {"units", trajectory_units(r)},
       {"integration", {{"method", "rk4"}, {"order", 4}, {"step_s", t.step_s}, {"steps", t.steps}, {"output_dt_s", r.settings.output_dt_s}}},
       {"band_times_s", t.band_times_s},
-      {"history", {{"time_s", t.time_s}, {"altitude_m", t.altitude_m}, {"responses", std::move(responses)}}},
-      {"maxima", {{"rows", std::move(maxima)}}},
+      {"history", {{"time_s", t.time_s}, {"altitude_m", t.altitude_m}, {"responses", std::move(histories.responses)}}},
+      {"maxima", {{"rows", std::move(histories.maxima)}}},
       {"ratios", {{"reference", r.reference}, {"rows", std::move(ratio_rows)}}},
-      {"stability", {{"bands", std::move(stability_bands)},
-                     {"bounded", bounded},
-                     {"basis", "bounded: every history finite and every frozen state matrix along the flight stable "
-                               "(a slowly varying system whose frozen roots lie left of the axis stays bounded: Desoer, "
-                               "IEEE Trans. Autom. Control 14, 1969, 780-781)"}}}};
-
+      {"stability", std::move(stability)}};
   if (r.compare_frozen) {
-    json bands = json::array();
-    std::map<std::pair<std::string, std::string>, json> frozen_max;  // (rep, coordinate) -> row
-    const double start_m = t.altitude_m.front(), end_m = t.altitude_m.back();
-    std::size_t done = 0;
-    for (const auto* band : overlays) {
-      const auto plan = overlay_run(r, *band, start_m, end_m);
-      if (!plan) continue;
-      const auto f = run(plan->settings);
-      std::vector<std::size_t> keep;
-      for (std::size_t k = 0; k < f.altitude_m.size(); ++k) {
-        if (f.altitude_m[k] >= plan->from_m - 1e-9 && f.altitude_m[k] <= plan->to_m + 1e-9) keep.push_back(k);
-      }
-      std::vector<double> altitude, time;
-      for (auto k : keep) {
-        altitude.push_back(f.altitude_m[k]);
-        time.push_back(time_at_altitude(t.time_s, t.altitude_m, f.altitude_m[k]));
-      }
-      json per_rep = json::object();
-      for (const auto& code : r.codes) {
-        for (const auto& name : r.coordinates) {
-          std::vector<double> values;
-          for (auto k : keep) values.push_back(f.responses.at(code).at(name)[k]);
-          json row = maxima_row(code, name, values, time, altitude);
-          auto& best = frozen_max[{code, name}];
-          if (best.is_null() || row["observed_abs_max"].get<double>() > best["observed_abs_max"].get<double>()) {
-            row["flight_time_s"] = band->flight_time_s;
-            best = row;
-          }
-          per_rep[code][name] = std::move(values);
-        }
-      }
-      bands.push_back({{"flight_time_s", band->flight_time_s},
-                       {"window_m", {plan->from_m, plan->to_m}},
-                       {"time_s", std::move(time)},
-                       {"altitude_m", std::move(altitude)},
-                       {"responses", std::move(per_rep)}});
-      context.progress((2.0 + static_cast<double>(done++)) / runs);
-    }
-    json frozen_rows = json::array(), comparison = json::array();
-    for (const auto& code : r.codes) {
-      for (const auto& name : r.coordinates) {
-        const auto found = frozen_max.find({code, name});
-        if (found == frozen_max.end()) continue;
-        frozen_rows.push_back(found->second);
-        const auto& traj = *std::find_if(result["maxima"]["rows"].begin(), result["maxima"]["rows"].end(), [&](const json& row) {
-          return row["representation"] == code && row["coordinate"] == name;
-        });
-        const double a = traj["observed_abs_max"].get<double>(), b = found->second["observed_abs_max"].get<double>();
-        comparison.push_back({{"representation", code}, {"coordinate", name}, {"trajectory_abs_max", a},
-                              {"frozen_abs_max", b}, {"ratio", b > 0.0 ? json(a / b) : json()}});
-      }
-    }
-    result["frozen"] = {{"bands", std::move(bands)}, {"maxima", {{"rows", std::move(frozen_rows)}}},
-                        {"comparison", {{"rows", std::move(comparison)}}}};
+    result["frozen"] = frozen_band_overlays(r, t, overlays, result["maxima"]["rows"], context, runs);
   }
   result["warnings"] = std::move(warnings);
   context.progress(1.0);

@@ -258,49 +258,75 @@ json run_trajectory_ensemble_profiles(const WindEnsembleSetup& setup, std::size_
             {"steps", steps}}}};
 }
 
-json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::vector<json>& parts) {
-  const EnvelopePlan& plan = *setup.trajectory;
-  const EnsembleWinds& winds = setup.profiles();
-  const double confidence = setup.aggregate.confidence;
-  const std::vector<double>& percents = setup.aggregate.percents;
+namespace {
 
+// The shards' parts in profile order, checked to cover every profile once, and what they add up to.
+struct TrajectoryParts {
   std::vector<const json*> ordered;
-  for (const json& part : parts) ordered.push_back(&part);
-  std::sort(ordered.begin(), ordered.end(), [](const json* a, const json* b) {
-    return a->at("first").get<std::size_t>() < b->at("first").get<std::size_t>();
-  });
   std::size_t count = 0;
   std::int64_t hits = 0, misses = 0;
   json ids = json::array(), unbounded = json::array();
   const json* head = nullptr;  // the first part with profiles: the flight's stability and steps
-  for (const json* part : ordered) {
-    if (part->at("first").get<std::size_t>() != count) throw std::invalid_argument("ensemble parts leave a gap or overlap");
-    count += part->at("count").get<std::size_t>();
-    for (const auto& id : part->at("ids")) ids.push_back(id);
-    for (const auto& id : part->at("trajectory").at("unbounded")) unbounded.push_back(id);
-    hits += part->at("cache").at("hits").get<std::int64_t>();
-    misses += part->at("cache").at("misses").get<std::int64_t>();
-    if (head == nullptr && part->at("count").get<std::size_t>() > 0) head = part;
-  }
-  if (count != winds.count()) throw std::invalid_argument("ensemble parts do not cover every profile");
+};
 
-  json warnings = json::array();
-  add_vehicle_warnings(warnings, setup.inline_vehicle, *plan.vehicle, plan.bands);
-  json descriptions = json::object();
-  add_bending_moment_notes(descriptions, warnings, plan.coordinates, "/coordinates");
-  for (const auto& why : plan.skipped) {
-    warnings.push_back({{"code", "station-not-enveloped"}, {"pointer", "/vehicle"},
-                        {"detail", "no bending moment at station " + why}});
+TrajectoryParts gather_trajectory_parts(const std::vector<json>& parts, std::size_t profiles) {
+  TrajectoryParts out;
+  for (const json& part : parts) out.ordered.push_back(&part);
+  std::sort(out.ordered.begin(), out.ordered.end(), [](const json* a, const json* b) {
+    return a->at("first").get<std::size_t>() < b->at("first").get<std::size_t>();
+  });
+  for (const json* part : out.ordered) {
+    if (part->at("first").get<std::size_t>() != out.count) throw std::invalid_argument("ensemble parts leave a gap or overlap");
+    out.count += part->at("count").get<std::size_t>();
+    for (const auto& id : part->at("ids")) out.ids.push_back(id);
+    for (const auto& id : part->at("trajectory").at("unbounded")) out.unbounded.push_back(id);
+    out.hits += part->at("cache").at("hits").get<std::int64_t>();
+    out.misses += part->at("cache").at("misses").get<std::int64_t>();
+    if (out.head == nullptr && part->at("count").get<std::size_t>() > 0) out.head = part;
   }
-  if (!unbounded.empty()) {
-    warnings.push_back({{"code", "not-bounded"}, {"pointer", "/flight_time_s"},
-                        {"detail", std::to_string(unbounded.size()) + " of " + std::to_string(count) +
-                                       " profiles gave a history that is not finite (first '" +
-                                       unbounded[0].get<std::string>() + "'): their maxima are null and left out"}});
-  }
+  if (out.count != profiles) throw std::invalid_argument("ensemble parts do not cover every profile");
+  return out;
+}
 
-  json coords = json::object();
-  json rows = json::array();
+// The load envelope's rows of one coordinate and representation: the percentiles of the
+// profiles' largest |y| with their order-statistic bounds.
+void add_envelope_rows(const EnvelopePlan& plan, const std::string& coordinate, const std::string& code,
+                       const std::vector<double>& abs_maxima, const std::vector<double>& percents, double confidence,
+                       json& rows, std::map<std::string, std::string>& missing_bounds) {
+  std::vector<double> finite;
+  for (double x : abs_maxima) {
+    if (std::isfinite(x)) finite.push_back(x);
+  }
+  std::sort(finite.begin(), finite.end());
+  const auto [station, x_m] = envelope_station(*plan.vehicle, coordinate);
+  for (double pc : percents) {
+    json row = {{"station", station}, {"x_m", x_m}, {"representation", code}, {"percentile", pc}};
+    if (finite.empty()) {
+      row.update({{"value", nullptr}, {"ci_low", nullptr}, {"ci_high", nullptr}});
+    } else {
+      const auto q = statistics::quantile_interval(finite, pc / 100.0, confidence);
+      row.update({{"value", q.estimate},
+                  {"ci_low", q.lower ? json(*q.lower) : json(nullptr)},
+                  {"ci_high", q.upper ? json(*q.upper) : json(nullptr)}});
+      if (!q.reason.empty()) missing_bounds.try_emplace(json(pc).dump(), q.reason);
+    }
+    rows.push_back(std::move(row));
+  }
+}
+
+struct TrajectoryStatistics {
+  json coordinates = json::object();  // coordinate -> representation -> per-profile values and their percentiles
+  json envelope_rows = json::array();
+};
+
+// Every coordinate's per-profile values gathered from the parts, their percentiles and the load
+// envelope; warnings for maxima in the start's transient and for missing confidence bounds.
+TrajectoryStatistics trajectory_statistics(const WindEnsembleSetup& setup, const TrajectoryParts& parts,
+                                           json& warnings) {
+  const EnvelopePlan& plan = *setup.trajectory;
+  const double confidence = setup.aggregate.confidence;
+  const std::vector<double>& percents = setup.aggregate.percents;
+  TrajectoryStatistics out;
   const double transient_end = plan.settings.from_s + kEnvelopeStartTransientS;
   std::map<std::string, std::string> missing_bounds;  // percent text -> the first reason
   for (const auto& c : plan.coordinates) {
@@ -311,7 +337,7 @@ json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::ve
       json entry = json::object();
       for (const char* name : kTrajectoryValues) {
         json all = json::array();
-        for (const json* part : ordered) {
+        for (const json* part : parts.ordered) {
           for (const auto& x : part->at("trajectory").at("coordinates").at(c).at(code).at(name)) {
             values[name].push_back(x.is_number() ? x.get<double>() : std::numeric_limits<double>::quiet_NaN());
             all.push_back(x);
@@ -325,32 +351,14 @@ json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::ve
       entry["maxima"] = {{"observed_max", ensemble_percentiles_json(values["observed_max"], percents, confidence)},
                          {"observed_abs_max", ensemble_percentiles_json(values["observed_abs_max"], percents, confidence)}};
       if (enveloped) {
-        std::vector<double> finite;
-        for (double x : values["observed_abs_max"]) {
-          if (std::isfinite(x)) finite.push_back(x);
-        }
-        std::sort(finite.begin(), finite.end());
-        const auto [station, x_m] = envelope_station(*plan.vehicle, c);
-        for (double pc : percents) {
-          json row = {{"station", station}, {"x_m", x_m}, {"representation", code}, {"percentile", pc}};
-          if (finite.empty()) {
-            row.update({{"value", nullptr}, {"ci_low", nullptr}, {"ci_high", nullptr}});
-          } else {
-            const auto q = statistics::quantile_interval(finite, pc / 100.0, confidence);
-            row.update({{"value", q.estimate},
-                        {"ci_low", q.lower ? json(*q.lower) : json(nullptr)},
-                        {"ci_high", q.upper ? json(*q.upper) : json(nullptr)}});
-            if (!q.reason.empty()) missing_bounds.try_emplace(json(pc).dump(), q.reason);
-          }
-          rows.push_back(std::move(row));
-        }
+        add_envelope_rows(plan, c, code, values["observed_abs_max"], percents, confidence, out.envelope_rows, missing_bounds);
       }
-      coords[c][code] = std::move(entry);
+      out.coordinates[c][code] = std::move(entry);
     }
     if (in_transient > 0) {
       warnings.push_back({{"code", "maximum-in-start-transient"}, {"pointer", "/flight_time_s/from"},
                           {"detail", "in " + std::to_string(in_transient) + " of " +
-                                         std::to_string(count * plan.codes.size()) + " flights (profiles x representations) the largest |" +
+                                         std::to_string(parts.count * plan.codes.size()) + " flights (profiles x representations) the largest |" +
                                          c + "| comes within " + json(kEnvelopeStartTransientS).dump() +
                                          " s of the start, where the response still carries the transient of the wind "
                                          "switched on at the start altitude: start the flight earlier"}});
@@ -360,6 +368,44 @@ json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::ve
     warnings.push_back({{"code", "envelope-bound-missing"}, {"pointer", "/percentiles"},
                         {"detail", "the " + pc + " % envelope lacks a confidence bound (null): " + reason}});
   }
+  return out;
+}
+
+json trajectory_ensemble_units(const EnvelopePlan& plan) {
+  json units = {{"time_s", "s"}, {"altitude_m", "m"}, {"x_m", "m"}};
+  for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit;
+  for (const auto& c : plan.coordinates) {
+    if (const auto unit = response::load_indicator_unit(c)) units[c] = *unit;
+  }
+  return units;
+}
+
+}  // namespace
+
+json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::vector<json>& parts_in) {
+  const EnvelopePlan& plan = *setup.trajectory;
+  const EnsembleWinds& winds = setup.profiles();
+  const double confidence = setup.aggregate.confidence;
+  const std::vector<double>& percents = setup.aggregate.percents;
+  TrajectoryParts parts = gather_trajectory_parts(parts_in, winds.count());
+  const std::size_t count = parts.count;
+  const json* head = parts.head;
+
+  json warnings = json::array();
+  add_vehicle_warnings(warnings, setup.inline_vehicle, *plan.vehicle, plan.bands);
+  json descriptions = json::object();
+  add_bending_moment_notes(descriptions, warnings, plan.coordinates, "/coordinates");
+  for (const auto& why : plan.skipped) {
+    warnings.push_back({{"code", "station-not-enveloped"}, {"pointer", "/vehicle"},
+                        {"detail", "no bending moment at station " + why}});
+  }
+  if (!parts.unbounded.empty()) {
+    warnings.push_back({{"code", "not-bounded"}, {"pointer", "/flight_time_s"},
+                        {"detail", std::to_string(parts.unbounded.size()) + " of " + std::to_string(count) +
+                                       " profiles gave a history that is not finite (first '" +
+                                       parts.unbounded[0].get<std::string>() + "'): their maxima are null and left out"}});
+  }
+  TrajectoryStatistics by_coordinate = trajectory_statistics(setup, parts, warnings);
   const json stability = head != nullptr ? head->at("trajectory").at("stability") : json::array();
   bool frozen_stable = true;
   for (const auto& s : stability) {
@@ -370,11 +416,6 @@ json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::ve
                                        " s has a root with real part " + s.at("max_real_part_per_s").dump() + " 1/s"}});
   }
 
-  json units = {{"time_s", "s"}, {"altitude_m", "m"}, {"x_m", "m"}};
-  for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit;
-  for (const auto& c : plan.coordinates) {
-    if (const auto unit = response::load_indicator_unit(c)) units[c] = *unit;
-  }
   const json coefficients =
       plan.settings.frozen_at_s ? json({{"frozen_at_s", *plan.settings.frozen_at_s}}) : json("interpolated");
   json envelope_coordinates = plan.envelope;
@@ -386,13 +427,13 @@ json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::ve
       {"reference", plan.reference},
       {"representations", plan.codes},
       {"coordinates", plan.coordinates},
-      {"profiles", {{"count", count}, {"source", winds.source()}, {"ids", std::move(ids)}}},
+      {"profiles", {{"count", count}, {"source", winds.source()}, {"ids", std::move(parts.ids)}}},
       {"settings", {{"percentiles", percents}, {"confidence", confidence}}},
-      {"units", std::move(units)},
+      {"units", trajectory_ensemble_units(plan)},
       {"bands", json::array()},
       {"summary", json::array()},
       {"histories", json::array()},
-      {"cache", {{"hits", hits}, {"misses", misses}}},
+      {"cache", {{"hits", parts.hits}, {"misses", parts.misses}}},
       {"trajectory",
        {{"flight_time_s", {{"from", plan.settings.from_s}, {"to", plan.settings.to_s}}},
         {"coefficients", coefficients},
@@ -402,8 +443,8 @@ json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::ve
                          {"step_s", head != nullptr ? head->at("trajectory").at("step_s") : json(nullptr)},
                          {"steps", head != nullptr ? head->at("trajectory").at("steps") : json(nullptr)}}},
         {"band_times_s", head != nullptr ? head->at("trajectory").at("band_times_s") : json::array()},
-        {"stability", {{"bands", stability}, {"bounded", unbounded.empty() && frozen_stable}}},
-        {"coordinates", std::move(coords)}}},
+        {"stability", {{"bands", stability}, {"bounded", parts.unbounded.empty() && frozen_stable}}},
+        {"coordinates", std::move(by_coordinate.coordinates)}}},
       {"load_envelope",
        {{"statistic", "observed_abs_max"},
         {"coordinates", std::move(envelope_coordinates)},
@@ -411,7 +452,7 @@ json aggregate_trajectory_ensemble(const WindEnsembleSetup& setup, const std::ve
         {"basis", "per profile the largest |y| over the whole flight; value: its sample percentile over the profiles "
                   "(rank p (n + 1)); ci_low, ci_high: distribution-free order-statistic bounds of the population "
                   "percentile at the stated confidence, null where the ensemble is too small to give one"},
-        {"rows", std::move(rows)}}}};
+        {"rows", std::move(by_coordinate.envelope_rows)}}}};
   if (!descriptions.empty()) result["descriptions"] = std::move(descriptions);
   return result;
 }
