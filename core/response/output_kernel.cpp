@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "core/dynamics/trajectory_sampling.hpp"
 
@@ -14,19 +15,27 @@ void require_rates(const dynamics::Trajectory& tr, const OutputCoordinate& coord
   }
 }
 
+// The coordinate's slope along the trajectory, d/dt (c_z z + c_v z') = c_z z' + c_v z'', its
+// row checked against the model and the rates it needs against the trajectory.
+Eigen::RowVectorXd output_slope(const dynamics::Trajectory& tr, const OutputCoordinate& coordinate) {
+  const Eigen::Index states = tr.states.rows(), n = states / 2;
+  if (coordinate.state_row.size() != states) throw std::invalid_argument("output kernel: the row does not match the model");
+  const Eigen::RowVectorXd c_z = coordinate.state_row.head(n), c_v = coordinate.state_row.tail(n);
+  const bool velocity_part = !c_v.isZero(0.0);
+  if (velocity_part || coordinate.has_acceleration()) require_rates(tr, coordinate);
+  Eigen::RowVectorXd slope = c_z * tr.states.bottomRows(n);
+  if (velocity_part) slope += c_v * tr.rates.bottomRows(n);
+  return slope;
+}
+
 }  // namespace
 
 void sample_output_kernel(const dynamics::GustEntryResponse& impulse, const OutputCoordinate& coordinate, double dt,
                           SampledKernel& kernel) {
   const auto& tr = impulse.trajectory;
-  const Eigen::Index states = tr.states.rows(), n = states / 2;
-  if (coordinate.state_row.size() != states) throw std::invalid_argument("output kernel: the row does not match the model");
-  const Eigen::RowVectorXd c_z = coordinate.state_row.head(n), c_v = coordinate.state_row.tail(n);
-  const bool velocity_part = !c_v.isZero(0.0), acceleration = coordinate.has_acceleration();
-  if (velocity_part || acceleration) require_rates(tr, coordinate);
-  // d/dt (c_z z + c_v z') = c_z z' + c_v z''.
-  Eigen::RowVectorXd slope = c_z * tr.states.bottomRows(n);
-  if (velocity_part) slope += c_v * tr.rates.bottomRows(n);
+  const Eigen::Index n = tr.states.rows() / 2;
+  const bool acceleration = coordinate.has_acceleration();
+  const Eigen::RowVectorXd slope = output_slope(tr, coordinate);
   dynamics::hermite_resample_uniform(tr.time_s, coordinate.state_row * tr.states, slope, dt, kernel.samples);
   kernel.feedthrough = coordinate.wind_feedthrough;
   kernel.rate_samples.clear();
@@ -39,17 +48,13 @@ void sample_output_kernel(const dynamics::GustEntryResponse& impulse, const Outp
 
 OutputKernelTable output_kernel_table(const dynamics::GustEntryResponse& impulse, const OutputCoordinate& coordinate) {
   const auto& tr = impulse.trajectory;
-  const Eigen::Index states = tr.states.rows(), n = states / 2;
-  if (coordinate.state_row.size() != states) throw std::invalid_argument("output kernel: the row does not match the model");
-  const Eigen::RowVectorXd c_z = coordinate.state_row.head(n), c_v = coordinate.state_row.tail(n);
-  const bool velocity_part = !c_v.isZero(0.0), acceleration = coordinate.has_acceleration();
-  if (velocity_part || acceleration) require_rates(tr, coordinate);
+  const Eigen::Index n = tr.states.rows() / 2;
+  const bool acceleration = coordinate.has_acceleration();
+  Eigen::RowVectorXd slope = output_slope(tr, coordinate);
   OutputKernelTable table;
   table.time_s = tr.time_s;
   table.value = coordinate.state_row * tr.states;
-  // d/dt (c_z z + c_v z') = c_z z' + c_v z''.
-  table.slope = c_z * tr.states.bottomRows(n);
-  if (velocity_part) table.slope += c_v * tr.rates.bottomRows(n);
+  table.slope = std::move(slope);
   table.feedthrough = coordinate.wind_feedthrough;
   if (acceleration) {
     const Eigen::RowVectorXd& a = coordinate.acceleration_row;

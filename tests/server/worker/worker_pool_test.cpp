@@ -127,6 +127,19 @@ class WorkerPoolProcessTest : public ::testing::Test {
     return options;
   }
   void start(WorkerPoolOptions options) { pool_ = std::make_unique<WorkerPool>(*store_, options); }
+  // One worker process whose cache lookups go to a 64 MiB SQLite cache beside the store.
+  void start_with_cache() {
+    cache_ = std::make_unique<SqliteResultCache>((dir_ / "jobs.db").string(), std::int64_t{64} << 20);
+    WorkerPoolOptions options = process_options();
+    options.cache = cache_.get();
+    start(options);
+  }
+  // A short impulse response of the catalog band, whose kernels the cache keeps.
+  static json cached_impulse_job() {
+    return json::parse(
+        R"({"kind":"impulse_response","vehicle":"saturn-c5-like","flight_time_s":70,"input":"impulse",)"
+        R"("duration_s":1,"aero":["PP"],"include_events":false})");
+  }
 
   std::string submit(const json& job) {
     const std::string id = store_->submit(job.at("kind"), job).job.id;
@@ -170,13 +183,8 @@ TEST_F(WorkerPoolProcessTest, AJobRunsInAWorkerProcessWithTheSameResultAsInProce
 }
 
 TEST_F(WorkerPoolProcessTest, CacheLookupsAndStoresAreProxiedToTheSupervisorsCache) {
-  cache_ = std::make_unique<SqliteResultCache>((dir_ / "jobs.db").string(), std::int64_t{64} << 20);
-  WorkerPoolOptions options = process_options();
-  options.cache = cache_.get();
-  start(options);
-  const json impulse = json::parse(
-      R"({"kind":"impulse_response","vehicle":"saturn-c5-like","flight_time_s":70,"input":"impulse",)"
-      R"("duration_s":1,"aero":["PP"],"include_events":false})");
+  start_with_cache();
+  const json impulse = cached_impulse_job();
   const JobRecord first = wait_end(submit(impulse));
   ASSERT_EQ(first.status, "succeeded");
   EXPECT_EQ(first.result->at("cache"), (json{{"hits", 0}, {"misses", 1}}));
@@ -191,13 +199,8 @@ TEST_F(WorkerPoolProcessTest, CacheLookupsAndStoresAreProxiedToTheSupervisorsCac
 // bytes is answered without them (the same result), and after a clear the next lookup is a miss
 // although the worker still holds the bytes.
 TEST_F(WorkerPoolProcessTest, AWorkerHoldsTheEntriesItWasSentButTheSupervisorsCacheDecides) {
-  cache_ = std::make_unique<SqliteResultCache>((dir_ / "jobs.db").string(), std::int64_t{64} << 20);
-  WorkerPoolOptions options = process_options();
-  options.cache = cache_.get();
-  start(options);
-  const json impulse = json::parse(
-      R"({"kind":"impulse_response","vehicle":"saturn-c5-like","flight_time_s":70,"input":"impulse",)"
-      R"("duration_s":1,"aero":["PP"],"include_events":false})");
+  start_with_cache();
+  const json impulse = cached_impulse_job();
   const json hit = {{"hits", 1}, {"misses", 0}}, miss = {{"hits", 0}, {"misses", 1}};
   const JobRecord computed = wait_end(submit(impulse));
   ASSERT_EQ(computed.status, "succeeded");
