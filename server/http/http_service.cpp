@@ -710,6 +710,7 @@ void HttpService::metrics(const Request&, Response& res) {
     g.cache_entries = c.entries;
     g.cache_bytes = c.bytes;
     g.cache_limit_bytes = c.limit_bytes;
+    g.cache_memory_bytes = c.memory_bytes;
     g.cache_hits = c.hits;
     g.cache_misses = c.misses;
     g.cache_evictions = c.evictions;

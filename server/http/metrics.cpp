@@ -151,6 +151,8 @@ std::string Metrics::render(const MetricsGauges& g) const {
         << "aeroresp_cache_entries " << g.cache_entries << "\n"
         << "# HELP aeroresp_cache_bytes Bytes in the cache.\n# TYPE aeroresp_cache_bytes gauge\n"
         << "aeroresp_cache_bytes " << g.cache_bytes << "\n"
+        << "# HELP aeroresp_cache_memory_bytes Bytes of cache entries held in the server's memory in front of the table (bounded).\n"
+        << "# TYPE aeroresp_cache_memory_bytes gauge\naeroresp_cache_memory_bytes " << g.cache_memory_bytes << "\n"
         << "# HELP aeroresp_cache_limit_bytes The cache's size limit.\n# TYPE aeroresp_cache_limit_bytes gauge\n"
         << "aeroresp_cache_limit_bytes " << g.cache_limit_bytes << "\n";
   }

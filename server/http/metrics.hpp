@@ -28,7 +28,7 @@ struct MetricsGauges {
   int workers = 0;
   int workers_busy = 0;
   bool cache_enabled = false;
-  std::int64_t cache_entries = 0, cache_bytes = 0, cache_limit_bytes = 0;
+  std::int64_t cache_entries = 0, cache_bytes = 0, cache_limit_bytes = 0, cache_memory_bytes = 0;
   std::int64_t cache_hits = 0, cache_misses = 0, cache_evictions = 0;
   int event_streams = 0;
 };

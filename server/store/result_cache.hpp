@@ -22,6 +22,8 @@ struct ResultCacheStats {
   std::int64_t entries = 0;
   std::int64_t bytes = 0;
   std::int64_t limit_bytes = 0;
+  // Bytes of entries this process holds in memory in front of the table (bounded; read back).
+  std::int64_t memory_bytes = 0;
   // Since this process opened the cache.
   std::int64_t hits = 0;
   std::int64_t misses = 0;

@@ -171,6 +171,14 @@ class Server:
                     return int(line.split()[1])
         raise RuntimeError("no VmRSS for pid %d" % self.pid)
 
+    def metric(self, name):
+        """One gauge or counter of /metrics (0 when the server does not report it)."""
+        text = self.request("GET", "/metrics").body.decode()
+        for line in text.splitlines():
+            if line.startswith(name + " "):
+                return float(line.split()[1])
+        return 0.0
+
     def thread_count(self):
         return len(os.listdir("/proc/%d/task" % self.pid))
 

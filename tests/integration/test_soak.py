@@ -4,7 +4,9 @@ The full run (--all) soaks for 2 minutes; the default run for 10 s. Requests are
 (status polls, results, lists, health, and job submissions that the workers run) issued on a
 fixed schedule by a few client threads with keep-alive connections. RSS is read from
 /proc/PID/status once a second; after a warm-up the mean of the last quarter of the samples may
-exceed the mean of the first quarter by at most 10 % or 8 MiB, whichever is larger.
+exceed the mean of the first quarter by at most 10 % or 8 MiB, whichever is larger. The cache's
+entries held in memory (bounded, `aeroresp_cache_memory_bytes` of /metrics, read with each
+sample) are growth by design, not a leak: each sample counts the RSS without them.
 """
 
 import http.client
@@ -82,7 +84,8 @@ def soak(workdir, seconds, warmup_s):
         while any(t.is_alive() for t in threads):
             now = time.monotonic()
             if now - start >= warmup_s:
-                rss.append(server.rss_kb())
+                held_kb = server.metric("aeroresp_cache_memory_bytes") / 1024
+                rss.append(server.rss_kb() - held_kb)
             time.sleep(1.0)
         for t in threads:
             t.join()
@@ -101,7 +104,7 @@ def soak(workdir, seconds, warmup_s):
         p50 = latencies[len(latencies) // 2] * 1e3
         p99 = latencies[int(len(latencies) * 0.99)] * 1e3
         print("      %d requests at %.1f/s, %d jobs submitted, p50 %.1f ms, p99 %.1f ms, "
-              "RSS %.1f -> %.1f MiB (%d samples)" % (total, achieved, len(submitted), p50, p99,
+              "RSS without the cache's memory %.1f -> %.1f MiB (%d samples)" % (total, achieved, len(submitted), p50, p99,
                                                   first / 1024, last / 1024, len(rss)))
         expect(len(rss) >= 4, "too few RSS samples")
         if os.environ.get("AERORESP_SANITIZED"):

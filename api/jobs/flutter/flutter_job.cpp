@@ -13,6 +13,7 @@
 
 #include "api/inputs/field_reader.hpp"
 #include "api/jobs/job_cost.hpp"
+#include "api/jobs/result_json.hpp"
 #include "api/validation/problem.hpp"
 #include "api/validation/problem_types.hpp"
 #include "api/jobs/result_warnings.hpp"
@@ -454,25 +455,12 @@ json still_air_json(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& stiffnes
   return out;
 }
 
-PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::AerodynamicTheory theory,
-                                    double density_kg_m3, const std::string& density_pointer,
-                                    const LiftingSurfaceChoice& lifting_surface) {
-  const fl::SweptSurface surface = parse_swept_surface(s, p);
-  // FlightCondition::validate's density rule now, before the model that needs the density is built
-  // (Mach 0 passes its Mach rule; the job's Mach numbers are checked with the speeds).
-  try {
-    fl::FlightCondition{density_kg_m3, 0.0}.validate();
-  } catch (const ParameterError& e) {
-    invalid_value(density_pointer, e.what());
-  }
-  const fl::ModeSelection selection = parse_mode_selection(s, p);
-  const SurfaceModes sm = surface_modes(s, p, surface, surface.beam(), selection);
-  const fl::AssumedModes& modes = sm.modes;
-  auto [app1_stiffness, stiffness_source] = surface_stiffness(s, p, surface, selection, sm);
-
-  // App. I's structure, then tuned to the declared vibration tests (or given directly).
+// App. I's structure of the surface before tuning: its coordinates, mass and stiffness, and the
+// pitch mode's fitting inertia with its share and the root's bending flexibility.
+fl::TunableStructure app1_structure(const json& s, const std::string& p, const fl::SweptSurface& surface,
+                                    const SurfaceModes& sm, const Eigen::MatrixXd& app1_stiffness) {
   fl::TunableStructure start;
-  start.coordinates = modes.modes();
+  start.coordinates = sm.modes.modes();
   start.pitch_index = sm.pitch_index;
   start.elastic_axis_length_m = surface.elastic_axis_length_m();
   start.surface_mass = sm.mass;
@@ -493,21 +481,75 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
   }
   start.stiffness = app1_stiffness.diagonal();
   if (!app1_stiffness.isDiagonal()) start.full_stiffness = app1_stiffness;
-  if (s.contains("generalized_mass") || s.contains("generalized_stiffness")) {
-    if (!s.contains("generalized_mass") || !s.contains("generalized_stiffness")) {
-      invalid_value(append_json_pointer(p, s.contains("generalized_mass") ? "generalized_stiffness" : "generalized_mass"),
-                    "generalized_mass and generalized_stiffness are given together");
-    }
-    start.surface_mass = parse_matrix(s, p, "generalized_mass", modes.size());
-    start.full_stiffness = parse_matrix(s, p, "generalized_stiffness", modes.size());
-    start.stiffness = start.full_stiffness.diagonal();
-    start.fitting_inertia_kgm2 = 0.0;
-    start.root_bending_flexibility_rad_per_nm = 0.0;
-    if (Eigen::LLT<Eigen::MatrixXd>(start.surface_mass).info() != Eigen::Success) {
-      invalid_value(append_json_pointer(p, "generalized_mass"), "generalized_mass must be positive definite");
-    }
-    stiffness_source = "given";
+  return start;
+}
+
+// generalized_mass and generalized_stiffness given inline replace App. I's (true when given).
+bool apply_given_matrices(const json& s, const std::string& p, std::size_t mode_count, fl::TunableStructure& start) {
+  if (!s.contains("generalized_mass") && !s.contains("generalized_stiffness")) return false;
+  if (!s.contains("generalized_mass") || !s.contains("generalized_stiffness")) {
+    invalid_value(append_json_pointer(p, s.contains("generalized_mass") ? "generalized_stiffness" : "generalized_mass"),
+                  "generalized_mass and generalized_stiffness are given together");
   }
+  start.surface_mass = parse_matrix(s, p, "generalized_mass", mode_count);
+  start.full_stiffness = parse_matrix(s, p, "generalized_stiffness", mode_count);
+  start.stiffness = start.full_stiffness.diagonal();
+  start.fitting_inertia_kgm2 = 0.0;
+  start.root_bending_flexibility_rad_per_nm = 0.0;
+  if (Eigen::LLT<Eigen::MatrixXd>(start.surface_mass).info() != Eigen::Success) {
+    invalid_value(append_json_pointer(p, "generalized_mass"), "generalized_mass must be positive definite");
+  }
+  return true;
+}
+
+// The seed normalizes by the first torsion frequency omega_alpha1; without torsion, by the
+// lowest natural frequency (`natural`, ascending).
+double surface_reference_frequency(const Eigen::MatrixXd& mass, const Eigen::MatrixXd& stiffness,
+                                   const fl::AssumedModes& modes, const Eigen::VectorXd& natural, const std::string& p) {
+  const int torsion1 = modes.index_of(fl::ModeKind::Torsion, 1);
+  double omega_ref = torsion1 >= 0 ? std::sqrt(stiffness(torsion1, torsion1) / mass(torsion1, torsion1)) : 0.0;
+  for (int i = 0; i < natural.size() && !(omega_ref > 0.0); ++i) omega_ref = natural(i);
+  if (!(omega_ref > 0.0)) invalid_value(p, "the surface has no stiffness: every natural frequency is zero");
+  return omega_ref;
+}
+
+// The surface's flutter model under strip theory or the Mach box lifting surface.
+fl::FlutterModel surface_flutter_model(const fl::SweptSurface& surface, const fl::AssumedModes& modes,
+                                       const Eigen::MatrixXd& stiffness, const Eigen::VectorXd& g, double omega_ref,
+                                       const fl::SurfaceAerodynamicsOptions& options,
+                                       const LiftingSurfaceChoice& lifting_surface, const std::string& p) {
+  if (!lifting_surface.enabled) return fl::swept_surface_model(surface, modes, stiffness, g, omega_ref, options);
+  fl::LiftingSurfaceOptions ls;
+  ls.spanwise_boxes = lifting_surface.spanwise_boxes;
+  if (lifting_surface.thickness) {
+    if (!(options.section.thickness_ratio > 0.0)) {
+      invalid_value("/thickness", "the thickness correction needs the surface's thickness_ratio (> 0)");
+    }
+    if (!(options.section.thickness_ratio < 0.5)) invalid_value(append_json_pointer(p, "thickness_ratio"), "thickness_ratio must be below 0.5");
+    ls.thickness.thickness_ratio = options.section.thickness_ratio;
+  }
+  return fl::lifting_surface_flutter_model(surface, modes, stiffness, g, omega_ref, ls);
+}
+
+PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::AerodynamicTheory theory,
+                                    double density_kg_m3, const std::string& density_pointer,
+                                    const LiftingSurfaceChoice& lifting_surface) {
+  const fl::SweptSurface surface = parse_swept_surface(s, p);
+  // FlightCondition::validate's density rule now, before the model that needs the density is built
+  // (Mach 0 passes its Mach rule; the job's Mach numbers are checked with the speeds).
+  try {
+    fl::FlightCondition{density_kg_m3, 0.0}.validate();
+  } catch (const ParameterError& e) {
+    invalid_value(density_pointer, e.what());
+  }
+  const fl::ModeSelection selection = parse_mode_selection(s, p);
+  const SurfaceModes sm = surface_modes(s, p, surface, surface.beam(), selection);
+  const fl::AssumedModes& modes = sm.modes;
+  auto [app1_stiffness, stiffness_source] = surface_stiffness(s, p, surface, selection, sm);
+
+  // App. I's structure, then tuned to the declared vibration tests (or given directly).
+  fl::TunableStructure start = app1_structure(s, p, surface, sm, app1_stiffness);
+  if (apply_given_matrices(s, p, modes.size(), start)) stiffness_source = "given";
   auto [tuned, fit_json] = tune_structure(s, p, start);
   const fl::TestConfiguration configuration = sm.pitch_index >= 0 ? fl::TestConfiguration::Pitched : fl::TestConfiguration::Locked;
   const Eigen::MatrixXd mass = tuned.mass(configuration);
@@ -515,30 +557,12 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
   if (!fit_json.is_null() && fit_json.at("fitted").get<bool>()) stiffness_source = "fitted_to_measured_modes";
   const Eigen::VectorXd g = structural_damping(s, p, modes.size());
   const fl::SurfaceAerodynamicsOptions options = surface_aerodynamics(s, p, theory);
-  // The seed normalizes by the first torsion frequency omega_alpha1; without torsion, by the
-  // lowest natural frequency.
   const Eigen::VectorXd natural = fl::natural_frequencies_rad_s(mass, stiffness);
-  const int torsion1 = modes.index_of(fl::ModeKind::Torsion, 1);
-  double omega_ref = torsion1 >= 0 ? std::sqrt(stiffness(torsion1, torsion1) / mass(torsion1, torsion1)) : 0.0;
-  for (int i = 0; i < natural.size() && !(omega_ref > 0.0); ++i) omega_ref = natural(i);  // ascending
-  if (!(omega_ref > 0.0)) invalid_value(p, "the surface has no stiffness: every natural frequency is zero");
+  const double omega_ref = surface_reference_frequency(mass, stiffness, modes, natural, p);
 
   PreparedModel prepared;
-  if (lifting_surface.enabled) {
-    prepared.planform = fl::planform_of(surface);
-    fl::LiftingSurfaceOptions ls;
-    ls.spanwise_boxes = lifting_surface.spanwise_boxes;
-    if (lifting_surface.thickness) {
-      if (!(options.section.thickness_ratio > 0.0)) {
-        invalid_value("/thickness", "the thickness correction needs the surface's thickness_ratio (> 0)");
-      }
-      if (!(options.section.thickness_ratio < 0.5)) invalid_value(append_json_pointer(p, "thickness_ratio"), "thickness_ratio must be below 0.5");
-      ls.thickness.thickness_ratio = options.section.thickness_ratio;
-    }
-    prepared.model = fl::lifting_surface_flutter_model(surface, modes, stiffness, g, omega_ref, ls);
-  } else {
-    prepared.model = fl::swept_surface_model(surface, modes, stiffness, g, omega_ref, options);
-  }
+  if (lifting_surface.enabled) prepared.planform = fl::planform_of(surface);
+  prepared.model = surface_flutter_model(surface, modes, stiffness, g, omega_ref, options, lifting_surface, p);
   // The generalized mass of the tuned structure (the share of the fitting's pitch inertia; the
   // inline matrix) replaces the one the model builders compute from the surface.
   prepared.model.mass = mass;
@@ -558,12 +582,7 @@ PreparedModel prepare_swept_surface(const json& s, const std::string& p, fl::Aer
                       {"reference_semichord_m", surface.reference_semichord_m()},
                       {"reference_frequency_hz", omega_ref / (2.0 * std::numbers::pi)},
                       {"elastic_axis_length_m", surface.elastic_axis_length_m()},
-                      {"generalized_mass", json::array()}};
-  for (int i = 0; i < mass.rows(); ++i) {
-    json row = json::array();
-    for (int j = 0; j < mass.cols(); ++j) row.push_back(mass(i, j));
-    prepared.summary["generalized_mass"].push_back(row);
-  }
+                      {"generalized_mass", matrix_rows_json(mass)}};
   return prepared;
 }
 

@@ -128,14 +128,102 @@ JobEstimate estimate_wind_response_job(const json& job) {
   return estimate;
 }
 
+namespace {
+
+// The coordinates asked for, or the band's model coordinates when none are.
+std::vector<std::string> wind_response_coordinates(const json& job, const vehicle::VehicleBand& band) {
+  std::vector<std::string> coordinates;
+  if (job.contains("coordinates")) {
+    for (const auto& c : job.at("coordinates")) coordinates.push_back(c.get<std::string>());
+  } else {
+    coordinates.push_back("y0");
+    coordinates.push_back("phi");
+    for (std::size_t i = 0; i < band.bending_modes.size(); ++i) coordinates.push_back("eta" + std::to_string(i + 1));
+    for (std::size_t i = 0; i < band.slosh_modes.size(); ++i) coordinates.push_back("xi" + std::to_string(i + 1));
+    coordinates.push_back("beta_c");
+  }
+  return coordinates;
+}
+
+// Band `index` of `count`: its responses through the band's kernels, progress reported within
+// its share of the job.
+response::BandWindResponse respond_to_wind(JobContext& context, const WindResponseRequest& request,
+                                           const vehicle::VehicleBand& band, const std::vector<std::string>& coordinates,
+                                           std::size_t index, std::size_t count) {
+  try {
+    const response::WindResponseOptions settings;
+    return wind_band_response(context, *request.vehicle, band, *request.wind, request.reps, coordinates, settings,
+                              static_cast<double>(index) / static_cast<double>(count), 1.0 / static_cast<double>(count));
+  } catch (const ParameterError& e) {
+    rethrow_parameter_error(e, "");
+  } catch (const std::invalid_argument& e) {
+    invalid_value("/wind", e.what());
+  }
+}
+
+// One band's part of the result (window, convergence, stability, paired extremes and, when asked,
+// the histories); its ratio rows are appended to `rows`. An unstable band's responses grow without
+// end: its statistics are withheld, naming the root.
+json wind_response_band_json(const WindResponseRequest& request, const vehicle::VehicleBand& band,
+                             const std::string& band_pointer, const std::vector<std::string>& coordinates,
+                             const response::BandWindResponse& r, const statistics::PairingOptions& pairing,
+                             json& warnings, json& rows) {
+  json responses = json::object();
+  if (request.with_histories) {
+    for (const auto& [code, per_coordinate] : r.responses) {
+      for (const auto& [name, series] : per_coordinate) responses[code][name] = series;
+    }
+  }
+  std::vector<std::string> codes;
+  for (auto rep : request.reps) codes.emplace_back(aero::representation_code(rep));
+  const dynamics::Stability stability =
+      band_stability(dynamics::assemble_equations_of_motion(band, request.vehicle->body));
+  add_unstable_band_warning(warnings, stability, band.flight_time_s, band_pointer);
+  // The envelope is selected once, on the reference, and matched in the others.
+  const auto analysis =
+      stability.stable
+          ? statistics::analyze_band(r.altitude_m, r.responses, codes, coordinates, request.reference, band.flight_time_s,
+                                     pairing)
+          : statistics::withheld_band_analysis(codes, coordinates, request.reference, band.flight_time_s,
+                                               unstable_reason(stability, band.flight_time_s));
+  json extremes = paired_extremes_json(analysis);
+  json band_json = {{"flight_time_s", band.flight_time_s},
+                    {"window_m", {r.window.from_m, r.window.to_m}},
+                    {"response_increment_m", r.window.response_increment_m},
+                    {"converged", r.converged},
+                    {"window_opens_after_s", r.window_opens_after_s},
+                    {"settle_time_s", r.settle_time_s},
+                    {"convergence", convergence_json(r.window_opens_after_s, r.coordinate_settle_time_s)},
+                    {"stability", stability_json(stability)},
+                    {"velocity_mps", band.velocity_mps},
+                    {"extremes", std::move(extremes)},
+                    {"pairing", pairing_json(analysis, pairing)}};
+  if (request.with_histories) {
+    band_json["altitude_m"] = r.altitude_m;
+    band_json["responses"] = std::move(responses);
+  }
+  for (const auto& row : analysis.rows) rows.push_back(paired_ratio_row_json(row));
+  return band_json;
+}
+
+json wind_response_units(const json& job) {
+  json units = {{"altitude_m", "m"}};
+  for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit;
+  if (job.contains("coordinates")) {
+    for (const auto& c : job.at("coordinates")) {
+      if (const auto unit = response::load_indicator_unit(c.get<std::string>())) units[c.get<std::string>()] = *unit;
+    }
+  }
+  return units;
+}
+
+}  // namespace
+
 json run_wind_response_job(const json& job, JobContext& context) {
   const WindResponseRequest request = read_wind_response_request(job);
   const auto& vehicle = request.vehicle;
   const auto& wind = request.wind;
-  const auto& reps = request.reps;
-  const std::string& reference = request.reference;
   const statistics::PairingOptions pairing = wind_pairing_settings_from_job(job);
-  const bool with_histories = request.with_histories;
 
   json bands = json::array();
   json rows = json::array();
@@ -145,71 +233,11 @@ json run_wind_response_job(const json& job, JobContext& context) {
   for (std::size_t b = 0; b < times.size(); ++b) {
     const std::string band_pointer = "/flight_times_s/" + std::to_string(b);
     const auto* band = &resolve_band_at(*vehicle, times[b].get<double>(), band_pointer);
-    std::vector<std::string> coordinates;
-    if (job.contains("coordinates")) {
-      for (const auto& c : job.at("coordinates")) coordinates.push_back(c.get<std::string>());
-    } else {
-      coordinates.push_back("y0");
-      coordinates.push_back("phi");
-      for (std::size_t i = 0; i < band->bending_modes.size(); ++i) coordinates.push_back("eta" + std::to_string(i + 1));
-      for (std::size_t i = 0; i < band->slosh_modes.size(); ++i) coordinates.push_back("xi" + std::to_string(i + 1));
-      coordinates.push_back("beta_c");
-    }
-    response::BandWindResponse r;
-    try {
-      const response::WindResponseOptions settings;
-      r = wind_band_response(context, *vehicle, *band, *wind, reps, coordinates, settings,
-                        static_cast<double>(b) / static_cast<double>(times.size()), 1.0 / static_cast<double>(times.size()));
-    } catch (const ParameterError& e) {
-      rethrow_parameter_error(e, "");
-    } catch (const std::invalid_argument& e) {
-      invalid_value("/wind", e.what());
-    }
-    json responses = json::object();
-    if (with_histories) {
-      for (const auto& [code, per_coordinate] : r.responses) {
-        for (const auto& [name, series] : per_coordinate) responses[code][name] = series;
-      }
-    }
-    std::vector<std::string> codes;
-    for (auto rep : reps) codes.emplace_back(aero::representation_code(rep));
+    const std::vector<std::string> coordinates = wind_response_coordinates(job, *band);
+    const response::BandWindResponse r = respond_to_wind(context, request, *band, coordinates, b, times.size());
     used.push_back(band);
-    // An unstable band's responses grow without end: its statistics are withheld, naming the root.
-    const dynamics::Stability stability = band_stability(dynamics::assemble_equations_of_motion(*band, vehicle->body));
-    add_unstable_band_warning(warnings, stability, band->flight_time_s, band_pointer);
-    // The envelope is selected once, on the reference, and matched in the others.
-    const auto analysis =
-        stability.stable
-            ? statistics::analyze_band(r.altitude_m, r.responses, codes, coordinates, reference, band->flight_time_s,
-                                       pairing)
-            : statistics::withheld_band_analysis(codes, coordinates, reference, band->flight_time_s,
-                                                 unstable_reason(stability, band->flight_time_s));
-    json extremes = paired_extremes_json(analysis);
-    json band_json = {{"flight_time_s", band->flight_time_s},
-                      {"window_m", {r.window.from_m, r.window.to_m}},
-                      {"response_increment_m", r.window.response_increment_m},
-                      {"converged", r.converged},
-                      {"window_opens_after_s", r.window_opens_after_s},
-                      {"settle_time_s", r.settle_time_s},
-                      {"convergence", convergence_json(r.window_opens_after_s, r.coordinate_settle_time_s)},
-                      {"stability", stability_json(stability)},
-                      {"velocity_mps", band->velocity_mps},
-                      {"extremes", std::move(extremes)},
-                      {"pairing", pairing_json(analysis, pairing)}};
-    if (with_histories) {
-      band_json["altitude_m"] = r.altitude_m;
-      band_json["responses"] = std::move(responses);
-    }
-    bands.push_back(std::move(band_json));
+    bands.push_back(wind_response_band_json(request, *band, band_pointer, coordinates, r, pairing, warnings, rows));
     context.progress(static_cast<double>(b + 1) / static_cast<double>(times.size()));
-    for (const auto& row : analysis.rows) rows.push_back(paired_ratio_row_json(row));
-  }
-  json units = {{"altitude_m", "m"}};
-  for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit;
-  if (job.contains("coordinates")) {
-    for (const auto& c : job.at("coordinates")) {
-      if (const auto unit = response::load_indicator_unit(c.get<std::string>())) units[c.get<std::string>()] = *unit;
-    }
   }
   json vehicle_warnings = json::array();
   add_vehicle_warnings(vehicle_warnings, job, *vehicle, used);
@@ -224,9 +252,9 @@ json run_wind_response_job(const json& job, JobContext& context) {
           {"vehicle", vehicle->name},
           {"wind", {{"component", wind->component()},
                     {"altitude_range_m", {wind->min_altitude_m(), wind->max_altitude_m()}}}},
-          {"units", std::move(units)},
+          {"units", wind_response_units(job)},
           {"bands", std::move(bands)},
-          {"ratios", {{"reference", reference}, {"rows", std::move(rows)}}}};
+          {"ratios", {{"reference", request.reference}, {"rows", std::move(rows)}}}};
   if (!descriptions.empty()) result["descriptions"] = std::move(descriptions);
   return result;
 }

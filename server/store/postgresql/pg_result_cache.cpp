@@ -149,6 +149,7 @@ ResultCacheStats PgResultCache::stats() const {
   s.misses = misses_;
   s.stores = stores_;
   s.evictions = evictions_;
+  s.memory_bytes = memory_total_;
   return s;
 }
 

@@ -178,6 +178,7 @@ ResultCacheStats SqliteResultCache::stats() const {
   s.misses = misses_;
   s.stores = stores_;
   s.evictions = evictions_;
+  s.memory_bytes = memory_total_;
   return s;
 }
 

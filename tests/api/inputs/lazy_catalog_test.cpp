@@ -82,7 +82,9 @@ TEST(LazyCatalog, EachNameFindsTheEntryThatCarriesIt) {
   for (const std::string& name : catalog_wind_names()) {
     ASSERT_NE(catalog_wind_document(name), nullptr) << name;
     // A generator model (its amplitude a required input) is a document, not a profile.
-    if (!catalog_wind_document(name)->contains("generator_model")) ASSERT_NE(catalog_wind(name), nullptr) << name;
+    if (!catalog_wind_document(name)->contains("generator_model")) {
+      ASSERT_NE(catalog_wind(name), nullptr) << name;
+    }
     EXPECT_EQ(catalog_wind_document(name)->value("name", name), name);
   }
   for (const std::string& name : surface_catalog_names()) {
