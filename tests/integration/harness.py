@@ -171,12 +171,18 @@ class Server:
                     return int(line.split()[1])
         raise RuntimeError("no VmRSS for pid %d" % self.pid)
 
-    def metric(self, name):
-        """One gauge or counter of /metrics (0 when the server does not report it)."""
-        text = self.request("GET", "/metrics").body.decode()
+    def metric(self, name, conn=None):
+        """One gauge or counter of /metrics, whatever its labels (0 when the server does not
+        report it). `conn`: a kept-alive connection to ask on (a new one each time would be
+        served by another HTTP thread, whose first request grows the server's RSS)."""
+        if conn is None:
+            text = self.request("GET", "/metrics").body.decode()
+        else:
+            conn.request("GET", "/metrics")
+            text = conn.getresponse().read().decode()
         for line in text.splitlines():
-            if line.startswith(name + " "):
-                return float(line.split()[1])
+            if line == name or line.startswith(name + " ") or line.startswith(name + "{"):
+                return float(line.rsplit(None, 1)[1])
         return 0.0
 
     def thread_count(self):

@@ -81,14 +81,16 @@ def soak(workdir, seconds, warmup_s):
         for t in threads:
             t.start()
         rss = []
+        metrics_conn = http.client.HTTPConnection("127.0.0.1", server.port, timeout=30)
         while any(t.is_alive() for t in threads):
             now = time.monotonic()
             if now - start >= warmup_s:
-                held_kb = server.metric("aeroresp_cache_memory_bytes") / 1024
+                held_kb = server.metric("aeroresp_cache_memory_bytes", metrics_conn) / 1024
                 rss.append(server.rss_kb() - held_kb)
             time.sleep(1.0)
         for t in threads:
             t.join()
+        metrics_conn.close()
         elapsed = time.monotonic() - start
 
         expect(not errors, "%d transport errors, first: %s" % (len(errors), errors[:3]))
