@@ -3,7 +3,6 @@
 #include <utility>
 
 #include "api/validation/utf8_text.hpp"
-#include "api/validation/problem_types.hpp"
 
 namespace aeroresp::api {
 namespace {
@@ -35,14 +34,6 @@ std::string problem_type(std::string_view slug) {
 }
 
 ProblemError::ProblemError(Problem p) : std::runtime_error(describe(p)), problem_(std::move(p)) {}
-
-void throw_problem(int status, std::string_view type_slug, std::string_view title,
-                   std::string detail, std::string pointer) {
-  // A type of the problem table keeps the table's status and title (one title per type).
-  if (find_problem_type(type_slug) != nullptr) throw_problem(type_slug, std::move(detail), std::move(pointer));
-  throw ProblemError(Problem{status, problem_type(type_slug), std::string(title),
-                             std::move(detail), std::move(pointer)});
-}
 
 std::string append_json_pointer(std::string_view pointer, std::string_view token) {
   std::string result(pointer);

@@ -43,12 +43,6 @@ class ProblemError : public std::runtime_error {
   Problem problem_;
 };
 
-// The older form, left only for the server's routes (server/http): every other caller uses
-// throw_problem(slug, detail, pointer) of api/validation/problem_types.hpp. For a slug of the
-// problem table the table's status and title are used whatever is passed here.
-[[noreturn]] void throw_problem(int status, std::string_view type_slug, std::string_view title,
-                                std::string detail, std::string pointer = "");
-
 // Appends one reference token to a JSON pointer, escaping '~' and '/' (RFC 6901 §3).
 std::string append_json_pointer(std::string_view pointer, std::string_view token);
 

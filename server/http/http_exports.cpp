@@ -57,9 +57,9 @@ class ParsedResults {
   // succeeded (with what it did instead).
   FinishedJob get(const std::string& id) {
     const std::optional<JobRecord> job = store_.get(id, false);
-    if (!job) api::throw_problem(404, "unknown-job", "Unknown job", "no job has the id '" + api::echo_text(id) + "'");
+    if (!job) api::throw_problem("unknown-job", "no job has the id '" + api::echo_text(id) + "'");
     if (job->status != "succeeded") {
-      api::throw_problem(409, "job-not-finished", "Job has no result",
+      api::throw_problem("job-not-finished",
                          "job '" + id + "' is " + job->status + "; plots and tables need a succeeded job");
     }
     FinishedJob finished{id, job->kind, job->request, lookup(id)};
@@ -70,7 +70,7 @@ class ParsedResults {
       const bool keep = size && *size <= kKeptResultBytes;
       finished.result = parse_stored_result(store_, id, keep ? 0 : kDeferredArrayElements);
       if (!finished.result) {
-        api::throw_problem(500, "internal", "Internal error", "job '" + id + "' succeeded but has no stored result");
+        api::throw_problem("internal", "job '" + id + "' succeeded but has no stored result");
       }
       if (keep) remember(id, finished.result);
     }
@@ -145,7 +145,7 @@ void serve_dashboard_file(std::string_view file, Response& res) {
   }
   const std::optional<std::string_view> body = api::resource(std::string(kDashboardPrefix) + std::string(file));
   if (!body) {
-    api::throw_problem(404, "not-found", "Not found", "the dashboard has no file '" + api::echo_text(file) + "'");
+    api::throw_problem("not-found", "the dashboard has no file '" + api::echo_text(file) + "'");
   }
   res.set_content(std::string(*body), content_type_for(file));
 }
@@ -161,11 +161,11 @@ std::string table_list_text(const std::vector<std::string>& tables) {
 std::string table_name_of(const json& result, const std::string& table) {
   const std::vector<std::string> tables = api::csv_tables(result);
   if (tables.empty()) {
-    api::throw_problem(406, "not-acceptable", "Not acceptable", "this result has no table to give as CSV");
+    api::throw_problem("not-acceptable", "this result has no table to give as CSV");
   }
   const std::string& name = table.empty() ? tables.front() : table;
   if (std::find(tables.begin(), tables.end(), name) == tables.end()) {
-    api::throw_problem(404, "unknown-table", "Unknown table",
+    api::throw_problem("unknown-table",
                        "the result has no table '" + api::echo_text(name) + "'; its tables: " + table_list_text(tables));
   }
   return name;
@@ -339,7 +339,7 @@ void install_export_routes(httplib::Server& server, JobStore& store) {
                  svg = api::plots::render_plot(job.request, job.result->document(), name);
                }
                if (!svg) {
-                 api::throw_problem(404, "unknown-plot", "Unknown plot",
+                 api::throw_problem("unknown-plot",
                                     "job '" + job.id + "' has no plot '" + api::echo_text(name) + "'; GET /v1/jobs/" + job.id +
                                         "/plots lists them");
                }

@@ -79,7 +79,7 @@ void send_json(Response& res, int status, const json& body) {
 }
 
 [[noreturn]] void throw_unknown_job(const std::string& id) {
-  api::throw_problem(404, "unknown-job", "Unknown job", "no job has the id '" + api::echo_text(id) + "'");
+  api::throw_problem("unknown-job", "no job has the id '" + api::echo_text(id) + "'");
 }
 
 // Constant time in the length of `expected`, so the token cannot be guessed byte by byte.
@@ -332,7 +332,7 @@ void install_catalog_routes(HttpServer& server, const std::string& path, const s
                const std::string name = req.matches[1];
                const json* document = document_of(name);
                if (document == nullptr) {
-                 api::throw_problem(404, "unknown-" + noun, "Unknown " + noun,
+                 api::throw_problem("unknown-" + noun,
                                     "no catalog " + noun + " is named '" + api::echo_text(name) + "'");
                }
                send_json(res, 200, *document);
@@ -345,7 +345,7 @@ void install_document_routes(HttpServer& server) {
                const std::string name = req.matches[1];
                const std::optional<std::string_view> text = api::resource("schemas/" + name);
                if (!text) {
-                 api::throw_problem(404, "unknown-schema", "Unknown schema", "no schema is named '" + name + "'");
+                 api::throw_problem("unknown-schema", "no schema is named '" + name + "'");
                }
                res.status = 200;
                res.set_content(std::string(*text), "application/schema+json");
@@ -360,7 +360,7 @@ void install_document_routes(HttpServer& server) {
   server.Get("/v1/openapi.yaml", guarded([](const Request&, Response& res) {
                const std::optional<std::string_view> text = api::resource("api/openapi.yaml");
                if (!text) {
-                 api::throw_problem(500, "internal", "Internal error",
+                 api::throw_problem("internal",
                                     "the OpenAPI document is not embedded in this build");
                }
                res.status = 200;
@@ -510,7 +510,7 @@ void HttpService::submit_job(const Request& req, Response& res) {
   // A job is JSON: a body sent as something else (text/plain, a form) is refused, not guessed at.
   // No Content-Type at all is read as JSON (RFC 9110 lets the recipient decide).
   if (req.has_header("Content-Type") && !is_json_media_type(req.get_header_value("Content-Type"))) {
-    api::throw_problem(415, "unsupported-media-type", "Unsupported media type",
+    api::throw_problem("unsupported-media-type",
                        "a job is sent as 'Content-Type: application/json'; got '" +
                            api::echo_text(req.get_header_value("Content-Type"), 100) + "'");
   }
@@ -518,7 +518,7 @@ void HttpService::submit_job(const Request& req, Response& res) {
   if (req.has_param("wait")) {
     const std::optional<double> wait = parse_number(req.get_param_value("wait"));
     if (!wait || *wait < 0.0 || *wait > options_.max_wait_s) {
-      api::throw_problem(400, "bad-request", "Bad request",
+      api::throw_problem("bad-request",
                          "query parameter 'wait' must be a number of seconds in 0.." +
                              std::to_string(static_cast<int>(options_.max_wait_s)));
     }
@@ -528,7 +528,7 @@ void HttpService::submit_job(const Request& req, Response& res) {
   if (req.has_header("Idempotency-Key")) {
     key = req.get_header_value("Idempotency-Key");
     if (key->empty() || key->size() > kMaxIdempotencyKeyLength) {
-      api::throw_problem(400, "bad-request", "Bad request",
+      api::throw_problem("bad-request",
                          "the Idempotency-Key header must have 1 to " +
                              std::to_string(kMaxIdempotencyKeyLength) + " characters");
     }
@@ -545,7 +545,7 @@ void HttpService::submit_job(const Request& req, Response& res) {
   // Every shard is a queued job: an ensemble of more shards than the queue holds could never be
   // queued, so a 429 would send its client back for ever.
   if (!shards.empty() && shards.size() >= options_.max_queued_jobs) {
-    api::throw_problem(422, "job-too-large", "Job too large",
+    api::throw_problem("job-too-large",
                        "this job splits into " + std::to_string(shards.size()) + " shard jobs of " +
                            std::to_string(options_.shard_units) + " units (--shard-profiles), and the queue holds " +
                            std::to_string(options_.max_queued_jobs) +
@@ -557,12 +557,12 @@ void HttpService::submit_job(const Request& req, Response& res) {
                      : store_.submit_sharded(kind, job, shards, 0, key, options_.max_queued_jobs);
   if (outcome.queue_full) {
     res.set_header("Retry-After", "5");
-    api::throw_problem(429, "queue-full", "Queue full",
+    api::throw_problem("queue-full",
                        "the queue holds " + std::to_string(options_.max_queued_jobs) +
                            " jobs, its limit; retry later");
   }
   if (outcome.conflict) {
-    api::throw_problem(409, "idempotency-conflict", "Idempotency key reused",
+    api::throw_problem("idempotency-conflict",
                        "the Idempotency-Key was already used for a different job (" +
                            outcome.job.id + ")");
   }
@@ -602,7 +602,7 @@ void HttpService::job_events(const Request& req, Response& res) {
   if (open_streams_->fetch_add(1) >= options_.max_event_streams) {
     open_streams_->fetch_sub(1);
     res.set_header("Retry-After", "2");
-    api::throw_problem(503, "too-many-streams", "Too many event streams",
+    api::throw_problem("too-many-streams",
                        "at most " + std::to_string(options_.max_event_streams) +
                            " progress streams may be open at once; poll GET /v1/jobs/{id} or retry");
   }
@@ -664,13 +664,13 @@ void HttpService::job_events(const Request& req, Response& res) {
 
 void HttpService::get_cache(const Request& req, Response& res) {
   if (options_.cache == nullptr) {
-    api::throw_problem(404, "no-cache", "No cache", "this server runs without a cache (--cache-mb 0)");
+    api::throw_problem("no-cache", "this server runs without a cache (--cache-mb 0)");
   }
   int limit = 100;
   if (req.has_param("limit")) {
     const std::optional<int> value = parse_int(req.get_param_value("limit"));
     if (!value || *value < 0 || *value > 1000) {
-      api::throw_problem(400, "bad-request", "Bad request", "query parameter 'limit' must be an integer in 0..1000");
+      api::throw_problem("bad-request", "query parameter 'limit' must be an integer in 0..1000");
     }
     limit = *value;
   }
@@ -688,7 +688,7 @@ void HttpService::get_cache(const Request& req, Response& res) {
 
 void HttpService::clear_cache(const Request&, Response& res) {
   if (options_.cache == nullptr) {
-    api::throw_problem(404, "no-cache", "No cache", "this server runs without a cache (--cache-mb 0)");
+    api::throw_problem("no-cache", "this server runs without a cache (--cache-mb 0)");
   }
   const std::int64_t removed = options_.cache->clear();
   send_json(res, 200, json{{"removed", removed}});
@@ -696,7 +696,7 @@ void HttpService::clear_cache(const Request&, Response& res) {
 
 void HttpService::metrics(const Request&, Response& res) {
   if (options_.metrics == nullptr) {
-    api::throw_problem(404, "not-found", "Not found", "metrics are not enabled on this server");
+    api::throw_problem("not-found", "metrics are not enabled on this server");
   }
   MetricsGauges g;
   g.jobs_by_kind_and_status = store_.count_by_kind_and_status();
@@ -757,7 +757,7 @@ void HttpService::get_result(const Request& req, Response& res) {
     }
     std::optional<std::string> text = store_.result_text(id);
     if (!text) {
-      api::throw_problem(500, "internal", "Internal error",
+      api::throw_problem("internal",
                          "job '" + id + "' succeeded but has no stored result");
     }
     res.status = 200;
@@ -772,10 +772,10 @@ void HttpService::get_result(const Request& req, Response& res) {
     return;
   }
   if (job->status == "cancelled") {
-    api::throw_problem(409, "job-cancelled", "Job cancelled",
+    api::throw_problem("job-cancelled",
                        "job '" + id + "' was cancelled and has no result");
   }
-  api::throw_problem(409, "job-not-finished", "Job not finished",
+  api::throw_problem("job-not-finished",
                      "job '" + id + "' is " + job->status + "; its result is not ready");
 }
 
@@ -794,7 +794,7 @@ void HttpService::list_jobs(const Request& req, Response& res) {
     static const std::vector<std::string> kStatuses = {"queued", "running", "succeeded",
                                                        "failed", "cancelled"};
     if (std::find(kStatuses.begin(), kStatuses.end(), *status) == kStatuses.end()) {
-      api::throw_problem(400, "bad-request", "Bad request",
+      api::throw_problem("bad-request",
                          "query parameter 'status' must be one of queued, running, succeeded, "
                          "failed, cancelled; got '" + api::echo_text(*status) + "'");
     }
@@ -802,7 +802,7 @@ void HttpService::list_jobs(const Request& req, Response& res) {
   if (req.has_param("kind")) {
     kind = req.get_param_value("kind");
     if (!is_known_kind(*kind)) {
-      api::throw_problem(400, "bad-request", "Bad request",
+      api::throw_problem("bad-request",
                          "query parameter 'kind' must be one of " + known_kinds_text() +
                              "; got '" + api::echo_text(*kind) + "'");
     }
@@ -810,7 +810,7 @@ void HttpService::list_jobs(const Request& req, Response& res) {
   if (req.has_param("limit")) {
     const std::optional<int> value = parse_int(req.get_param_value("limit"));
     if (!value || *value < 1 || *value > 1000) {
-      api::throw_problem(400, "bad-request", "Bad request",
+      api::throw_problem("bad-request",
                          "query parameter 'limit' must be an integer in 1..1000");
     }
     limit = *value;
@@ -822,7 +822,7 @@ void HttpService::list_jobs(const Request& req, Response& res) {
     if (!req.has_param(name)) continue;
     *value = req.get_param_value(name);
     if (!store_.get(**value, false)) {
-      api::throw_problem(404, "unknown-job", "Unknown job",
+      api::throw_problem("unknown-job",
                          std::string("query parameter '") + name + "': no job has the id '" + api::echo_text(**value) + "'");
     }
   }

@@ -68,15 +68,12 @@ TEST(ProblemTypes, OneStatusAndTitlePerTypeSortedAndUnique) {
   EXPECT_EQ(find_problem_type("no-such-type"), nullptr);
 }
 
-// The titles that once differed for the same type: the table's wins whatever the caller
-// passed.
-TEST(ProblemTypes, LegacyCallsGetTheTablesTitle) {
-  const Problem wind = problem_from([] { throw_problem(404, "unknown-wind", "Unknown wind", "x"); });
-  EXPECT_EQ(wind.title, "Unknown wind profile");
-  const Problem job = problem_from([] { throw_problem(409, "job-not-finished", "Job has no result", "x"); });
-  EXPECT_EQ(job.title, "Job not finished");
+// A slug outside the table is a programming error: it becomes 500 "internal" naming the slug.
+TEST(ProblemTypes, AnUnknownSlugIsAnInternalErrorNamingIt) {
   const Problem unknown = problem_from([] { throw_problem("not-a-type", "detail"); });
   EXPECT_EQ(unknown.status, 500);
+  EXPECT_EQ(unknown.title, "Internal error");
+  EXPECT_NE(unknown.detail.find("not-a-type"), std::string::npos);
 }
 
 }  // namespace
