@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "core/geometry/body_of_revolution.hpp"
-#include "core/gust/aerodynamic_damping.hpp"
-#include "core/gust/aerodynamic_stiffness.hpp"
-#include "core/gust/lumped_gust_forces.hpp"
+#include "core/gust_aero/aerodynamic_damping.hpp"
+#include "core/gust_aero/aerodynamic_stiffness.hpp"
+#include "core/gust_aero/lumped_gust_forces.hpp"
 #include "core/gust/sinusoidal_gust_response.hpp"
 #include "core/vehicle/vehicle.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/gust/lumped_gust_forces.hpp"
+#include "core/gust_aero/lumped_gust_forces.hpp"
 
 namespace aeroresp::gust {
 

@@ -1,4 +1,4 @@
-#include "core/gust/lumped_gust_forces.hpp"
+#include "core/gust_aero/lumped_gust_forces.hpp"
 
 #include <gtest/gtest.h>
 

@@ -14,8 +14,8 @@
 
 #include "core/geometry/body_of_revolution.hpp"
 #include "core/geometry/mode_shape.hpp"
-#include "core/gust/gust_aero_configuration.hpp"
-#include "core/gust/lumped_gust_forces.hpp"
+#include "core/gust_aero/gust_aero_configuration.hpp"
+#include "core/gust_aero/lumped_gust_forces.hpp"
 
 namespace aeroresp::gust {
 

@@ -20,7 +20,7 @@
 
 #include "core/geometry/body_of_revolution.hpp"
 #include "core/geometry/mode_shape.hpp"
-#include "core/gust/gust_aero_configuration.hpp"
+#include "core/gust_aero/gust_aero_configuration.hpp"
 
 namespace aeroresp::gust {
 

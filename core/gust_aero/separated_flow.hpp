@@ -1,7 +1,7 @@
 #pragma once
 // Convective time lag and effective area of a separated flow region (N-3C-70-2 §4.1).
 
-#include "core/gust/gust_aero_configuration.hpp"
+#include "core/gust_aero/gust_aero_configuration.hpp"
 
 namespace aeroresp::gust {
 

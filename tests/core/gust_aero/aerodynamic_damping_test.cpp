@@ -1,5 +1,5 @@
-#include "core/gust/aerodynamic_damping.hpp"
-#include "core/gust/aerodynamic_stiffness.hpp"
+#include "core/gust_aero/aerodynamic_damping.hpp"
+#include "core/gust_aero/aerodynamic_stiffness.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "core/gust/aerodynamic_damping.hpp"
+#include "core/gust_aero/aerodynamic_damping.hpp"
 
-#include "core/gust/separated_flow.hpp"
+#include "core/gust_aero/separated_flow.hpp"
 
 namespace aeroresp::gust {
 

@@ -1,4 +1,4 @@
-#include "core/gust/separated_flow.hpp"
+#include "core/gust_aero/separated_flow.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-#include "core/gust/lumped_gust_forces.hpp"
+#include "core/gust_aero/lumped_gust_forces.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/gust/separated_flow.hpp"
+#include "core/gust_aero/separated_flow.hpp"
 
 namespace aeroresp::gust {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/gust/gust_aero_configuration.hpp"
+#include "core/gust_aero/gust_aero_configuration.hpp"
 
 #include <stdexcept>
 #include <string>

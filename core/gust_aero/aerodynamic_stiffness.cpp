@@ -1,11 +1,11 @@
-#include "core/gust/aerodynamic_stiffness.hpp"
+#include "core/gust_aero/aerodynamic_stiffness.hpp"
 
 #include <algorithm>
 #include <numbers>
 #include <vector>
 
-#include "core/gust/lumped_gust_forces.hpp"
-#include "core/gust/separated_flow.hpp"
+#include "core/gust_aero/lumped_gust_forces.hpp"
+#include "core/gust_aero/separated_flow.hpp"
 #include "core/numerics/gauss_legendre.hpp"
 
 namespace aeroresp::gust {
