@@ -35,7 +35,7 @@ constexpr double kMaxCoupledRecordS = 300.0;
 // loads. 10,000 lump a 100 m vehicle's conic parts into centimetres, far finer than its modes.
 constexpr double kMaxGustLumps = 10000.0;
 
-// The body sections body_sections() will cut (core/gust/lumped_gust_forces.cpp), counted from the
+// The body sections body_sections() will cut (core/gust_aero/lumped_gust_forces.cpp), counted from the
 // segments alone and in floating point, so a tiny max_lump_length_m is refused before any is cut.
 double gust_lump_count(const geometry::BodyOfRevolution& body, double max_lump_length_m) {
   double lumps = 0.0;
