@@ -236,8 +236,9 @@ TEST_F(HttpFeaturesTest, MetricsCountJobsRequestsAndDurations) {
   run_and_wait(*this, kImpulseJob, *client_);
   client_->Get("/v1/jobs/missing");
   // A request is counted by the server's logger, which httplib calls after the response is
-  // written: the client can see its 404 before the counter moves. Scrape until it has.
-  const std::string missing = "aeroresp_http_requests_total{route=\"/v1/jobs/{id}\",method=\"GET\",code=\"404\"} 1";
+  // written: the client can see its 404 before the counter moves. A job's end is counted by its
+  // worker thread just after the store records it: the client can see the job succeeded first.
+  // Scrape until both have moved.
   std::string text, content_type;
   int status = 0;
   for (int attempt = 0; attempt < 100; ++attempt) {
@@ -246,7 +247,10 @@ TEST_F(HttpFeaturesTest, MetricsCountJobsRequestsAndDurations) {
     status = res->status;
     content_type = res->get_header_value("Content-Type");
     text = res->body;
-    if (text.find("code=\"404\"} 1") != std::string::npos) break;
+    if (text.find("code=\"404\"} 1") != std::string::npos &&
+        text.find("aeroresp_job_duration_seconds_count{") != std::string::npos) {
+      break;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ASSERT_EQ(status, 200);
