@@ -238,7 +238,7 @@ TEST_F(HttpFeaturesTest, MetricsCountJobsRequestsAndDurations) {
   // A request is counted by the server's logger, which httplib calls after the response is
   // written: the client can see its 404 before the counter moves. A job's end is counted by its
   // worker thread just after the store records it: the client can see the job succeeded first.
-  // Scrape until both have moved.
+  // Scrape until all three have moved (each request, the POST too, is counted on its own thread).
   std::string text, content_type;
   int status = 0;
   for (int attempt = 0; attempt < 100; ++attempt) {
@@ -247,7 +247,8 @@ TEST_F(HttpFeaturesTest, MetricsCountJobsRequestsAndDurations) {
     status = res->status;
     content_type = res->get_header_value("Content-Type");
     text = res->body;
-    if (text.find("code=\"404\"} 1") != std::string::npos &&
+    if (text.find("method=\"GET\",code=\"404\"} 1") != std::string::npos &&
+        text.find("method=\"POST\",code=\"200\"} 1") != std::string::npos &&
         text.find("aeroresp_job_duration_seconds_count{") != std::string::npos) {
       break;
     }
