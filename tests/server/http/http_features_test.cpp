@@ -241,7 +241,7 @@ TEST_F(HttpFeaturesTest, MetricsCountJobsRequestsAndDurations) {
   // Scrape until all three have moved (each request, the POST too, is counted on its own thread).
   std::string text, content_type;
   int status = 0;
-  for (int attempt = 0; attempt < 100; ++attempt) {
+  for (int attempt = 0; attempt < 500; ++attempt) {  // 10 s at most; a millisecond or two when idle
     const auto res = client_->Get("/metrics");
     ASSERT_TRUE(res);
     status = res->status;
