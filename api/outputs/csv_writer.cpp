@@ -86,7 +86,9 @@ std::string field_header(const json& result, const std::string& field) {
 // has, so fields added later are exported too.
 std::vector<std::string> columns_of(const json& rows, std::vector<std::string> preferred) {
   std::vector<std::string> columns;
-  const json& first = rows.is_array() && !rows.empty() ? rows.front() : json::object();
+  json first_storage;  // the first row alone, of an array left in a large stored result
+  const json& first_row = first_element(rows, first_storage);
+  const json& first = first_row.is_null() ? json::object() : first_row;
   for (std::string& p : preferred) {
     if (first.contains(p)) columns.push_back(std::move(p));
   }
@@ -101,7 +103,8 @@ std::vector<std::string> columns_of(const json& rows, std::vector<std::string> p
 // One row per object of `rows`: the leading cells, then each column's value (empty if absent).
 void write_objects(CsvWriter& w, const json& rows, const std::vector<std::string>& columns,
                    const std::vector<json>& leading) {
-  for (const json& row : rows) {
+  // One row at a time, of an array left in a large stored result.
+  for (const json& row : elements_of(rows)) {
     for (const json& value : leading) w.cell(value);
     for (const std::string& c : columns) w.cell(row.is_object() && row.contains(c) ? row.at(c) : json());
     w.end_row();
@@ -171,7 +174,7 @@ void write_points(CsvWriter& w, const json& extremes, const std::vector<json>& l
   for (const std::string& code : representation_order(extremes)) {
     for (const auto& [coordinate, s] : extremes.at(code).items()) {
       std::size_t index = 0;
-      for (const json& p : member(s, "points")) {
+      for (const json& p : elements_of(member(s, "points"))) {
         for (const json& cell : leading) w.cell(cell);
         w.field(code);
         w.field(coordinate);
@@ -210,7 +213,7 @@ void write_ratios(CsvWriter& w, const json& ratios) {
   w.header({"flight_time_s [s]", "coordinate", "representation", "reference", "average_ratio",
             "observed_max_ratio", "expected_max_ratio", "matched_points", "reason"});
   const json reference = ratios.value("reference", json());
-  for (const json& row : member(ratios, "rows")) {
+  for (const json& row : elements_of(member(ratios, "rows"))) {
     w.cell(row.value("flight_time_s", json()));
     w.cell(row.value("coordinate", json()));
     w.cell(row.value("representation", json()));

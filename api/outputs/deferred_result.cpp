@@ -142,6 +142,51 @@ std::optional<NumberArrayExtent> scan_number_array(const ResultTextPieces& piece
   }
 }
 
+// Where an array of objects ends (the offset of its ']') and how many elements it has from
+// `from` on (a point between two of its elements, or just after its '['), scanned as
+// scan_number_array does: only strings, braces and brackets are told apart, so that the
+// elements are found, not read; nothing when an element is anything but an object or the text
+// ends first. The elements are parsed (and checked) when a figure or a table reads them.
+std::optional<NumberArrayExtent> scan_object_array(const ResultTextPieces& pieces, const ResultBytes& bytes,
+                                                   std::size_t size, std::size_t from) {
+  std::size_t count = 0, depth = 0;
+  bool in_string = false, escaped = false;
+  std::string spill;
+  std::size_t offset = from;
+  std::string_view chunk = pieces.buffered_from(offset);
+  for (;;) {
+    if (chunk.empty()) {
+      if (offset >= size) return std::nullopt;
+      spill.resize(std::min(std::size_t{64} << 10, size - offset));
+      if (!bytes(offset, spill.data(), spill.size())) {
+        throw std::runtime_error("the stored result could not be read at byte " + std::to_string(offset));
+      }
+      chunk = spill;
+    }
+    for (std::size_t i = 0; i < chunk.size(); ++i) {
+      const char c = chunk[i];
+      if (in_string) {
+        if (escaped) escaped = false;
+        else if (c == '\\') escaped = true;
+        else if (c == '"') in_string = false;
+      } else if (depth > 0) {
+        if (c == '"') in_string = true;
+        else if (c == '{' || c == '[') ++depth;
+        else if (c == '}' || c == ']') --depth;
+      } else if (c == '{') {
+        ++count;
+        depth = 1;
+      } else if (c == ']') {
+        return NumberArrayExtent{offset + i, count};
+      } else if (c != ',' && !is_json_space(c)) {
+        return std::nullopt;
+      }
+    }
+    offset += chunk.size();
+    chunk = {};
+  }
+}
+
 // One step from a container to a member: a key of an object or an index of an array.
 struct PathStep {
   bool is_index = false;
@@ -156,12 +201,16 @@ struct PathStep {
 // characters and skipped, its elements never lexed (nor read from the store) by the parser; an
 // array the scan does not take (it ends early, or is not numbers only) is parsed, and once its
 // numbers and nulls reach min_deferred they are dropped and only counted; should anything else
-// follow, they are read back from the text.
+// follow, they are read back from the text. An array whose elements are objects is parsed
+// until it holds min_objects of them; then they are dropped (with any arrays left out inside
+// them) and the rest of the array is found by a scan of its characters and skipped, unless the
+// scan meets an element that is not an object: the array is then parsed whole, as any other.
 class DeferringDocumentBuilder {
  public:
   DeferringDocumentBuilder(json& root, ResultTextPieces& pieces, const ResultBytes& bytes, std::size_t size,
-                           std::size_t min_deferred)
-      : root_(root), pieces_(pieces), bytes_(bytes), size_(size), min_deferred_(min_deferred) {}
+                           std::size_t min_deferred, std::size_t min_objects)
+      : root_(root), pieces_(pieces), bytes_(bytes), size_(size), min_deferred_(min_deferred),
+        min_objects_(min_objects) {}
 
   bool null() { return scalar(nullptr, true); }
   bool boolean(bool value) { return scalar(value, false); }
@@ -181,6 +230,20 @@ class DeferringDocumentBuilder {
   }
   bool end_object() {
     close();
+    // The parser has taken the element's '}' and nothing after it.
+    if (!open_.empty() && open_.back().mode == Mode::objects && ++open_.back().count == min_objects_) {
+      Open& array = open_.back();
+      const std::optional<NumberArrayExtent> rest = scan_object_array(pieces_, bytes_, size_, pieces_.consumed());
+      if (rest) {
+        json::array_t().swap(array.node->get_ref<json::array_t&>());
+        deferred_.resize(array.deferred_before);
+        array.mode = Mode::skipped_objects;
+        array.count += rest->count;
+        pieces_.skip_to(rest->close);
+      } else {
+        array.mode = Mode::mixed;
+      }
+    }
     return true;
   }
   bool start_array(std::size_t) {
@@ -189,7 +252,7 @@ class DeferringDocumentBuilder {
     const std::size_t begin = pieces_.consumed() - 1;
     open(json::array(), begin);
     Open& array = open_.back();
-    if (array.mode == Mode::scalars) {
+    if (array.mode == Mode::scalars && min_deferred_ > 0) {
       const std::optional<NumberArrayExtent> extent = scan_number_array(pieces_, bytes_, size_, begin + 1);
       if (extent && extent->count >= min_deferred_) {
         array.mode = Mode::counting;
@@ -201,8 +264,8 @@ class DeferringDocumentBuilder {
   }
   bool end_array() {
     Open& array = open_.back();
-    if (array.mode == Mode::counting) {
-      deferred_.push_back({path_, DeferredArray{array.begin, array.count}});
+    if (array.mode == Mode::counting || array.mode == Mode::skipped_objects) {
+      deferred_.push_back({path_, DeferredArray{array.begin, array.count, array.mode == Mode::skipped_objects}});
     } else {
       array.node->get_ref<json::array_t&>().shrink_to_fit();
     }
@@ -217,20 +280,22 @@ class DeferringDocumentBuilder {
   std::vector<std::pair<std::vector<PathStep>, DeferredArray>> deferred_;
 
  private:
-  // An open array holds numbers and nulls only so far (scalars), has dropped them (counting), or
-  // holds something else (mixed); objects are mixed.
-  enum class Mode { scalars, counting, mixed };
+  // An open array holds numbers and nulls only so far (scalars; also while empty), has dropped
+  // them (counting), holds objects only so far (objects), has dropped them and skipped the rest
+  // (skipped_objects), or holds something else (mixed); objects are mixed.
+  enum class Mode { scalars, counting, objects, skipped_objects, mixed };
   struct Open {
     json* node;
     Mode mode;
     std::size_t begin;
     std::size_t count;
+    std::size_t deferred_before;  // deferred_.size() when it opened
   };
 
   bool scalar(json value, bool number_or_null) {
     if (!open_.empty() && open_.back().node->is_array()) {
       Open& array = open_.back();
-      if (number_or_null && array.mode != Mode::mixed) {
+      if (number_or_null && (array.mode == Mode::scalars || array.mode == Mode::counting) && min_deferred_ > 0) {
         if (array.mode == Mode::counting) {
           ++array.count;
           return true;
@@ -261,7 +326,15 @@ class DeferringDocumentBuilder {
   }
 
   void open(json container, std::size_t begin) {
-    if (!open_.empty() && open_.back().node->is_array()) mix(open_.back());
+    if (!open_.empty() && open_.back().node->is_array()) {
+      Open& parent = open_.back();
+      if (container.is_object() && min_objects_ > 0 &&
+          ((parent.mode == Mode::scalars && parent.node->empty()) || parent.mode == Mode::objects)) {
+        parent.mode = Mode::objects;
+      } else {
+        mix(parent);
+      }
+    }
     PathStep step;
     if (!open_.empty()) {
       json& parent = *open_.back().node;
@@ -272,7 +345,8 @@ class DeferringDocumentBuilder {
     const bool is_array = container.is_array();
     json* node = put(std::move(container));
     if (!open_.empty()) path_.push_back(std::move(step));
-    open_.push_back({node, is_array && min_deferred_ > 0 ? Mode::scalars : Mode::mixed, begin, 0});
+    open_.push_back({node, is_array && (min_deferred_ > 0 || min_objects_ > 0) ? Mode::scalars : Mode::mixed, begin, 0,
+                     deferred_.size()});
   }
 
   void close() {
@@ -297,7 +371,7 @@ class DeferringDocumentBuilder {
   json& root_;
   ResultTextPieces& pieces_;
   const ResultBytes& bytes_;
-  std::size_t size_, min_deferred_;
+  std::size_t size_, min_deferred_, min_objects_;
   std::vector<Open> open_;
   std::vector<PathStep> path_;  // to open_.back() from the root
   std::string key_;
@@ -338,7 +412,91 @@ json element_value(char* token, std::size_t length) {
   return json(value);
 }
 
+// Builds one element of a left-out array of objects as nlohmann's DOM parser does (the last of
+// duplicate keys wins), its arrays given back their spare capacity when they end.
+class ElementBuilder {
+ public:
+  explicit ElementBuilder(json& root) : root_(root) {}
+
+  bool null() { return put(json()) != nullptr; }
+  bool boolean(bool value) { return put(value) != nullptr; }
+  bool number_integer(json::number_integer_t value) { return put(value) != nullptr; }
+  bool number_unsigned(json::number_unsigned_t value) { return put(value) != nullptr; }
+  bool number_float(json::number_float_t value, const json::string_t&) { return put(value) != nullptr; }
+  bool string(json::string_t& value) { return put(std::move(value)) != nullptr; }
+  bool binary(json::binary_t& value) { return put(json::binary(std::move(value))) != nullptr; }
+  bool start_object(std::size_t) {
+    open_.push_back(put(json::object()));
+    return true;
+  }
+  bool key(json::string_t& name) {
+    member_ = &(*open_.back())[name];
+    return true;
+  }
+  bool end_object() {
+    open_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) {
+    open_.push_back(put(json::array()));
+    return true;
+  }
+  bool end_array() {
+    open_.back()->get_ref<json::array_t&>().shrink_to_fit();
+    open_.pop_back();
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& error) {
+    throw std::runtime_error(std::string("a stored result's array has an element that is not JSON: ") + error.what());
+  }
+
+ private:
+  json* put(json value) {
+    if (open_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    json& parent = *open_.back();
+    if (parent.is_array()) {
+      parent.get_ref<json::array_t&>().push_back(std::move(value));
+      return &parent.get_ref<json::array_t&>().back();
+    }
+    *member_ = std::move(value);
+    return member_;
+  }
+
+  json& root_;
+  std::vector<json*> open_;
+  json* member_ = nullptr;
+};
+
 }  // namespace
+
+// The cursor's bytes from where it is, refilled as the parser takes them; the default one is
+// the end (as is a cursor at the end of the text).
+class DeferredArrayCursor::Chars {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = char;
+
+  Chars() = default;
+  explicit Chars(DeferredArrayCursor* cursor) : cursor_(cursor) {}
+
+  char operator*() const noexcept { return cursor_->buffer_[cursor_->position_]; }
+  Chars& operator++() {
+    if (++cursor_->position_ == cursor_->length_) cursor_->fill();
+    return *this;
+  }
+  bool operator==(const Chars& other) const noexcept { return done() == other.done(); }
+  bool operator!=(const Chars& other) const noexcept { return !(*this == other); }
+
+ private:
+  bool done() const noexcept { return cursor_ == nullptr || cursor_->position_ == cursor_->length_; }
+  DeferredArrayCursor* cursor_ = nullptr;
+};
 
 DeferredArrayCursor::DeferredArrayCursor(const ResultBytes& bytes, std::size_t text_size, const DeferredArray& array,
                                          std::size_t buffer_bytes)
@@ -361,6 +519,27 @@ bool DeferredArrayCursor::fill() {
 
 json DeferredArrayCursor::next() {
   if (read_ == count_) return json();
+  // To the element's first character.
+  for (;;) {
+    if (position_ == length_ && !fill()) {
+      throw std::runtime_error("a stored result's array ends before its counted elements");
+    }
+    const char c = buffer_[position_];
+    if (c != ',' && !is_json_space(c)) break;
+    ++position_;
+  }
+  const char first = buffer_[position_];
+  if (first != '{' && first != '[' && first != '"' && first != 't' && first != 'f') return next_number();
+  // An object (or any value but a number) is parsed where it is: nlohmann's parser takes its
+  // characters one at a time and stops at its last, the buffer refilled under it as it goes.
+  json element;
+  ElementBuilder builder(element);
+  json::sax_parse(Chars(this), Chars(), &builder, nlohmann::json::input_format_t::json, false);
+  ++read_;
+  return element;
+}
+
+json DeferredArrayCursor::next_number() {
   char token[80];
   std::size_t length = 0;
   for (;;) {
@@ -382,12 +561,14 @@ json DeferredArrayCursor::next() {
   return element_value(token, length);
 }
 
-std::shared_ptr<DeferredResult> DeferredResult::parse(ResultBytes bytes, std::size_t size, std::size_t min_deferred) {
+std::shared_ptr<DeferredResult> DeferredResult::parse(ResultBytes bytes, std::size_t size, std::size_t min_deferred,
+                                                      std::size_t min_deferred_objects) {
   std::shared_ptr<DeferredResult> result(new DeferredResult());
   result->bytes_ = std::move(bytes);
   result->size_ = size;
   ResultTextPieces pieces(result->bytes_, size);
-  DeferringDocumentBuilder builder(result->document_, pieces, result->bytes_, size, min_deferred);
+  DeferringDocumentBuilder builder(result->document_, pieces, result->bytes_, size, min_deferred,
+                                   min_deferred_objects);
   json::sax_parse(ResultTextIterator(&pieces), ResultTextIterator(), &builder);
   // Addresses are final only now (arrays moved as they grew and shrank).
   for (const auto& [path, array] : builder.deferred_) {
@@ -444,6 +625,67 @@ const json& whole_array(const json& array, json& storage) {
   if (deferred == nullptr) return array;
   storage = presented_result()->elements(*deferred);
   return storage;
+}
+
+std::size_t element_count(const json& array) {
+  if (!array.is_array()) return 0;
+  const DeferredArray* deferred = presented_deferred(array);
+  return deferred == nullptr ? array.size() : deferred->count;
+}
+
+ElementRange::ElementRange(const json& array, std::size_t buffer_bytes) : array_(&array) {
+  if (const DeferredArray* deferred = presented_deferred(array)) {
+    cursor_.emplace(presented_result()->cursor(*deferred, buffer_bytes));
+    count_ = deferred->count;
+  } else {
+    count_ = array.is_array() ? array.size() : 0;
+  }
+}
+
+ElementRange::iterator ElementRange::begin() {
+  iterator it;
+  it.range_ = this;
+  if (cursor_) {
+    if (count_ > 0) current_ = cursor_->next();
+  } else {
+    it.it_ = array_->cbegin();
+  }
+  return it;
+}
+
+ElementRange::iterator ElementRange::end() {
+  iterator it;
+  it.range_ = this;
+  if (cursor_) it.index_ = count_;
+  else it.it_ = array_->cend();
+  return it;
+}
+
+ElementRange::iterator& ElementRange::iterator::operator++() {
+  if (range_->cursor_) {
+    if (++index_ < range_->count_) range_->current_ = range_->cursor_->next();
+    else range_->current_ = json();
+  } else {
+    ++it_;
+  }
+  return *this;
+}
+
+const json& kept_element(const json& array, const json& element, json& storage) {
+  if (presented_deferred(array) == nullptr) return element;
+  storage = element;
+  return storage;
+}
+
+const json& first_element(const json& array, json& storage) {
+  static const json kNull;
+  if (!array.is_array()) return kNull;
+  if (const DeferredArray* deferred = presented_deferred(array)) {
+    if (deferred->count == 0) return kNull;
+    storage = presented_result()->cursor(*deferred, kElementBuffer).next();
+    return storage;
+  }
+  return array.empty() ? kNull : array.front();
 }
 
 PresentedResult::PresentedResult(const DeferredResult& result) noexcept : previous_(t_presented) {

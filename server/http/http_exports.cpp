@@ -16,6 +16,7 @@
 #include "api/outputs/plots/plot_catalog.hpp"
 #include "api/outputs/json_writer.hpp"
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/resources.hpp"
 #include "api/validation/utf8_text.hpp"
 #include "server/http/http_problem.hpp"
@@ -35,8 +36,8 @@ constexpr std::size_t kParsedResultsKept = 4;
 // Only results up to this size stay parsed between requests: a document of a large result is
 // held for the request that needs it and no longer (docs/reliability.md, the server's memory).
 constexpr std::size_t kKeptResultBytes = std::size_t{1} << 20;
-// In a larger result, an array of at least this many numbers stays in the store until a figure
-// or a table reads it (api/outputs/deferred_result.hpp): a request holds the rest of the document
+// In a larger result, an array of at least this many numbers, or of this many objects, stays in
+// the store until a figure or a table reads it (api/outputs/deferred_result.hpp): a request holds the rest of the document
 // and what it draws or writes.
 constexpr std::size_t kDeferredArrayElements = 256;
 

@@ -14,7 +14,7 @@ std::shared_ptr<const api::DeferredResult> parse_stored_result(const JobStore& s
   api::ResultBytes bytes = [reader = std::move(reader)](std::size_t offset, char* out, std::size_t n) {
     return reader->read(offset, out, n);
   };
-  return api::DeferredResult::parse(std::move(bytes), size, min_deferred);
+  return api::DeferredResult::parse(std::move(bytes), size, min_deferred, min_deferred);
 }
 
 }  // namespace aeroresp::server

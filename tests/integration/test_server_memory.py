@@ -202,6 +202,82 @@ def a_result_near_max_result_mb_is_stored_and_served_within_200_mb_of_idle(workd
         server.stop()
 
 
+# A CSV or a figure of a stored result whose bulk is arrays of objects, whatever its size: the
+# document without its long arrays (of numbers and of objects), one element read back at a time,
+# the table's write buffer or the figure's series.
+OBJECTS_LIMIT_KB = 16 * 1024
+
+
+def many_points_flutter_job(machs):
+    """A typical-section p-k flutter analysis at `machs` Mach numbers of 5000 speeds each: two
+    branches of 5000 points (objects) per Mach number, about 1.2 MB of JSON per Mach number."""
+    return {"kind": "flutter", "aerodynamics": "theodorsen", "method": "pk",
+            "model": {"typical_section": {"a": -0.4, "x_alpha": 0.2, "r_alpha": 0.5, "mu": 10, "sigma": 0.5, "g": 0}},
+            "mach": [round(0.02 * k, 2) for k in range(machs)], "speed": {"from": 0.5, "to": 4.0, "count": 5000}}
+
+
+def many_rows_gust_sweep_job(count):
+    """A single-mode gust sweep of `count` wavelengths: one row (an object) per wavelength."""
+    return {"kind": "gust_sweep", "vehicle": "saturn-c5-like", "flight_time_s": 80, "mode": 1, "amplitude_mps": 5,
+            "wavelength_m": {"from": 40, "to": 2000, "count": count}, "cycles": 3, "method": "single_mode",
+            "aero": "PP", "max_lump_length_m": 0.012}
+
+
+def peak_of_get(server, path, headers=None):
+    """(status, bytes, the server's RSS peak above its reading before in KB) of a streamed GET."""
+    peak = PeakRss(server.pid)
+    try:
+        status, size = read_streamed(server, path, headers)
+        return status, size, peak.above_idle_kb()
+    finally:
+        peak.close()
+
+
+@test()
+def a_result_of_arrays_of_objects_is_served_as_csv_and_a_figure_under_16_mb(workdir):
+    skip_under_sanitizers()
+    server = Server(workdir, workers=1, extra_args=["--max-result-mb", "64", "--cache-mb", "0"]).start()
+    try:
+        r = server.submit(quick_job(), wait=30)  # the worker and the store warmed up
+        expect(r.status == 200, "warm-up job: %r" % r)
+        # 30 MB of flutter points (250,000 objects in 50 branches; computed in 2 s by the CLI here)
+        # and 6 MB of gust sweep rows (20,000 objects; 29 s by the CLI on the loaded machine):
+        # each waited for ten times as long.
+        over = []  # every measurement is printed before any bound is asserted
+        cases = [(many_points_flutter_job(25), 20, "/plots/flutter_boundary.svg", 24 << 20),
+                 (many_rows_gust_sweep_job(20000), 300, "/plots/sweep_response.svg", 5 << 20)]
+        for job, wait_s, figure, at_least in cases:
+            r = server.submit(job)
+            expect(r.status == 202, "the %s job: %r" % (job["kind"], r))
+            job_id = r.json()["id"]
+            done = server.wait_all_finished([job_id], timeout=10 * wait_s)[job_id]
+            expect(done["status"] == "succeeded", "the %s job: %r" % (job["kind"], done))
+            status, size = read_streamed(server, "/v1/jobs/%s/result" % job_id)
+            expect(status == 200 and size > at_least, "the %s result: %d, %d bytes" % (job["kind"], status, size))
+            # As CSV and as a figure the long arrays of objects stay in the store
+            # (api/outputs/deferred_result.hpp): a table writes them one element at a time, a figure
+            # keeps the numbers it draws; the document the server holds is a few kilobytes,
+            # whatever the number of elements.
+            status, csv_size, csv_grown = peak_of_get(server, "/v1/jobs/%s/result" % job_id, {"Accept": "text/csv"})
+            print("      a %.1f MB %s result as %.1f MB of CSV: the server's RSS peaked %.1f MB above its reading"
+                  " before" % (size / 1e6, job["kind"], csv_size / 1e6, csv_grown / 1024))
+            expect(status == 200 and csv_size > 1 << 20, "GET of the CSV: %d, %d bytes" % (status, csv_size))
+            if csv_grown >= OBJECTS_LIMIT_KB:
+                over.append("the CSV of a %.1f MB %s result took the server %.1f MB above idle"
+                            % (size / 1e6, job["kind"], csv_grown / 1024))
+            status, svg_size, plot_grown = peak_of_get(server, "/v1/jobs/%s%s" % (job_id, figure))
+            print("      its figure %s (%.2f MB of SVG): the server's RSS peaked %.1f MB above its reading before"
+                  % (figure.rsplit("/", 1)[-1], svg_size / 1e6, plot_grown / 1024))
+            expect(status == 200 and svg_size > 0, "GET of the figure: %d" % status)
+            if plot_grown >= OBJECTS_LIMIT_KB:
+                over.append("a figure of a %.1f MB %s result took the server %.1f MB above idle"
+                            % (size / 1e6, job["kind"], plot_grown / 1024))
+        expect(not over, "; ".join(over))
+        expect(server.request("GET", "/v1/health").status == 200, "health")
+    finally:
+        server.stop()
+
+
 def admission_reproducers():
     """The POSTs that did unbounded work at admission (test_estimates.py): each is refused at once
     or admitted after bounded work."""

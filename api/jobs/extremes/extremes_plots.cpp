@@ -120,7 +120,7 @@ Figure envelope_figure(std::string title, std::string subtitle, std::string y_la
     points.style = SeriesStyle::Markers;
     points.marker = representation_marker(record.code);
     points.color = color;
-    for (const json& p : member(*record.statistics, "points")) {
+    for (const json& p : elements_of(member(*record.statistics, "points"))) {
       points.x.push_back(p.value("altitude_m", std::nan("")));
       points.y.push_back(p.value("value", std::nan("")));
     }

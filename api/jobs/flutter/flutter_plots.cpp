@@ -22,7 +22,7 @@ std::string unit_or(const json& result, std::string_view field, std::string fall
 // The Mach numbers the branches ran at; one of them goes in the subtitle, several in the labels.
 std::set<double> branch_machs(const json& result) {
   std::set<double> machs;
-  for (const json& b : member(result, "branches")) {
+  for (const json& b : elements_of(member(result, "branches"))) {
     if (b.contains("mach") && b.at("mach").is_number()) machs.insert(b.at("mach").get<double>());
   }
   return machs;
@@ -56,7 +56,7 @@ const json& boundary_points(const json& result) {
 
 std::size_t distinct_machs(const json& points) {
   std::set<double> machs;
-  for (const json& f : points) {
+  for (const json& f : elements_of(points)) {
     if (f.contains("mach") && f.at("mach").is_number()) machs.insert(f.at("mach").get<double>());
   }
   return machs.size();
@@ -103,7 +103,7 @@ void add_measured_flutter(const json& result, bool damping, Figure& figure) {
     figure.series.push_back(std::move(m));
     return;
   }
-  for (const json& run : member(measured, "runs_without_flutter")) {
+  for (const json& run : elements_of(member(measured, "runs_without_flutter"))) {
     const std::vector<double> machs = numbers(member(run, "mach")), speeds = numbers(member(run, "speed_mps"));
     for (std::size_t i = 0; i < std::min(machs.size(), speeds.size()); ++i) {
       char note[96];
@@ -123,12 +123,12 @@ Figure branch_figure(const json& result, bool damping) {
                      : Axis{"frequency", unit_or(result, "frequency", "Hz")};
   const bool with_mach = branch_machs(result).size() > 1;
   std::size_t index = 0;
-  for (const json& branch : member(result, "branches")) {
+  for (const json& branch : elements_of(member(result, "branches"))) {
     Series s;
     s.label = branch_label(branch, index, with_mach);
     s.color = palette()[index % palette().size()];
     ++index;
-    for (const json& p : member(branch, "points")) {
+    for (const json& p : elements_of(member(branch, "points"))) {
       s.x.push_back(p.value("speed", std::nan("")));
       s.y.push_back(p.value(damping ? "damping" : "frequency", std::nan("")));
     }
@@ -139,7 +139,7 @@ Figure branch_figure(const json& result, bool damping) {
   flutter.style = SeriesStyle::Markers;
   flutter.marker = Marker::Diamond;
   flutter.color = "#000000";
-  for (const json& f : member(result, "flutter")) {
+  for (const json& f : elements_of(member(result, "flutter"))) {
     flutter.x.push_back(f.value("speed", std::nan("")));
     flutter.y.push_back(damping ? 0.0 : f.value("frequency", std::nan("")));
   }
@@ -161,7 +161,7 @@ Figure boundary_figure(const json& result) {
   // A boundary (one point per Mach number) is a line in Mach order; bare crossings are points.
   const bool boundary = member(result, "boundary").is_array();
   std::vector<std::pair<double, double>> points;
-  for (const json& f : boundary_points(result)) points.emplace_back(f.value("mach", std::nan("")), f.value("speed", std::nan("")));
+  for (const json& f : elements_of(boundary_points(result))) points.emplace_back(f.value("mach", std::nan("")), f.value("speed", std::nan("")));
   std::sort(points.begin(), points.end());
   Series s;
   s.label = boundary ? "flutter boundary" : "g = 0 crossings";
@@ -179,7 +179,7 @@ Figure boundary_figure(const json& result) {
 
 std::vector<PlotInfo> flutter_plots(const json& result) {
   std::vector<PlotInfo> list;
-  if (member(result, "branches").is_array() && !member(result, "branches").empty()) {
+  if (element_count(member(result, "branches")) > 0) {
     list.push_back({"v_g", "V-g diagram", "v_g"});
     list.push_back({"v_f", "V-f diagram", "v_f"});
   }
@@ -188,7 +188,7 @@ std::vector<PlotInfo> flutter_plots(const json& result) {
 }
 
 std::optional<Figure> flutter_figure(const json& result, std::string_view name) {
-  const bool branches = member(result, "branches").is_array() && !member(result, "branches").empty();
+  const bool branches = element_count(member(result, "branches")) > 0;
   if (name == "v_g" && branches) return branch_figure(result, true);
   if (name == "v_f" && branches) return branch_figure(result, false);
   if (name == "flutter_boundary" && distinct_machs(boundary_points(result)) >= 2) return boundary_figure(result);

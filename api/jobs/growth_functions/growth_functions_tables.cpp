@@ -66,8 +66,8 @@ std::vector<Table> growth_functions_tables(const json& result) {
   if (member(result, "mode_fits").is_array()) {
     tables.push_back({"mode_fits", [&result](CsvWriter& w) {
       w.header({"mode", "x_start_m [m]", "x_end_m [m]", "a", "b_per_m [1/m]", "c_per_m2 [1/m^2]", "max_abs_error"});
-      for (const json& fit : member(result, "mode_fits")) {
-        for (const json& r : member(fit, "regions")) {
+      for (const json& fit : elements_of(member(result, "mode_fits"))) {
+        for (const json& r : elements_of(member(fit, "regions"))) {
           w.cell(fit.value("mode", json()));
           for (const char* key : {"x_start_m", "x_end_m", "a", "b_per_m", "c_per_m2", "max_abs_error"}) {
             w.cell(r.value(key, json()));

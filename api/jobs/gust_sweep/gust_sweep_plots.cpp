@@ -33,8 +33,9 @@ constexpr std::string_view kCoordinatePrefix = "coordinate_";
 // The coordinates of a coupled sweep's rows ({"coordinates": {rep: {coordinate: max}}}).
 std::vector<std::string> sweep_coordinates(const json& rows) {
   std::vector<std::string> names;
-  if (!rows.is_array() || rows.empty()) return names;
-  const json& per_rep = member(rows.front(), "coordinates");
+  if (element_count(rows) == 0) return names;
+  json first;  // the first row alone, of rows left in a large stored result
+  const json& per_rep = member(first_element(rows, first), "coordinates");
   for (const std::string& code : representation_order(per_rep)) {
     for (const auto& [name, v] : per_rep.at(code).items()) {
       if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
@@ -76,19 +77,32 @@ std::optional<Figure> coordinate_figure(const json& result, const std::string& c
   Figure figure;
   figure.title = coordinate_sweep_title(coordinate);
   figure.subtitle = result.value("vehicle", std::string("vehicle")) + ", coupled model (Lockheed N-3C-70-2 Fig. 11)";
+  // The lines' numbers alone, read row by row (one row at a time of rows left in a large stored
+  // result): each row's wavelength and the coordinate's maximum in each representation.
+  json first;
+  const std::vector<std::string> codes = representation_order(member(first_element(rows, first), "coordinates"));
+  std::vector<double> sort_keys, row_wavelengths;
+  std::vector<std::vector<double>> values(codes.size());
+  for (const json& row : elements_of(rows)) {
+    sort_keys.push_back(row.value("wavelength_m", 0.0));
+    row_wavelengths.push_back(row.value("wavelength_m", std::nan("")));
+    for (std::size_t c = 0; c < codes.size(); ++c) {
+      const json& v = member(member(member(row, "coordinates"), codes[c]), coordinate);
+      values[c].push_back(v.is_number() ? v.get<double>() : std::nan(""));
+    }
+  }
   // Rows in wavelength order, so the lines do not double back however the job listed them.
-  std::vector<const json*> ordered;
-  for (const json& row : rows) ordered.push_back(&row);
-  std::sort(ordered.begin(), ordered.end(), [](const json* a, const json* b) {
-    return a->value("wavelength_m", 0.0) < b->value("wavelength_m", 0.0);
-  });
+  std::vector<std::size_t> ordered(sort_keys.size());
+  for (std::size_t k = 0; k < ordered.size(); ++k) ordered[k] = k;
+  std::sort(ordered.begin(), ordered.end(), [&sort_keys](std::size_t a, std::size_t b) { return sort_keys[a] < sort_keys[b]; });
   std::vector<double> wavelengths;
-  for (const json* row : ordered) wavelengths.push_back(row->value("wavelength_m", std::nan("")));
+  for (const std::size_t k : ordered) wavelengths.push_back(row_wavelengths[k]);
   figure.x = wavelength_axis(wavelengths);
   figure.y = {"maximum " + coordinate_title(coordinate), response::coordinate_unit_symbol(coordinate).value_or("")};
   figure.y.include_zero = true;
   std::size_t index = 0;
-  for (const std::string& code : representation_order(member(rows.front(), "coordinates"))) {
+  for (std::size_t c = 0; c < codes.size(); ++c) {
+    const std::string& code = codes[c];
     Series s;
     s.label = code;
     s.style = SeriesStyle::LineAndMarkers;
@@ -96,10 +110,7 @@ std::optional<Figure> coordinate_figure(const json& result, const std::string& c
     s.color = representation_color(code, index++);
     s.dashed = representation_dashed(code);
     s.x = wavelengths;
-    for (const json* row : ordered) {
-      const json& v = member(member(member(*row, "coordinates"), code), coordinate);
-      s.y.push_back(v.is_number() ? v.get<double>() : std::nan(""));
-    }
+    for (const std::size_t k : ordered) s.y.push_back(values[c][k]);
     figure.series.push_back(std::move(s));
   }
   mark_resonance(result, figure);
@@ -111,9 +122,10 @@ std::optional<Figure> coordinate_figure(const json& result, const std::string& c
 std::vector<PlotInfo> gust_sweep_plots(const json& result) {
   std::vector<PlotInfo> list;
   const json& rows = member(result, "rows");
-  if (!rows.is_array() || rows.empty()) return list;
+  if (element_count(rows) == 0) return list;
+  json first;  // the first row alone, of rows left in a large stored result
   for (const SweepQuantity& q : kQuantities) {
-    if (rows.front().contains(q.field)) list.push_back({std::string(q.name), std::string(q.title), "gust_sweep"});
+    if (first_element(rows, first).contains(q.field)) list.push_back({std::string(q.name), std::string(q.title), "gust_sweep"});
   }
   for (const std::string& c : sweep_coordinates(rows)) {
     list.push_back({std::string(kCoordinatePrefix) + c, coordinate_sweep_title(c), "gust_sweep_coordinates"});
@@ -130,7 +142,8 @@ std::optional<Figure> gust_sweep_figure(const json& result, std::string_view nam
     if (q.name == name) quantity = &q;
   }
   const json& rows = member(result, "rows");
-  if (quantity == nullptr || !rows.is_array() || rows.empty() || !rows.front().contains(quantity->field)) {
+  json first;  // the first row alone, of rows left in a large stored result
+  if (quantity == nullptr || element_count(rows) == 0 || !first_element(rows, first).contains(quantity->field)) {
     return std::nullopt;
   }
   Figure figure;
@@ -149,7 +162,7 @@ std::optional<Figure> gust_sweep_figure(const json& result, std::string_view nam
   resonant.color = "#d55e00";
   // Rows in wavelength order, so the line does not double back however the job listed them.
   std::vector<std::pair<double, double>> points;
-  for (const json& row : rows) {
+  for (const json& row : elements_of(rows)) {
     const double lg = row.value("wavelength_m", std::nan("")), v = row.value(quantity->field, std::nan(""));
     points.emplace_back(lg, v);
     if (row.value("at_resonance", false)) {

@@ -16,7 +16,8 @@ std::vector<Table> gust_sweep_tables(const json& result) {
     for (const std::string& c : columns) header.push_back(field_header(result, c));
     // A coupled sweep's per-representation coordinate maxima, one column each.
     std::vector<std::pair<std::string, std::string>> coordinates;
-    const json& first = rows.empty() ? json::object() : member(rows.front(), "coordinates");
+    json first_row;  // the first row alone, of rows left in a large stored result
+    const json& first = element_count(rows) == 0 ? json::object() : member(first_element(rows, first_row), "coordinates");
     for (const std::string& code : representation_order(first)) {
       for (const auto& [name, v] : first.at(code).items()) {
         coordinates.emplace_back(code, name);
@@ -24,7 +25,7 @@ std::vector<Table> gust_sweep_tables(const json& result) {
       }
     }
     w.header(header);
-    for (const json& row : rows) {
+    for (const json& row : elements_of(rows)) {
       for (const std::string& c : columns) w.cell(row.contains(c) ? row.at(c) : json());
       for (const auto& [code, name] : coordinates) {
         const json& v = member(member(member(row, "coordinates"), code), name);

@@ -12,7 +12,7 @@ std::vector<Table> impulse_response_tables(const json& result) {
   if (member(result, "eigenvalues").is_array()) {
     tables.push_back({"eigenvalues", [&result](CsvWriter& w) {
       w.header({"re [1/s]", "im [rad/s]", "frequency_hz [Hz]", "damping_ratio", "label", "role"});
-      for (const json& root : member(result, "eigenvalues")) {
+      for (const json& root : elements_of(member(result, "eigenvalues"))) {
         for (const char* key : {"re", "im", "frequency_hz", "damping_ratio", "label", "role"}) w.cell(root.value(key, json()));
         w.end_row();
       }
@@ -24,7 +24,7 @@ std::vector<Table> impulse_response_tables(const json& result) {
       const json& events = member(result, "events");
       for (const std::string& code : representation_order(events)) {
         for (const auto& [coordinate, list] : events.at(code).items()) {
-          for (const json& e : list) {
+          for (const json& e : elements_of(list)) {
             w.field(code);
             w.field(coordinate);
             w.cell(e.value("t_s", json()));

@@ -25,13 +25,17 @@ std::string lifting_surface_subtitle(const json& result) {
   return text;
 }
 
-// The first reduced frequency's pressure jump of `motion`.
-const json* pressure_of(const json& result, const std::string& motion) {
+// The first reduced frequency's pressure jump of `motion` (read into `storage` from a list left
+// in a large stored result).
+const json* pressure_of(const json& result, const std::string& motion, json& storage) {
   const json& list = member(result, "pressure_jump");
-  if (!list.is_array() || list.empty()) return nullptr;
-  const double first_k = list.front().value("reduced_frequency", 0.0);
-  for (const json& p : list) {
-    if (p.value("reduced_frequency", -1.0) == first_k && p.value("motion", std::string()) == motion) return &p;
+  if (element_count(list) == 0) return nullptr;
+  json first;
+  const double first_k = first_element(list, first).value("reduced_frequency", 0.0);
+  for (const json& p : elements_of(list)) {
+    if (p.value("reduced_frequency", -1.0) == first_k && p.value("motion", std::string()) == motion) {
+      return &kept_element(list, p, storage);
+    }
   }
   return nullptr;
 }
@@ -45,7 +49,7 @@ Figure pressure_figure(const json& result, const json& p) {
   f.x = {"chordwise position (x - x_le)/c", ""};
   f.y = {"Delta p / q", ""};
   std::size_t index = 0;
-  for (const json& strip : member(p, "strips")) {
+  for (const json& strip : elements_of(member(p, "strips"))) {
     const double le = strip.value("leading_edge_x_m", 0.0), te = strip.value("trailing_edge_x_m", 1.0);
     const double chord = te - le;
     const std::string at = "y = " + format("%.3g", strip.value("y_m", 0.0)) + " m";
@@ -83,7 +87,7 @@ Figure span_load_figure(const json& result) {
   Series s;
   s.label = "c c_l / alpha";
   s.style = SeriesStyle::LineAndMarkers;
-  for (const json& p : member(result, "span_load")) {
+  for (const json& p : elements_of(member(result, "span_load"))) {
     s.x.push_back(p.value("y_m", std::nan("")));
     s.y.push_back(p.value("ccl_per_rad", std::nan("")));
   }
@@ -99,7 +103,7 @@ Figure forces_figure(const json& result) {
   f.y = {"Q_ij", "m^2 per unit motions"};
   const json& forces = member(result, "generalized_forces");
   const json& names = member(result, "modes");
-  const std::size_t n = names.size();
+  const std::size_t n = element_count(names);
   std::size_t index = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
@@ -110,7 +114,7 @@ Figure forces_figure(const json& result) {
       re.color = im.color = palette()[index++ % palette().size()];
       re.style = im.style = SeriesStyle::LineAndMarkers;
       im.dashed = true;
-      for (const json& q : forces) {
+      for (const json& q : elements_of(forces)) {
         re.x.push_back(q.value("reduced_frequency", std::nan("")));
         im.x.push_back(re.x.back());
         json real_storage, imag_storage;  // rows left in a large stored result
@@ -128,12 +132,13 @@ Figure forces_figure(const json& result) {
 
 std::vector<PlotInfo> lifting_surface_plots(const json& result) {
   std::vector<PlotInfo> list;
-  for (const json& m : member(result, "modes")) {
-    if (!m.is_string() || pressure_of(result, m.get<std::string>()) == nullptr) continue;
+  for (const json& m : elements_of(member(result, "modes"))) {
+    json pressure;
+    if (!m.is_string() || pressure_of(result, m.get<std::string>(), pressure) == nullptr) continue;
     list.push_back({"pressure_jump_" + m.get<std::string>(), "Pressure jump, " + m.get<std::string>(), "pressure_jump"});
   }
-  if (member(result, "span_load").is_array() && !member(result, "span_load").empty()) list.push_back({"span_load", "Span load, steady pitch", "span_load"});
-  if (member(result, "generalized_forces").size() >= 2 && member(result, "modes").size() <= 4) {
+  if (element_count(member(result, "span_load")) > 0) list.push_back({"span_load", "Span load, steady pitch", "span_load"});
+  if (element_count(member(result, "generalized_forces")) >= 2 && element_count(member(result, "modes")) <= 4) {
     list.push_back({"generalized_forces", "Generalized aerodynamic forces Q_ij(k)", "generalized_forces"});
   }
   return list;
@@ -144,7 +149,8 @@ std::optional<Figure> lifting_surface_figure(const json& result, std::string_vie
     if (info.name != name) continue;
     if (info.kind == "pressure_jump") {
       const std::string motion(name.substr(std::string_view("pressure_jump_").size()));
-      return pressure_figure(result, *pressure_of(result, motion));
+      json pressure;
+      return pressure_figure(result, *pressure_of(result, motion, pressure));
     }
     if (info.kind == "span_load") return span_load_figure(result);
     return forces_figure(result);

@@ -19,7 +19,7 @@ std::vector<Table> lifting_surface_tables(const json& result) {
   tables.push_back({"generalized_forces", [&result](CsvWriter& w) {
     w.header({"reduced_frequency", "force_mode", "motion_mode", "Q_real [m^2]", "Q_imag [m^2]"});
     const json& names = member(result, "modes");
-    for (const json& q : member(result, "generalized_forces")) {
+    for (const json& q : elements_of(member(result, "generalized_forces"))) {
       const json& re = member(q, "Q_real");
       const json& im = member(q, "Q_imag");
       for (std::size_t i = 0; i < re.size(); ++i) {
@@ -40,7 +40,7 @@ std::vector<Table> lifting_surface_tables(const json& result) {
   tables.push_back({"convergence", [&result](CsvWriter& w) {
     w.header({"spanwise_boxes", "cl_alpha_per_rad", "cm_alpha_per_rad", "center_of_pressure [m]"});
     const json& c = member(result, "convergence");
-    for (const json& level : member(c, "levels")) {
+    for (const json& level : elements_of(member(c, "levels"))) {
       for (const char* key : {"spanwise_boxes", "cl_alpha_per_rad", "cm_alpha_per_rad", "center_of_pressure_m"}) w.cell(member(level, key));
       w.end_row();
     }
@@ -53,8 +53,8 @@ std::vector<Table> lifting_surface_tables(const json& result) {
   }});
   tables.push_back({"pressure_jump", [&result](CsvWriter& w) {
     w.header({"reduced_frequency", "motion", "y [m]", "x [m]", "dcp_real", "dcp_imag"});
-    for (const json& p : member(result, "pressure_jump")) {
-      for (const json& strip : member(p, "strips")) {
+    for (const json& p : elements_of(member(result, "pressure_jump"))) {
+      for (const json& strip : elements_of(member(p, "strips"))) {
         json x_storage, real_storage, imag_storage;  // arrays left in a large stored result
         const json& x = whole_array(member(strip, "x_m"), x_storage);
         const json& dcp_real = whole_array(member(strip, "dcp_real"), real_storage);

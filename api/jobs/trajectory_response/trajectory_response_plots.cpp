@@ -55,7 +55,7 @@ Figure history_figure(const json& result, const std::string& coordinate, bool ag
     figure.series.push_back(std::move(s));
   }
   // Frozen bands over their windows, thin markers so the trajectory's lines stay readable.
-  for (const json& band : member(member(result, "frozen"), "bands")) {
+  for (const json& band : elements_of(member(member(result, "frozen"), "bands"))) {
     const std::vector<double> bx = numbers(member(band, against_altitude ? "altitude_m" : "time_s"));
     const json& per_rep = member(band, "responses");
     std::size_t k = 0;
@@ -71,7 +71,7 @@ Figure history_figure(const json& result, const std::string& coordinate, bool ag
     }
   }
   // The bands' times (or the altitudes flown at them).
-  for (const json& b : member(member(result, "stability"), "bands")) {
+  for (const json& b : elements_of(member(member(result, "stability"), "bands"))) {
     char label[48];
     std::snprintf(label, sizeof label, "%g s", b.value("flight_time_s", 0.0));
     figure.reference_lines.push_back({ReferenceLine::Orientation::Vertical,
@@ -89,7 +89,7 @@ Figure stability_figure(const json& result) {
   Series s;
   s.label = "frozen state matrix";
   s.style = SeriesStyle::LineAndMarkers;
-  for (const json& b : member(member(result, "stability"), "bands")) {
+  for (const json& b : elements_of(member(member(result, "stability"), "bands"))) {
     s.x.push_back(b.value("flight_time_s", std::nan("")));
     s.y.push_back(number_or_nan(b, "max_real_part_per_s"));
   }
@@ -108,7 +108,8 @@ std::vector<PlotInfo> trajectory_response_plots(const json& result) {
     list.push_back({std::string(kAltitudePrefix) + c, "Response of " + coordinate_title(c) + " along the flight vs. altitude",
                     "wind_response"});
   }
-  if (!member(member(result, "stability"), "bands").empty()) {
+  if (element_count(member(member(result, "stability"), "bands")) > 0 ||
+      !member(member(result, "stability"), "bands").empty()) {
     list.push_back({std::string(kStabilityName), "Largest real part of the frozen roots along the flight", "flight_time"});
   }
   return list;
@@ -116,7 +117,10 @@ std::vector<PlotInfo> trajectory_response_plots(const json& result) {
 
 std::optional<Figure> trajectory_response_figure(const json& result, std::string_view name) {
   if (name == kStabilityName) {
-    if (member(member(result, "stability"), "bands").empty()) return std::nullopt;
+    if (element_count(member(member(result, "stability"), "bands")) == 0 &&
+        member(member(result, "stability"), "bands").empty()) {
+      return std::nullopt;
+    }
     return stability_figure(result);
   }
   const auto starts = [&](std::string_view prefix) { return name.substr(0, prefix.size()) == prefix; };

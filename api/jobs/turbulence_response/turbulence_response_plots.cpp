@@ -48,7 +48,7 @@ Series styled(Series s, const std::string& code, std::size_t index) {
 
 std::vector<PlotInfo> turbulence_response_plots(const json& result) {
   std::vector<PlotInfo> out;
-  for (const json& band : member(result, "bands")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     const double t = band.value("flight_time_s", 0.0);
     const bool spectra = band.contains("frequency_response");
     for (const auto& c : band_coordinates(band)) {
@@ -63,7 +63,7 @@ std::vector<PlotInfo> turbulence_response_plots(const json& result) {
 }
 
 std::optional<Figure> turbulence_response_figure(const json& result, std::string_view name) {
-  for (const json& band : member(result, "bands")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     const double t = band.value("flight_time_s", 0.0);
     for (const auto& c : band_coordinates(band)) {
       for (const auto kind : kKinds) {
@@ -121,7 +121,7 @@ std::optional<Figure> turbulence_response_figure(const json& result, std::string
                                         code, index++));
           }
         }
-        for (const json& m : member(band, "modes")) {
+        for (const json& m : elements_of(member(band, "modes"))) {
           if (m.value("mode", std::string()).starts_with("bending")) {
             fig.reference_lines.push_back({ReferenceLine::Orientation::Vertical, m.value("frequency_hz", 0.0), m.value("mode", std::string())});
           }

@@ -13,7 +13,7 @@ void statistics_table(const json& result, CsvWriter& w) {
          "zero_crossing_rate_in_grid_only", "level_exceeded", "level_exceeded_ratio", "variance_in_grid",
          "variance_below_grid", "variance_above_grid", "variance_quadrature_error", "tail_exponent"});
   const json& units = member(result, "units");
-  for (const json& band : member(result, "bands")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     const json& stats = member(band, "statistics");
     const json& ratios = member(band, "ratios");
     for (const auto& code : representation_order(stats)) {
@@ -32,9 +32,9 @@ void statistics_table(const json& result, CsvWriter& w) {
 void adequacy_table(const json& result, CsvWriter& w) {
   write_row(w, {"flight_time_s [s]", "coordinate", "rms_ratio", "first_difference_hz [Hz]", "coordinate_suffices", "mode",
          "mode_frequency_hz [Hz]", "magnitude_ratio", "phase_difference_deg [deg]", "relative_difference", "mode_suffices"});
-  for (const json& band : member(result, "bands")) {
-    for (const json& row : member(member(band, "adequacy"), "rows")) {
-      for (const json& m : member(row, "modes")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
+    for (const json& row : elements_of(member(member(band, "adequacy"), "rows"))) {
+      for (const json& m : elements_of(member(row, "modes"))) {
         write_row(w, {band.value("flight_time_s", json()), row.value("coordinate", json()), row.value("rms_ratio", json()),
                row.value("first_difference_hz", json()), row.value("suffices", json()), m.value("mode", json()),
                m.value("frequency_hz", json()), m.value("magnitude_ratio", json()), m.value("phase_difference_deg", json()),
@@ -47,7 +47,7 @@ void adequacy_table(const json& result, CsvWriter& w) {
 void spectra_table(const json& result, CsvWriter& w) {
   const json& units = member(result, "units");
   bool header = false;
-  for (const json& band : member(result, "bands")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     if (!band.contains("frequency_response")) continue;
     const json& h = member(band, "frequency_response");
     const json& psd = member(band, "psd");
@@ -87,7 +87,7 @@ void spectra_table(const json& result, CsvWriter& w) {
 }
 
 bool has_spectra(const json& result) {
-  for (const json& band : member(result, "bands")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     if (band.contains("frequency_response")) return true;
   }
   return false;

@@ -35,12 +35,13 @@ std::string band_words(double t) {
   return text;
 }
 
-const json* find_ensemble_band(const json& result, std::string_view rest, std::string& coordinate) {
-  for (const json& band : member(result, "bands")) {
+// (A band of bands left in a large stored result is read into `storage`.)
+const json* find_ensemble_band(const json& result, std::string_view rest, std::string& coordinate, json& storage) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     const std::string tag = flight_time_tag(band.value("flight_time_s", std::nan(""))) + "_";
     if (rest.substr(0, tag.size()) != tag) continue;
     coordinate = std::string(rest.substr(tag.size()));
-    if (member(band, "coordinates").contains(coordinate)) return &band;
+    if (member(band, "coordinates").contains(coordinate)) return &kept_element(member(result, "bands"), band, storage);
   }
   return nullptr;
 }
@@ -152,16 +153,17 @@ constexpr std::string_view kEnvelopePrefix = "load_envelope_";
 
 // The bending-moment rows of a representation's load envelope (a station without '@' and with
 // a position), sorted by position.
-std::vector<const json*> moment_envelope_rows(const json& result, const std::string& code) {
-  std::vector<const json*> rows;
-  for (const json& row : member(member(result, "load_envelope"), "rows")) {
+// (Of rows left in a large stored result, only these are read into memory, one at a time.)
+std::vector<json> moment_envelope_rows(const json& result, const std::string& code) {
+  std::vector<json> rows;
+  for (const json& row : elements_of(member(member(result, "load_envelope"), "rows"))) {
     const std::string station = row.value("station", std::string());
     if (row.value("representation", std::string()) != code || station.find('@') != std::string::npos) continue;
     if (!row.contains("x_m") || !row.at("x_m").is_number()) continue;
-    rows.push_back(&row);
+    rows.push_back(row);
   }
   std::stable_sort(rows.begin(), rows.end(),
-                   [](const json* a, const json* b) { return a->at("x_m").get<double>() < b->at("x_m").get<double>(); });
+                   [](const json& a, const json& b) { return a.at("x_m").get<double>() < b.at("x_m").get<double>(); });
   return rows;
 }
 
@@ -183,7 +185,8 @@ Figure load_envelope_figure(const json& result, const std::string& code) {
   f.y.min = 0.0;
   std::map<double, Series> lines;  // percentile -> its line
   std::set<double> unbounded;      // percentiles lacking an upper bound somewhere
-  for (const json* row : moment_envelope_rows(result, code)) {
+  for (const json& envelope_row : moment_envelope_rows(result, code)) {
+    const json* row = &envelope_row;
     const double pc = row->value("percentile", std::nan(""));
     Series& s = lines[pc];
     if (s.label.empty()) {
@@ -213,7 +216,7 @@ std::vector<PlotInfo> wind_ensemble_plots(const json& result) {
   }
   for (const char* prefix : {kRatiosPrefix.data(), kExceedancePrefix.data()}) {
     const bool ratios = std::string_view(prefix) == kRatiosPrefix;
-    for (const json& band : member(result, "bands")) {
+    for (const json& band : elements_of(member(result, "bands"))) {
       const double t = band.value("flight_time_s", std::nan(""));
       const std::string tag = flight_time_tag(t);
       for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
@@ -236,7 +239,8 @@ std::optional<Figure> wind_ensemble_figure(const json& result, std::string_view 
   for (std::string_view prefix : {kRatiosPrefix, kExceedancePrefix}) {
     if (name.substr(0, prefix.size()) != prefix) continue;
     std::string coordinate;
-    const json* band = find_ensemble_band(result, name.substr(prefix.size()), coordinate);
+    json band_storage;
+    const json* band = find_ensemble_band(result, name.substr(prefix.size()), coordinate, band_storage);
     if (band == nullptr) return std::nullopt;
     return prefix == kRatiosPrefix ? ratio_figure(result, *band, coordinate)
                                    : exceedance_figure(result, *band, coordinate);

@@ -18,8 +18,10 @@ std::vector<Table> wind_ensemble_tables(const json& result) {
     // Each per-profile array read in order, profile by profile (from the stored text when a large
     // result left it there).
     std::unordered_map<const json*, ColumnReader> columns;
+    json bands_storage;  // the flight-time bands, read once whole when a large result left them out
+    const json& bands = whole_array(member(result, "bands"), bands_storage);
     for (std::size_t i = 0; i < ids.size(); ++i) {
-      for (const json& band : member(result, "bands")) {
+      for (const json& band : bands) {
         for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
           for (const std::string& code : representation_order(per_rep)) {
             const json& e = per_rep.at(code);
@@ -43,11 +45,11 @@ std::vector<Table> wind_ensemble_tables(const json& result) {
   tables.push_back({"maxima_percentiles", [&result](CsvWriter& w) {
     w.header({"flight_time_s [s]", "coordinate", "representation", "statistic", "percent", "value", "lower", "upper",
               "coverage", "reason"});
-    for (const json& band : member(result, "bands")) {
+    for (const json& band : elements_of(member(result, "bands"))) {
       for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
         for (const std::string& code : representation_order(per_rep)) {
           for (const auto& [statistic, m] : member(per_rep.at(code), "maxima").items()) {
-            for (const json& p : member(m, "percentiles")) {
+            for (const json& p : elements_of(member(m, "percentiles"))) {
               w.cell(band.value("flight_time_s", json()));
               w.field(c);
               w.field(code);
@@ -64,7 +66,7 @@ std::vector<Table> wind_ensemble_tables(const json& result) {
     w.header({"flight_time_s [s]", "coordinate", "representation", "reference", "ratio", "count", "missing", "mean",
               "median", "p05", "p95", "ci_lower", "ci_upper"});
     const json reference = result.value("reference", json());
-    for (const json& band : member(result, "bands")) {
+    for (const json& band : elements_of(member(result, "bands"))) {
       for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
         for (const std::string& code : representation_order(per_rep)) {
           for (const auto& [ratio, d] : member(per_rep.at(code), "ratios").items()) {
@@ -87,7 +89,7 @@ std::vector<Table> wind_ensemble_tables(const json& result) {
   tables.push_back({"summary", [&result](CsvWriter& w) {
     w.header({"flight_time_s [s]", "coordinate", "representation", "statistic", "mean_change_percent [%]",
               "ci_lower_percent [%]", "ci_upper_percent [%]", "text"});
-    for (const json& line : member(result, "summary")) {
+    for (const json& line : elements_of(member(result, "summary"))) {
       for (const char* key : {"flight_time_s", "coordinate", "representation", "statistic", "mean_change_percent"}) {
         w.cell(line.value(key, json()));
       }
@@ -104,7 +106,7 @@ std::vector<Table> wind_ensemble_tables(const json& result) {
     // percentile.
     tables.push_back({"load_envelope", [&result](CsvWriter& w) {
       w.header({"station", "x_m [m]", "representation", "percentile [%]", "value", "ci_low", "ci_high"});
-      for (const json& row : member(member(result, "load_envelope"), "rows")) {
+      for (const json& row : elements_of(member(member(result, "load_envelope"), "rows"))) {
         for (const char* key : {"station", "x_m", "representation", "percentile", "value", "ci_low", "ci_high"}) {
           w.cell(row.value(key, json()));
         }

@@ -56,13 +56,16 @@ std::string excursion_title(const std::string& coordinate, const json& band) {
 }
 
 // Splits "<prefix><tag>_<coordinate>" into the band with that tag and the coordinate.
-const json* find_response_band(const json& result, std::string_view rest, std::string& coordinate) {
+// (A band of bands left in a large stored result is read into `storage`.)
+const json* find_response_band(const json& result, std::string_view rest, std::string& coordinate, json& storage) {
   const std::size_t cut = rest.find('_');
   if (cut == std::string_view::npos) return nullptr;
   const std::string_view tag = rest.substr(0, cut);
   coordinate = std::string(rest.substr(cut + 1));
-  for (const json& band : member(result, "bands")) {
-    if (flight_time_tag(band.value("flight_time_s", std::nan(""))) == tag) return &band;
+  for (const json& band : elements_of(member(result, "bands"))) {
+    if (flight_time_tag(band.value("flight_time_s", std::nan(""))) == tag) {
+      return &kept_element(member(result, "bands"), band, storage);
+    }
   }
   return nullptr;
 }
@@ -70,7 +73,7 @@ const json* find_response_band(const json& result, std::string_view rest, std::s
 // Coordinates with statistics in at least one band, in first-seen order.
 std::vector<std::string> statistics_coordinates(const json& result) {
   std::vector<std::string> names;
-  for (const json& band : member(result, "bands")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     const json& extremes = member(band, "extremes");
     for (const std::string& name : representation_coordinates(extremes)) {
       bool any = false;
@@ -93,7 +96,7 @@ Figure over_flight_time(const json& result, const std::string& coordinate, bool 
   figure.y = {std::string(maxima ? "maximum " : "local average ") + coordinate_title(coordinate),
               coordinate_unit(member(result, "units"), coordinate)};
   std::vector<std::string> codes;
-  for (const json& band : member(result, "bands")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     for (const std::string& code : representation_order(member(band, "extremes"))) {
       if (std::find(codes.begin(), codes.end(), code) == codes.end()) codes.push_back(code);
     }
@@ -111,7 +114,7 @@ Figure over_flight_time(const json& result, const std::string& coordinate, bool 
     observed.style = SeriesStyle::Markers;
     observed.marker = Marker::Diamond;
     observed.color = color;
-    for (const json& band : member(result, "bands")) {
+    for (const json& band : elements_of(member(result, "bands"))) {
       const json& stats = member(member(member(band, "extremes"), code), coordinate);
       if (!has_statistics(stats)) continue;
       const double t = band.value("flight_time_s", std::nan(""));
@@ -131,13 +134,13 @@ Figure over_flight_time(const json& result, const std::string& coordinate, bool 
 
 std::vector<PlotInfo> wind_response_plots(const json& result) {
   std::vector<PlotInfo> list;
-  for (const json& band : member(result, "bands")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     const std::string tag = flight_time_tag(band.value("flight_time_s", std::nan("")));
     for (const std::string& c : representation_coordinates(member(band, "responses"))) {
       list.push_back({std::string(kWindPrefix) + tag + "_" + c, wind_title(c, band), "wind_response"});
     }
   }
-  for (const json& band : member(result, "bands")) {
+  for (const json& band : elements_of(member(result, "bands"))) {
     const std::string tag = flight_time_tag(band.value("flight_time_s", std::nan("")));
     const json& extremes = member(band, "extremes");
     for (const std::string& c : representation_coordinates(extremes)) {
@@ -179,7 +182,9 @@ std::optional<Figure> wind_response_figure(const json& result, std::string_view 
   const bool wind = starts(kWindPrefix);
   if (!wind && !starts(kResponseExcursionsPrefix)) return std::nullopt;
   std::string coordinate;
-  const json* band = find_response_band(result, name.substr((wind ? kWindPrefix : kResponseExcursionsPrefix).size()), coordinate);
+  json band_storage;
+  const json* band = find_response_band(result, name.substr((wind ? kWindPrefix : kResponseExcursionsPrefix).size()),
+                                        coordinate, band_storage);
   if (band == nullptr) return std::nullopt;
   const json& extremes = member(*band, "extremes");
   const std::string unit = coordinate_unit(units, coordinate);

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/outputs/deferred_result.hpp"
 #include "api/outputs/plots/svg_plot.hpp"
 
 namespace aeroresp::api::plots {

@@ -1,8 +1,9 @@
-// A result parsed with its arrays of numbers left in the text (api/outputs/deferred_result.hpp)
-// presents exactly what the whole document does: every figure, every table and the lists of both,
-// byte for byte, for every example, with every array of numbers left out (the server leaves out
+// A result parsed with its arrays of numbers and of objects left in the text
+// (api/outputs/deferred_result.hpp) presents exactly what the whole document does: every figure,
+// every table and the lists of both, byte for byte, for every example, with every array of
+// numbers left out, and again with every array of objects left out too (the server leaves out
 // only long ones of large results, so that these small results exercise every reading path);
-// and the elements read back are nlohmann's own (integer, unsigned, double, null).
+// and the elements read back are nlohmann's own (integer, unsigned, double, null, objects).
 
 #include <gtest/gtest.h>
 
@@ -51,10 +52,12 @@ std::string whole_csv(const json& result, const std::string& table) {
   return out;
 }
 
-void expect_presented_alike(const std::string& name, const json& job, const json& result) {
+void expect_presented_alike(const std::string& given_name, const json& job, const json& result,
+                            std::size_t min_objects) {
+  const std::string name = given_name + (min_objects > 0 ? " (arrays of objects left out too)" : "");
   TextBytes bytes{dump_json(result)};
-  const auto deferred = DeferredResult::parse(bytes.source(), bytes.text.size(), 1);
-  ASSERT_GT(deferred->deferred_count(), 0u) << name << ": the example has no array of numbers to leave out";
+  const auto deferred = DeferredResult::parse(bytes.source(), bytes.text.size(), 1, min_objects);
+  ASSERT_GT(deferred->deferred_count(), 0u) << name << ": the example has no array to leave out";
   const json& skeleton = deferred->document();
   ASSERT_NE(skeleton, result) << name;  // the arrays really are left out
 
@@ -97,10 +100,14 @@ TEST(DeferredResultTest, EveryExamplePresentsTheSameFiguresAndTablesWithItsArray
       const std::string name(example);
       const json job = json::parse(*resource("api/examples/" + name + ".json"));
       const json result = run_job(job);
-      try {
-        expect_presented_alike(name, job, result);
-      } catch (const std::exception& e) {
-        ADD_FAILURE() << name << ": " << e.what();
+      // Arrays of numbers only, then of objects too (an array of objects left out holds its
+      // elements' arrays of numbers in them).
+      for (const std::size_t min_objects : {std::size_t{0}, std::size_t{1}}) {
+        try {
+          expect_presented_alike(name, job, result, min_objects);
+        } catch (const std::exception& e) {
+          ADD_FAILURE() << name << ": " << e.what();
+        }
       }
     }
   }
@@ -188,10 +195,76 @@ TEST(DeferredResultTest, NothingIsLeftOutBelowTheThresholdOrWithoutOne) {
   EXPECT_EQ(DeferredResult::parse(bytes.source(), bytes.text.size(), 2)->deferred_count(), 2u);
 }
 
+TEST(DeferredResultTest, ArraysOfObjectsAreLeftOutAndReadBackOneElementAtATime) {
+  // Strings with brackets, braces, quotes and escapes; nested objects and arrays; an element
+  // longer than the cursor's buffer; an array that turns out not to hold objects only.
+  std::string long_text(5000, 'x');
+  TextBytes bytes{R"({"rows": [ {"a": 1, "s": "]}{[\"\\", "n": {"m": [1, 2.5, null]}}, {"a": -2, "t": true},
+    {"a": 3, "long": ")" + long_text + R"(", "e": []}, {} ], "few": [{"a": 1}], "mixed": [{"a": 1}, {"b": 2}, 3],
+    "nested": [{"rows": [{"x": 1}, {"x": 2}]}, {"rows": []}], "v": [1, 2, 3], "after": "]"})"};
+  const json whole = json::parse(bytes.text);
+  const auto deferred = DeferredResult::parse(bytes.source(), bytes.text.size(), 3, 2);
+  const json& skeleton = deferred->document();
+  const DeferredArray* rows = deferred->deferred(skeleton.at("rows"));
+  ASSERT_NE(rows, nullptr);
+  EXPECT_TRUE(rows->objects);
+  EXPECT_EQ(rows->count, 4u);
+  EXPECT_EQ(deferred->deferred(skeleton.at("few")), nullptr);
+  EXPECT_EQ(skeleton.at("few"), whole.at("few"));
+  EXPECT_EQ(deferred->deferred(skeleton.at("mixed")), nullptr);
+  EXPECT_EQ(skeleton.at("mixed"), whole.at("mixed"));
+  ASSERT_NE(deferred->deferred(skeleton.at("nested")), nullptr);
+  ASSERT_NE(deferred->deferred(skeleton.at("v")), nullptr);
+  EXPECT_FALSE(deferred->deferred(skeleton.at("v"))->objects);
+  EXPECT_EQ(skeleton.at("after"), "]");
+  EXPECT_EQ(skeleton.size(), whole.size());
+  DeferredArrayCursor cursor = deferred->cursor(*rows, 64);  // smaller than the long element
+  for (const json& expected : whole.at("rows")) EXPECT_EQ(cursor.next().dump(), expected.dump());
+  EXPECT_TRUE(cursor.next().is_null());
+  {
+    const PresentedResult presented(*deferred);
+    EXPECT_EQ(element_count(skeleton.at("rows")), 4u);
+    EXPECT_EQ(element_count(skeleton.at("few")), 1u);
+    std::vector<json> got;
+    for (const json& row : elements_of(skeleton.at("rows"), 64)) got.push_back(row);
+    EXPECT_EQ(json(got), whole.at("rows"));
+    got.clear();
+    for (const json& row : elements_of(skeleton.at("nested"))) got.push_back(row);
+    EXPECT_EQ(json(got), whole.at("nested"));
+    got.clear();
+    for (const json& row : elements_of(skeleton.at("mixed"))) got.push_back(row);
+    EXPECT_EQ(json(got), whole.at("mixed"));
+    json storage;
+    EXPECT_EQ(first_element(skeleton.at("rows"), storage), whole.at("rows").at(0));
+    EXPECT_EQ(first_element(skeleton.at("few"), storage), whole.at("few").at(0));
+    json whole_storage;
+    EXPECT_EQ(whole_array(skeleton.at("rows"), whole_storage), whole.at("rows"));
+  }
+  // Objects only: the arrays of numbers stay (and the other way round).
+  const auto objects_only = DeferredResult::parse(bytes.source(), bytes.text.size(), 0, 1);
+  EXPECT_EQ(objects_only->deferred(objects_only->document().at("v")), nullptr);
+  EXPECT_NE(objects_only->deferred(objects_only->document().at("few")), nullptr);
+  const auto numbers_only = DeferredResult::parse(bytes.source(), bytes.text.size(), 4, 0);
+  EXPECT_EQ(numbers_only->deferred_count(), 0u);
+  EXPECT_TRUE(numbers_only->document() == whole);
+}
+
+TEST(DeferredResultTest, AnArrayOfObjectsThatIsNotJsonIsAnErrorWhenRead) {
+  TextBytes bytes{R"({"rows": [{"a": 1}, {"a": 2}, {"a": 3,, }], "b": 1})"};
+  const auto deferred = DeferredResult::parse(bytes.source(), bytes.text.size(), 0, 1);
+  const DeferredArray* rows = deferred->deferred(deferred->document().at("rows"));
+  ASSERT_NE(rows, nullptr);
+  DeferredArrayCursor cursor = deferred->cursor(*rows, 64);
+  cursor.next();
+  cursor.next();
+  EXPECT_THROW(cursor.next(), std::runtime_error);
+}
+
 TEST(DeferredResultTest, TextThatIsNotJsonIsAnError) {
   TextBytes bytes{R"({"a": [1, 2, )"};
   EXPECT_THROW(DeferredResult::parse(bytes.source(), bytes.text.size(), 1), std::runtime_error);
 }
+
 
 }  // namespace
 }  // namespace aeroresp::api
