@@ -2,7 +2,9 @@
 process"): a result of up to --max-result-mb is stored in pieces (under 16 MB above idle), served as
 JSON within 200 MB above idle, as CSV under 16 MB above idle and as a figure under 0.4R (it is
 parsed from the store in pieces, never held as text, its long arrays of numbers left in the store
-until a table or a figure reads them, and the CSV is sent as it is written); and under the
+until a table or a figure reads them, and the CSV is sent as it is written); a result whose bulk is
+arrays of objects (flutter points, a gust sweep's rows) as CSV and as a figure under 16 MB above
+idle, those arrays left in the store too and read one element at a time; and under the
 hostile loads of the admission reproducers, 80 slow-header clients and 40 long polls at once,
 /v1/health answers within 1 s while the server's RSS stays under 200 MB above idle.
 
