@@ -13,13 +13,6 @@
 
 namespace aeroresp::server {
 
-api::Problem make_problem(int status, std::string_view slug, std::string title, std::string detail,
-                          std::string pointer) {
-  // A type of the problem table keeps the table's status and title (one title per type).
-  if (api::find_problem_type(slug) != nullptr) return api::make_problem(slug, std::move(detail), std::move(pointer));
-  return api::Problem{status, api::problem_type(slug), std::move(title), std::move(detail), std::move(pointer)};
-}
-
 void send_problem(httplib::Response& res, const api::Problem& problem) {
   res.status = problem.status;
   res.set_content(api::dump_json(problem.to_json()), kProblemContentType);
@@ -33,8 +26,8 @@ void log_internal_error(const httplib::Request& req, std::string_view what) {
 
 void send_internal_error(const httplib::Request& req, httplib::Response& res, std::string_view what) {
   log_internal_error(req, what);
-  send_problem(res, make_problem(500, "internal", "Internal error",
-                                 "internal error; the server's log has the details"));
+  send_problem(res, api::make_problem("internal",
+                                      "internal error; the server's log has the details"));
 }
 
 void send_route_problem(const httplib::Request& req, httplib::Response& res, const std::exception_ptr& error) {
@@ -44,40 +37,40 @@ void send_route_problem(const httplib::Request& req, httplib::Response& res, con
     send_problem(res, e.problem());
   } catch (const std::invalid_argument& e) {
     // Our own argument checks (the store's list limits); the text is ours, bounded by to_json.
-    send_problem(res, make_problem(400, "bad-request", "Bad request", e.what()));
+    send_problem(res, api::make_problem("bad-request", e.what()));
   } catch (const ResultCorrupt& e) {
     log_internal_error(req, e.what());
-    send_problem(res, make_problem(500, "result-corrupt", "Stored result is damaged", e.what()));
+    send_problem(res, api::make_problem("result-corrupt", e.what()));
   } catch (const StorageFull& e) {
     log_internal_error(req, e.what());
-    send_problem(res, make_problem(507, "storage-full", "Storage full",
-                                   "the job store has no room (its disk is full or it is out of resources); nothing "
-                                   "was written (retry when space is freed)"));
+    send_problem(res, api::make_problem("storage-full",
+                                        "the job store has no room (its disk is full or it is out of resources); nothing "
+                                        "was written (retry when space is freed)"));
   } catch (const StoreReplaced& e) {
     log_internal_error(req, e.what());
-    send_problem(res, make_problem(503, "store-replaced", "Database file replaced", e.what()));
+    send_problem(res, api::make_problem("store-replaced", e.what()));
   } catch (const StoreUnavailable& e) {
     // The database is down or restarting: an outage of the queue, the process carries on.
     log_internal_error(req, e.what());
     res.set_header("Retry-After", "5");
-    send_problem(res, make_problem(503, "store-unavailable", "Store unavailable",
-                                   "the job store is unavailable; retry later"));
+    send_problem(res, api::make_problem("store-unavailable",
+                                        "the job store is unavailable; retry later"));
   } catch (const DatabaseError& e) {
     // A storage condition is not a server fault: say which, so clients can tell. The SQLite
     // message goes to the log, the client gets our words.
     const int primary = e.code() & 0xff;
     if (primary == SQLITE_FULL) {
       log_internal_error(req, e.what());
-      send_problem(res, make_problem(507, "storage-full", "Storage full",
-                                     "the database's disk is full; nothing was written (retry when space is freed)"));
+      send_problem(res, api::make_problem("storage-full",
+                                          "the database's disk is full; nothing was written (retry when space is freed)"));
     } else if (primary == SQLITE_READONLY || primary == SQLITE_BUSY || primary == SQLITE_LOCKED) {
       log_internal_error(req, e.what());
       res.set_header("Retry-After", "10");
       if (primary == SQLITE_READONLY) {
-        send_problem(res, make_problem(503, "read-only-store", "Store is read-only",
-                                       "the database is read-only: jobs can be read, not written"));
+        send_problem(res, api::make_problem("read-only-store",
+                                            "the database is read-only: jobs can be read, not written"));
       } else {
-        send_problem(res, make_problem(503, "store-busy", "Store busy", "the database is busy; retry later"));
+        send_problem(res, api::make_problem("store-busy", "the database is busy; retry later"));
       }
     } else {
       send_internal_error(req, res, e.what());

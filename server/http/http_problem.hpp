@@ -15,9 +15,6 @@ namespace aeroresp::server {
 
 inline constexpr const char* kProblemContentType = "application/problem+json";
 
-api::Problem make_problem(int status, std::string_view slug, std::string title, std::string detail,
-                          std::string pointer = "");
-
 void send_problem(httplib::Response& res, const api::Problem& problem);
 
 // A line on stderr naming the request (method and path, made printable) and `what`.

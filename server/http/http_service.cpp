@@ -129,21 +129,6 @@ const char* reason_slug(int status) {
   }
 }
 
-std::string reason_title(int status) {
-  switch (status) {
-    case 400: return "Bad request";
-    case 401: return "Unauthorized";
-    case 404: return "Not found";
-    case 405: return "Method not allowed";
-    case 411: return "Length required";
-    case 413: return "Payload too large";
-    case 414: return "URI too long";
-    case 429: return "Too many requests";
-    case 503: return "Service unavailable";
-    default: return status >= 500 ? "Internal error" : "HTTP error";
-  }
-}
-
 // Static pages carry no data: the dashboard must load before the user has typed a token.
 // The contract (/v1/openapi.json, /v1/openapi.yaml) is public too: a client generator must be able
 // to fetch it, and it holds nothing a token protects.
@@ -260,32 +245,32 @@ httplib::Server::HandlerResponse HttpService::pre_route(const Request& req, Resp
   };
   if (!is_served_method(req.method)) {
     // httplib also parses CONNECT, TRACE and PRI (whose body it would read to the end of input).
-    return refuse(make_problem(501, "not-implemented", "Not implemented",
-                               "the method is not one this server implements (GET, HEAD, POST, DELETE, OPTIONS)"));
+    return refuse(api::make_problem("not-implemented",
+                                    "the method is not one this server implements (GET, HEAD, POST, DELETE, OPTIONS)"));
   }
   if (const std::string part = invalid_utf8_part(req); !part.empty()) {
-    return refuse(make_problem(400, "invalid-utf8", "Request is not UTF-8",
-                               "the request's " + part + " is not valid UTF-8"));
+    return refuse(api::make_problem("invalid-utf8",
+                                    "the request's " + part + " is not valid UTF-8"));
   }
   if (req.has_header("Content-Length") && !valid_content_length(req)) {
-    return refuse(make_problem(400, "bad-request", "Bad request",
-                               "the request has several or malformed Content-Length headers"));
+    return refuse(api::make_problem("bad-request",
+                                    "the request has several or malformed Content-Length headers"));
   }
   if (req.has_header("Transfer-Encoding")) {
-    return refuse(make_problem(411, "length-required", "Length required",
-                               "chunked request bodies are not accepted; send Content-Length"));
+    return refuse(api::make_problem("length-required",
+                                    "chunked request bodies are not accepted; send Content-Length"));
   }
   if (req.has_header("Content-Length") &&
       std::stoull(req.get_header_value("Content-Length")) > options_.max_body_bytes) {
     // Refused from the header: httplib would first read (skip) the whole announced body.
-    return refuse(make_problem(413, "payload-too-large", "Payload too large",
-                               "the request body is larger than " + std::to_string(options_.max_body_bytes) +
-                                   " bytes"));
+    return refuse(api::make_problem("payload-too-large",
+                                    "the request body is larger than " + std::to_string(options_.max_body_bytes) +
+                                        " bytes"));
   }
   if (!is_identity_encoding(req)) {
     // httplib would inflate gzip/deflate/br bodies with no bound on the inflated size.
-    return refuse(make_problem(415, "unsupported-content-encoding", "Unsupported content encoding",
-                               "request bodies must not be compressed (Content-Encoding: identity or none)"));
+    return refuse(api::make_problem("unsupported-content-encoding",
+                                    "request bodies must not be compressed (Content-Encoding: identity or none)"));
   }
   if (req.method == "OPTIONS") {
     // CORS preflight: answered before authentication (browsers send no credentials on it).
@@ -300,13 +285,13 @@ httplib::Server::HandlerResponse HttpService::pre_route(const Request& req, Resp
   if (options_.token && !is_public_path(req.path) && !(options_.metrics_public && req.path == "/metrics")) {
     if (!bearer_token_matches(req.get_header_value("Authorization"), *options_.token)) {
       res.set_header("WWW-Authenticate", "Bearer");
-      return refuse(make_problem(401, "unauthorized", "Unauthorized",
-                                 "this route needs the header 'Authorization: Bearer <token>'"));
+      return refuse(api::make_problem("unauthorized",
+                                      "this route needs the header 'Authorization: Bearer <token>'"));
     }
   }
   if ((req.method == "POST" || req.method == "PUT" || req.method == "PATCH") && !req.has_header("Content-Length")) {
-    return refuse(make_problem(411, "length-required", "Length required",
-                               "a request body needs a Content-Length header"));
+    return refuse(api::make_problem("length-required",
+                                    "a request body needs a Content-Length header"));
   }
   return httplib::Server::HandlerResponse::Unhandled;
 }
@@ -403,8 +388,7 @@ void HttpService::install_error_handling(HttpServer& server) {
     } else {
       detail = "the request could not be served (HTTP " + std::to_string(res.status) + ")";
     }
-    send_problem(res, make_problem(res.status, reason_slug(res.status),
-                                   reason_title(res.status), detail));
+    send_problem(res, api::make_problem(reason_slug(res.status), detail));
     return httplib::Server::HandlerResponse::Handled;
   }));
 
