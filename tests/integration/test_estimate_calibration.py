@@ -25,6 +25,7 @@ FACTORS = {
     "lifting_surface": (2.0, 1.0, 1.0),
     "wind_ensemble": (2.0, 1.0, 1.0),
     "turbulence_response": (2.0, 1.0, 1.0),
+    "trajectory_response": (2.0, 1.0, 1.0),
 }
 # Below these a measurement is the CLI's noise, not the job's: CPU seconds and RSS bytes.
 CPU_SLACK_S = 0.15
@@ -166,6 +167,14 @@ def documents(rng):
         job["flight_times_s"] = rng.sample([50, 70, 90], rng.choice([1, 2]))
         docs.append(("turbulence_response", "%d frequencies x %d bands" % (job["frequency_hz"]["count"], len(job["flight_times_s"])), job))
 
+    for _ in range(2):
+        job = example("trajectory_response")
+        job["flight_time_s"] = {"from": 40, "to": rng.choice([60, 75, 85])}
+        job["output_dt_s"] = rng.choice([0.01, 0.05])
+        job["compare_frozen"] = rng.choice([False, True])
+        docs.append(("trajectory_response", "40-%g s, output every %g s%s" % (
+            job["flight_time_s"]["to"], job["output_dt_s"], ", frozen too" if job["compare_frozen"] else ""), job))
+
     job = example("wind_ensemble_trajectory")
     job["winds"]["generator"]["count"] = rng.choice([10, 20])
     job["flight_time_s"]["to"] = rng.choice([70, 80])
@@ -226,4 +235,7 @@ def every_kinds_estimate_bounds_its_measured_cpu_memory_and_result(workdir):
     print("calibration: %.3g s per unit (%.3f s for %.3g units)" % (seconds_per_unit, cal_cpu, cal_est))
     expect(not failures, "estimates exceeded:\n" + "\n".join(failures))
     kinds = {kind for kind, _, _ in documents(random.Random(0))}
-    expect(kinds == set(FACTORS), "every kind is calibrated: %s" % sorted(set(FACTORS) - kinds))
+    registry = set(subprocess.run([cli_binary(), "kinds"], check=True, capture_output=True, text=True).stdout.split())
+    expect(kinds == set(FACTORS) == registry,
+           "every kind of the registry is calibrated: drawn %s, factors %s, registry %s" %
+           (sorted(kinds), sorted(FACTORS), sorted(registry)))
