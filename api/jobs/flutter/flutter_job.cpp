@@ -645,83 +645,100 @@ struct FlutterSetup {
   std::vector<double> mach_boxes;  // lifting surface: the grid's boxes at each Mach number
 };
 
+// A catalog surface's model: its entry's surface with the job's overrides, at the job's density
+// (or the measured flutter point's) and, when the job gives none, the measured point's Mach number.
+void prepare_catalog_flutter_surface(const json& job, const json& model_json, FlutterSetup& setup) {
+  std::string& catalog_name = setup.catalog_name;
+  catalog_name = model_json.at("catalog").get<std::string>();
+  const json*& catalog = setup.catalog;
+  catalog = surface_catalog_document(catalog_name);
+  if (catalog == nullptr) {
+    std::string known;
+    for (const std::string& n : surface_catalog_names()) known += (known.empty() ? "" : ", ") + n;
+    throw_problem("unknown-surface", "no catalog surface '" + catalog_name + "'; known: " + known, "/model/catalog");
+  }
+  json surface = catalog->at("surface");
+  for (const char* key : {"g", "modes", "strips", "aero_chord", "fit"}) {
+    if (model_json.contains(key)) surface[key] = model_json.at(key);
+  }
+  const json& flutter_point = catalog->at("measured").at("flutter");
+  double density = job.contains("density_kgpm3") ? job.at("density_kgpm3").get<double>()
+                   : flutter_point.is_object()  ? flutter_point.at("density_kgpm3").get<double>()
+                                                : 0.0;
+  if (!(density > 0.0)) invalid_value("/density_kgpm3", "this surface has no measured flutter point: give density_kgpm3");
+  if (setup.machs.empty()) {
+    if (!flutter_point.is_object()) invalid_value("/mach", "this surface has no measured flutter point: give mach");
+    setup.machs.push_back(flutter_point.at("mach").get<double>());
+  }
+  setup.prepared = prepare_swept_surface(surface, "/model", setup.theory, density, "/density_kgpm3", setup.lifting_surface);
+}
+
+// The model to solve: a typical section, a swept surface given inline, or a catalog surface.
+void prepare_flutter_model(const json& job, const json& model_json, double thickness_ratio, FlutterSetup& setup) {
+  if (model_json.contains("typical_section")) {
+    if (setup.lifting_surface.enabled) invalid_value("/aerodynamics", "the lifting surface needs a swept_surface or catalog model");
+    setup.prepared = prepare_typical_section(model_json.at("typical_section"), "/model/typical_section", setup.theory,
+                                             thickness_ratio);
+  } else if (model_json.contains("swept_surface")) {
+    if (!job.contains("density_kgpm3")) invalid_value("/density_kgpm3", "a surface job needs density_kgpm3");
+    setup.prepared = prepare_swept_surface(model_json.at("swept_surface"), "/model/swept_surface", setup.theory,
+                                           job.at("density_kgpm3").get<double>(), "/density_kgpm3", setup.lifting_surface);
+  } else {
+    prepare_catalog_flutter_surface(job, model_json, setup);
+  }
+}
+
+// Mach number i checked against the flight condition and the aerodynamics: the lifting surface
+// needs it supersonic and a grid of at most kMaxFlutterMachBoxes boxes (counted for the
+// estimate); supersonic and piston theory need a supersonic section Mach number.
+void check_flutter_mach(FlutterSetup& setup, std::size_t i) {
+  const std::vector<double>& machs = setup.machs;
+  const PreparedModel& prepared = setup.prepared;
+  const LiftingSurfaceChoice& lifting_surface = setup.lifting_surface;
+  const std::string mp = "/mach/" + std::to_string(i);
+  try {
+    fl::FlightCondition{prepared.density_kg_m3, machs[i]}.validate();
+  } catch (const ParameterError& e) {
+    invalid_value(e.path() == "/mach" ? mp : e.path(), e.what());
+  }
+  const double section_mach = machs[i] * prepared.mach_factor;
+  if (lifting_surface.enabled) {
+    if (!(machs[i] > 1.0)) invalid_value(mp, "the lifting surface needs a supersonic flight Mach number (> 1)");
+    fl::MachBoxGridSize size;
+    try {
+      size = fl::mach_box_grid_size(*prepared.planform, machs[i], lifting_surface.spanwise_boxes);
+    } catch (const std::invalid_argument& e) {
+      invalid_value(mp, std::string("the Mach box grid cannot be laid out: ") + e.what());
+    }
+    if (size.boxes() > kMaxFlutterMachBoxes) {
+      invalid_value(mp, "the Mach box grid would have " + std::to_string(size.boxes()) + " boxes at Mach " +
+                            std::to_string(machs[i]) + " (at most " + std::to_string(kMaxFlutterMachBoxes) +
+                            "): use fewer lifting_surface_boxes or a Mach number farther from 1");
+    }
+    setup.mach_boxes.push_back(static_cast<double>(size.boxes()));
+    return;
+  }
+  if (setup.theory != fl::AerodynamicTheory::Theodorsen && !(section_mach > 1.0)) {
+    invalid_value(mp, "supersonic and piston theory need a supersonic section Mach number; M = " + std::to_string(machs[i]) +
+                " gives " + std::to_string(section_mach) +
+                (prepared.mach_factor < 1.0 ? " normal to the elastic axis (M cos(sweep))" : ""));
+  }
+}
+
 FlutterSetup setup_flutter(const json& job) {
   FlutterSetup setup;
-  const fl::AerodynamicTheory theory = setup.theory = parse_theory(job);
-  const LiftingSurfaceChoice lifting_surface = setup.lifting_surface = parse_lifting_surface(job);
+  setup.theory = parse_theory(job);
+  setup.lifting_surface = parse_lifting_surface(job);
   setup.method = job.value("method", std::string("pk"));
   const json& model_json = job.at("model");
   const double thickness_ratio = FieldReader(job).number_or("thickness_ratio", 0.0);
-
-  std::vector<double>& machs = setup.machs;
   if (job.contains("mach")) {
-    for (const json& m : job.at("mach")) machs.push_back(m.get<double>());
+    for (const json& m : job.at("mach")) setup.machs.push_back(m.get<double>());
   }
-  const json*& catalog = setup.catalog;
-  PreparedModel& prepared = setup.prepared;
-  std::string& catalog_name = setup.catalog_name;
-  if (model_json.contains("typical_section")) {
-    if (lifting_surface.enabled) invalid_value("/aerodynamics", "the lifting surface needs a swept_surface or catalog model");
-    prepared = prepare_typical_section(model_json.at("typical_section"), "/model/typical_section", theory, thickness_ratio);
-  } else if (model_json.contains("swept_surface")) {
-    if (!job.contains("density_kgpm3")) invalid_value("/density_kgpm3", "a surface job needs density_kgpm3");
-    prepared = prepare_swept_surface(model_json.at("swept_surface"), "/model/swept_surface", theory,
-                                     job.at("density_kgpm3").get<double>(), "/density_kgpm3", lifting_surface);
-  } else {
-    catalog_name = model_json.at("catalog").get<std::string>();
-    catalog = surface_catalog_document(catalog_name);
-    if (catalog == nullptr) {
-      std::string known;
-      for (const std::string& n : surface_catalog_names()) known += (known.empty() ? "" : ", ") + n;
-      throw_problem("unknown-surface", "no catalog surface '" + catalog_name + "'; known: " + known, "/model/catalog");
-    }
-    json surface = catalog->at("surface");
-    for (const char* key : {"g", "modes", "strips", "aero_chord", "fit"}) {
-      if (model_json.contains(key)) surface[key] = model_json.at(key);
-    }
-    const json& flutter_point = catalog->at("measured").at("flutter");
-    double density = job.contains("density_kgpm3") ? job.at("density_kgpm3").get<double>()
-                     : flutter_point.is_object()  ? flutter_point.at("density_kgpm3").get<double>()
-                                                  : 0.0;
-    if (!(density > 0.0)) invalid_value("/density_kgpm3", "this surface has no measured flutter point: give density_kgpm3");
-    if (machs.empty()) {
-      if (!flutter_point.is_object()) invalid_value("/mach", "this surface has no measured flutter point: give mach");
-      machs.push_back(flutter_point.at("mach").get<double>());
-    }
-    prepared = prepare_swept_surface(surface, "/model", theory, density, "/density_kgpm3", lifting_surface);
-  }
-  if (machs.empty()) machs.push_back(0.0);
-  for (std::size_t i = 0; i < machs.size(); ++i) {
-    const std::string mp = "/mach/" + std::to_string(i);
-    try {
-      fl::FlightCondition{prepared.density_kg_m3, machs[i]}.validate();
-    } catch (const ParameterError& e) {
-      invalid_value(e.path() == "/mach" ? mp : e.path(), e.what());
-    }
-    const double section_mach = machs[i] * prepared.mach_factor;
-    if (lifting_surface.enabled) {
-      if (!(machs[i] > 1.0)) invalid_value(mp, "the lifting surface needs a supersonic flight Mach number (> 1)");
-      fl::MachBoxGridSize size;
-      try {
-        size = fl::mach_box_grid_size(*prepared.planform, machs[i], lifting_surface.spanwise_boxes);
-      } catch (const std::invalid_argument& e) {
-        invalid_value(mp, std::string("the Mach box grid cannot be laid out: ") + e.what());
-      }
-      if (size.boxes() > kMaxFlutterMachBoxes) {
-        invalid_value(mp, "the Mach box grid would have " + std::to_string(size.boxes()) + " boxes at Mach " +
-                              std::to_string(machs[i]) + " (at most " + std::to_string(kMaxFlutterMachBoxes) +
-                              "): use fewer lifting_surface_boxes or a Mach number farther from 1");
-      }
-      setup.mach_boxes.push_back(static_cast<double>(size.boxes()));
-      continue;
-    }
-    if (theory != fl::AerodynamicTheory::Theodorsen && !(section_mach > 1.0)) {
-      invalid_value(mp, "supersonic and piston theory need a supersonic section Mach number; M = " + std::to_string(machs[i]) +
-                  " gives " + std::to_string(section_mach) +
-                  (prepared.mach_factor < 1.0 ? " normal to the elastic axis (M cos(sweep))" : ""));
-    }
-  }
-  setup.range = parse_speed_range(job, prepared.model);
+  prepare_flutter_model(job, model_json, thickness_ratio, setup);
+  if (setup.machs.empty()) setup.machs.push_back(0.0);
+  for (std::size_t i = 0; i < setup.machs.size(); ++i) check_flutter_mach(setup, i);
+  setup.range = parse_speed_range(job, setup.prepared.model);
   return setup;
 }
 

@@ -113,54 +113,51 @@ JobEstimate estimate_growth_functions_job(const json& job) {
   return estimate;
 }
 
-json run_growth_functions_job(const json& job, JobContext& context) {
-  const GrowthSetup setup = setup_growth_functions(job);
-  const auto& vehicle = setup.vehicle;
-  const auto& band = *setup.band;
-  const double dt = setup.dt;
-  const std::size_t every = setup.every;
-  const bool impulse = setup.impulse;
-  const auto input = impulse ? aero::WindInput::Impulse : aero::WindInput::Step;
+namespace {
+
+// Every `every`-th value, from the first.
+std::vector<double> every_nth_value(const std::vector<double>& v, std::size_t every) {
+  std::vector<double> out;
+  out.reserve((v.size() + every - 1) / every);
+  for (std::size_t i = 0; i < v.size(); i += every) out.push_back(v[i]);
+  return out;
+}
+
+struct GrowthSeriesJson {
+  json series = json::object();        // representation -> N, M, Q at the output times (II impulse: delta)
+  json steady_times = json::object();  // representation -> its steady time (not II)
+};
+
+// Each representation's series, computed over `times` (or read from the cache) and kept at every
+// output_every-th sample; the instantaneous immersion's impulse response is its delta weights.
+GrowthSeriesJson growth_series_json(const GrowthSetup& setup, const aero::GrowthFunctions& growth,
+                                    const std::vector<double>& times, JobContext& context) {
+  const auto input = setup.impulse ? aero::WindInput::Impulse : aero::WindInput::Step;
   const std::vector<aero::Representation>& reps = setup.reps;
-  const aero::GrowthMethod method = setup.method;
-  const double samples = setup.samples;
-
-  const auto shapes = band.mode_shapes();
-  const aero::GrowthFunctions growth(vehicle->body,
-                                     {band.mach, band.velocity_mps, band.dynamic_pressure_pa}, band.cg_station_m,
-                                     shapes, method);
-
-  std::vector<double> times;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(samples); ++i) times.push_back(dt * static_cast<double>(i));
-  std::vector<double> output_times;
-  for (std::size_t i = 0; i < times.size(); i += every) output_times.push_back(times[i]);
-
-  json series = json::object();
-  json steady_times = json::object();
-  const json band_material = context.has_cache() ? band_key_material(*vehicle, band) : json();
+  GrowthSeriesJson out;
+  const json band_material = context.has_cache() ? band_key_material(*setup.vehicle, *setup.band) : json();
   for (std::size_t rep_index = 0; rep_index < reps.size(); ++rep_index) {
     const auto rep = reps[rep_index];
     context.progress(static_cast<double>(rep_index) / static_cast<double>(reps.size()));
     const std::string code(aero::representation_code(rep));
-    if (rep == aero::Representation::InstantaneousImmersion && impulse) {
-      series[code] = {{"delta", forces_json(growth.immersion_impulse_weights())}};
+    if (rep == aero::Representation::InstantaneousImmersion && setup.impulse) {
+      out.series[code] = {{"delta", forces_json(growth.immersion_impulse_weights())}};
       continue;
     }
-    const auto s = cached_growth_series(context, band_material, method, rep, input, dt, times.size(),
-                                        [&] { return growth.series(rep, input, times); });
-    auto decimate = [&](const std::vector<double>& v) {
-      std::vector<double> out;
-      out.reserve(output_times.size());
-      for (std::size_t i = 0; i < v.size(); i += every) out.push_back(v[i]);
-      return out;
-    };
+    const auto series = cached_growth_series(context, band_material, setup.method, rep, input, setup.dt, times.size(),
+                                             [&] { return growth.series(rep, input, times); });
     json q = json::array();
-    for (const auto& qm : s.modal) q.push_back(decimate(qm));
-    series[code] = {{"N", decimate(s.normal_force)}, {"M", decimate(s.moment)}, {"Q", std::move(q)}};
-    if (rep != aero::Representation::InstantaneousImmersion) steady_times[code] = growth.steady_time_s(rep);
+    for (const auto& qm : series.modal) q.push_back(every_nth_value(qm, setup.every));
+    out.series[code] = {{"N", every_nth_value(series.normal_force, setup.every)},
+                        {"M", every_nth_value(series.moment, setup.every)},
+                        {"Q", std::move(q)}};
+    if (rep != aero::Representation::InstantaneousImmersion) out.steady_times[code] = growth.steady_time_s(rep);
   }
+  return out;
+}
 
-  const auto e = growth.events();
+// The quadratic fits of each mode shape over the conic regions, with their errors.
+json growth_mode_fits_json(const aero::GrowthFunctions& growth) {
   json fits = json::array();
   for (std::size_t m = 0; m < growth.mode_fits().size(); ++m) {
     json regions = json::array();
@@ -170,7 +167,46 @@ json run_growth_functions_job(const json& job, JobContext& context) {
     }
     fits.push_back({{"mode", m + 1}, {"regions", std::move(regions)}});
   }
+  return fits;
+}
+
+json growth_flow_json(const vehicle::VehicleBand& band) {
+  return {{"mach", band.mach},
+          {"velocity_mps", band.velocity_mps},
+          {"dynamic_pressure_pa", band.dynamic_pressure_pa},
+          {"altitude_m", band.altitude_m},
+          {"cg_station_m", band.cg_station_m}};
+}
+
+json growth_units_json(bool impulse) {
   const std::string per = impulse ? "((m/s)*s)" : "(m/s)";
+  return {{"time_s", "s"}, {"N", "N/" + per}, {"M", "N*m/" + per}, {"Q", "N/" + per},
+          {"delta", "N*s/((m/s)*s) for N and Q, N*m*s/((m/s)*s) for M"}};
+}
+
+json growth_events_json(const aero::GrowthEvents& events, json steady_times) {
+  return {{"region_entry_s", events.region_entry_s},
+          {"region_exit_s", events.region_exit_s},
+          {"total_immersion_s", events.total_immersion_s},
+          {"steady_s", std::move(steady_times)}};
+}
+
+}  // namespace
+
+json run_growth_functions_job(const json& job, JobContext& context) {
+  const GrowthSetup setup = setup_growth_functions(job);
+  const auto& vehicle = setup.vehicle;
+  const auto& band = *setup.band;
+  const aero::GrowthFunctions growth(vehicle->body,
+                                     {band.mach, band.velocity_mps, band.dynamic_pressure_pa}, band.cg_station_m,
+                                     band.mode_shapes(), setup.method);
+
+  std::vector<double> times;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(setup.samples); ++i) times.push_back(setup.dt * static_cast<double>(i));
+  GrowthSeriesJson series = growth_series_json(setup, growth, times, context);
+
+  const auto events = growth.events();
+  json fits = growth_mode_fits_json(growth);
   json warnings = json::array();
   add_vehicle_warnings(warnings, job, *vehicle, {&band});
   return {
@@ -178,24 +214,14 @@ json run_growth_functions_job(const json& job, JobContext& context) {
       {"warnings", std::move(warnings)},
       {"vehicle", vehicle->name},
       {"flight_time_s", band.flight_time_s},
-      {"input", impulse ? "impulse" : "step"},
-      {"method", method == aero::GrowthMethod::ClosedForm ? "closed_form" : "quadrature"},
-      {"flow",
-       {{"mach", band.mach},
-        {"velocity_mps", band.velocity_mps},
-        {"dynamic_pressure_pa", band.dynamic_pressure_pa},
-        {"altitude_m", band.altitude_m},
-        {"cg_station_m", band.cg_station_m}}},
-      {"units", {{"time_s", "s"}, {"N", "N/" + per}, {"M", "N*m/" + per}, {"Q", "N/" + per},
-                 {"delta", "N*s/((m/s)*s) for N and Q, N*m*s/((m/s)*s) for M"}}},
-      {"time_s", output_times},
-      {"series", std::move(series)},
+      {"input", setup.impulse ? "impulse" : "step"},
+      {"method", setup.method == aero::GrowthMethod::ClosedForm ? "closed_form" : "quadrature"},
+      {"flow", growth_flow_json(band)},
+      {"units", growth_units_json(setup.impulse)},
+      {"time_s", every_nth_value(times, setup.every)},
+      {"series", std::move(series.series)},
       {"steady_state", forces_json(growth.steady_state())},
-      {"events",
-       {{"region_entry_s", e.region_entry_s},
-        {"region_exit_s", e.region_exit_s},
-        {"total_immersion_s", e.total_immersion_s},
-        {"steady_s", std::move(steady_times)}}},
+      {"events", growth_events_json(events, std::move(series.steady_times))},
       {"mode_fits", std::move(fits)},
   };
 }

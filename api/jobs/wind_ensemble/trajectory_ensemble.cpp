@@ -170,6 +170,89 @@ std::pair<std::string, json> envelope_station(const vehicle::Vehicle& vehicle, c
   return {station, x ? json(*x) : json(nullptr)};
 }
 
+// The part's profiles flown so far: per (coordinate, representation) each value's per-profile
+// values in profile order, the profiles not bounded, and the flight's stability and steps (from
+// its first profile: they do not depend on the wind).
+struct TrajectoryPartRecord {
+  std::map<std::string, std::map<std::string, std::map<std::string, std::vector<double>>>> channels;
+  json unbounded = json::array(), stability = json::array(), band_times = json::array();
+  double step_s = 0.0;
+  std::size_t steps = 0;
+};
+
+// Every band's model, outputs and growth-function kernels once for all the part's profiles
+// (they do not depend on the wind): each profile then costs only its integration.
+std::optional<response::TrajectoryFlight> prepare_trajectory_part_flight(const EnvelopePlan& plan, std::size_t count) {
+  std::optional<response::TrajectoryFlight> flight;
+  if (count > 0) {
+    try {
+      flight.emplace(*plan.vehicle, plan.reps, plan.coordinates, plan.settings);
+    } catch (const ParameterError& e) {
+      rethrow_parameter_error(e, "");
+    } catch (const std::invalid_argument& e) {
+      invalid_value("/vehicle", e.what());
+    }
+  }
+  return flight;
+}
+
+// Profile i flown; a wind that does not cover the flight is refused naming the profile.
+response::TrajectoryResponse fly_trajectory_profile(const response::TrajectoryFlight& flight, const EnsembleWinds& winds,
+                                                    std::size_t i) {
+  const auto profile = winds.profile(i);
+  response::TrajectoryResponse flown;
+  try {
+    flown = flight.fly(*profile);
+  } catch (const ParameterError& e) {
+    if (e.path().rfind("/wind", 0) == 0) {
+      invalid_value(winds.pointer_of(i), "profile " + std::to_string(i) + " ('" + winds.id(i) + "'): " + e.what());
+    }
+    rethrow_parameter_error(e, "");
+  } catch (const std::invalid_argument& e) {
+    invalid_value("/vehicle", e.what());
+  }
+  return flown;
+}
+
+// A flown profile's maxima of every (coordinate, representation) added to the record.
+void record_trajectory_profile(TrajectoryPartRecord& record, const EnvelopePlan& plan,
+                               const response::TrajectoryResponse& flown, const std::string& id, bool first_profile) {
+  if (first_profile) {
+    record.stability = stability_rows(flown);
+    record.band_times = flown.band_times_s;
+    record.step_s = flown.step_s;
+    record.steps = flown.steps;
+  }
+  if (!flown.finite) record.unbounded.push_back(id);
+  for (const auto& c : plan.coordinates) {
+    for (const auto& code : plan.codes) {
+      const HistoryMaxima m = history_maxima(flown.responses.at(code).at(c), flown.time_s);
+      auto& ch = record.channels[c][code];
+      ch["observed_max"].push_back(m.max);
+      ch["observed_abs_max"].push_back(m.abs_max);
+      ch["time_s"].push_back(m.time_s);
+    }
+  }
+}
+
+// coordinate -> representation -> each value's per-profile array (null where not finite); a
+// part without profiles gives empty arrays.
+json trajectory_part_channels_json(const EnvelopePlan& plan, TrajectoryPartRecord& record) {
+  json coords = json::object();
+  for (const auto& c : plan.coordinates) {
+    for (const auto& code : plan.codes) {
+      json values = json::object();
+      for (const char* name : kTrajectoryValues) {
+        json a = json::array();
+        for (double x : record.channels[c][code][name]) a.push_back(finite_or_null(x));
+        values[name] = std::move(a);
+      }
+      coords[c][code] = std::move(values);
+    }
+  }
+  return coords;
+}
+
 }  // namespace
 
 bool is_trajectory_ensemble(const json& job) { return job.value("dynamics", std::string("bands")) == "trajectory"; }
@@ -181,66 +264,13 @@ json run_trajectory_ensemble_profiles(const WindEnsembleSetup& setup, std::size_
   if (first > winds.count() || count > winds.count() - first) {
     throw std::invalid_argument("profile range beyond the ensemble");
   }
-  // (coordinate, representation) -> value name -> per-profile values, in profile order.
-  std::map<std::string, std::map<std::string, std::map<std::string, std::vector<double>>>> channels;
-  json unbounded = json::array(), stability = json::array(), band_times = json::array();
-  double step_s = 0.0;
-  std::size_t steps = 0;
-  // Every band's model, outputs and growth-function kernels once for all the part's profiles
-  // (they do not depend on the wind): each profile then costs only its integration.
-  std::optional<response::TrajectoryFlight> flight;
-  if (count > 0) {
-    try {
-      flight.emplace(*plan.vehicle, plan.reps, plan.coordinates, plan.settings);
-    } catch (const ParameterError& e) {
-      rethrow_parameter_error(e, "");
-    } catch (const std::invalid_argument& e) {
-      invalid_value("/vehicle", e.what());
-    }
-  }
+  TrajectoryPartRecord record;
+  const std::optional<response::TrajectoryFlight> flight = prepare_trajectory_part_flight(plan, count);
   for (std::size_t i = first; i < first + count; ++i) {
-    const auto profile = winds.profile(i);
-    response::TrajectoryResponse t;
-    try {
-      t = flight->fly(*profile);
-    } catch (const ParameterError& e) {
-      if (e.path().rfind("/wind", 0) == 0) {
-        invalid_value(winds.pointer_of(i), "profile " + std::to_string(i) + " ('" + winds.id(i) + "'): " + e.what());
-      }
-      rethrow_parameter_error(e, "");
-    } catch (const std::invalid_argument& e) {
-      invalid_value("/vehicle", e.what());
-    }
-    if (i == first) {
-      stability = stability_rows(t);
-      band_times = t.band_times_s;
-      step_s = t.step_s;
-      steps = t.steps;
-    }
-    if (!t.finite) unbounded.push_back(winds.id(i));
-    for (const auto& c : plan.coordinates) {
-      for (const auto& code : plan.codes) {
-        const HistoryMaxima m = history_maxima(t.responses.at(code).at(c), t.time_s);
-        auto& ch = channels[c][code];
-        ch["observed_max"].push_back(m.max);
-        ch["observed_abs_max"].push_back(m.abs_max);
-        ch["time_s"].push_back(m.time_s);
-      }
-    }
+    record_trajectory_profile(record, plan, fly_trajectory_profile(*flight, winds, i), winds.id(i), i == first);
     context.progress(0.95 * static_cast<double>(i - first + 1) / static_cast<double>(std::max<std::size_t>(count, 1)));
   }
-  json coords = json::object();
-  for (const auto& c : plan.coordinates) {
-    for (const auto& code : plan.codes) {
-      json values = json::object();
-      for (const char* name : kTrajectoryValues) {
-        json a = json::array();
-        for (double x : channels[c][code][name]) a.push_back(finite_or_null(x));
-        values[name] = std::move(a);
-      }
-      coords[c][code] = std::move(values);
-    }
-  }
+  json coords = trajectory_part_channels_json(plan, record);
   json ids = json::array();
   for (std::size_t i = first; i < first + count; ++i) ids.push_back(winds.id(i));
   return {{"first", first},
@@ -251,11 +281,11 @@ json run_trajectory_ensemble_profiles(const WindEnsembleSetup& setup, std::size_
           {"cache", {{"hits", context.cache_usage().hits}, {"misses", context.cache_usage().misses}}},
           {"trajectory",
            {{"coordinates", std::move(coords)},
-            {"unbounded", std::move(unbounded)},
-            {"stability", std::move(stability)},
-            {"band_times_s", std::move(band_times)},
-            {"step_s", step_s},
-            {"steps", steps}}}};
+            {"unbounded", std::move(record.unbounded)},
+            {"stability", std::move(record.stability)},
+            {"band_times_s", std::move(record.band_times)},
+            {"step_s", record.step_s},
+            {"steps", record.steps}}}};
 }
 
 namespace {

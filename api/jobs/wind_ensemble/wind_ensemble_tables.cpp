@@ -6,111 +6,131 @@
 
 namespace aeroresp::api::csv {
 
+namespace {
+
+// A confidence interval's two ends as two cells, both empty unless it is a pair.
+void ensemble_interval_cells(CsvWriter& w, const json& interval) {
+  json interval_storage;  // an array left in a large stored result
+  const json& ci = whole_array(interval, interval_storage);
+  w.cell(ci.is_array() && ci.size() == 2 ? ci[0] : json());
+  w.cell(ci.is_array() && ci.size() == 2 ? ci[1] : json());
+}
+
+// One row per profile x band x coordinate x representation.
+void ensemble_profiles_table(const json& result, CsvWriter& w) {
+  w.header({"profile", "flight_time_s [s]", "coordinate", "representation", "local_average", "observed_max",
+            "expected_max", "matched_points", "average_ratio", "observed_max_ratio", "expected_max_ratio"});
+  json ids_storage;  // an array left in a large stored result
+  const json& ids = whole_array(member(member(result, "profiles"), "ids"), ids_storage);
+  // Each per-profile array read in order, profile by profile (from the stored text when a large
+  // result left it there).
+  std::unordered_map<const json*, ColumnReader> columns;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    for (const json& band : member(result, "bands")) {
+      for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
+        for (const std::string& code : representation_order(per_rep)) {
+          const json& e = per_rep.at(code);
+          w.cell(ids[i]);
+          w.cell(band.value("flight_time_s", json()));
+          w.field(c);
+          w.field(code);
+          for (const char* key : {"local_average", "observed_max", "expected_max", "matched_points", "average_ratio",
+                                  "observed_max_ratio", "expected_max_ratio"}) {
+            const json& a = member(e, key);
+            auto column = columns.find(&a);
+            if (column == columns.end()) column = columns.emplace(&a, ColumnReader(a)).first;
+            w.cell(column->second.at(i));
+          }
+          w.end_row();
+        }
+      }
+    }
+  }
+}
+
+// The percentiles of the maxima with their bounds.
+void ensemble_maxima_percentiles_table(const json& result, CsvWriter& w) {
+  w.header({"flight_time_s [s]", "coordinate", "representation", "statistic", "percent", "value", "lower", "upper",
+            "coverage", "reason"});
+  for (const json& band : member(result, "bands")) {
+    for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
+      for (const std::string& code : representation_order(per_rep)) {
+        for (const auto& [statistic, m] : member(per_rep.at(code), "maxima").items()) {
+          for (const json& p : member(m, "percentiles")) {
+            w.cell(band.value("flight_time_s", json()));
+            w.field(c);
+            w.field(code);
+            w.field(statistic);
+            for (const char* key : {"percent", "value", "lower", "upper", "coverage", "reason"}) w.cell(p.value(key, json()));
+            w.end_row();
+          }
+        }
+      }
+    }
+  }
+}
+
+// Each ratio's distribution over the profiles against the reference.
+void ensemble_ratio_distributions_table(const json& result, CsvWriter& w) {
+  w.header({"flight_time_s [s]", "coordinate", "representation", "reference", "ratio", "count", "missing", "mean",
+            "median", "p05", "p95", "ci_lower", "ci_upper"});
+  const json reference = result.value("reference", json());
+  for (const json& band : member(result, "bands")) {
+    for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
+      for (const std::string& code : representation_order(per_rep)) {
+        for (const auto& [ratio, d] : member(per_rep.at(code), "ratios").items()) {
+          w.cell(band.value("flight_time_s", json()));
+          w.field(c);
+          w.field(code);
+          w.cell(reference);
+          w.field(ratio);
+          for (const char* key : {"count", "missing", "mean", "median", "p05", "p95"}) w.cell(d.value(key, json()));
+          ensemble_interval_cells(w, member(d, "ci"));
+          w.end_row();
+        }
+      }
+    }
+  }
+}
+
+// The summary in words, a line a row.
+void ensemble_summary_table(const json& result, CsvWriter& w) {
+  w.header({"flight_time_s [s]", "coordinate", "representation", "statistic", "mean_change_percent [%]",
+            "ci_lower_percent [%]", "ci_upper_percent [%]", "text"});
+  for (const json& line : member(result, "summary")) {
+    for (const char* key : {"flight_time_s", "coordinate", "representation", "statistic", "mean_change_percent"}) {
+      w.cell(line.value(key, json()));
+    }
+    ensemble_interval_cells(w, member(line, "ci_percent"));
+    w.cell(line.value("text", json()));
+    w.end_row();
+  }
+}
+
+// dynamics "trajectory": the design-load envelope, one row per station, representation and
+// percentile.
+void ensemble_load_envelope_table(const json& result, CsvWriter& w) {
+  w.header({"station", "x_m [m]", "representation", "percentile [%]", "value", "ci_low", "ci_high"});
+  for (const json& row : member(member(result, "load_envelope"), "rows")) {
+    for (const char* key : {"station", "x_m", "representation", "percentile", "value", "ci_low", "ci_high"}) {
+      w.cell(row.value(key, json()));
+    }
+    w.end_row();
+  }
+}
+
+}  // namespace
+
 // wind_ensemble: one row per profile x band x coordinate x representation; the percentiles of
 // the maxima; the ratio distributions; the summary in words.
 std::vector<Table> wind_ensemble_tables(const json& result) {
   std::vector<Table> tables;
-  tables.push_back({"profiles", [&result](CsvWriter& w) {
-    w.header({"profile", "flight_time_s [s]", "coordinate", "representation", "local_average", "observed_max",
-              "expected_max", "matched_points", "average_ratio", "observed_max_ratio", "expected_max_ratio"});
-    json ids_storage;  // an array left in a large stored result
-    const json& ids = whole_array(member(member(result, "profiles"), "ids"), ids_storage);
-    // Each per-profile array read in order, profile by profile (from the stored text when a large
-    // result left it there).
-    std::unordered_map<const json*, ColumnReader> columns;
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      for (const json& band : member(result, "bands")) {
-        for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
-          for (const std::string& code : representation_order(per_rep)) {
-            const json& e = per_rep.at(code);
-            w.cell(ids[i]);
-            w.cell(band.value("flight_time_s", json()));
-            w.field(c);
-            w.field(code);
-            for (const char* key : {"local_average", "observed_max", "expected_max", "matched_points", "average_ratio",
-                                    "observed_max_ratio", "expected_max_ratio"}) {
-              const json& a = member(e, key);
-              auto column = columns.find(&a);
-              if (column == columns.end()) column = columns.emplace(&a, ColumnReader(a)).first;
-              w.cell(column->second.at(i));
-            }
-            w.end_row();
-          }
-        }
-      }
-    }
-  }});
-  tables.push_back({"maxima_percentiles", [&result](CsvWriter& w) {
-    w.header({"flight_time_s [s]", "coordinate", "representation", "statistic", "percent", "value", "lower", "upper",
-              "coverage", "reason"});
-    for (const json& band : member(result, "bands")) {
-      for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
-        for (const std::string& code : representation_order(per_rep)) {
-          for (const auto& [statistic, m] : member(per_rep.at(code), "maxima").items()) {
-            for (const json& p : member(m, "percentiles")) {
-              w.cell(band.value("flight_time_s", json()));
-              w.field(c);
-              w.field(code);
-              w.field(statistic);
-              for (const char* key : {"percent", "value", "lower", "upper", "coverage", "reason"}) w.cell(p.value(key, json()));
-              w.end_row();
-            }
-          }
-        }
-      }
-    }
-  }});
-  tables.push_back({"ratio_distributions", [&result](CsvWriter& w) {
-    w.header({"flight_time_s [s]", "coordinate", "representation", "reference", "ratio", "count", "missing", "mean",
-              "median", "p05", "p95", "ci_lower", "ci_upper"});
-    const json reference = result.value("reference", json());
-    for (const json& band : member(result, "bands")) {
-      for (const auto& [c, per_rep] : member(band, "coordinates").items()) {
-        for (const std::string& code : representation_order(per_rep)) {
-          for (const auto& [ratio, d] : member(per_rep.at(code), "ratios").items()) {
-            w.cell(band.value("flight_time_s", json()));
-            w.field(c);
-            w.field(code);
-            w.cell(reference);
-            w.field(ratio);
-            for (const char* key : {"count", "missing", "mean", "median", "p05", "p95"}) w.cell(d.value(key, json()));
-            json ci_storage;
-            const json& ci = whole_array(member(d, "ci"), ci_storage);
-            w.cell(ci.is_array() && ci.size() == 2 ? ci[0] : json());
-            w.cell(ci.is_array() && ci.size() == 2 ? ci[1] : json());
-            w.end_row();
-          }
-        }
-      }
-    }
-  }});
-  tables.push_back({"summary", [&result](CsvWriter& w) {
-    w.header({"flight_time_s [s]", "coordinate", "representation", "statistic", "mean_change_percent [%]",
-              "ci_lower_percent [%]", "ci_upper_percent [%]", "text"});
-    for (const json& line : member(result, "summary")) {
-      for (const char* key : {"flight_time_s", "coordinate", "representation", "statistic", "mean_change_percent"}) {
-        w.cell(line.value(key, json()));
-      }
-      json ci_storage;
-      const json& ci = whole_array(member(line, "ci_percent"), ci_storage);
-      w.cell(ci.is_array() && ci.size() == 2 ? ci[0] : json());
-      w.cell(ci.is_array() && ci.size() == 2 ? ci[1] : json());
-      w.cell(line.value("text", json()));
-      w.end_row();
-    }
-  }});
+  tables.push_back({"profiles", [&result](CsvWriter& w) { ensemble_profiles_table(result, w); }});
+  tables.push_back({"maxima_percentiles", [&result](CsvWriter& w) { ensemble_maxima_percentiles_table(result, w); }});
+  tables.push_back({"ratio_distributions", [&result](CsvWriter& w) { ensemble_ratio_distributions_table(result, w); }});
+  tables.push_back({"summary", [&result](CsvWriter& w) { ensemble_summary_table(result, w); }});
   if (result.contains("load_envelope")) {
-    // dynamics "trajectory": the design-load envelope, one row per station, representation and
-    // percentile.
-    tables.push_back({"load_envelope", [&result](CsvWriter& w) {
-      w.header({"station", "x_m [m]", "representation", "percentile [%]", "value", "ci_low", "ci_high"});
-      for (const json& row : member(member(result, "load_envelope"), "rows")) {
-        for (const char* key : {"station", "x_m", "representation", "percentile", "value", "ci_low", "ci_high"}) {
-          w.cell(row.value(key, json()));
-        }
-        w.end_row();
-      }
-    }});
+    tables.push_back({"load_envelope", [&result](CsvWriter& w) { ensemble_load_envelope_table(result, w); }});
   }
   return tables;
 }
