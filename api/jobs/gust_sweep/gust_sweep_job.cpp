@@ -86,14 +86,14 @@ std::vector<aero::Representation> representations(const json& job) {
   return reps;
 }
 
-gust::GustAeroConfiguration configuration_from_job(const json& job, const vehicle::Vehicle& v, aero::Representation rep) {
-  gust::GustAeroConfiguration c;
-  const double base_radius = 0.5 * v.body.base_diameter_m();
-  c.reference_area_m2 = job.value("reference_area_m2", std::numbers::pi * base_radius * base_radius);
-  c.reference_length_m = job.value("reference_length_m", v.body.base_diameter_m());
-  c.max_lump_length_m = job.value("max_lump_length_m", 0.0);
-  c.penetration = rep == aero::Representation::InstantaneousImmersion ? gust::GustPenetration::InstantaneousImmersion
-                                                                       : gust::GustPenetration::Penetration;
+gust::GustAeroConfiguration configuration_from_job(const json& job, const vehicle::Vehicle& vehicle, aero::Representation rep) {
+  gust::GustAeroConfiguration config;
+  const double base_radius = 0.5 * vehicle.body.base_diameter_m();
+  config.reference_area_m2 = job.value("reference_area_m2", std::numbers::pi * base_radius * base_radius);
+  config.reference_length_m = job.value("reference_length_m", vehicle.body.base_diameter_m());
+  config.max_lump_length_m = job.value("max_lump_length_m", 0.0);
+  config.penetration = rep == aero::Representation::InstantaneousImmersion ? gust::GustPenetration::InstantaneousImmersion
+                                                                            : gust::GustPenetration::Penetration;
   if (job.contains("separated_flow")) {
     for (const auto& r : job.at("separated_flow")) {
       gust::SeparatedFlowRegion region;
@@ -107,14 +107,14 @@ gust::GustAeroConfiguration configuration_from_job(const json& job, const vehicl
       region.dcma_dalpha_s = r.value("dcma_dalpha_s", 0.0);
       region.dcma_dalpha_n = r.value("dcma_dalpha_n", 0.0);
       region.dcma_dy_per_m = r.value("dcma_dy_per_m", 0.0);
-      c.separated_regions.push_back(region);
+      config.separated_regions.push_back(region);
     }
   }
   if (job.contains("fins")) {
-    c.fins = gust::EquivalentFins{job.at("fins").at("normal_force_slope_per_rad").get<double>(),
-                                  job.at("fins").at("trailing_edge_station_m").get<double>()};
+    config.fins = gust::EquivalentFins{job.at("fins").at("normal_force_slope_per_rad").get<double>(),
+                                       job.at("fins").at("trailing_edge_station_m").get<double>()};
   }
-  return c;
+  return config;
 }
 
 json loads_json(const std::vector<gust::LumpedGustForce>& forces) {
@@ -181,20 +181,20 @@ struct GustSweepSetup {
 };
 
 // The mode asked for, the method and the representations, each checked against the band.
-void read_mode_and_method(const json& job, GustSweepSetup& g) {
-  const auto& band = *g.band;
+void read_mode_and_method(const json& job, GustSweepSetup& setup) {
+  const auto& band = *setup.band;
   // Read as a 64-bit integer: 2^31 or 2^53 must not wrap into a valid (or negative) index.
   const std::int64_t mode_asked = FieldReader(job).integer("mode", 1);
   if (mode_asked > static_cast<std::int64_t>(band.bending_modes.size())) {
     invalid_value("/mode", "band " + json(band.flight_time_s).dump() + " s has " + std::to_string(band.bending_modes.size()) +
                            " bending modes, not " + std::to_string(mode_asked));
   }
-  g.mode_number = static_cast<int>(mode_asked);
-  g.method = job.value("method", std::string("single_mode"));
-  g.coupled = g.method == "coupled";
-  g.reps = representations(job);
-  if (!g.coupled) {
-    if (g.reps.size() != 1 || g.reps[0] == aero::Representation::PenetrationWithLiftGrowth) {
+  setup.mode_number = static_cast<int>(mode_asked);
+  setup.method = job.value("method", std::string("single_mode"));
+  setup.coupled = setup.method == "coupled";
+  setup.reps = representations(job);
+  if (!setup.coupled) {
+    if (setup.reps.size() != 1 || setup.reps[0] == aero::Representation::PenetrationWithLiftGrowth) {
       invalid_value("/aero", "single_mode takes one of PP or II (the report's loads are quasi-steady: no lift growth)");
     }
   } else {
@@ -210,25 +210,25 @@ void read_mode_and_method(const json& job, GustSweepSetup& g) {
 // The single-mode gust model of the mode (its lumped forces, damping and stiffness): every row's
 // force and resonance come from it, whichever the method. Refuses a body cut into too many lumps
 // and a mode that is not damped (0 < zeta_T < 1).
-void build_single_mode_model(const json& job, GustSweepSetup& g) {
-  const auto& vehicle = *g.vehicle;
-  const auto& band = *g.band;
-  g.mode = band.bending_modes[static_cast<std::size_t>(g.mode_number - 1)];
-  if (job.contains("structural_damping_ratio")) g.mode.damping_ratio = job.at("structural_damping_ratio").get<double>();
-  g.lb = job.value("characteristic_length_m", vehicle.body.length_m());
-  g.flow = gust::FlowState{band.velocity_mps, band.dynamic_pressure_pa};
-  g.config = configuration_from_job(job, vehicle, g.reps[0]);
-  g.lumps = gust_lump_count(vehicle.body, g.config.max_lump_length_m);
-  if (!(g.lumps <= kMaxGustLumps)) {
+void build_single_mode_model(const json& job, GustSweepSetup& setup) {
+  const auto& vehicle = *setup.vehicle;
+  const auto& band = *setup.band;
+  setup.mode = band.bending_modes[static_cast<std::size_t>(setup.mode_number - 1)];
+  if (job.contains("structural_damping_ratio")) setup.mode.damping_ratio = job.at("structural_damping_ratio").get<double>();
+  setup.lb = job.value("characteristic_length_m", vehicle.body.length_m());
+  setup.flow = gust::FlowState{band.velocity_mps, band.dynamic_pressure_pa};
+  setup.config = configuration_from_job(job, vehicle, setup.reps[0]);
+  setup.lumps = gust_lump_count(vehicle.body, setup.config.max_lump_length_m);
+  if (!(setup.lumps <= kMaxGustLumps)) {
     char count[32];
-    std::snprintf(count, sizeof count, "%.4g", g.lumps);
+    std::snprintf(count, sizeof count, "%.4g", setup.lumps);
     invalid_value("/max_lump_length_m", "max_lump_length_m cuts the body into " + std::string(count) + " lumps; at most " +
                            std::to_string(static_cast<long long>(kMaxGustLumps)) + ": give a longer one");
   }
-  g.model = with_parameter_pointer("", [&] {
-    return gust::single_mode_gust_model(vehicle.body, g.mode, g.mode_number, g.flow, g.config);
+  setup.model = with_parameter_pointer("", [&] {
+    return gust::single_mode_gust_model(vehicle.body, setup.mode, setup.mode_number, setup.flow, setup.config);
   });
-  const auto& model = g.model;
+  const auto& model = setup.model;
   if (!(model.damping.total() > 0.0 && model.damping.total() < 1.0)) {
     invalid_value(job.contains("separated_flow") ? "/separated_flow" : "/mode", "total damping zeta_T = " + std::to_string(model.damping.total()) + " (structural " +
                            std::to_string(model.damping.structural) + ", aerodynamic " +
@@ -238,12 +238,12 @@ void build_single_mode_model(const json& job, GustSweepSetup& g) {
 }
 
 // The wavelengths and the gust of every row (amplitude, cycles, entry state, solution).
-void read_sweep_settings(const json& job, GustSweepSetup& g) {
-  g.sweep = sweep_from_job(job, g.lb);
-  auto& settings = g.settings;
+void read_sweep_settings(const json& job, GustSweepSetup& setup) {
+  setup.sweep = sweep_from_job(job, setup.lb);
+  auto& settings = setup.settings;
   settings.amplitude_mps = job.at("amplitude_mps").get<double>();
   settings.cycles = job.value("cycles", 3);
-  settings.characteristic_length_m = g.lb;
+  settings.characteristic_length_m = setup.lb;
   settings.time_domain = job.value("solution", std::string("closed_form")) == "time_domain";
   if (job.contains("entry_state")) {
     settings.entry = {job.at("entry_state").value("displacement_m", 0.0), job.at("entry_state").value("velocity_mps", 0.0)};
@@ -252,32 +252,32 @@ void read_sweep_settings(const json& job, GustSweepSetup& g) {
 
 // Coupled: the convolution's settings and the impulse-response record the longest wavelength
 // needs, both bounded.
-void read_coupled_record(const json& job, GustSweepSetup& g) {
-  const Sweep& sweep = g.sweep;
+void read_coupled_record(const json& job, GustSweepSetup& setup) {
+  const Sweep& sweep = setup.sweep;
   if (sweep.wavelengths_m.size() > kMaxCoupledWavelengths) {
     invalid_value(sweep.pointer + "/count", "the coupled method takes at most " + std::to_string(kMaxCoupledWavelengths) + " wavelengths");
   }
-  auto& cs = g.cs;
+  auto& cs = setup.cs;
   if (job.contains("coupled")) {
     cs.tail_s = job.at("coupled").value("tail_s", cs.tail_s);
     cs.max_step_s = job.at("coupled").value("max_step_s", cs.max_step_s);
   }
   double record = 0.0;
   for (double l : sweep.wavelengths_m) {
-    record = std::max(record, gust::coupled_record_s({g.settings.amplitude_mps, l, g.settings.cycles, g.flow.velocity_mps}, cs));
+    record = std::max(record, gust::coupled_record_s({setup.settings.amplitude_mps, l, setup.settings.cycles, setup.flow.velocity_mps}, cs));
   }
   if (record > kMaxCoupledRecordS) {
     invalid_value(sweep.pointer, "the longest wavelength needs a " + std::to_string(record) + " s record (cycles L_g/U + tail); at most " +
                            std::to_string(kMaxCoupledRecordS) + " s");
   }
-  g.record = record;
+  setup.record = record;
 }
 
 // Coupled: the coordinates reported (the job's, each checked against the band's model, or every
 // model coordinate but the control's internal auxiliaries).
-void read_reported_coordinates(const json& job, GustSweepSetup& g) {
-  const auto& vehicle = *g.vehicle;
-  const auto& band = *g.band;
+void read_reported_coordinates(const json& job, GustSweepSetup& setup) {
+  const auto& vehicle = *setup.vehicle;
+  const auto& band = *setup.band;
   const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle.body);
   if (job.contains("coordinates")) {
     const auto& list = job.at("coordinates");
@@ -289,82 +289,82 @@ void read_reported_coordinates(const json& job, GustSweepSetup& g) {
       if (const auto problem = response::coordinate_problem(model_eom, band, vehicle.stations, name)) {
         invalid_value(pointer, *problem);
       }
-      g.coordinates.push_back(name);
+      setup.coordinates.push_back(name);
     }
   } else {
     for (const auto& name : model_eom.coordinates) {
-      if (name != "beta_c_dd" && name != "beta_c_4d") g.coordinates.push_back(name);  // control auxiliaries, internal
+      if (name != "beta_c_dd" && name != "beta_c_4d") setup.coordinates.push_back(name);  // control auxiliaries, internal
     }
   }
 }
 
 GustSweepSetup setup_gust_sweep(const json& job) {
-  GustSweepSetup g;
-  g.vehicle = resolve_job_vehicle(job);
-  g.band = &resolve_band(*g.vehicle, job);
-  read_mode_and_method(job, g);
-  build_single_mode_model(job, g);
-  read_sweep_settings(job, g);
-  if (g.coupled) {
-    read_coupled_record(job, g);
-    read_reported_coordinates(job, g);
+  GustSweepSetup setup;
+  setup.vehicle = resolve_job_vehicle(job);
+  setup.band = &resolve_band(*setup.vehicle, job);
+  read_mode_and_method(job, setup);
+  build_single_mode_model(job, setup);
+  read_sweep_settings(job, setup);
+  if (setup.coupled) {
+    read_coupled_record(job, setup);
+    read_reported_coordinates(job, setup);
   } else if (job.contains("coordinates")) {
     invalid_value("/coordinates", "'coordinates' are reported by the coupled method only");
   }
-  return g;
+  return setup;
 }
 
 // A row's core call, its wavelength's ParameterError pointed at the sweep's field.
-gust::GustSweepRow sweep_row(const GustSweepSetup& g, double wavelength_m) {
+gust::GustSweepRow sweep_row(const GustSweepSetup& setup, double wavelength_m) {
   try {
-    return gust::single_mode_gust_row(g.model, wavelength_m, g.settings);
+    return gust::single_mode_gust_row(setup.model, wavelength_m, setup.settings);
   } catch (const ParameterError& e) {
-    invalid_value(e.path() == "/wavelength_m" ? g.sweep.pointer + "/to" : e.path(), e.what());
+    invalid_value(e.path() == "/wavelength_m" ? setup.sweep.pointer + "/to" : e.path(), e.what());
   }
 }
 
 }  // namespace
 
 JobEstimate estimate_gust_sweep_job(const json& job) {
-  const GustSweepSetup g = setup_gust_sweep(job);
+  const GustSweepSetup setup = setup_gust_sweep(job);
   // Single mode: the samples of every row (about 0.3 us each in closed form, 1.8 us as RK4 steps). Coupled: the cached impulse
   // responses (about 2 s of work per 100 s of record) and, per wavelength and representation,
   // a convolution over the record at the step max_step_s for every coordinate.
   double samples = 0.0;
-  for (double l : g.sweep.wavelengths_m) samples += gust::single_mode_row_samples(g.model, l, g.settings);
-  JobEstimate e;
-  const double rows = static_cast<double>(g.sweep.wavelengths_m.size());
-  const double forces = static_cast<double>(g.model.forces.size());
+  for (double l : setup.sweep.wavelengths_m) samples += gust::single_mode_row_samples(setup.model, l, setup.settings);
+  JobEstimate estimate;
+  const double rows = static_cast<double>(setup.sweep.wavelengths_m.size());
+  const double forces = static_cast<double>(setup.model.forces.size());
   // Per row besides its samples: the forces' entry and exit events sorted and marched (at least
   // three samples per interval between events), about 0.4 us per force; building the lumps,
   // about 3 us each.
-  e.work = (g.settings.time_domain ? 1.8 : 0.3) * samples + rows * forces * 0.4 * (1.0 + std::log2(2.0 * forces + 1.0) / 8.0) +
-           3.0 * forces + 100.0;
+  estimate.work = (setup.settings.time_domain ? 1.8 : 0.3) * samples + rows * forces * 0.4 * (1.0 + std::log2(2.0 * forces + 1.0) / 8.0) +
+                  3.0 * forces + 100.0;
   // The rows and the loads: a line of about 110 bytes per lumped force.
-  e.result_bytes = 4000.0 + 330.0 * rows + 120.0 * forces;
+  estimate.result_bytes = 4000.0 + 330.0 * rows + 120.0 * forces;
   // The lumps (sections, forces) and one row's events at a time; a time-domain row keeps its history.
-  e.memory_bytes = forces * 400.0 + rows * 200.0 + (g.settings.time_domain ? 24.0 * samples / std::max(rows, 1.0) : 0.0);
-  if (g.coupled) {
-    const double coordinates = 2.0 * static_cast<double>(g.coordinates.size());
-    e.work += 2.0e4 * g.record + rows * static_cast<double>(g.reps.size()) * coordinates * g.record / g.cs.max_step_s * 0.01;
-    e.result_bytes += rows * static_cast<double>(g.reps.size()) * coordinates * 30.0;
-    const BandKernelSize kernels = band_kernel_size(*g.vehicle, *g.band, g.record);
-    e.work += static_cast<double>(g.reps.size()) * kernels.work;
-    e.memory_bytes += static_cast<double>(g.reps.size()) * kernels.memory_bytes;
+  estimate.memory_bytes = forces * 400.0 + rows * 200.0 + (setup.settings.time_domain ? 24.0 * samples / std::max(rows, 1.0) : 0.0);
+  if (setup.coupled) {
+    const double coordinates = 2.0 * static_cast<double>(setup.coordinates.size());
+    estimate.work += 2.0e4 * setup.record + rows * static_cast<double>(setup.reps.size()) * coordinates * setup.record / setup.cs.max_step_s * 0.01;
+    estimate.result_bytes += rows * static_cast<double>(setup.reps.size()) * coordinates * 30.0;
+    const BandKernelSize kernels = band_kernel_size(*setup.vehicle, *setup.band, setup.record);
+    estimate.work += static_cast<double>(setup.reps.size()) * kernels.work;
+    estimate.memory_bytes += static_cast<double>(setup.reps.size()) * kernels.memory_bytes;
   }
-  e.work_pointer = e.size_pointer = g.sweep.pointer;
+  estimate.work_pointer = estimate.size_pointer = setup.sweep.pointer;
   // The wavelength that dominates: a long one is costly by itself, many are costly together.
-  if (!g.sweep.wavelengths_m.empty() &&
-      gust::single_mode_row_samples(g.model, g.sweep.wavelengths_m.back(), g.settings) * rows > 4.0 * samples) {
-    e.work_pointer = g.sweep.pointer + "/count";
+  if (!setup.sweep.wavelengths_m.empty() &&
+      gust::single_mode_row_samples(setup.model, setup.sweep.wavelengths_m.back(), setup.settings) * rows > 4.0 * samples) {
+    estimate.work_pointer = setup.sweep.pointer + "/count";
   } else {
-    e.work_pointer = g.sweep.pointer + (g.sweep.pointer == "/wavelength_m" ? "/to" : "/from");
+    estimate.work_pointer = setup.sweep.pointer + (setup.sweep.pointer == "/wavelength_m" ? "/to" : "/from");
   }
-  e.size_pointer = g.sweep.pointer + "/count";
-  if (g.config.max_lump_length_m > 0.0 && 110.0 * forces > 0.5 * e.result_bytes) {
-    e.size_pointer = e.work_pointer = "/max_lump_length_m";
+  estimate.size_pointer = setup.sweep.pointer + "/count";
+  if (setup.config.max_lump_length_m > 0.0 && 110.0 * forces > 0.5 * estimate.result_bytes) {
+    estimate.size_pointer = estimate.work_pointer = "/max_lump_length_m";
   }
-  return e;
+  return estimate;
 }
 
 namespace {
@@ -378,36 +378,36 @@ struct CoupledSweep {
   json settings;
 };
 
-CoupledSweep run_coupled_sweep(const json& job, JobContext& context, const GustSweepSetup& g) {
-  const auto& vehicle = g.vehicle;
-  const auto& band = *g.band;
-  const gust::CoupledSweepOptions& cs = g.cs;
+CoupledSweep run_coupled_sweep(const json& job, JobContext& context, const GustSweepSetup& setup) {
+  const auto& vehicle = setup.vehicle;
+  const auto& band = *setup.band;
+  const gust::CoupledSweepOptions& cs = setup.cs;
   const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle->body);
-  const auto kernels = coupled_impulse_responses(context, job, *vehicle, band, g.reps, g.record + 1e-6);
+  const auto kernels = coupled_impulse_responses(context, job, *vehicle, band, setup.reps, setup.record + 1e-6);
   context.progress(0.2);
   std::vector<response::OutputCoordinate> outputs;
-  const std::vector<std::string>& names = g.coordinates;
+  const std::vector<std::string>& names = setup.coordinates;
   for (const auto& name : names) outputs.push_back(*response::output_coordinate(model_eom, band, name, vehicle->stations));
-  const std::string eta = "eta" + std::to_string(g.mode_number);
+  const std::string eta = "eta" + std::to_string(setup.mode_number);
   // The mode's coordinate gives each row's max_response, asked for or not.
   const bool eta_asked = std::find(names.begin(), names.end(), eta) != names.end();
   if (!eta_asked) outputs.push_back(*response::output_coordinate(model_eom, band, eta));
   // Each representation's kernels projected onto the outputs once (the sweep's prepared
   // kernels); every wavelength then samples them at its own step.
   std::map<aero::Representation, std::vector<response::OutputKernelTable>> tables;
-  for (const auto rep : g.reps) {
+  for (const auto rep : setup.reps) {
     auto& per_rep = tables[rep];
     for (const auto& output : outputs) per_rep.push_back(response::output_kernel_table(kernels.at(rep), output));
   }
   CoupledSweep out;
-  SweepProgress progress(context, g.sweep.wavelengths_m.size(), 0.2, 0.8);
-  for (std::size_t w = 0; w < g.sweep.wavelengths_m.size(); ++w) {
-    auto row = sweep_row(g, g.sweep.wavelengths_m[w]);  // force, resonance
-    const gust::SinusoidalGust sinusoid{g.settings.amplitude_mps, g.sweep.wavelengths_m[w], g.settings.cycles,
-                                        g.flow.velocity_mps};
+  SweepProgress progress(context, setup.sweep.wavelengths_m.size(), 0.2, 0.8);
+  for (std::size_t w = 0; w < setup.sweep.wavelengths_m.size(); ++w) {
+    auto row = sweep_row(setup, setup.sweep.wavelengths_m[w]);  // force, resonance
+    const gust::SinusoidalGust sinusoid{setup.settings.amplitude_mps, setup.sweep.wavelengths_m[w], setup.settings.cycles,
+                                        setup.flow.velocity_mps};
     json coordinates = json::object();
     bool first = true;
-    for (const auto rep : g.reps) {
+    for (const auto rep : setup.reps) {
       const auto maxima = gust::coupled_sinusoid_maxima(tables.at(rep), sinusoid, cs);
       json per = json::object();
       for (std::size_t c = 0; c < names.size(); ++c) {
@@ -422,7 +422,7 @@ CoupledSweep run_coupled_sweep(const json& job, JobContext& context, const GustS
     out.coordinates.push_back(std::move(coordinates));
     progress.done(w + 1);
   }
-  out.settings = {{"tail_s", cs.tail_s}, {"max_step_s", cs.max_step_s}, {"impulse_record_s", g.record}};
+  out.settings = {{"tail_s", cs.tail_s}, {"max_step_s", cs.max_step_s}, {"impulse_record_s", setup.record}};
   return out;
 }
 
@@ -438,26 +438,26 @@ json sweep_row_json(const gust::GustSweepRow& r) {
 }
 
 // Everything but the rows: the mode, flow, damping, loads, resonance and Strouhal numbers.
-json sweep_summary_json(const json& job, const GustSweepSetup& g, const std::vector<gust::GustSweepRow>& rows) {
-  const auto& band = *g.band;
-  const auto& model = g.model;
-  const auto strouhal = gust::strouhal_numbers(g.mode_number, model.omega_rad_s, g.lb, g.flow.velocity_mps);
+json sweep_summary_json(const json& job, const GustSweepSetup& setup, const std::vector<gust::GustSweepRow>& rows) {
+  const auto& band = *setup.band;
+  const auto& model = setup.model;
+  const auto strouhal = gust::strouhal_numbers(setup.mode_number, model.omega_rad_s, setup.lb, setup.flow.velocity_mps);
   const auto extremes = gust::extreme_force_wavelengths(rows);
   json aero_codes = json::array();
-  for (auto r : g.reps) aero_codes.push_back(std::string(aero::representation_code(r)));
+  for (auto r : setup.reps) aero_codes.push_back(std::string(aero::representation_code(r)));
   return {
       {"kind", "gust_sweep"},
-      {"vehicle", g.vehicle->name},
+      {"vehicle", setup.vehicle->name},
       {"flight_time_s", band.flight_time_s},
-      {"method", g.method},
+      {"method", setup.method},
       {"aero", aero_codes},
-      {"mode", {{"number", g.mode_number}, {"frequency_hz", g.mode.frequency_hz}, {"generalized_mass_kg", g.mode.generalized_mass_kg}}},
-      {"velocity_mps", g.flow.velocity_mps},
-      {"dynamic_pressure_pa", g.flow.dynamic_pressure_pa},
-      {"reference_area_m2", g.config.reference_area_m2},
-      {"reference_length_m", g.config.reference_length_m},
-      {"characteristic_length_m", g.lb},
-      {"body_length_m", g.vehicle->body.length_m()},
+      {"mode", {{"number", setup.mode_number}, {"frequency_hz", setup.mode.frequency_hz}, {"generalized_mass_kg", setup.mode.generalized_mass_kg}}},
+      {"velocity_mps", setup.flow.velocity_mps},
+      {"dynamic_pressure_pa", setup.flow.dynamic_pressure_pa},
+      {"reference_area_m2", setup.config.reference_area_m2},
+      {"reference_length_m", setup.config.reference_length_m},
+      {"characteristic_length_m", setup.lb},
+      {"body_length_m", setup.vehicle->body.length_m()},
       {"damping", {{"structural", model.damping.structural},
                    {"aerodynamic", model.damping.aerodynamic},
                    {"total", model.damping.total()},
@@ -466,9 +466,9 @@ json sweep_summary_json(const json& job, const GustSweepSetup& g, const std::vec
                    {"d_fins", model.damping_coefficients.fins}}},
       {"aerodynamic_stiffness_ratio", model.aerodynamic_stiffness_ratio},
       {"cycles", job.value("cycles", 3)},
-      {"amplitude_mps", g.settings.amplitude_mps},
+      {"amplitude_mps", setup.settings.amplitude_mps},
       {"loads", loads_json(model.forces)},
-      {"resonance_wavelength_m", gust::resonance_wavelength_m(model.omega_rad_s, g.flow.velocity_mps)},
+      {"resonance_wavelength_m", gust::resonance_wavelength_m(model.omega_rad_s, setup.flow.velocity_mps)},
       {"strouhal", {{"actual", strouhal.actual}, {"critical", strouhal.critical}, {"optimum", strouhal.optimum}}},
       {"extreme_force_wavelengths_m", {{"max", extremes.max}, {"min", extremes.min}}},
       {"units", {{"max_generalized_force", "N (mode shape 1 at the gimbal)"},
@@ -504,17 +504,17 @@ dynamics::Stability single_mode_stability(double omega, double zeta, int mode_nu
 }  // namespace
 
 json run_gust_sweep_job(const json& job, JobContext& context) {
-  const GustSweepSetup g = setup_gust_sweep(job);
+  const GustSweepSetup setup = setup_gust_sweep(job);
   std::vector<gust::GustSweepRow> core_rows;
   std::optional<CoupledSweep> coupled;
-  if (g.coupled) {
-    coupled = run_coupled_sweep(job, context, g);
+  if (setup.coupled) {
+    coupled = run_coupled_sweep(job, context, setup);
     core_rows = coupled->rows;
   } else {
-    core_rows.reserve(g.sweep.wavelengths_m.size());
-    SweepProgress progress(context, g.sweep.wavelengths_m.size(), 0.0, 1.0);
-    for (std::size_t i = 0; i < g.sweep.wavelengths_m.size(); ++i) {
-      core_rows.push_back(sweep_row(g, g.sweep.wavelengths_m[i]));
+    core_rows.reserve(setup.sweep.wavelengths_m.size());
+    SweepProgress progress(context, setup.sweep.wavelengths_m.size(), 0.0, 1.0);
+    for (std::size_t i = 0; i < setup.sweep.wavelengths_m.size(); ++i) {
+      core_rows.push_back(sweep_row(setup, setup.sweep.wavelengths_m[i]));
       progress.done(i + 1);
     }
   }
@@ -526,14 +526,14 @@ json run_gust_sweep_job(const json& job, JobContext& context) {
   }
   // The band's stability: the coupled model's roots, or the single mode's -zeta_T omega +- ...
   dynamics::Stability stability;
-  if (g.coupled) {
-    stability = band_stability(dynamics::assemble_equations_of_motion(*g.band, g.vehicle->body));
+  if (setup.coupled) {
+    stability = band_stability(dynamics::assemble_equations_of_motion(*setup.band, setup.vehicle->body));
   } else {
-    stability = single_mode_stability(g.model.omega_rad_s, g.model.damping.total(), g.mode_number);
+    stability = single_mode_stability(setup.model.omega_rad_s, setup.model.damping.total(), setup.mode_number);
   }
   json warnings = json::array();
-  add_vehicle_warnings(warnings, job, *g.vehicle, {g.band});
-  add_unstable_band_warning(warnings, stability, g.band->flight_time_s, "/flight_time_s");
+  add_vehicle_warnings(warnings, job, *setup.vehicle, {setup.band});
+  add_unstable_band_warning(warnings, stability, setup.band->flight_time_s, "/flight_time_s");
   if (!stability.stable) {  // a growing response has no maximum
     for (auto& row : rows) {
       row["max_response"] = nullptr;
@@ -545,15 +545,15 @@ json run_gust_sweep_job(const json& job, JobContext& context) {
       }
     }
   }
-  json result = sweep_summary_json(job, g, core_rows);
+  json result = sweep_summary_json(job, setup, core_rows);
   result["rows"] = std::move(rows);
   result["stability"] = stability_json(stability);
   json descriptions = json::object();
-  if (g.coupled) add_bending_moment_notes(descriptions, warnings, g.coordinates, "/coordinates");
+  if (setup.coupled) add_bending_moment_notes(descriptions, warnings, setup.coordinates, "/coordinates");
   if (!descriptions.empty()) result["descriptions"] = std::move(descriptions);
   result["warnings"] = std::move(warnings);
   if (coupled) {
-    for (const auto& c : g.coordinates) {
+    for (const auto& c : setup.coordinates) {
       if (const auto unit = response::load_indicator_unit(c)) result["units"][c] = *unit;
     }
     result["coupled"] = std::move(coupled->settings);

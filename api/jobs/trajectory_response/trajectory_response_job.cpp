@@ -42,59 +42,61 @@ struct TrajectoryRequest {
 };
 
 TrajectoryRequest read_trajectory_request(const json& job) {
-  TrajectoryRequest r;
-  r.vehicle = resolve_job_vehicle(job);
-  r.wind = resolve_wind(job.at("wind"), "/wind");
+  TrajectoryRequest request;
+  request.vehicle = resolve_job_vehicle(job);
+  request.wind = resolve_wind(job.at("wind"), "/wind");
   JobRepresentations representations = read_job_representations_and_reference(job);
-  r.reps = std::move(representations.reps);
-  r.codes = std::move(representations.codes);
-  r.reference = std::move(representations.reference);
-  if (r.vehicle->bands.empty()) invalid_value("/vehicle", "the vehicle has no bands");
-  const auto& band = earliest_band(*r.vehicle);
+  request.reps = std::move(representations.reps);
+  request.codes = std::move(representations.codes);
+  request.reference = std::move(representations.reference);
+  if (request.vehicle->bands.empty()) invalid_value("/vehicle", "the vehicle has no bands");
+  const auto& band = earliest_band(*request.vehicle);
   if (job.contains("coordinates")) {
-    for (const auto& c : job.at("coordinates")) r.coordinates.push_back(c.get<std::string>());
+    for (const auto& c : job.at("coordinates")) request.coordinates.push_back(c.get<std::string>());
   } else {
-    r.coordinates = {"y0", "phi"};
-    for (std::size_t i = 0; i < band.bending_modes.size(); ++i) r.coordinates.push_back("eta" + std::to_string(i + 1));
-    for (std::size_t i = 0; i < band.slosh_modes.size(); ++i) r.coordinates.push_back("xi" + std::to_string(i + 1));
-    r.coordinates.push_back("beta_c");
+    request.coordinates = {"y0", "phi"};
+    for (std::size_t i = 0; i < band.bending_modes.size(); ++i) request.coordinates.push_back("eta" + std::to_string(i + 1));
+    for (std::size_t i = 0; i < band.slosh_modes.size(); ++i) request.coordinates.push_back("xi" + std::to_string(i + 1));
+    request.coordinates.push_back("beta_c");
   }
-  const auto model = dynamics::assemble_equations_of_motion(band, r.vehicle->body);
-  for (std::size_t c = 0; c < r.coordinates.size(); ++c) {
-    if (const auto problem = response::coordinate_problem(model, band, r.vehicle->stations, r.coordinates[c])) {
+  const auto model = dynamics::assemble_equations_of_motion(band, request.vehicle->body);
+  for (std::size_t c = 0; c < request.coordinates.size(); ++c) {
+    if (const auto problem = response::coordinate_problem(model, band, request.vehicle->stations, request.coordinates[c])) {
       invalid_value("/coordinates/" + std::to_string(c), *problem);
     }
   }
   const auto& flight = job.at("flight_time_s");
-  r.settings.from_s = flight.at("from").get<double>();
-  r.settings.to_s = flight.at("to").get<double>();
-  r.settings.output_dt_s = job.value("output_dt_s", 0.05);
+  request.settings.from_s = flight.at("from").get<double>();
+  request.settings.to_s = flight.at("to").get<double>();
+  request.settings.output_dt_s = job.value("output_dt_s", 0.05);
   if (job.contains("coefficients") && job.at("coefficients").is_object()) {
-    r.settings.frozen_at_s = job.at("coefficients").at("frozen_at_s").get<double>();
+    request.settings.frozen_at_s = job.at("coefficients").at("frozen_at_s").get<double>();
   }
-  r.compare_frozen = job.value("compare_frozen", false);
-  if (r.compare_frozen && r.settings.frozen_at_s) {
+  request.compare_frozen = job.value("compare_frozen", false);
+  if (request.compare_frozen && request.settings.frozen_at_s) {
     invalid_value("/compare_frozen", "compare_frozen overlays frozen bands on an interpolated flight; the coefficients are frozen already");
   }
   // The range checks the run makes before integrating.
   try {
-    const auto size = response::trajectory_size(r.settings);
+    const auto size = response::trajectory_size(request.settings);
     (void)size;
-    check_flight_within_bands(*r.vehicle, r.settings);
-    if (r.settings.frozen_at_s) (void)resolve_band_at(*r.vehicle, *r.settings.frozen_at_s, "/coefficients/frozen_at_s");
+    check_flight_within_bands(*request.vehicle, request.settings);
+    if (request.settings.frozen_at_s) {
+      (void)resolve_band_at(*request.vehicle, *request.settings.frozen_at_s, "/coefficients/frozen_at_s");
+    }
     // The wind must cover the altitudes flown (the refusal names the time its top is reached).
-    response::check_trajectory_wind(*r.vehicle, *r.wind, r.settings);
+    response::check_trajectory_wind(*request.vehicle, *request.wind, request.settings);
   } catch (const ParameterError& e) {
     rethrow_parameter_error(e, "");
   }
-  return r;
+  return request;
 }
 
 // The bands a compare_frozen overlay flies: those whose times lie in the flight.
-std::vector<const vehicle::VehicleBand*> overlay_bands(const TrajectoryRequest& r) {
+std::vector<const vehicle::VehicleBand*> overlay_bands(const TrajectoryRequest& request) {
   std::vector<const vehicle::VehicleBand*> bands;
-  for (const auto& b : r.vehicle->bands) {
-    if (b.flight_time_s >= r.settings.from_s - 1e-9 && b.flight_time_s <= r.settings.to_s + 1e-9) bands.push_back(&b);
+  for (const auto& b : request.vehicle->bands) {
+    if (b.flight_time_s >= request.settings.from_s - 1e-9 && b.flight_time_s <= request.settings.to_s + 1e-9) bands.push_back(&b);
   }
   std::sort(bands.begin(), bands.end(), [](const auto* a, const auto* b) { return a->flight_time_s < b->flight_time_s; });
   return bands;
@@ -106,16 +108,17 @@ struct OverlayRun {
   response::TrajectorySettings settings;
   double from_m = 0.0, to_m = 0.0;
 };
-std::optional<OverlayRun> overlay_run(const TrajectoryRequest& r, const vehicle::VehicleBand& band, double start_m, double end_m) {
+std::optional<OverlayRun> overlay_run(const TrajectoryRequest& request, const vehicle::VehicleBand& band, double start_m,
+                                      double end_m) {
   const auto window = response::band_window(band);
   OverlayRun run;
   run.from_m = std::max(window.from_m, start_m);
-  run.to_m = std::min({window.to_m, end_m, r.wind->max_altitude_m()});
+  run.to_m = std::min({window.to_m, end_m, request.wind->max_altitude_m()});
   if (!(run.to_m > run.from_m)) return std::nullopt;
-  run.settings = r.settings;
+  run.settings = request.settings;
   run.settings.frozen_at_s = band.flight_time_s;
   run.settings.start_altitude_m = start_m;
-  run.settings.to_s = r.settings.from_s + (run.to_m - start_m) / band.velocity_mps;
+  run.settings.to_s = request.settings.from_s + (run.to_m - start_m) / band.velocity_mps;
   if (!(run.settings.to_s - run.settings.from_s >= run.settings.output_dt_s)) return std::nullopt;
   return run;
 }
@@ -191,21 +194,23 @@ double trajectory_flight_work(const vehicle::Vehicle& vehicle, const response::T
 }
 
 JobEstimate estimate_trajectory_response_job(const json& job) {
-  const TrajectoryRequest r = read_trajectory_request(job);
-  const auto size = response::trajectory_size(r.settings);
-  const double reps = static_cast<double>(r.reps.size()), coords = static_cast<double>(r.coordinates.size());
-  const double per_step = trajectory_step_work(*r.vehicle, r.reps.size());
+  const TrajectoryRequest request = read_trajectory_request(job);
+  const auto size = response::trajectory_size(request.settings);
+  const double reps = static_cast<double>(request.reps.size()), coords = static_cast<double>(request.coordinates.size());
+  const double per_step = trajectory_step_work(*request.vehicle, request.reps.size());
   JobEstimate estimate;
-  estimate.work = trajectory_flight_work(*r.vehicle, r.settings, r.reps.size());
+  estimate.work = trajectory_flight_work(*request.vehicle, request.settings, request.reps.size());
   estimate.result_bytes = 4000.0 + static_cast<double>(size.outputs) * (reps * coords + 2.0) * 22.0 + reps * coords * 300.0;
-  if (r.compare_frozen) {
+  if (request.compare_frozen) {
     // Each overlay band flies at most the flight's altitude range at its own velocity.
-    for (const auto* b : overlay_bands(r)) {
+    for (const auto* b : overlay_bands(request)) {
       const auto window = response::band_window(*b);
-      const double duration = (window.to_m - response::table_altitude_m(*r.vehicle, r.settings.from_s)) / b->velocity_mps;
+      const double duration =
+          (window.to_m - response::table_altitude_m(*request.vehicle, request.settings.from_s)) / b->velocity_mps;
       const double steps = std::max(0.0, duration) / size.step_s;
       estimate.work += steps * per_step;
-      estimate.result_bytes += (window.to_m - window.from_m) / (b->velocity_mps * r.settings.output_dt_s) * (reps * coords + 2.0) * 22.0;
+      estimate.result_bytes +=
+          (window.to_m - window.from_m) / (b->velocity_mps * request.settings.output_dt_s) * (reps * coords + 2.0) * 22.0;
     }
   }
   estimate.work_pointer = "/flight_time_s";
@@ -215,9 +220,9 @@ JobEstimate estimate_trajectory_response_job(const json& job) {
 
 namespace {
 
-response::TrajectoryResponse fly_trajectory(const TrajectoryRequest& r, const response::TrajectorySettings& s) {
+response::TrajectoryResponse fly_trajectory(const TrajectoryRequest& request, const response::TrajectorySettings& s) {
   try {
-    return response::trajectory_response(*r.vehicle, *r.wind, r.reps, r.coordinates, s);
+    return response::trajectory_response(*request.vehicle, *request.wind, request.reps, request.coordinates, s);
   } catch (const ParameterError& e) {
     rethrow_parameter_error(e, "");
   } catch (const std::invalid_argument& e) {
@@ -231,19 +236,19 @@ struct TrajectoryHistories {
 };
 
 // Every history and its maximum, with a warning for a maximum inside the start's transient.
-TrajectoryHistories trajectory_histories(const TrajectoryRequest& r, const response::TrajectoryResponse& t,
+TrajectoryHistories trajectory_histories(const TrajectoryRequest& request, const response::TrajectoryResponse& t,
                                          json& warnings) {
   TrajectoryHistories out;
-  for (const auto& code : r.codes) {
-    for (const auto& name : r.coordinates) {
+  for (const auto& code : request.codes) {
+    for (const auto& name : request.coordinates) {
       const auto& values = t.responses.at(code).at(name);
       out.responses[code][name] = values;
       json row = maxima_row(code, name, values, t.time_s, t.altitude_m);
-      if (row["time_s"].is_number() && row["time_s"].get<double>() < r.settings.from_s + kStartTransientS && name != "y0") {
+      if (row["time_s"].is_number() && row["time_s"].get<double>() < request.settings.from_s + kStartTransientS && name != "y0") {
         warnings.push_back({{"code", "maximum-in-start-transient"},
                             {"pointer", "/flight_time_s/from"},
                             {"detail", "the largest |" + name + "| of " + code + " comes " +
-                                           json(row["time_s"].get<double>() - r.settings.from_s).dump() +
+                                           json(row["time_s"].get<double>() - request.settings.from_s).dump() +
                                            " s after the start, where the response still carries the transient of the wind switched on at the start altitude: start the flight earlier"}});
       }
       out.maxima.push_back(std::move(row));
@@ -253,13 +258,13 @@ TrajectoryHistories trajectory_histories(const TrajectoryRequest& r, const respo
 }
 
 // Ratios on the paired extremes of the whole flight, against altitude as the other kinds pair.
-json trajectory_ratio_rows(const json& job, const TrajectoryRequest& r, const response::TrajectoryResponse& t,
+json trajectory_ratio_rows(const json& job, const TrajectoryRequest& request, const response::TrajectoryResponse& t,
                            json& warnings) {
   const statistics::PairingOptions pairing = wind_pairing_settings_from_job(job);
   json ratio_rows = json::array();
   try {
-    const auto analysis = statistics::analyze_band(t.altitude_m, t.responses, r.codes, r.coordinates, r.reference,
-                                                   r.settings.from_s, pairing);
+    const auto analysis = statistics::analyze_band(t.altitude_m, t.responses, request.codes, request.coordinates, request.reference,
+                                                   request.settings.from_s, pairing);
     for (const auto& row : analysis.rows) {
       ratio_rows.push_back(paired_ratio_row_json(row));  // flight_time_s: the flight's start
     }
@@ -270,7 +275,7 @@ json trajectory_ratio_rows(const json& job, const TrajectoryRequest& r, const re
 }
 
 // Stability along the flight: each band's frozen roots, whether the flight stayed bounded.
-json trajectory_stability(const TrajectoryRequest& r, const response::TrajectoryResponse& t, json& warnings) {
+json trajectory_stability(const TrajectoryRequest& request, const response::TrajectoryResponse& t, json& warnings) {
   json stability_bands = json::array();
   bool frozen_stable = true;
   for (const auto& s : t.stability) {
@@ -286,7 +291,7 @@ json trajectory_stability(const TrajectoryRequest& r, const response::Trajectory
                           {"detail", "the frozen state matrix at " + json(s.flight_time_s).dump() +
                                          " s has a root with real part " + json(s.max_real_part_per_s).dump() + " 1/s"}});
     }
-    if (!r.settings.frozen_at_s && s.altitude_differs_from_table()) {
+    if (!request.settings.frozen_at_s && s.altitude_differs_from_table()) {
       warnings.push_back({{"code", "altitude-differs-from-table"}, {"pointer", "/flight_time_s"},
                           {"detail", "at " + json(s.flight_time_s).dump() + " s the vertical flight is at " +
                                          json(std::round(s.altitude_m)).dump() + " m, the band's table at " +
@@ -305,10 +310,10 @@ json trajectory_stability(const TrajectoryRequest& r, const response::Trajectory
                     "IEEE Trans. Autom. Control 14, 1969, 780-781)"}};
 }
 
-json trajectory_units(const TrajectoryRequest& r) {
+json trajectory_units(const TrajectoryRequest& request) {
   json units = {{"time_s", "s"}, {"altitude_m", "m"}};
   for (const auto& [group, unit] : response::model_coordinate_unit_groups()) units[group] = unit;
-  for (const auto& c : r.coordinates) {
+  for (const auto& c : request.coordinates) {
     if (const auto unit = response::load_indicator_unit(c)) units[c] = *unit;
   }
   return units;
@@ -316,7 +321,7 @@ json trajectory_units(const TrajectoryRequest& r) {
 
 // The frozen bands' responses over their windows of the same wind, their maxima and each
 // coordinate's trajectory maximum against the largest frozen one (`maxima` the trajectory's rows).
-json frozen_band_overlays(const TrajectoryRequest& r, const response::TrajectoryResponse& t,
+json frozen_band_overlays(const TrajectoryRequest& request, const response::TrajectoryResponse& t,
                           const std::vector<const vehicle::VehicleBand*>& overlays, const json& maxima,
                           JobContext& context, double runs) {
   json bands = json::array();
@@ -324,9 +329,9 @@ json frozen_band_overlays(const TrajectoryRequest& r, const response::Trajectory
   const double start_m = t.altitude_m.front(), end_m = t.altitude_m.back();
   std::size_t done = 0;
   for (const auto* band : overlays) {
-    const auto plan = overlay_run(r, *band, start_m, end_m);
+    const auto plan = overlay_run(request, *band, start_m, end_m);
     if (!plan) continue;
-    const auto f = fly_trajectory(r, plan->settings);
+    const auto f = fly_trajectory(request, plan->settings);
     std::vector<std::size_t> keep;
     for (std::size_t k = 0; k < f.altitude_m.size(); ++k) {
       if (f.altitude_m[k] >= plan->from_m - 1e-9 && f.altitude_m[k] <= plan->to_m + 1e-9) keep.push_back(k);
@@ -337,8 +342,8 @@ json frozen_band_overlays(const TrajectoryRequest& r, const response::Trajectory
       time.push_back(time_at_altitude(t.time_s, t.altitude_m, f.altitude_m[k]));
     }
     json per_rep = json::object();
-    for (const auto& code : r.codes) {
-      for (const auto& name : r.coordinates) {
+    for (const auto& code : request.codes) {
+      for (const auto& name : request.coordinates) {
         std::vector<double> values;
         for (auto k : keep) values.push_back(f.responses.at(code).at(name)[k]);
         json row = maxima_row(code, name, values, time, altitude);
@@ -358,8 +363,8 @@ json frozen_band_overlays(const TrajectoryRequest& r, const response::Trajectory
     context.progress((2.0 + static_cast<double>(done++)) / runs);
   }
   json frozen_rows = json::array(), comparison = json::array();
-  for (const auto& code : r.codes) {
-    for (const auto& name : r.coordinates) {
+  for (const auto& code : request.codes) {
+    for (const auto& name : request.coordinates) {
       const auto found = frozen_max.find({code, name});
       if (found == frozen_max.end()) continue;
       frozen_rows.push_back(found->second);
@@ -378,35 +383,35 @@ json frozen_band_overlays(const TrajectoryRequest& r, const response::Trajectory
 }  // namespace
 
 json run_trajectory_response_job(const json& job, JobContext& context) {
-  const TrajectoryRequest r = read_trajectory_request(job);
-  const auto& vehicle = *r.vehicle;
-  const auto& wind = *r.wind;
-  const auto overlays = r.compare_frozen ? overlay_bands(r) : std::vector<const vehicle::VehicleBand*>();
+  const TrajectoryRequest request = read_trajectory_request(job);
+  const auto& vehicle = *request.vehicle;
+  const auto& wind = *request.wind;
+  const auto overlays = request.compare_frozen ? overlay_bands(request) : std::vector<const vehicle::VehicleBand*>();
   const double runs = 1.0 + static_cast<double>(overlays.size());
-  const response::TrajectoryResponse t = fly_trajectory(r, r.settings);
+  const response::TrajectoryResponse t = fly_trajectory(request, request.settings);
   context.progress(1.0 / runs);
 
   // The warnings in the order the parts are written: maxima, ratios, stability.
   json warnings = json::array();
-  TrajectoryHistories histories = trajectory_histories(r, t, warnings);
-  json ratio_rows = trajectory_ratio_rows(job, r, t, warnings);
-  json stability = trajectory_stability(r, t, warnings);
-  json coefficients = r.settings.frozen_at_s ? json({{"frozen_at_s", *r.settings.frozen_at_s}}) : json("interpolated");
+  TrajectoryHistories histories = trajectory_histories(request, t, warnings);
+  json ratio_rows = trajectory_ratio_rows(job, request, t, warnings);
+  json stability = trajectory_stability(request, t, warnings);
+  json coefficients = request.settings.frozen_at_s ? json({{"frozen_at_s", *request.settings.frozen_at_s}}) : json("interpolated");
   json result = {
       {"kind", "trajectory_response"},
       {"vehicle", vehicle.name},
       {"wind", {{"component", wind.component()}, {"altitude_range_m", {wind.min_altitude_m(), wind.max_altitude_m()}}}},
-      {"flight_time_s", {{"from", r.settings.from_s}, {"to", r.settings.to_s}}},
+      {"flight_time_s", {{"from", request.settings.from_s}, {"to", request.settings.to_s}}},
       {"coefficients", coefficients},
-      {"units", trajectory_units(r)},
-      {"integration", {{"method", "rk4"}, {"order", 4}, {"step_s", t.step_s}, {"steps", t.steps}, {"output_dt_s", r.settings.output_dt_s}}},
+      {"units", trajectory_units(request)},
+      {"integration", {{"method", "rk4"}, {"order", 4}, {"step_s", t.step_s}, {"steps", t.steps}, {"output_dt_s", request.settings.output_dt_s}}},
       {"band_times_s", t.band_times_s},
       {"history", {{"time_s", t.time_s}, {"altitude_m", t.altitude_m}, {"responses", std::move(histories.responses)}}},
       {"maxima", {{"rows", std::move(histories.maxima)}}},
-      {"ratios", {{"reference", r.reference}, {"rows", std::move(ratio_rows)}}},
+      {"ratios", {{"reference", request.reference}, {"rows", std::move(ratio_rows)}}},
       {"stability", std::move(stability)}};
-  if (r.compare_frozen) {
-    result["frozen"] = frozen_band_overlays(r, t, overlays, result["maxima"]["rows"], context, runs);
+  if (request.compare_frozen) {
+    result["frozen"] = frozen_band_overlays(request, t, overlays, result["maxima"]["rows"], context, runs);
   }
   result["warnings"] = std::move(warnings);
   context.progress(1.0);

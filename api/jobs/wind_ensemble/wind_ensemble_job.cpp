@@ -413,8 +413,8 @@ struct RatioAggregate {
   json distribution, summary_line;
 };
 
-RatioAggregate ratio_aggregate(const BandEnsemblePlan& plan, const EnsembleAggregateOptions& a, std::size_t b, const std::string& c,
-                               const std::string& rep, int k, const ChannelValues& channel) {
+RatioAggregate ratio_aggregate(const BandEnsemblePlan& plan, const EnsembleAggregateOptions& options, std::size_t b,
+                               const std::string& c, const std::string& rep, int k, const ChannelValues& channel) {
   const double t = plan.bands[b]->flight_time_s;
   static const std::vector<double> kNone;
   const auto found = channel.values.find(kRatios[k]);
@@ -436,8 +436,8 @@ RatioAggregate ratio_aggregate(const BandEnsemblePlan& plan, const EnsembleAggre
     return {std::move(d), std::move(line)};
   }
   const auto s = statistics::summarize_sample(
-      finite, a.confidence, a.resamples,
-      statistics::statistic_seed(a.bootstrap_seed, std::to_string(b) + "/" + c + "/" + rep + "/" + kRatios[k]));
+      finite, options.confidence, options.resamples,
+      statistics::statistic_seed(options.bootstrap_seed, std::to_string(b) + "/" + c + "/" + rep + "/" + kRatios[k]));
   d.update({{"mean", s.mean}, {"median", s.median}, {"p05", s.p05}, {"p95", s.p95}, {"min", s.min},
             {"max", s.max}, {"ci", {s.ci_lower, s.ci_upper}}});
   if (reasons.contains(kRatios[k])) d["first_missing_reason"] = reasons[kRatios[k]];
@@ -445,7 +445,7 @@ RatioAggregate ratio_aggregate(const BandEnsemblePlan& plan, const EnsembleAggre
   // change reads as what it is ("-0.0031 % (95 % CI -0.0036 ... -0.0026 %)"), never "-0.0 %".
   const int decimals = plots::significant_decimals({100.0 * (s.mean - 1.0), 100.0 * (s.ci_upper - s.ci_lower)}, 1);
   std::string text = what + ": " + plots::signed_percent_change(s.mean, decimals) + " % (" +
-                     confidence_words(a.confidence) + " % CI " + plots::signed_percent_change(s.ci_lower, decimals) +
+                     confidence_words(options.confidence) + " % CI " + plots::signed_percent_change(s.ci_lower, decimals) +
                      " \u2026 " + plots::signed_percent_change(s.ci_upper, decimals) + " %)";
   if (d["missing"].get<std::size_t>() > 0) {
     text += ", " + std::to_string(finite.size()) + " of " + std::to_string(v.size()) + " profiles";
@@ -457,8 +457,8 @@ RatioAggregate ratio_aggregate(const BandEnsemblePlan& plan, const EnsembleAggre
 }
 
 // One band of the aggregate; its summary lines are appended to `summary`.
-json band_aggregate(const BandEnsemblePlan& plan, const EnsembleAggregateOptions& a, const ConcatenatedParts& parts, std::size_t b,
-                    json& summary) {
+json band_aggregate(const BandEnsemblePlan& plan, const EnsembleAggregateOptions& options, const ConcatenatedParts& parts,
+                    std::size_t b, json& summary) {
   const json& head = parts.ordered.front().at("bands").at(b);
   bool converged = true;
   // The earliest window opening and the latest settle times over the parts (a part without
@@ -490,7 +490,7 @@ json band_aggregate(const BandEnsemblePlan& plan, const EnsembleAggregateOptions
         entry[name] = std::move(values);
       }
       json maxima = json::object();
-      for (const char* name : kMaxima) maxima[name] = maxima_json(channel.values[name], a.percents, a.confidence);
+      for (const char* name : kMaxima) maxima[name] = maxima_json(channel.values[name], options.percents, options.confidence);
       entry["maxima"] = std::move(maxima);
       if (rep != plan.reference) {
         json ratios = json::object();
@@ -498,7 +498,7 @@ json band_aggregate(const BandEnsemblePlan& plan, const EnsembleAggregateOptions
           json values = json::array();
           for (double x : channel.values[kRatios[k]]) values.push_back(finite_or_null(x));
           entry[kRatios[k]] = std::move(values);
-          RatioAggregate r = ratio_aggregate(plan, a, b, c, rep, k, channel);
+          RatioAggregate r = ratio_aggregate(plan, options, b, c, rep, k, channel);
           ratios[kRatios[k]] = std::move(r.distribution);
           summary.push_back(std::move(r.summary_line));
         }
@@ -527,10 +527,10 @@ json band_aggregate(const BandEnsemblePlan& plan, const EnsembleAggregateOptions
 json aggregate_wind_ensemble(const WindEnsembleSetup& setup, const std::vector<json>& parts) {
   if (setup.trajectory) return aggregate_trajectory_ensemble(setup, parts);
   const BandEnsemblePlan& plan = *setup.bands;
-  const EnsembleAggregateOptions& a = setup.aggregate;
+  const EnsembleAggregateOptions& options = setup.aggregate;
   ConcatenatedParts concatenated = concatenate_parts(parts);
   json bands = json::array(), summary = json::array();
-  for (std::size_t b = 0; b < plan.bands.size(); ++b) bands.push_back(band_aggregate(plan, a, concatenated, b, summary));
+  for (std::size_t b = 0; b < plan.bands.size(); ++b) bands.push_back(band_aggregate(plan, options, concatenated, b, summary));
   const EnsembleWinds& winds = setup.profiles();
   json warnings = json::array();
   add_vehicle_warnings(warnings, setup.inline_vehicle, *plan.vehicle, plan.bands);
@@ -547,8 +547,8 @@ json aggregate_wind_ensemble(const WindEnsembleSetup& setup, const std::vector<j
           {"representations", plan.codes},
           {"coordinates", plan.coordinates},
           {"profiles", {{"count", concatenated.count}, {"source", winds.source()}, {"ids", std::move(concatenated.ids)}}},
-          {"settings", {{"percentiles", a.percents}, {"confidence", a.confidence},
-                        {"bootstrap", {{"resamples", a.resamples}, {"seed", a.bootstrap_seed}}}}},
+          {"settings", {{"percentiles", options.percents}, {"confidence", options.confidence},
+                        {"bootstrap", {{"resamples", options.resamples}, {"seed", options.bootstrap_seed}}}}},
           {"units", coordinate_units(plan.coordinates)},
           {"bands", std::move(bands)},
           {"summary", std::move(summary)},
@@ -599,13 +599,13 @@ JobEstimate estimate_wind_ensemble(const WindEnsembleSetup& setup) {
 namespace {
 
 EnsembleAggregateOptions aggregate_options(const json& job) {
-  EnsembleAggregateOptions a;
-  a.confidence = job.value("confidence", 0.95);
-  a.percents = job.value("percentiles", std::vector<double>{50.0, 95.0, 99.0, 99.865});
+  EnsembleAggregateOptions options;
+  options.confidence = job.value("confidence", 0.95);
+  options.percents = job.value("percentiles", std::vector<double>{50.0, 95.0, 99.0, 99.865});
   const json bootstrap = job.value("bootstrap", json::object());
-  a.resamples = bootstrap.value("resamples", std::size_t{1000});
-  a.bootstrap_seed = bootstrap.value("seed", std::uint64_t{1});
-  return a;
+  options.resamples = bootstrap.value("resamples", std::size_t{1000});
+  options.bootstrap_seed = bootstrap.value("seed", std::uint64_t{1});
+  return options;
 }
 
 }  // namespace

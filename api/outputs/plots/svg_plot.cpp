@@ -346,7 +346,7 @@ FigureLayout layout_figure(const Figure& figure) {
                                   " x values and " + std::to_string(s.y.size()) + " y values");
     }
   }
-  FigureLayout l;
+  FigureLayout layout;
   const double width = figure.width, height = figure.height;
   const double left = 84.0, right = 26.0;
   const double top = 58.0 + (figure.top_ticks.empty() ? 0.0 : 34.0) +
@@ -356,20 +356,20 @@ FigureLayout layout_figure(const Figure& figure) {
   for (std::size_t i = 0; i < figure.series.size(); ++i) {
     if (figure.series[i].label.empty()) continue;
     const double w = 30.0 + text_width(figure.series[i].label, kLegendFont) + 18.0;
-    if (l.legend_rows == 0 || (cursor + w > legend_width && cursor > 0.0)) {
-      ++l.legend_rows;
+    if (layout.legend_rows == 0 || (cursor + w > legend_width && cursor > 0.0)) {
+      ++layout.legend_rows;
       cursor = 0.0;
     }
-    l.legend.push_back({i, cursor, static_cast<double>(l.legend_rows - 1)});
+    layout.legend.push_back({i, cursor, static_cast<double>(layout.legend_rows - 1)});
     cursor += w;
   }
   const double bottom =
-      46.0 + l.legend_rows * kLegendRow + static_cast<double>(figure.notes.size()) * kNoteRow + 12.0;
-  l.plot_left = left;
-  l.plot_right = width - right;
-  l.plot_top = top;
-  l.plot_bottom = height - bottom;
-  if (l.plot_right - l.plot_left < 100.0 || l.plot_bottom - l.plot_top < 80.0) {
+      46.0 + layout.legend_rows * kLegendRow + static_cast<double>(figure.notes.size()) * kNoteRow + 12.0;
+  layout.plot_left = left;
+  layout.plot_right = width - right;
+  layout.plot_top = top;
+  layout.plot_bottom = height - bottom;
+  if (layout.plot_right - layout.plot_left < 100.0 || layout.plot_bottom - layout.plot_top < 80.0) {
     throw std::invalid_argument("the figure is too small for its plot area, legend and notes");
   }
 
@@ -390,10 +390,10 @@ FigureLayout layout_figure(const Figure& figure) {
   for (const ReferenceLine& line : figure.reference_lines) {
     (line.orientation == ReferenceLine::Orientation::Vertical ? xs : ys).push_back(line.at);
   }
-  l.xmap = map_axis(figure.x, std::move(xs), l.plot_left, l.plot_right);
-  l.ymap = map_axis(figure.y, std::move(ys), l.plot_bottom, l.plot_top);
-  l.clip_id = "plot-area-" + std::to_string(fnv1a(figure.title + "\n" + figure.subtitle) % 100000000u);
-  return l;
+  layout.xmap = map_axis(figure.x, std::move(xs), layout.plot_left, layout.plot_right);
+  layout.ymap = map_axis(figure.y, std::move(ys), layout.plot_bottom, layout.plot_top);
+  layout.clip_id = "plot-area-" + std::to_string(fnv1a(figure.title + "\n" + figure.subtitle) % 100000000u);
+  return layout;
 }
 
 std::string series_color(const Figure& figure, std::size_t i) {
@@ -403,7 +403,7 @@ std::string series_color(const Figure& figure, std::size_t i) {
 }
 
 // The document's head: background, the plot area's clip path, title and subtitle.
-void draw_header(const Figure& figure, const FigureLayout& l, std::string& svg) {
+void draw_header(const Figure& figure, const FigureLayout& layout, std::string& svg) {
   const double width = figure.width, height = figure.height;
   svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(width) + "\" height=\"" +
@@ -414,9 +414,9 @@ void draw_header(const Figure& figure, const FigureLayout& l, std::string& svg) 
          svg_number(height) + "\" fill=\"#ffffff\"/>\n";
   // The clip leaves a marker's width around the frame, so points on the edge show whole.
   constexpr double kMarkerRoom = 6.0;
-  svg += "<defs><clipPath id=\"" + l.clip_id + "\"><rect x=\"" + svg_number(l.plot_left - kMarkerRoom) + "\" y=\"" +
-         svg_number(l.plot_top - kMarkerRoom) + "\" width=\"" + svg_number(l.plot_right - l.plot_left + 2 * kMarkerRoom) +
-         "\" height=\"" + svg_number(l.plot_bottom - l.plot_top + 2 * kMarkerRoom) + "\"/></clipPath></defs>\n";
+  svg += "<defs><clipPath id=\"" + layout.clip_id + "\"><rect x=\"" + svg_number(layout.plot_left - kMarkerRoom) + "\" y=\"" +
+         svg_number(layout.plot_top - kMarkerRoom) + "\" width=\"" + svg_number(layout.plot_right - layout.plot_left + 2 * kMarkerRoom) +
+         "\" height=\"" + svg_number(layout.plot_bottom - layout.plot_top + 2 * kMarkerRoom) + "\"/></clipPath></defs>\n";
   // A long title is set smaller rather than cut at the edges (bold glyphs are ~0.66 em wide).
   const double title_glyphs = std::max(1.0, text_width(figure.title, 1.0) / 0.62);
   const double title_size = std::clamp((width - 24.0) / (0.66 * title_glyphs), 11.0, 17.0);
@@ -430,53 +430,53 @@ void draw_header(const Figure& figure, const FigureLayout& l, std::string& svg) 
   }
 }
 
-void draw_grid(const Figure& figure, const FigureLayout& l, std::string& svg) {
-  const AxisMap &xmap = l.xmap, &ymap = l.ymap;
+void draw_grid(const Figure& figure, const FigureLayout& layout, std::string& svg) {
+  const AxisMap &xmap = layout.xmap, &ymap = layout.ymap;
   svg += "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">\n";
   for (const double t : xmap.minor) {
     const double px = xmap.to_pixel(t);
-    svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(l.plot_top) + "\" x2=\"" + svg_number(px) +
-           "\" y2=\"" + svg_number(l.plot_bottom) + "\" stroke=\"#f1f1f1\"/>\n";
+    svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(layout.plot_top) + "\" x2=\"" + svg_number(px) +
+           "\" y2=\"" + svg_number(layout.plot_bottom) + "\" stroke=\"#f1f1f1\"/>\n";
   }
   for (const double t : ymap.minor) {
     const double py = ymap.to_pixel(t);
-    svg += "<line x1=\"" + svg_number(l.plot_left) + "\" y1=\"" + svg_number(py) + "\" x2=\"" +
-           svg_number(l.plot_right) + "\" y2=\"" + svg_number(py) + "\" stroke=\"#f1f1f1\"/>\n";
+    svg += "<line x1=\"" + svg_number(layout.plot_left) + "\" y1=\"" + svg_number(py) + "\" x2=\"" +
+           svg_number(layout.plot_right) + "\" y2=\"" + svg_number(py) + "\" stroke=\"#f1f1f1\"/>\n";
   }
   for (const auto& [t, label] : xmap.labelled) {
     const double px = xmap.to_pixel(t);
-    svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(l.plot_top) + "\" x2=\"" + svg_number(px) +
-           "\" y2=\"" + svg_number(l.plot_bottom) + "\"/>\n";
+    svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(layout.plot_top) + "\" x2=\"" + svg_number(px) +
+           "\" y2=\"" + svg_number(layout.plot_bottom) + "\"/>\n";
   }
   for (const auto& [t, label] : ymap.labelled) {
     const double py = ymap.to_pixel(t);
-    svg += "<line x1=\"" + svg_number(l.plot_left) + "\" y1=\"" + svg_number(py) + "\" x2=\"" +
-           svg_number(l.plot_right) + "\" y2=\"" + svg_number(py) + "\"/>\n";
+    svg += "<line x1=\"" + svg_number(layout.plot_left) + "\" y1=\"" + svg_number(py) + "\" x2=\"" +
+           svg_number(layout.plot_right) + "\" y2=\"" + svg_number(py) + "\"/>\n";
   }
   svg += "</g>\n";
   // A zero line on a linear y axis that crosses zero: the responses swing about it.
   if (figure.y.scale == Scale::Linear && ymap.lo < 0.0 && ymap.hi > 0.0) {
     const double py = ymap.to_pixel(0.0);
-    svg += "<line class=\"zero\" x1=\"" + svg_number(l.plot_left) + "\" y1=\"" + svg_number(py) +
-           "\" x2=\"" + svg_number(l.plot_right) + "\" y2=\"" + svg_number(py) +
+    svg += "<line class=\"zero\" x1=\"" + svg_number(layout.plot_left) + "\" y1=\"" + svg_number(py) +
+           "\" x2=\"" + svg_number(layout.plot_right) + "\" y2=\"" + svg_number(py) +
            "\" stroke=\"#9a9a9a\" stroke-width=\"1\"/>\n";
   }
 }
 
 // Tick labels and titles of the x, y and (where given) top axes.
-void draw_axes(const Figure& figure, const FigureLayout& l, std::string& svg) {
-  const AxisMap &xmap = l.xmap, &ymap = l.ymap;
+void draw_axes(const Figure& figure, const FigureLayout& layout, std::string& svg) {
+  const AxisMap &xmap = layout.xmap, &ymap = layout.ymap;
   svg += "<g class=\"x-axis\" fill=\"#222222\">\n";
   for (const auto& [t, label] : xmap.labelled) {
-    svg += text_element(xmap.to_pixel(t), l.plot_bottom + 17, "middle", kTickFont, xml_escape(label));
+    svg += text_element(xmap.to_pixel(t), layout.plot_bottom + 17, "middle", kTickFont, xml_escape(label));
   }
-  svg += text_element((l.plot_left + l.plot_right) / 2, l.plot_bottom + 37, "middle", kLabelFont,
+  svg += text_element((layout.plot_left + layout.plot_right) / 2, layout.plot_bottom + 37, "middle", kLabelFont,
                       axis_title(figure.x, xmap.exponent), "class=\"axis-label\"");
   svg += "</g>\n<g class=\"y-axis\" fill=\"#222222\">\n";
   for (const auto& [t, label] : ymap.labelled) {
-    svg += text_element(l.plot_left - 7, ymap.to_pixel(t) + 4, "end", kTickFont, xml_escape(label));
+    svg += text_element(layout.plot_left - 7, ymap.to_pixel(t) + 4, "end", kTickFont, xml_escape(label));
   }
-  const double ymid = (l.plot_top + l.plot_bottom) / 2;
+  const double ymid = (layout.plot_top + layout.plot_bottom) / 2;
   svg += text_element(18, ymid, "middle", kLabelFont, axis_title(figure.y, ymap.exponent),
                       "class=\"axis-label\" transform=\"rotate(-90 18 " + svg_number(ymid) + ")\"");
   svg += "</g>\n";
@@ -485,16 +485,16 @@ void draw_axes(const Figure& figure, const FigureLayout& l, std::string& svg) {
   for (const auto& [t, label] : figure.top_ticks) {
     if (t < std::min(xmap.lo, xmap.hi) || t > std::max(xmap.lo, xmap.hi)) continue;
     const double px = xmap.to_pixel(t);
-    svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(l.plot_top) + "\" x2=\"" +
-           svg_number(px) + "\" y2=\"" + svg_number(l.plot_top - 5) + "\" stroke=\"#222222\"/>\n";
-    svg += text_element(px, l.plot_top - 8, "middle", 11, xml_escape(label));
+    svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(layout.plot_top) + "\" x2=\"" +
+           svg_number(px) + "\" y2=\"" + svg_number(layout.plot_top - 5) + "\" stroke=\"#222222\"/>\n";
+    svg += text_element(px, layout.plot_top - 8, "middle", 11, xml_escape(label));
   }
-  svg += text_element((l.plot_left + l.plot_right) / 2, l.plot_top - 24, "middle", 12,
+  svg += text_element((layout.plot_left + layout.plot_right) / 2, layout.plot_top - 24, "middle", 12,
                       xml_escape(figure.top_label), "class=\"axis-label\"");
   svg += "</g>\n";
 }
 
-void draw_reference_lines(const Figure& figure, const FigureLayout& l, std::string& svg) {
+void draw_reference_lines(const Figure& figure, const FigureLayout& layout, std::string& svg) {
   // Labels of vertical lines go in rows from the top of the plot: each takes the first row where
   // it clears the labels already there (close mode frequencies would otherwise print over each
   // other), and one that would run past the right edge is set to the left of its line.
@@ -505,12 +505,12 @@ void draw_reference_lines(const Figure& figure, const FigureLayout& l, std::stri
     if (!usable(line.at, vertical ? figure.x.scale : figure.y.scale)) continue;
     svg += "<g class=\"reference-line\" data-label=\"" + xml_escape(line.label) + "\">";
     if (vertical) {
-      const double px = l.xmap.to_pixel(line.at);
-      svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(l.plot_top) + "\" x2=\"" +
-             svg_number(px) + "\" y2=\"" + svg_number(l.plot_bottom) +
+      const double px = layout.xmap.to_pixel(line.at);
+      svg += "<line x1=\"" + svg_number(px) + "\" y1=\"" + svg_number(layout.plot_top) + "\" x2=\"" +
+             svg_number(px) + "\" y2=\"" + svg_number(layout.plot_bottom) +
              "\" stroke=\"#555555\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"/>";
       const double w = text_width(line.label, kLabelFont);
-      const bool left = px + 4 + w > l.plot_right;
+      const bool left = px + 4 + w > layout.plot_right;
       const double x0 = left ? px - 4 - w : px + 4, x1 = x0 + w;
       std::size_t row = 0;
       const auto clear = [&](std::size_t r) {
@@ -522,14 +522,14 @@ void draw_reference_lines(const Figure& figure, const FigureLayout& l, std::stri
       while (row < rows.size() && !clear(row)) ++row;
       if (row == rows.size()) rows.emplace_back();
       rows[row].emplace_back(x0, x1);
-      svg += text_element(left ? px - 4 : px + 4, l.plot_top + 14 + kLabelRow * static_cast<double>(row),
+      svg += text_element(left ? px - 4 : px + 4, layout.plot_top + 14 + kLabelRow * static_cast<double>(row),
                           left ? "end" : "start", kLabelFont, xml_escape(line.label), "fill=\"#333333\"");
     } else {
-      const double py = l.ymap.to_pixel(line.at);
-      svg += "<line x1=\"" + svg_number(l.plot_left) + "\" y1=\"" + svg_number(py) + "\" x2=\"" +
-             svg_number(l.plot_right) + "\" y2=\"" + svg_number(py) +
+      const double py = layout.ymap.to_pixel(line.at);
+      svg += "<line x1=\"" + svg_number(layout.plot_left) + "\" y1=\"" + svg_number(py) + "\" x2=\"" +
+             svg_number(layout.plot_right) + "\" y2=\"" + svg_number(py) +
              "\" stroke=\"#555555\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"/>";
-      svg += text_element(l.plot_right - 4, py - 5, "end", 11.5, xml_escape(line.label),
+      svg += text_element(layout.plot_right - 4, py - 5, "end", 11.5, xml_escape(line.label),
                           "fill=\"#333333\"");
     }
     svg += "</g>\n";
@@ -538,7 +538,7 @@ void draw_reference_lines(const Figure& figure, const FigureLayout& l, std::stri
 
 // One series: runs of drawable points (a point off a log axis breaks the line) as polylines
 // thinned to the pixel columns, and markers.
-void draw_series(const Figure& figure, const FigureLayout& l, std::size_t i, std::string& svg) {
+void draw_series(const Figure& figure, const FigureLayout& layout, std::size_t i, std::string& svg) {
   const Series& s = figure.series[i];
   const std::string color = series_color(figure, i);
   svg += "<g class=\"series\" data-label=\"" + xml_escape(s.label) + "\" data-points=\"" +
@@ -549,7 +549,7 @@ void draw_series(const Figure& figure, const FigureLayout& l, std::size_t i, std
       if (!runs.back().empty()) runs.emplace_back();
       continue;
     }
-    runs.back().push_back({l.xmap.to_pixel(s.x[k]), l.ymap.to_pixel(s.y[k])});
+    runs.back().push_back({layout.xmap.to_pixel(s.x[k]), layout.ymap.to_pixel(s.y[k])});
   }
   if (s.style != SeriesStyle::Markers) {
     const std::string stroke = " fill=\"none\" stroke=\"" + color +
@@ -576,13 +576,13 @@ void draw_series(const Figure& figure, const FigureLayout& l, std::size_t i, std
   svg += "</g>\n";
 }
 
-void draw_legend_and_notes(const Figure& figure, const FigureLayout& l, std::string& svg) {
-  const double legend_top = l.plot_bottom + 46.0;
+void draw_legend_and_notes(const Figure& figure, const FigureLayout& layout, std::string& svg) {
+  const double legend_top = layout.plot_bottom + 46.0;
   svg += "<g class=\"legend\" font-size=\"" + svg_number(kLegendFont) + "\" fill=\"#222222\">\n";
-  for (const LegendEntry& entry : l.legend) {
+  for (const LegendEntry& entry : layout.legend) {
     const Series& s = figure.series[entry.series];
     const std::string color = series_color(figure, entry.series);
-    const double x = l.plot_left + entry.x, y = legend_top + entry.y * kLegendRow + 9.0;
+    const double x = layout.plot_left + entry.x, y = legend_top + entry.y * kLegendRow + 9.0;
     svg += "<g class=\"legend-entry\">";
     if (s.style != SeriesStyle::Markers) {
       svg += "<line x1=\"" + svg_number(x) + "\" y1=\"" + svg_number(y) + "\" x2=\"" + svg_number(x + 24) +
@@ -596,9 +596,9 @@ void draw_legend_and_notes(const Figure& figure, const FigureLayout& l, std::str
   svg += "</g>\n";
   if (figure.notes.empty()) return;
   svg += "<g class=\"notes\" fill=\"#444444\">\n";
-  const double notes_top = legend_top + l.legend_rows * kLegendRow + 12.0;
+  const double notes_top = legend_top + layout.legend_rows * kLegendRow + 12.0;
   for (std::size_t k = 0; k < figure.notes.size(); ++k) {
-    svg += text_element(l.plot_left, notes_top + static_cast<double>(k) * kNoteRow, "start",
+    svg += text_element(layout.plot_left, notes_top + static_cast<double>(k) * kNoteRow, "start",
                         kNoteFont, xml_escape(figure.notes[k]));
   }
   svg += "</g>\n";
@@ -607,21 +607,21 @@ void draw_legend_and_notes(const Figure& figure, const FigureLayout& l, std::str
 }  // namespace
 
 std::string render_svg(const Figure& figure) {
-  const FigureLayout l = layout_figure(figure);
+  const FigureLayout layout = layout_figure(figure);
   std::string svg;
   svg.reserve(64 * 1024);
-  draw_header(figure, l, svg);
-  draw_grid(figure, l, svg);
-  draw_axes(figure, l, svg);
+  draw_header(figure, layout, svg);
+  draw_grid(figure, layout, svg);
+  draw_axes(figure, layout, svg);
   // Reference lines, then the data, both clipped to the plot area.
-  svg += "<g clip-path=\"url(#" + l.clip_id + ")\">\n";
-  draw_reference_lines(figure, l, svg);
-  for (std::size_t i = 0; i < figure.series.size(); ++i) draw_series(figure, l, i, svg);
+  svg += "<g clip-path=\"url(#" + layout.clip_id + ")\">\n";
+  draw_reference_lines(figure, layout, svg);
+  for (std::size_t i = 0; i < figure.series.size(); ++i) draw_series(figure, layout, i, svg);
   svg += "</g>\n";
-  svg += "<rect class=\"frame\" x=\"" + svg_number(l.plot_left) + "\" y=\"" + svg_number(l.plot_top) +
-         "\" width=\"" + svg_number(l.plot_right - l.plot_left) + "\" height=\"" +
-         svg_number(l.plot_bottom - l.plot_top) + "\" fill=\"none\" stroke=\"#333333\"/>\n";
-  draw_legend_and_notes(figure, l, svg);
+  svg += "<rect class=\"frame\" x=\"" + svg_number(layout.plot_left) + "\" y=\"" + svg_number(layout.plot_top) +
+         "\" width=\"" + svg_number(layout.plot_right - layout.plot_left) + "\" height=\"" +
+         svg_number(layout.plot_bottom - layout.plot_top) + "\" fill=\"none\" stroke=\"#333333\"/>\n";
+  draw_legend_and_notes(figure, layout, svg);
   svg += "</svg>\n";
   return svg;
 }
