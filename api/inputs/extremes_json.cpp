@@ -7,16 +7,28 @@
 namespace aeroresp::api {
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
+namespace {
+
+// job["selection"] read over `options` by `read`, then checked with the problem under
+// /selection; `options` as given when the job has no selection.
+template <typename Options, typename Read>
+Options read_over_job_selection(const nlohmann::json& job, Options options, Read read) {
+  if (!job.contains("selection")) return options;
+  read(job.at("selection"), options);
+  with_parameter_pointer("/selection", [&] { options.validate(); });
+  return options;
+}
+
+}  // namespace
+
 statistics::EnvelopeSelection envelope_selection_from_job(const nlohmann::json& job) {
-  statistics::EnvelopeSelection s;
-  if (!job.contains("selection")) return s;
-  const auto& j = job.at("selection");
-  s.min_excursion_fraction = j.value("min_excursion_fraction", s.min_excursion_fraction);
-  s.min_range_fraction = j.value("min_range_fraction", s.min_range_fraction);
-  s.min_separation_m = j.value("min_separation_m", s.min_separation_m);
-  s.include_record_ends = j.value("include_record_ends", s.include_record_ends);
-  with_parameter_pointer("/selection", [&] { s.validate(); });
-  return s;
+  return read_over_job_selection(job, statistics::EnvelopeSelection{},
+                                 [](const nlohmann::json& j, statistics::EnvelopeSelection& s) {
+                                   s.min_excursion_fraction = j.value("min_excursion_fraction", s.min_excursion_fraction);
+                                   s.min_range_fraction = j.value("min_range_fraction", s.min_range_fraction);
+                                   s.min_separation_m = j.value("min_separation_m", s.min_separation_m);
+                                   s.include_record_ends = j.value("include_record_ends", s.include_record_ends);
+                                 });
 }
 
 nlohmann::json extreme_point_json(const statistics::ExtremePoint& p) {
@@ -50,17 +62,16 @@ nlohmann::json ratio_table_json(const std::string& reference, const std::vector<
 }
 
 statistics::PairingOptions wind_pairing_settings_from_job(const nlohmann::json& job) {
-  statistics::PairingOptions p;
-  p.selection = envelope_selection_from_job(job);
-  const bool has = job.contains("selection");
-  if (!has || !job.at("selection").contains("min_range_fraction")) p.selection.min_range_fraction = 0.0;
-  if (!has) return p;
-  const auto& j = job.at("selection");
-  p.match_tolerance_m = j.value("match_tolerance_m", p.match_tolerance_m);
-  p.min_fit_excursions = j.value("min_fit_excursions", p.min_fit_excursions);
-  p.min_reference_swing_fraction = j.value("min_reference_swing_fraction", p.min_reference_swing_fraction);
-  with_parameter_pointer("/selection", [&] { p.validate(); });
-  return p;
+  statistics::PairingOptions defaults;
+  defaults.selection = envelope_selection_from_job(job);
+  if (!job.contains("selection") || !job.at("selection").contains("min_range_fraction")) {
+    defaults.selection.min_range_fraction = 0.0;
+  }
+  return read_over_job_selection(job, defaults, [](const nlohmann::json& j, statistics::PairingOptions& p) {
+    p.match_tolerance_m = j.value("match_tolerance_m", p.match_tolerance_m);
+    p.min_fit_excursions = j.value("min_fit_excursions", p.min_fit_excursions);
+    p.min_reference_swing_fraction = j.value("min_reference_swing_fraction", p.min_reference_swing_fraction);
+  });
 }
 
 nlohmann::json extreme_summary_json(const statistics::ExtremeSummary& s) {

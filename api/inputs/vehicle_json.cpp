@@ -26,6 +26,14 @@ const json& member(const json& obj, const std::string& pointer, std::string_view
   return FieldReader(obj, pointer).member(key);
 }
 
+// j[key] when given, else an empty array; 422 at `pointer` (j's key) when it is not an array.
+const json& optional_array_member(const json& j, const std::string& pointer, const char* key) {
+  static const json empty = json::array();
+  const json& list = j.contains(key) ? j.at(key) : empty;
+  if (!list.is_array()) invalid_value(pointer, std::string("'") + key + "' must be an array");
+  return list;
+}
+
 double number(const json& obj, const std::string& pointer, std::string_view key) {
   return FieldReader(obj, pointer).number(key);
 }
@@ -124,9 +132,7 @@ void parse_flight_state(const json& j, const std::string& p, vehicle::VehicleBan
 std::vector<vehicle::BendingMode> parse_bending_modes(const json& j, const std::string& p, double gimbal_station_m) {
   std::vector<vehicle::BendingMode> out;
   const std::string bp = append_json_pointer(p, "bending_modes");
-  const json empty = json::array();
-  const json& modes = j.contains("bending_modes") ? j.at("bending_modes") : empty;
-  if (!modes.is_array()) invalid_value(bp, "'bending_modes' must be an array");
+  const json& modes = optional_array_member(j, bp, "bending_modes");
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const std::string mp = append_json_pointer(bp, std::to_string(i));
     check_known_fields(modes[i], mp, {"frequency_hz", "damping_ratio", "generalized_mass_kg", "shape", "bending_moment"});
@@ -156,11 +162,9 @@ std::vector<vehicle::BendingMode> parse_bending_modes(const json& j, const std::
 }
 
 std::vector<vehicle::SloshMode> parse_slosh_modes(const json& j, const std::string& p, const geometry::BodyOfRevolution& body) {
-  const json empty = json::array();
   std::vector<vehicle::SloshMode> out;
   const std::string slp = append_json_pointer(p, "slosh_modes");
-  const json& slosh = j.contains("slosh_modes") ? j.at("slosh_modes") : empty;
-  if (!slosh.is_array()) invalid_value(slp, "'slosh_modes' must be an array");
+  const json& slosh = optional_array_member(j, slp, "slosh_modes");
   for (std::size_t i = 0; i < slosh.size(); ++i) {
     const std::string sp = append_json_pointer(slp, std::to_string(i));
     check_known_fields(slosh[i], sp, {"mass_kg", "station_m", "frequency_hz", "damping_ratio", "tank"});
@@ -299,9 +303,7 @@ vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
   }
   // Named load stations: coordinates lateral_acceleration@<name>, bending_moment@<name>.
   const std::string st_p = append_json_pointer(p, "stations");
-  const json empty = json::array();
-  const json& named = j.contains("stations") ? j.at("stations") : empty;
-  if (!named.is_array()) invalid_value(st_p, "'stations' must be an array");
+  const json& named = optional_array_member(j, st_p, "stations");
   for (std::size_t i = 0; i < named.size(); ++i) {
     const std::string sp = append_json_pointer(st_p, std::to_string(i));
     if (!named[i].is_object()) invalid_value(sp, "a station is an object {name, station_m}");

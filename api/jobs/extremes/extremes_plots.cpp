@@ -26,17 +26,6 @@ std::string short_number(double v) {
   return buffer;
 }
 
-// Coordinates with statistics in any representation, in first-seen order.
-std::vector<std::string> coordinates(const json& extremes) {
-  std::vector<std::string> names;
-  for (const std::string& code : representation_order(extremes)) {
-    for (const auto& [name, stats] : extremes.at(code).items()) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    }
-  }
-  return names;
-}
-
 std::string subtitle_of(const json& result) {
   if (result.contains("flight_time_s") && result.at("flight_time_s").is_number()) {
     char text[96];
@@ -133,7 +122,7 @@ Figure envelope_figure(std::string title, std::string subtitle, std::string y_la
 std::vector<PlotInfo> extremes_plots(const json& result) {
   std::vector<PlotInfo> list;
   const json& extremes = member(result, "extremes");
-  for (const std::string& c : coordinates(extremes)) {
+  for (const std::string& c : representation_coordinates(extremes)) {
     list.push_back({std::string(kPointsPrefix) + c, "Selected envelope extremes of " + coordinate_title(c),
                     "envelope"});
     list.push_back({std::string(kExcursionsPrefix) + c,
@@ -149,7 +138,7 @@ std::optional<Figure> extremes_figure(const json& job_request, const json& resul
   const bool envelope = name.substr(0, kPointsPrefix.size()) == kPointsPrefix;
   if (!probability && !envelope) return std::nullopt;
   const std::string coordinate(name.substr(probability ? kExcursionsPrefix.size() : kPointsPrefix.size()));
-  const std::vector<std::string> known = coordinates(extremes);
+  const std::vector<std::string> known = representation_coordinates(extremes);
   if (std::find(known.begin(), known.end(), coordinate) == known.end()) return std::nullopt;
 
   if (probability) {

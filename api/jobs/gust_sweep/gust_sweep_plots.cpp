@@ -32,15 +32,8 @@ constexpr std::string_view kCoordinatePrefix = "coordinate_";
 
 // The coordinates of a coupled sweep's rows ({"coordinates": {rep: {coordinate: max}}}).
 std::vector<std::string> sweep_coordinates(const json& rows) {
-  std::vector<std::string> names;
-  if (!rows.is_array() || rows.empty()) return names;
-  const json& per_rep = member(rows.front(), "coordinates");
-  for (const std::string& code : representation_order(per_rep)) {
-    for (const auto& [name, v] : per_rep.at(code).items()) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    }
-  }
-  return names;
+  if (!rows.is_array() || rows.empty()) return {};
+  return representation_coordinates(member(rows.front(), "coordinates"));
 }
 
 std::string coordinate_sweep_title(const std::string& coordinate) {

@@ -1,6 +1,22 @@
 #include "api/jobs/impulse_response/impulse_response_tables.hpp"
 
 namespace aeroresp::api::csv {
+namespace {
+
+// A per-representation object of named values (the initial states, the decays): a row
+// (representation, name, value) each.
+void representation_value_rows(CsvWriter& w, const json& per_representation) {
+  for (const std::string& code : representation_order(per_representation)) {
+    for (const auto& [name, value] : per_representation.at(code).items()) {
+      w.field(code);
+      w.field(name);
+      w.cell(value);
+      w.end_row();
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<Table> impulse_response_tables(const json& result) {
   std::vector<Table> tables;
@@ -38,27 +54,11 @@ std::vector<Table> impulse_response_tables(const json& result) {
   }
   tables.push_back({"initial_conditions", [&result](CsvWriter& w) {
     w.header({"representation", "state", "value"});
-    const json& initial = member(result, "initial_conditions");
-    for (const std::string& code : representation_order(initial)) {
-      for (const auto& [state, value] : initial.at(code).items()) {
-        w.field(code);
-        w.field(state);
-        w.cell(value);
-        w.end_row();
-      }
-    }
+    representation_value_rows(w, member(result, "initial_conditions"));
   }});
   tables.push_back({"decay", [&result](CsvWriter& w) {
     w.header({"representation", "coordinate", "final_over_peak"});
-    const json& decay = member(result, "decay");
-    for (const std::string& code : representation_order(decay)) {
-      for (const auto& [coordinate, value] : decay.at(code).items()) {
-        w.field(code);
-        w.field(coordinate);
-        w.cell(value);
-        w.end_row();
-      }
-    }
+    representation_value_rows(w, member(result, "decay"));
   }});
   if (member(result, "steady_state").is_object()) {
     tables.push_back({"steady_state", [&result](CsvWriter& w) {

@@ -41,6 +41,22 @@ struct TrajectoryRequest {
   bool compare_frozen = false;
 };
 
+}  // namespace
+
+response::TrajectorySettings read_trajectory_settings(const json& job) {
+  response::TrajectorySettings settings;
+  const auto& flight = job.at("flight_time_s");
+  settings.from_s = flight.at("from").get<double>();
+  settings.to_s = flight.at("to").get<double>();
+  settings.output_dt_s = job.value("output_dt_s", 0.05);
+  if (job.contains("coefficients") && job.at("coefficients").is_object()) {
+    settings.frozen_at_s = job.at("coefficients").at("frozen_at_s").get<double>();
+  }
+  return settings;
+}
+
+namespace {
+
 TrajectoryRequest read_trajectory_request(const json& job) {
   TrajectoryRequest request;
   request.vehicle = resolve_job_vehicle(job);
@@ -65,13 +81,7 @@ TrajectoryRequest read_trajectory_request(const json& job) {
       invalid_value("/coordinates/" + std::to_string(c), *problem);
     }
   }
-  const auto& flight = job.at("flight_time_s");
-  request.settings.from_s = flight.at("from").get<double>();
-  request.settings.to_s = flight.at("to").get<double>();
-  request.settings.output_dt_s = job.value("output_dt_s", 0.05);
-  if (job.contains("coefficients") && job.at("coefficients").is_object()) {
-    request.settings.frozen_at_s = job.at("coefficients").at("frozen_at_s").get<double>();
-  }
+  request.settings = read_trajectory_settings(job);
   request.compare_frozen = job.value("compare_frozen", false);
   if (request.compare_frozen && request.settings.frozen_at_s) {
     invalid_value("/compare_frozen", "compare_frozen overlays frozen bands on an interpolated flight; the coefficients are frozen already");

@@ -14,6 +14,11 @@ namespace aeroresp::api {
 nlohmann::json run_trajectory_response_job(const nlohmann::json& job, JobContext& context);
 JobEstimate estimate_trajectory_response_job(const nlohmann::json& job);
 
+// The flight job["flight_time_s"] {from, to}, job["output_dt_s"] (0.05 s) and, for
+// job["coefficients"] {frozen_at_s}, the band its coefficients are frozen at: trajectory_response's
+// and the trajectory ensemble's flight, unchecked (response::trajectory_size checks it).
+response::TrajectorySettings read_trajectory_settings(const nlohmann::json& job);
+
 // The band of the earliest flight time (where a flight's state and growth functions start).
 const vehicle::VehicleBand& earliest_band(const vehicle::Vehicle& vehicle);
 

@@ -17,14 +17,7 @@ constexpr std::string_view kAltitudePrefix = "trajectory_altitude_";
 constexpr std::string_view kStabilityName = "trajectory_stability";
 
 std::vector<std::string> trajectory_coordinates(const json& result) {
-  std::vector<std::string> names;
-  const json& responses = member(member(result, "history"), "responses");
-  for (const std::string& code : representation_order(responses)) {
-    for (const auto& [name, v] : responses.at(code).items()) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    }
-  }
-  return names;
+  return representation_coordinates(member(member(result, "history"), "responses"));
 }
 
 std::string trajectory_words(const json& result) {
@@ -33,6 +26,28 @@ std::string trajectory_words(const json& result) {
                                              : "coefficients interpolated between the bands";
   return result.value("vehicle", "vehicle") + ", wind component " + member(result, "wind").value("component", std::string("?")) +
          ", " + how;
+}
+
+// The coordinate's history in each representation of `per_rep` as a series over x, coloured by
+// representation: the flight's own (dashed as its representation is) or, for `frozen_band`, that
+// band's (dashed, labelled with the band's time).
+void add_history_series(Figure& figure, const json& per_rep, const std::string& coordinate, const std::vector<double>& x,
+                        const json* frozen_band) {
+  std::size_t index = 0;
+  for (const std::string& code : representation_order(per_rep)) {
+    const json& values = member(per_rep.at(code), coordinate);
+    if (!values.is_array()) continue;
+    std::string label = code;
+    if (frozen_band != nullptr) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%s frozen at %g s", code.c_str(), frozen_band->value("flight_time_s", 0.0));
+      label = text;
+    }
+    Series s(std::move(label), x, numbers(values));
+    s.color = representation_color(code, index++);
+    s.dashed = frozen_band != nullptr || representation_dashed(code);
+    figure.series.push_back(std::move(s));
+  }
 }
 
 Figure history_figure(const json& result, const std::string& coordinate, bool against_altitude) {
@@ -44,31 +59,11 @@ Figure history_figure(const json& result, const std::string& coordinate, bool ag
   figure.y = {coordinate_title(coordinate), coordinate_unit(member(result, "units"), coordinate)};
   const json& history = member(result, "history");
   const std::vector<double> x = numbers(member(history, against_altitude ? "altitude_m" : "time_s"));
-  const json& responses = member(history, "responses");
-  std::size_t index = 0;
-  for (const std::string& code : representation_order(responses)) {
-    const json& values = member(responses.at(code), coordinate);
-    if (!values.is_array()) continue;
-    Series s(code, x, numbers(values));
-    s.color = representation_color(code, index++);
-    s.dashed = representation_dashed(code);
-    figure.series.push_back(std::move(s));
-  }
+  add_history_series(figure, member(history, "responses"), coordinate, x, nullptr);
   // Frozen bands over their windows, thin markers so the trajectory's lines stay readable.
   for (const json& band : member(member(result, "frozen"), "bands")) {
     const std::vector<double> bx = numbers(member(band, against_altitude ? "altitude_m" : "time_s"));
-    const json& per_rep = member(band, "responses");
-    std::size_t k = 0;
-    for (const std::string& code : representation_order(per_rep)) {
-      const json& values = member(per_rep.at(code), coordinate);
-      if (!values.is_array()) continue;
-      char label[64];
-      std::snprintf(label, sizeof label, "%s frozen at %g s", code.c_str(), band.value("flight_time_s", 0.0));
-      Series s(label, bx, numbers(values));
-      s.color = representation_color(code, k++);
-      s.dashed = true;
-      figure.series.push_back(std::move(s));
-    }
+    add_history_series(figure, member(band, "responses"), coordinate, bx, &band);
   }
   // The bands' times (or the altitudes flown at them).
   for (const json& b : member(member(result, "stability"), "bands")) {

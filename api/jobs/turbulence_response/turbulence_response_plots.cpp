@@ -15,14 +15,7 @@ using nlohmann::json;
 constexpr std::string_view kKinds[] = {"h", "psd", "exceedance"};
 
 std::vector<std::string> band_coordinates(const json& band) {
-  std::vector<std::string> names;
-  const json& rms = member(band, "rms");
-  for (const auto& code : representation_order(rms)) {
-    for (const auto& [name, v] : rms.at(code).items()) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    }
-  }
-  return names;
+  return representation_coordinates(member(band, "rms"));
 }
 
 std::string title_of(std::string_view kind, const std::string& coordinate, double t) {

@@ -76,13 +76,7 @@ EnvelopePlan make_envelope_plan(const json& job) {
     invalid_value("/coordinates", "the vehicle names no station and no load indicator is asked: the load envelope would be empty");
   }
 
-  const auto& flight = job.at("flight_time_s");
-  plan.settings.from_s = flight.at("from").get<double>();
-  plan.settings.to_s = flight.at("to").get<double>();
-  plan.settings.output_dt_s = job.value("output_dt_s", 0.05);
-  if (job.contains("coefficients") && job.at("coefficients").is_object()) {
-    plan.settings.frozen_at_s = job.at("coefficients").at("frozen_at_s").get<double>();
-  }
+  plan.settings = read_trajectory_settings(job);
   // An unknown band is refused as for the other kinds (before the size, which also needs the band).
   if (plan.settings.frozen_at_s) {
     plan.bands.push_back(&resolve_band_at(*plan.vehicle, *plan.settings.frozen_at_s, "/coefficients/frozen_at_s"));

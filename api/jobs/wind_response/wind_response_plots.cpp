@@ -19,17 +19,6 @@ constexpr std::string_view kResponseExcursionsPrefix = "excursions_";
 constexpr std::string_view kAveragesPrefix = "averages_";
 constexpr std::string_view kMaximaPrefix = "maxima_";
 
-// Coordinates of a band's per-representation object, in first-seen order.
-std::vector<std::string> representation_coordinates(const json& per_representation) {
-  std::vector<std::string> names;
-  for (const std::string& code : representation_order(per_representation)) {
-    for (const auto& [name, v] : per_representation.at(code).items()) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    }
-  }
-  return names;
-}
-
 bool has_statistics(const json& stats) {
   return stats.is_object() && stats.contains("excursions") &&
          (!stats.at("excursions").empty() || presented_deferred(stats.at("excursions")) != nullptr);

@@ -102,6 +102,16 @@ std::vector<std::string> representation_order(const nlohmann::json& per_represen
   return order;
 }
 
+std::vector<std::string> representation_coordinates(const nlohmann::json& per_representation) {
+  std::vector<std::string> names;
+  for (const std::string& code : representation_order(per_representation)) {
+    for (const auto& [name, v] : per_representation.at(code).items()) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  }
+  return names;
+}
+
 const nlohmann::json& member(const nlohmann::json& object, std::string_view key) {
   static const nlohmann::json kEmpty = nlohmann::json::object();
   if (!object.is_object()) return kEmpty;

@@ -30,6 +30,9 @@ bool representation_dashed(std::string_view code);
 // The representations present in `per_representation` (an object keyed by code), in the order
 // PWLG, PP, II, then any others alphabetically.
 std::vector<std::string> representation_order(const nlohmann::json& per_representation);
+// The coordinates of a per-representation object ({code: {coordinate: ...}}), in first-seen
+// order over the representations in representation_order.
+std::vector<std::string> representation_coordinates(const nlohmann::json& per_representation);
 
 // object[key] without a copy, or an empty object when there is no such member (so .value()
 // and .contains() on it stay safe).

@@ -4,6 +4,7 @@
 
 #include "api/jobs/job_kinds.hpp"
 #include "api/jobs/job_runner.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
 #include "api/validation/problem.hpp"
 #include "tests/api/problem_testing.hpp"
 
@@ -74,6 +75,20 @@ TEST(TrajectoryResponseJob, FrozenCoefficientsAndTheFrozenOverlay) {
   const auto figure = kind->figure(trajectory_job(), c, "trajectory_time_eta1");
   ASSERT_TRUE(figure);
   EXPECT_EQ(figure->series.size(), 2u + 2u * 2u);
+  // The flight's lines first, in representation order and dashed as their representation is, then
+  // each band's: labelled with its time, dashed, in the colour of the flight's line of the same
+  // representation.
+  const std::vector<std::string> codes = {"PWLG", "PP"};
+  for (std::size_t r = 0; r < codes.size(); ++r) {
+    EXPECT_EQ(figure->series[r].label, codes[r]);
+    EXPECT_EQ(figure->series[r].dashed, plots::representation_dashed(codes[r]));
+    for (std::size_t b = 0; b < 2; ++b) {
+      const auto& overlay = figure->series[2 + 2 * b + r];
+      EXPECT_EQ(overlay.label, codes[r] + (b == 0 ? " frozen at 60 s" : " frozen at 70 s"));
+      EXPECT_TRUE(overlay.dashed);
+      EXPECT_EQ(overlay.color, figure->series[r].color);
+    }
+  }
   EXPECT_EQ(figure->reference_lines.size(), 2u);  // the band times
   EXPECT_TRUE(kind->figure(trajectory_job(), c, "trajectory_altitude_q_alpha"));
   EXPECT_TRUE(kind->figure(trajectory_job(), c, "trajectory_stability"));

@@ -18,6 +18,7 @@
 #include "api/jobs/extremes/extremes_plots.hpp"
 #include "api/jobs/growth_functions/growth_functions_plots.hpp"
 #include "api/outputs/plots/plot_catalog.hpp"
+#include "api/outputs/plots/plot_labels.hpp"
 #include "api/outputs/plots/svg_plot.hpp"
 #include "api/jobs/wind_response/wind_response_plots.hpp"
 #include "api/resources.hpp"
@@ -440,6 +441,17 @@ TEST(Plots, FlutterExamplesDrawOneBranchPerMode) {  // MIT report Figs. 10-13
     // One diamond per crossing on g = 0.
     EXPECT_EQ(svgs.at("v_g")->with_class("series").back()->named("path").size(), e.result["flutter"].size());
   }
+}
+
+TEST(Plots, CoordinatesOfAPerRepresentationObjectAreInFirstSeenOrder) {
+  // The representations in PWLG, PP, II order (then the others), each adding the coordinates it
+  // names first: the figures and their catalog list them so.
+  const json per_rep = {{"II", {{"eta1", 1}, {"phi", 2}, {"y0", 3}}},
+                        {"PWLG", {{"phi", 4}, {"beta_c", 5}}},
+                        {"XX", {{"xi1", 6}}}};
+  EXPECT_EQ(representation_coordinates(per_rep), (std::vector<std::string>{"beta_c", "phi", "eta1", "y0", "xi1"}));
+  EXPECT_TRUE(representation_coordinates(json::object()).empty());
+  EXPECT_TRUE(representation_coordinates(json()).empty());
 }
 
 TEST(Plots, UnknownKindsAndNonResultsHaveNoPlots) {
