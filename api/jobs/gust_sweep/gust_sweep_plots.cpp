@@ -32,16 +32,9 @@ constexpr std::string_view kCoordinatePrefix = "coordinate_";
 
 // The coordinates of a coupled sweep's rows ({"coordinates": {rep: {coordinate: max}}}).
 std::vector<std::string> sweep_coordinates(const json& rows) {
-  std::vector<std::string> names;
-  if (element_count(rows) == 0) return names;
+  if (element_count(rows) == 0) return {};
   json first;  // the first row alone, of rows left in a large stored result
-  const json& per_rep = member(first_element(rows, first), "coordinates");
-  for (const std::string& code : representation_order(per_rep)) {
-    for (const auto& [name, v] : per_rep.at(code).items()) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-    }
-  }
-  return names;
+  return representation_coordinates(member(first_element(rows, first), "coordinates"));
 }
 
 std::string coordinate_sweep_title(const std::string& coordinate) {
