@@ -271,27 +271,130 @@ GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::s
   return out;
 }
 
-GrowthFunctions::KernelTables GrowthFunctions::kernel_tables(Representation rep, std::span<const double> nodes,
-                                                             std::span<const double> interior) const {
-  KernelTables out;
-  std::vector<double> below(nodes.size()), above(nodes.size());
+namespace {
+
+// The times just below and just above each node, tau -+ eps with eps = 1e-12 max(1, tau) (the
+// one below clamped at 0): the one-sided limits at the penetration events.
+void kernel_table_one_sided_times(std::span<const double> nodes, std::vector<double>& below, std::vector<double>& above) {
+  below.resize(nodes.size());
+  above.resize(nodes.size());
   for (std::size_t j = 0; j < nodes.size(); ++j) {
     const double eps = 1e-12 * std::max(1.0, nodes[j]);
     below[j] = std::max(0.0, nodes[j] - eps);
     above[j] = nodes[j] + eps;
   }
-  if (method_ == GrowthMethod::Quadrature || rep != Representation::PenetrationWithLiftGrowth) {
-    out.step_at_nodes = series(rep, WindInput::Step, nodes);
-    out.impulse_below = series(rep, WindInput::Impulse, below);
-    out.impulse_above = series(rep, WindInput::Impulse, above);
-    out.step_at_interior = series(rep, WindInput::Step, interior);
-    return out;
-  }
+}
+
+// Every table by series() at its own times: the quadrature, and the closed form of PP and II.
+GrowthFunctions::KernelTables kernel_tables_by_series(const GrowthFunctions& growth, Representation rep,
+                                                      std::span<const double> nodes, std::span<const double> below,
+                                                      std::span<const double> above, std::span<const double> interior) {
+  GrowthFunctions::KernelTables out;
+  out.step_at_nodes = growth.series(rep, WindInput::Step, nodes);
+  out.impulse_below = growth.series(rep, WindInput::Impulse, below);
+  out.impulse_above = growth.series(rep, WindInput::Impulse, above);
+  out.step_at_interior = growth.series(rep, WindInput::Step, interior);
+  return out;
+}
+
+// series()'s check of its times, for the nodes the pass of kernel_tables() takes itself.
+void check_kernel_nodes(std::span<const double> nodes) {
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (!(nodes[i] >= 0.0) || (i > 0 && nodes[i] < nodes[i - 1])) {
       throw std::invalid_argument("growth-function times must be >= 0 and ascending");
     }
   }
+}
+
+// An empty series of `modes` modal forces with room for `times` values.
+void reserve_kernel_series(GrowthSeries& series, std::size_t modes, std::size_t times) {
+  series.normal_force.reserve(times);
+  series.moment.reserve(times);
+  series.modal.assign(modes, {});
+  for (auto& q : series.modal) q.reserve(times);
+}
+
+// One region's G, H, I at the present time: at the fore end's and the front's arguments, from
+// the running integrals along the nodes (`start_on`, `front_on`: the front has passed that end).
+struct RegionEndIntegrals {
+  bool start_on = false, front_on = false;
+  GrowthIntegralValues k_start, k_front;
+};
+
+RegionEndIntegrals region_end_integrals_at(const geometry::ConicSegment& segment, const LiftGrowthIntegrals& integrals,
+                                           RunningGrowthIntegrals& start, RunningGrowthIntegrals& front, double t,
+                                           double u, double mach) {
+  RegionEndIntegrals out;
+  if (u * t >= segment.x_start_m) {
+    out.start_on = true;
+    out.k_start = segment.radius_start_m > 0.0
+                      ? start.advance_to((t - segment.x_start_m / u) * u / (mach * segment.radius_start_m))
+                      : integrals.at_infinity();
+    if (u * t >= segment.x_end_m) {
+      out.front_on = true;
+      out.k_front = front.advance_to((t - segment.x_end_m / u) * u / (mach * segment.radius_end_m));
+    }
+  }
+  return out;
+}
+
+// G, H, I and the integrands at an end's arguments at tb next to t, where the end (fore end
+// of radius `radius` at `x`) has `k_at_t` when `on_at_t`: expanded from t when both
+// arguments lie in the smooth part (f0 jumps at 0), directly otherwise.
+void end_integrals_next_to(const LiftGrowthIntegrals& integrals, double x, double radius, double t, double tb,
+                           bool on_at_t, const GrowthIntegralValues& k_at_t, double u, double mach,
+                           GrowthIntegralValues& k, GrowthIntegralValues& rate) {
+  const double g_t = (t - x / u) * u / (mach * radius), g_b = (tb - x / u) * u / (mach * radius);
+  const double e = mach * radius / u;
+  const double y_t = (t - x / u) / e, y_b = (tb - x / u) / e;  // region_moments' arguments
+  if (on_at_t && g_t > 0.0 && g_b > 0.0 && y_t > 0.0 && y_b > 0.0) {
+    GrowthIntegralValues value, slope;
+    integrals.integrand_and_slope(y_t, value, slope);
+    const double dg = g_b - g_t, dy = y_b - y_t;
+    k = {k_at_t.g + dg * value.g, k_at_t.h + dg * value.h, k_at_t.i + dg * value.i};
+    rate = {value.g + dy * slope.g, value.h + dy * slope.h, value.i + dy * slope.i};
+  } else {
+    k = integrals.at(g_b);
+    rate = integrals.integrand(y_b);
+  }
+}
+
+// One region's G, H, I and their integrands at tb just above the node t, from the region's
+// values at t (region_end_integrals_at): what region_moments() takes for the impulse there.
+struct RegionImpulseIntegrals {
+  GrowthIntegralValues k_start, k_front, rate_start, rate_front;
+};
+
+RegionImpulseIntegrals region_impulse_integrals_next_to(const geometry::ConicSegment& seg,
+                                                        const LiftGrowthIntegrals& integrals,
+                                                        const RegionEndIntegrals& at_node, double t, double tb,
+                                                        double u, double mach) {
+  RegionImpulseIntegrals out;
+  if (u * tb >= seg.x_start_m) {
+    if (seg.radius_start_m > 0.0) {
+      end_integrals_next_to(integrals, seg.x_start_m, seg.radius_start_m, t, tb, at_node.start_on, at_node.k_start, u, mach,
+                            out.k_start, out.rate_start);
+    } else {
+      out.k_start = integrals.at_infinity();
+    }
+    if (u * tb >= seg.x_end_m) {
+      end_integrals_next_to(integrals, seg.x_end_m, seg.radius_end_m, t, tb, at_node.front_on, at_node.k_front, u, mach,
+                            out.k_front, out.rate_front);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+GrowthFunctions::KernelTables GrowthFunctions::kernel_tables(Representation rep, std::span<const double> nodes,
+                                                             std::span<const double> interior) const {
+  std::vector<double> below, above;
+  kernel_table_one_sided_times(nodes, below, above);
+  if (method_ == GrowthMethod::Quadrature || rep != Representation::PenetrationWithLiftGrowth) {
+    return kernel_tables_by_series(*this, rep, nodes, below, above, interior);
+  }
+  check_kernel_nodes(nodes);
   // The impulse below each node and the step at the interior times follow their own paths of
   // G, H, I, as series() takes them. Not one path through nodes and interior times, nor the
   // value below a node expanded from the node's: the closed form's moments cancel at long
@@ -300,82 +403,36 @@ GrowthFunctions::KernelTables GrowthFunctions::kernel_tables(Representation rep,
   // error shows there, and a trajectory through those kernels moves by up to 3e-10 of its
   // peak with the path (docs/performance.md); the impulse above a node agrees with its own
   // path's to 1e-14 of the kernel's peak.
+  KernelTables out;
   out.impulse_below = series(rep, WindInput::Impulse, below);
   out.step_at_interior = series(rep, WindInput::Step, interior);
-  for (GrowthSeries* series : {&out.step_at_nodes, &out.impulse_above}) {
-    series->normal_force.reserve(nodes.size());
-    series->moment.reserve(nodes.size());
-    series->modal.assign(modes_.size(), {});
-    for (auto& q : series->modal) q.reserve(nodes.size());
-  }
+  reserve_kernel_series(out.step_at_nodes, modes_.size(), nodes.size());
+  reserve_kernel_series(out.impulse_above, modes_.size(), nodes.size());
   const double u = flow_.velocity_mps, mach = flow_.mach;
   std::vector<RunningGrowthIntegrals> start, front;
   for (const auto& r : regions_) {
     start.emplace_back(*r.integrals);
     front.emplace_back(*r.integrals);
   }
-  // Per region at the present time: G, H, I at the fore end's and the front's arguments.
-  struct AtTime {
-    bool start_on = false, front_on = false;
-    GrowthIntegralValues k_start, k_front;
-  };
-  std::vector<AtTime> now(regions_.size());
+  // Per region at the present node: G, H, I at the fore end's and the front's arguments.
+  std::vector<RegionEndIntegrals> now(regions_.size());
   std::vector<Moments> moments(regions_.size());
   std::vector<double> modal(modes_.size());
   const auto step_forces_at = [&](double t, GrowthSeries& into) {
     for (std::size_t n = 0; n < regions_.size(); ++n) {
       const auto& r = regions_[n];
-      AtTime& a = now[n];
-      a = AtTime{};
-      if (u * t >= r.segment.x_start_m) {
-        a.start_on = true;
-        a.k_start = r.segment.radius_start_m > 0.0
-                        ? start[n].advance_to((t - r.segment.x_start_m / u) * u / (mach * r.segment.radius_start_m))
-                        : r.integrals->at_infinity();
-        if (u * t >= r.segment.x_end_m) {
-          a.front_on = true;
-          a.k_front = front[n].advance_to((t - r.segment.x_end_m / u) * u / (mach * r.segment.radius_end_m));
-        }
-      }
-      moments[n] = region_moments(r, rep, WindInput::Step, t, &a.k_start, &a.k_front);
+      now[n] = region_end_integrals_at(r.segment, *r.integrals, start[n], front[n], t, u, mach);
+      moments[n] = region_moments(r, rep, WindInput::Step, t, &now[n].k_start, &now[n].k_front);
     }
     append_assembled(moments, modal, into);
-  };
-  // G, H, I and the integrands at an end's arguments at tb next to t, where the end (fore end
-  // of radius `radius` at `x`) has `k_at_t` when `on_at_t`: expanded from t when both
-  // arguments lie in the smooth part (f0 jumps at 0), directly otherwise.
-  const auto one_sided = [&](const Region& r, double x, double radius, double t, double tb, bool on_at_t,
-                             const GrowthIntegralValues& k_at_t, GrowthIntegralValues& k, GrowthIntegralValues& rate) {
-    const double g_t = (t - x / u) * u / (mach * radius), g_b = (tb - x / u) * u / (mach * radius);
-    const double e = mach * radius / u;
-    const double y_t = (t - x / u) / e, y_b = (tb - x / u) / e;  // region_moments' arguments
-    if (on_at_t && g_t > 0.0 && g_b > 0.0 && y_t > 0.0 && y_b > 0.0) {
-      GrowthIntegralValues value, slope;
-      r.integrals->integrand_and_slope(y_t, value, slope);
-      const double dg = g_b - g_t, dy = y_b - y_t;
-      k = {k_at_t.g + dg * value.g, k_at_t.h + dg * value.h, k_at_t.i + dg * value.i};
-      rate = {value.g + dy * slope.g, value.h + dy * slope.h, value.i + dy * slope.i};
-    } else {
-      k = r.integrals->at(g_b);
-      rate = r.integrals->integrand(y_b);
-    }
   };
   std::vector<Moments> impulse(regions_.size());
   const auto impulse_forces_at = [&](double t, double tb, GrowthSeries& into) {
     for (std::size_t n = 0; n < regions_.size(); ++n) {
       const auto& r = regions_[n];
-      const auto& seg = r.segment;
-      const AtTime& a = now[n];
-      GrowthIntegralValues k_start, k_front, rate_start, rate_front;
-      if (u * tb >= seg.x_start_m) {
-        if (seg.radius_start_m > 0.0) {
-          one_sided(r, seg.x_start_m, seg.radius_start_m, t, tb, a.start_on, a.k_start, k_start, rate_start);
-        } else {
-          k_start = r.integrals->at_infinity();
-        }
-        if (u * tb >= seg.x_end_m) one_sided(r, seg.x_end_m, seg.radius_end_m, t, tb, a.front_on, a.k_front, k_front, rate_front);
-      }
-      impulse[n] = region_moments(r, rep, WindInput::Impulse, tb, &k_start, &k_front, &rate_start, &rate_front);
+      const RegionImpulseIntegrals ends = region_impulse_integrals_next_to(r.segment, *r.integrals, now[n], t, tb, u, mach);
+      impulse[n] = region_moments(r, rep, WindInput::Impulse, tb, &ends.k_start, &ends.k_front, &ends.rate_start,
+                                  &ends.rate_front);
     }
     append_assembled(impulse, modal, into);
   };
