@@ -395,44 +395,46 @@ TrajectoryFlight::TrajectoryFlight(const vehicle::Vehicle& vehicle, const std::v
   const CheckedFlight checked = check_flight(vehicle, settings);
   const auto& all = checked.all;
   auto prepared = std::make_unique<Prepared>();
-  Prepared& f = *prepared;
-  f.settings = settings;
-  f.size = checked.size;
-  f.reps = reps;
-  f.coordinates = coordinates;
-  f.start_altitude = checked.start_altitude;
-  f.end_altitude = checked.end_altitude;
+  Prepared& flight = *prepared;
+  flight.settings = settings;
+  flight.size = checked.size;
+  flight.reps = reps;
+  flight.coordinates = coordinates;
+  flight.start_altitude = checked.start_altitude;
+  flight.end_altitude = checked.end_altitude;
   // The altitudes and the wind are checked by fly(): the preparation does not depend on them.
-  f.settings.start_altitude_m = checked.start_altitude;
+  flight.settings.start_altitude_m = checked.start_altitude;
 
   // Each band's model, outputs and kernels in common units.
-  auto& nodes = f.nodes;
+  auto& nodes = flight.nodes;
   ModeChain chain;
   for (const auto* band : checked.used) {
     nodes.push_back(prepare_flight_node(vehicle, *band, reps, coordinates, settings, chain));
-    f.node_times.push_back(band->flight_time_s);
+    flight.node_times.push_back(band->flight_time_s);
   }
   const std::size_t states = chain.states, inputs = chain.inputs;
 
-  if (settings.frozen_at_s) f.node_times = {settings.from_s};
+  if (settings.frozen_at_s) flight.node_times = {settings.from_s};
 
-  f.n = static_cast<Eigen::Index>(states);
-  f.m = static_cast<Eigen::Index>(inputs);
-  f.c = static_cast<Eigen::Index>(reps.size());
-  f.p = static_cast<Eigen::Index>(coordinates.size());
+  flight.n = static_cast<Eigen::Index>(states);
+  flight.m = static_cast<Eigen::Index>(inputs);
+  flight.c = static_cast<Eigen::Index>(reps.size());
+  flight.p = static_cast<Eigen::Index>(coordinates.size());
   for (const auto* b : all) {
-    f.all_times.push_back(b->flight_time_s);
-    f.all_velocity.push_back(b->velocity_mps);
+    flight.all_times.push_back(b->flight_time_s);
+    flight.all_velocity.push_back(b->velocity_mps);
   }
-  f.distance_at_band.assign(all.size(), 0.0);
-  for (std::size_t b = 0; b < all.size(); ++b) f.distance_at_band[b] = distance_flown_m(all, f.all_times.front(), f.all_times[b]);
-  f.frozen_velocity = settings.frozen_at_s ? nodes.front().band->velocity_mps : 0.0;
-  f.distance_at_start = f.distance_from_first(settings.from_s);
+  flight.distance_at_band.assign(all.size(), 0.0);
+  for (std::size_t b = 0; b < all.size(); ++b) {
+    flight.distance_at_band[b] = distance_flown_m(all, flight.all_times.front(), flight.all_times[b]);
+  }
+  flight.frozen_velocity = settings.frozen_at_s ? nodes.front().band->velocity_mps : 0.0;
+  flight.distance_at_start = flight.distance_from_first(settings.from_s);
 
-  for (const auto* band : checked.used) f.band_times.push_back(band->flight_time_s);
+  for (const auto* band : checked.used) flight.band_times.push_back(band->flight_time_s);
   for (const auto& name : coordinates) {
     const auto unit = coordinate_unit_symbol(name);
-    f.units.push_back(unit ? *unit : "");
+    flight.units.push_back(unit ? *unit : "");
   }
   // The frozen state matrix at each band time of the flight.
   for (auto& node : nodes) node.max_real_part = max_real_part_without_drift(node.f);
@@ -443,12 +445,12 @@ TrajectoryFlight::TrajectoryFlight(const vehicle::Vehicle& vehicle, const std::v
     BandStability row;
     row.flight_time_s = t;
     row.max_real_part_per_s = node.max_real_part;
-    row.altitude_m = f.altitude_at(t);
+    row.altitude_m = flight.altitude_at(t);
     row.table_altitude_m = node.band->altitude_m;
-    f.stability.push_back(row);
+    flight.stability.push_back(row);
   }
   // The vehicle is kept for the refusal's wording only (fly's wind check).
-  f.vehicle = &vehicle;
+  flight.vehicle = &vehicle;
   prepared_ = std::move(prepared);
 }
 
@@ -459,16 +461,13 @@ TrajectoryFlight& TrajectoryFlight::operator=(TrajectoryFlight&&) noexcept = def
 double TrajectoryFlight::start_altitude_m() const { return prepared_->start_altitude; }
 double TrajectoryFlight::end_altitude_m() const { return prepared_->end_altitude; }
 
-TrajectoryResponse TrajectoryFlight::fly(const wind::WindProfile& wind) const {
-  const Prepared& f = *prepared_;
-  check_wind_coverage(*f.vehicle, f.settings, f.start_altitude, f.end_altitude, f.size, wind);
-  const auto& nodes = f.nodes;
-  const Eigen::Index n = f.n, m = f.m, c = f.c, p = f.p;
-  const double start_altitude = f.start_altitude;
+namespace {
 
-  const dynamics::SecondOrderCoefficientsAt coefficients = [&](double t, dynamics::RowMajorMatrixXd& a,
-                                                                dynamics::RowMajorMatrixXd& b) {
-    const auto blend = dynamics::blend_between_nodes(f.node_times, t);
+// The coefficients A, B of z'' = A x + B u at t: the bands' nodes blended linearly in time.
+dynamics::SecondOrderCoefficientsAt blended_coefficients(const TrajectoryFlight::Prepared& flight) {
+  return [&flight](double t, dynamics::RowMajorMatrixXd& a, dynamics::RowMajorMatrixXd& b) {
+    const auto& nodes = flight.nodes;
+    const auto blend = dynamics::blend_between_nodes(flight.node_times, t);
     if (blend.weight == 0.0) {
       a = nodes[blend.lower].a;
       b = nodes[blend.lower].b;
@@ -477,16 +476,35 @@ TrajectoryResponse TrajectoryFlight::fly(const wind::WindProfile& wind) const {
     a = (1.0 - blend.weight) * nodes[blend.lower].a + blend.weight * nodes[blend.upper].a;
     b = (1.0 - blend.weight) * nodes[blend.lower].b + blend.weight * nodes[blend.upper].b;
   };
-  // Each kernel's search hints against this wind (per node and representation).
-  std::vector<std::vector<DistanceGrowthKernel::SearchHints>> hints(
-      nodes.size(), std::vector<DistanceGrowthKernel::SearchHints>(static_cast<std::size_t>(c)));
-  Eigen::VectorXd forces(m - 1), other(m - 1);
-  const dynamics::ForcingAt forcing = [&](double t, Eigen::MatrixXd& u) {
+}
+
+// What the forcing keeps from one call to the next: each kernel's search hints against this
+// wind (per node and representation) and the forces of the nodes below and above.
+struct WindForcingScratch {
+  explicit WindForcingScratch(const TrajectoryFlight::Prepared& flight)
+      : hints(flight.nodes.size(), std::vector<DistanceGrowthKernel::SearchHints>(static_cast<std::size_t>(flight.c))),
+        forces(flight.m - 1),
+        other(flight.m - 1) {}
+  std::vector<std::vector<DistanceGrowthKernel::SearchHints>> hints;
+  Eigen::VectorXd forces, other;
+};
+
+// The inputs u at t, one column per representation: the generalized wind forces of the
+// distance growth kernels at the altitude flown, blended between the bands' nodes (a flipped
+// mode's force flipped), and the flow sensor's wind angle w / U.
+dynamics::ForcingAt flight_wind_forcing(const TrajectoryFlight::Prepared& flight, const wind::WindProfile& wind,
+                                 WindForcingScratch& scratch) {
+  return [&flight, &wind, &scratch](double t, Eigen::MatrixXd& u) {
+    const auto& nodes = flight.nodes;
+    const Eigen::Index m = flight.m, c = flight.c;
+    const double start_altitude = flight.start_altitude;
+    auto& hints = scratch.hints;
+    Eigen::VectorXd &forces = scratch.forces, &other = scratch.other;
     u.resize(m, c);
-    const double h = std::min(f.altitude_at(t), wind.max_altitude_m());
+    const double h = std::min(flight.altitude_at(t), wind.max_altitude_m());
     const double w = h < start_altitude ? 0.0 : wind.at(std::max(h, wind.min_altitude_m()));
-    const double alpha_w = w / f.velocity_at(t);  // the flow sensor's
-    const auto blend = dynamics::blend_between_nodes(f.node_times, t);
+    const double alpha_w = w / flight.velocity_at(t);  // the flow sensor's
+    const auto blend = dynamics::blend_between_nodes(flight.node_times, t);
     for (Eigen::Index r = 0; r < c; ++r) {
       const auto k = static_cast<std::size_t>(r);
       const auto& lo = nodes[blend.lower];
@@ -500,24 +518,43 @@ TrajectoryResponse TrajectoryFlight::fly(const wind::WindProfile& wind) const {
       u(m - 1, r) = alpha_w;
     }
   };
+}
 
+// The response's record before the flight: its grid, and room for its output times.
+TrajectoryResponse empty_flight_response(const TrajectoryFlight::Prepared& flight) {
   TrajectoryResponse out;
-  out.step_s = f.size.step_s;
-  out.steps = f.size.steps;
-  out.band_times_s = f.band_times;
-  out.time_s.reserve(f.size.outputs);
-  out.altitude_m.reserve(f.size.outputs);
-  std::vector<std::vector<std::vector<double>>> histories(static_cast<std::size_t>(c),
-                                                          std::vector<std::vector<double>>(static_cast<std::size_t>(p)));
+  out.step_s = flight.size.step_s;
+  out.steps = flight.size.steps;
+  out.band_times_s = flight.band_times;
+  out.time_s.reserve(flight.size.outputs);
+  out.altitude_m.reserve(flight.size.outputs);
+  return out;
+}
+
+// [representation][coordinate] -> history at the output times.
+using FlightHistories = std::vector<std::vector<std::vector<double>>>;
+
+FlightHistories reserved_flight_histories(const TrajectoryFlight::Prepared& flight) {
+  FlightHistories histories(static_cast<std::size_t>(flight.c),
+                            std::vector<std::vector<double>>(static_cast<std::size_t>(flight.p)));
   for (auto& per_rep : histories) {
-    for (auto& history : per_rep) history.reserve(f.size.outputs);
+    for (auto& history : per_rep) history.reserve(flight.size.outputs);
   }
-  const dynamics::OutputAt output = [&](std::size_t, double t, const Eigen::MatrixXd& x, const Eigen::MatrixXd& rate) {
-    const auto blend = dynamics::blend_between_nodes(f.node_times, t);
-    const auto& lo = nodes[blend.lower];
-    const auto& hi = nodes[blend.upper];
+  return histories;
+}
+
+// At each output time its altitude and the outputs y = C x + D z'' + d w of every
+// representation, each band node's rows blended linearly in time.
+dynamics::OutputAt recorded_outputs(const TrajectoryFlight::Prepared& flight, const wind::WindProfile& wind,
+                                    FlightHistories& histories, TrajectoryResponse& out) {
+  return [&flight, &wind, &histories, &out](std::size_t, double t, const Eigen::MatrixXd& x, const Eigen::MatrixXd& rate) {
+    const Eigen::Index n = flight.n, c = flight.c, p = flight.p;
+    const double start_altitude = flight.start_altitude;
+    const auto blend = dynamics::blend_between_nodes(flight.node_times, t);
+    const auto& lo = flight.nodes[blend.lower];
+    const auto& hi = flight.nodes[blend.upper];
     const double a = 1.0 - blend.weight, b = blend.weight;
-    const double h = f.altitude_at(t);
+    const double h = flight.altitude_at(t);
     const double w = h < start_altitude ? 0.0 : wind.at(std::clamp(h, wind.min_altitude_m(), wind.max_altitude_m()));
     out.time_s.push_back(t);
     out.altitude_m.push_back(h);
@@ -533,22 +570,43 @@ TrajectoryResponse TrajectoryFlight::fly(const wind::WindProfile& wind) const {
       }
     }
   };
-  dynamics::TimeVaryingGrid grid;
-  grid.start_s = f.settings.from_s;
-  grid.step_s = f.size.step_s;
-  grid.steps = f.size.steps;
-  grid.steps_per_output = f.size.outputs > 1 ? f.size.steps / (f.size.outputs - 1) : 1;
-  dynamics::integrate_second_order_rk4(coefficients, forcing, Eigen::MatrixXd::Zero(2 * n, c), grid, output);
+}
 
-  for (Eigen::Index r = 0; r < c; ++r) {
-    const std::string code(aero::representation_code(f.reps[static_cast<std::size_t>(r)]));
-    for (Eigen::Index k = 0; k < p; ++k) {
-      out.responses[code][f.coordinates[static_cast<std::size_t>(k)]] =
+// The integration steps of the flight and the outputs among them.
+dynamics::TimeVaryingGrid flight_grid(const TrajectoryFlight::Prepared& flight) {
+  dynamics::TimeVaryingGrid grid;
+  grid.start_s = flight.settings.from_s;
+  grid.step_s = flight.size.step_s;
+  grid.steps = flight.size.steps;
+  grid.steps_per_output = flight.size.outputs > 1 ? flight.size.steps / (flight.size.outputs - 1) : 1;
+  return grid;
+}
+
+// The histories into the response, by representation code and coordinate.
+void move_flight_histories(const TrajectoryFlight::Prepared& flight, FlightHistories& histories, TrajectoryResponse& out) {
+  for (Eigen::Index r = 0; r < flight.c; ++r) {
+    const std::string code(aero::representation_code(flight.reps[static_cast<std::size_t>(r)]));
+    for (Eigen::Index k = 0; k < flight.p; ++k) {
+      out.responses[code][flight.coordinates[static_cast<std::size_t>(k)]] =
           std::move(histories[static_cast<std::size_t>(r)][static_cast<std::size_t>(k)]);
     }
   }
-  out.units = f.units;
-  out.stability = f.stability;
+}
+
+}  // namespace
+
+TrajectoryResponse TrajectoryFlight::fly(const wind::WindProfile& wind) const {
+  const Prepared& flight = *prepared_;
+  check_wind_coverage(*flight.vehicle, flight.settings, flight.start_altitude, flight.end_altitude, flight.size, wind);
+  WindForcingScratch scratch(flight);
+  TrajectoryResponse out = empty_flight_response(flight);
+  FlightHistories histories = reserved_flight_histories(flight);
+  dynamics::integrate_second_order_rk4(blended_coefficients(flight), flight_wind_forcing(flight, wind, scratch),
+                                       Eigen::MatrixXd::Zero(2 * flight.n, flight.c), flight_grid(flight),
+                                       recorded_outputs(flight, wind, histories, out));
+  move_flight_histories(flight, histories, out);
+  out.units = flight.units;
+  out.stability = flight.stability;
   return out;
 }
 
