@@ -36,12 +36,23 @@ double envelope_volume_m3(const geometry::BodyOfRevolution& body) {
   return v;
 }
 
-std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRevolution& body, const VehicleBand& band,
-                                                       const PlausibilityLimits& limits) {
-  std::vector<PlausibilityFinding> out;
-  const double length = body.length_m(), radius = max_radius_m(body), mass = band.mass_kg;
-  const double volume = envelope_volume_m3(body);
-  const std::string band_words = " (band " + number_text(band.flight_time_s) + " s)";
+namespace {
+
+// What every check measures: the band in its body, with the body's length, largest radius and
+// envelope volume, and the words that name the band in a finding.
+struct PlausibilitySubject {
+  const VehicleBand& band;
+  const PlausibilityLimits& limits;
+  double length = 0.0, radius = 0.0, mass = 0.0, volume = 0.0;
+  std::string band_words;
+};
+
+// The band's mass and inertia against the body's size.
+
+// Mean envelope density rho = m / V.
+void check_envelope_density(const PlausibilitySubject& subject, std::vector<PlausibilityFinding>& out) {
+  const auto& limits = subject.limits;
+  const double mass = subject.mass, volume = subject.volume;
   if (volume > 0.0 && mass > 0.0) {
     const double density = mass / volume;
     if (density < limits.min_density_kgpm3 || density > limits.max_density_kgpm3) {
@@ -50,13 +61,20 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
                                     number_text(density) + " kg/m^3, outside " +
                                     number_text(limits.min_density_kgpm3) + "-" +
                                     number_text(limits.max_density_kgpm3) +
-                                    " kg/m^3 for a vehicle: is the mass in kg (not tonnes)?" + band_words});
+                                    " kg/m^3 for a vehicle: is the mass in kg (not tonnes)?" + subject.band_words});
     }
   }
+}
+
+// Radius of gyration k = sqrt(I / m) between a fraction of the length and the farthest point
+// of the body from the c.g.
+void check_radius_of_gyration(const PlausibilitySubject& subject, std::vector<PlausibilityFinding>& out) {
+  const auto& band = subject.band;
+  const double length = subject.length, radius = subject.radius, mass = subject.mass;
   if (mass > 0.0 && band.pitch_inertia_kgm2 > 0.0) {
     const double k = std::sqrt(band.pitch_inertia_kgm2 / mass);
     const double arm = std::max(band.cg_station_m, length - band.cg_station_m);
-    const double k_max = std::hypot(arm, radius), k_min = limits.min_gyration_fraction * length;
+    const double k_max = std::hypot(arm, radius), k_min = subject.limits.min_gyration_fraction * length;
     if (k > k_max || k < k_min) {
       out.push_back({"pitch_inertia_kgm2",
                      "pitch inertia " + number_text(band.pitch_inertia_kgm2) + " kg m^2 over mass " +
@@ -64,10 +82,18 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
                          " m; a body " + number_text(length) + " m long with its c.g. at " +
                          number_text(band.cg_station_m) + " m allows " + number_text(k_min) + "-" +
                          number_text(k_max) + " m: are the inertia (kg m^2) and the mass (kg) in SI units?" +
-                         band_words});
+                         subject.band_words});
     }
   }
-  // The lowest bending frequency against a thin-walled free-free tube's (see the header).
+}
+
+// The bending modes against the body's size and the band's mass.
+
+// The lowest bending frequency against a thin-walled free-free tube's (see the header).
+void check_lowest_bending_frequency(const PlausibilitySubject& subject, std::vector<PlausibilityFinding>& out) {
+  const auto& band = subject.band;
+  const auto& limits = subject.limits;
+  const double length = subject.length, radius = subject.radius;
   std::size_t lowest = band.bending_modes.size();
   for (std::size_t i = 0; i < band.bending_modes.size(); ++i) {
     if (lowest == band.bending_modes.size() || band.bending_modes[i].frequency_hz < band.bending_modes[lowest].frequency_hz) {
@@ -87,9 +113,15 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
                          " m (f_1 L^2 / R_max = " + number_text(c) + " m/s, a free-free tube gives " +
                          number_text(limits.min_bending_speed_mps) + "-" +
                          number_text(limits.max_bending_speed_mps) + "): is it in Hz (not rad/s)?" +
-                         band_words});
+                         subject.band_words});
     }
   }
+}
+
+// Each generalized mass T_m = int Y_m^2 dm at most the band's mass times the shape's largest square.
+void check_generalized_masses(const PlausibilitySubject& subject, std::vector<PlausibilityFinding>& out) {
+  const auto& band = subject.band;
+  const double length = subject.length, mass = subject.mass;
   for (std::size_t i = 0; i < band.bending_modes.size(); ++i) {
     const auto& mode = band.bending_modes[i];
     if (mode.shape.empty() || mass <= 0.0) continue;
@@ -101,9 +133,16 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
                      "generalized mass " + number_text(mode.generalized_mass_kg) + " kg exceeds the band's mass " +
                          number_text(mass) + " kg times the shape's largest square " +
                          number_text(y_max * y_max) + " (T = int Y^2 dm): is the band's mass_kg in kg?" +
-                         band_words});
+                         subject.band_words});
     }
   }
+}
+
+// The propellant's and the engine's masses each below the band's, and the slosh masses' sum too.
+void check_component_masses(const PlausibilitySubject& subject, std::vector<PlausibilityFinding>& out) {
+  const auto& band = subject.band;
+  const double mass = subject.mass;
+  const std::string& band_words = subject.band_words;
   double slosh_total = 0.0;
   for (std::size_t i = 0; i < band.slosh_modes.size(); ++i) {
     slosh_total += band.slosh_modes[i].mass_kg;
@@ -123,6 +162,20 @@ std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRev
                                          " kg is not below the band's mass " + number_text(mass) + " kg" +
                                          band_words});
   }
+}
+
+}  // namespace
+
+std::vector<PlausibilityFinding> implausible_band_data(const geometry::BodyOfRevolution& body, const VehicleBand& band,
+                                                       const PlausibilityLimits& limits) {
+  const PlausibilitySubject subject{band, limits, body.length_m(), max_radius_m(body), band.mass_kg,
+                                    envelope_volume_m3(body), " (band " + number_text(band.flight_time_s) + " s)"};
+  std::vector<PlausibilityFinding> out;
+  check_envelope_density(subject, out);
+  check_radius_of_gyration(subject, out);
+  check_lowest_bending_frequency(subject, out);
+  check_generalized_masses(subject, out);
+  check_component_masses(subject, out);
   return out;
 }
 
