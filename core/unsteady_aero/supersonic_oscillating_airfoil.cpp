@@ -109,19 +109,19 @@ OscillatoryCoefficients supersonic_coefficients(double k, double mach) {
 
 namespace aeroresp::flutter {
 
-Eigen::MatrixXcd supersonic_generalized_forces(const std::vector<ChordwiseMode>& modes, double k, double mach) {
+namespace {
+
+void check_generalized_force_inputs(const std::vector<ChordwiseMode>& modes, double k, double mach) {
   if (!(k > 0.0) || !std::isfinite(k)) throw std::invalid_argument("supersonic_generalized_forces: k must be finite and > 0");
   if (!(mach > 1.0) || !std::isfinite(mach)) throw std::invalid_argument("supersonic_generalized_forces: Mach must be finite and > 1");
   for (const ChordwiseMode& m : modes) {
     if (!(m.start >= 0.0 && m.start < kChord) || !std::isfinite(m.offset) || !std::isfinite(m.slope))
       throw std::invalid_argument("supersonic_generalized_forces: a mode must start on the chord, 0 <= start < 2");
   }
-  const double beta = std::sqrt(mach * mach - 1.0);
-  const double wbar = k * mach * mach / (beta * beta);
-  const double bessel_scale = wbar / mach;
-  const cd i(0.0, 1.0);
+}
 
-  // Panels in r break at every s_i - s_j and 2 - s_j so each G(r) is smooth on each panel.
+// Panels in r break at every s_i - s_j and 2 - s_j so each G(r) is smooth on each panel.
+std::vector<double> mode_kernel_breaks(const std::vector<ChordwiseMode>& modes) {
   std::vector<double> breaks{0.0, kChord};
   for (const ChordwiseMode& mi : modes) {
     for (const ChordwiseMode& mj : modes) {
@@ -132,42 +132,57 @@ Eigen::MatrixXcd supersonic_generalized_forces(const std::vector<ChordwiseMode>&
   }
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end(), [](double x, double y) { return y - x < 1e-12; }), breaks.end());
-  const auto& rule = numerics::gauss_legendre(16);
-  const double phase_per_semichord = wbar + bessel_scale;
-  std::vector<double> nodes;
-  std::vector<cd> weighted_kernel;  // quadrature weight times K(r)
-  for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
-    const double lo = breaks[s], len = breaks[s + 1] - lo;
-    const int panels = std::clamp(static_cast<int>(std::ceil(phase_per_semichord * len / (0.5 * std::numbers::pi))), 1, 4000);
-    const double h = len / panels;
-    for (int p = 0; p < panels; ++p) {
-      for (std::size_t n = 0; n < rule.nodes.size(); ++n) {
-        const double r = lo + (p + 0.5 + 0.5 * rule.nodes[n]) * h;
-        nodes.push_back(r);
-        weighted_kernel.push_back((0.5 * h * rule.weights[n]) * std::polar(std::cyl_bessel_j(0.0, bessel_scale * r), -wbar * r));
+  return breaks;
+}
+
+// The potentials of the chordwise modes at one (k, M), by quadrature of the kernel
+// K(r) = e^{-i wbar r} J0(wbar r / M): the 16-point rule on panels between the breaks, each
+// under about pi/2 of the kernel's phase.
+class ModePotentials {
+ public:
+  ModePotentials(const std::vector<ChordwiseMode>& modes, double k, double mach)
+      : k_(k), beta_(std::sqrt(mach * mach - 1.0)) {
+    const double wbar = k * mach * mach / (beta_ * beta_);
+    const double bessel_scale = wbar / mach;
+    const std::vector<double> breaks = mode_kernel_breaks(modes);
+    const auto& rule = numerics::gauss_legendre(16);
+    const double phase_per_semichord = wbar + bessel_scale;
+    for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
+      const double lo = breaks[s], len = breaks[s + 1] - lo;
+      const int panels = std::clamp(static_cast<int>(std::ceil(phase_per_semichord * len / (0.5 * std::numbers::pi))), 1, 4000);
+      const double h = len / panels;
+      for (int p = 0; p < panels; ++p) {
+        for (std::size_t n = 0; n < rule.nodes.size(); ++n) {
+          const double r = lo + (p + 0.5 + 0.5 * rule.nodes[n]) * h;
+          nodes_.push_back(r);
+          weighted_kernel_.push_back((0.5 * h * rule.weights[n]) * std::polar(std::cyl_bessel_j(0.0, bessel_scale * r), -wbar * r));
+        }
       }
     }
   }
 
   // Dimensionless upwash w/U of mode j at xi: the surface z_up = -b z_j moves into the flow.
-  auto upwash = [&](const ChordwiseMode& m, double xi) -> cd {
-    return xi < m.start ? cd(0.0) : -(i * k * m.deflection(xi) + m.slope);
-  };
+  cd upwash(const ChordwiseMode& m, double xi) const {
+    const cd i(0.0, 1.0);
+    return xi < m.start ? cd(0.0) : -(i * k_ * m.deflection(xi) + m.slope);
+  }
+
   // phi_j(x) / (b U) = -(1/beta) Int_0^{x - s_j} w_j(x - r) K(r) dr.
-  auto potential_at = [&](const ChordwiseMode& mj, double x) -> cd {
+  cd potential_at(const ChordwiseMode& mj, double x) const {
     cd sum = 0.0;
-    for (std::size_t q = 0; q < nodes.size(); ++q) {
-      if (nodes[q] < x - mj.start) sum += weighted_kernel[q] * upwash(mj, x - nodes[q]);
+    for (std::size_t q = 0; q < nodes_.size(); ++q) {
+      if (nodes_[q] < x - mj.start) sum += weighted_kernel_[q] * upwash(mj, x - nodes_[q]);
     }
-    return -sum / beta;
-  };
+    return -sum / beta_;
+  }
+
   // Int_{s_i}^2 g(xi) phi_j(xi) dxi for g(xi) = g0 + g1 xi; the inner integral of a product of
   // two linear functions is exact with the 2-point rule.
-  const auto& inner = numerics::gauss_legendre(2);
-  auto weighted_potential = [&](const ChordwiseMode& mi, const ChordwiseMode& mj, double g0, double g1) -> cd {
+  cd weighted_potential(const ChordwiseMode& mi, const ChordwiseMode& mj, double g0, double g1) const {
+    const auto& inner = numerics::gauss_legendre(2);
     cd sum = 0.0;
-    for (std::size_t q = 0; q < nodes.size(); ++q) {
-      const double r = nodes[q];
+    for (std::size_t q = 0; q < nodes_.size(); ++q) {
+      const double r = nodes_[q];
       const double lo = std::max(mi.start, r + mj.start);
       if (lo >= kChord) continue;
       const double half = 0.5 * (kChord - lo), mid = 0.5 * (kChord + lo);
@@ -176,23 +191,35 @@ Eigen::MatrixXcd supersonic_generalized_forces(const std::vector<ChordwiseMode>&
         const double xi = mid + half * inner.nodes[n];
         g_r += inner.weights[n] * (g0 + g1 * xi) * upwash(mj, xi - r);
       }
-      sum += weighted_kernel[q] * (half * g_r);
+      sum += weighted_kernel_[q] * (half * g_r);
     }
-    return -sum / beta;
-  };
+    return -sum / beta_;
+  }
 
+ private:
+  double k_, beta_;
+  std::vector<double> nodes_;
+  std::vector<cd> weighted_kernel_;  // quadrature weight times K(r)
+};
+
+}  // namespace
+
+Eigen::MatrixXcd supersonic_generalized_forces(const std::vector<ChordwiseMode>& modes, double k, double mach) {
+  check_generalized_force_inputs(modes, k, mach);
+  const ModePotentials potentials(modes, k, mach);
+  const cd i(0.0, 1.0);
   const int n = static_cast<int>(modes.size());
   Eigen::MatrixXcd forces(n, n);
   const double norm = -2.0 / (std::numbers::pi * k * k);
   for (int col = 0; col < n; ++col) {
     const ChordwiseMode& mj = modes[col];
-    const cd phi_te = potential_at(mj, kChord);
+    const cd phi_te = potentials.potential_at(mj, kChord);
     for (int row = 0; row < n; ++row) {
       const ChordwiseMode& mi = modes[row];
       // Int p_down z_i dx = -2 rho b U^2 Int_{s_i}^2 (i k phi + phi') z_i dxi, by parts.
-      const cd with_shape = weighted_potential(mi, mj, mi.offset, mi.slope);
-      const cd with_slope = weighted_potential(mi, mj, mi.slope, 0.0);
-      const cd boundary = phi_te * mi.deflection(kChord) - potential_at(mj, mi.start) * mi.deflection(mi.start);
+      const cd with_shape = potentials.weighted_potential(mi, mj, mi.offset, mi.slope);
+      const cd with_slope = potentials.weighted_potential(mi, mj, mi.slope, 0.0);
+      const cd boundary = phi_te * mi.deflection(kChord) - potentials.potential_at(mj, mi.start) * mi.deflection(mi.start);
       forces(row, col) = norm * (i * k * with_shape + boundary - with_slope);
     }
   }
