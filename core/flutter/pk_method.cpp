@@ -468,9 +468,9 @@ void resolve_collapse(PkSystem<N>& system, std::vector<BranchState<N>>& branches
   }
 }
 
-template <int N>
-FlutterSolution solve_pk_sized(const FlutterModel& model, const FlightCondition& condition,
-                               const std::vector<double>& speeds, const PkOptions& options, PkStatistics& statistics) {
+// solve_pk's arguments checked (the model's and the condition's own checks first).
+void check_pk_arguments(const FlutterModel& model, const FlightCondition& condition, const std::vector<double>& speeds,
+                        const PkOptions& options) {
   model.validate();
   condition.validate();
   if (speeds.empty()) throw std::invalid_argument("solve_pk: no speeds");
@@ -479,11 +479,12 @@ FlutterSolution solve_pk_sized(const FlutterModel& model, const FlightCondition&
   if (!(options.reduced_frequency_tolerance > 0.0) || options.max_iterations < 1 || !(options.minimum_reduced_frequency > 0.0) ||
       !(options.tracking_minimum_mac >= 0.0 && options.tracking_minimum_mac <= 1.0))
     throw std::invalid_argument("solve_pk: invalid options");
+}
 
+// The branches' start: the undamped structural modes, lowest frequency first.
+template <int N>
+std::vector<BranchState<N>> structural_branches(const FlutterModel& model) {
   const int n = model.size();
-  const double b = model.reference_semichord_m, w_ref = model.reference_frequency_rad_s;
-
-  // Start from the undamped structural modes, lowest frequency first.
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(0.5 * (model.stiffness + model.stiffness.transpose()),
                                                                    model.mass);
   if (modes.info() != Eigen::Success) throw std::runtime_error("solve_pk: structural modes failed");
@@ -492,66 +493,113 @@ FlutterSolution solve_pk_sized(const FlutterModel& model, const FlightCondition&
     branches[j].previous.shape = modes.eigenvectors().col(j).cast<Complex>();
     branches[j].previous.p = {0.0, std::sqrt(std::max(modes.eigenvalues()(j), 0.0))};
   }
+  return branches;
+}
 
+// The solution before the first speed: one branch per mode, with room for a point per speed.
+FlutterSolution empty_pk_solution(const FlightCondition& condition, int modes, std::size_t speeds) {
   FlutterSolution solution;
   solution.condition = condition;
-  solution.branches.resize(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) {
+  solution.branches.resize(static_cast<std::size_t>(modes));
+  for (int j = 0; j < modes; ++j) {
     solution.branches[j].mode = j;
-    solution.branches[j].points.reserve(speeds.size());
+    solution.branches[j].points.reserve(speeds);
   }
+  return solution;
+}
+
+// The roots the other branches hold at this speed (or are predicted to): the tracked Newton
+// iteration of branch j must stay nearer its own prediction than to any of them.
+template <int N>
+void neighbour_roots(const std::vector<Converged<N>>& current, const std::vector<BranchState<N>>& branches, int j,
+                     double speed, std::vector<Complex>& neighbours) {
+  const int n = static_cast<int>(branches.size());
+  neighbours.clear();
+  for (int i = 0; i < n; ++i) {
+    if (i < j && current[i].converged) neighbours.push_back(current[i].root.p);
+    if (i > j) neighbours.push_back(branches[i].predicted(speed));
+  }
+}
+
+// The tracked root of branch j stands unless it failed, is another branch's root, or has
+// changed shape more than a branch does from one speed to the next: the statistic of the
+// reason it does not, or none.
+template <int N>
+int* tracking_fallback(const std::vector<Converged<N>>& current, const std::vector<BranchState<N>>& branches, int j,
+                       const PkOptions& options, PkStatistics& statistics) {
+  const auto same = [](Complex a, Complex c) { return std::abs(a - c) <= kSameRootTolerance * std::abs(a); };
+  int* fallback = nullptr;
+  if (!current[j].converged) {
+    fallback = &statistics.fallback_not_converged;
+  } else if (mac<N>(branches[j].previous.shape, current[j].root.shape) < options.tracking_minimum_mac) {
+    fallback = &statistics.fallback_low_correlation;
+  } else {
+    for (int i = 0; i < j; ++i)
+      if (current[i].converged && same(current[i].root.p, current[j].root.p)) fallback = &statistics.fallback_shared_root;
+  }
+  return fallback;
+}
+
+// Every branch converged at one speed, in order: tracked by Newton's method when the options
+// ask for it; a tracked root that does not stand (tracking_fallback) is found again by the
+// full eigen-solve path, from the same start (slope restored), as with tracking off.
+template <int N>
+void converge_speed(PkSystem<N>& system, std::vector<BranchState<N>>& branches, std::vector<Converged<N>>& current,
+                    double speed, double b, const PkOptions& options, std::vector<Complex>& neighbours) {
+  PkStatistics& statistics = system.statistics();
+  const int n = static_cast<int>(branches.size());
+  for (int j = 0; j < n; ++j) {
+    neighbour_roots(current, branches, j, speed, neighbours);
+    const double slope = branches[j].slope;
+    ++statistics.solutions;
+    current[j] = converge_branch(system, branches[j], speed, b, options, options.newton_tracking, neighbours);
+    if (!current[j].tracked) continue;
+    int* fallback = tracking_fallback(current, branches, j, options, statistics);
+    if (fallback == nullptr) {
+      ++statistics.tracked;
+      continue;
+    }
+    ++*fallback;
+    branches[j].slope = slope;
+    current[j] = converge_branch(system, branches[j], speed, b, options, false, neighbours);
+  }
+}
+
+// One point of a branch from its root p at `speed`.
+FlutterPoint pk_point(double speed, Complex p, const Eigen::VectorXcd& shape, bool converged, double b, double w_ref,
+                      double k_floor) {
+  FlutterPoint pt;
+  pt.speed_mps = speed;
+  pt.frequency_rad_s = p.imag();
+  pt.reduced_frequency = p.imag() * b / speed;
+  // g = 2 gamma = 2 Re p / Im p; an aperiodic root is measured against the floor frequency.
+  pt.damping_g = 2.0 * p.real() / std::max(p.imag(), k_floor * speed / b);
+  pt.speed_ratio = speed / (b * w_ref);
+  pt.frequency_ratio = pt.frequency_rad_s / w_ref;
+  pt.mode_shape = normalized_mode_shape(shape);
+  pt.converged = converged;
+  return pt;
+}
+
+template <int N>
+FlutterSolution solve_pk_sized(const FlutterModel& model, const FlightCondition& condition,
+                               const std::vector<double>& speeds, const PkOptions& options, PkStatistics& statistics) {
+  check_pk_arguments(model, condition, speeds, options);
+  const int n = model.size();
+  const double b = model.reference_semichord_m, w_ref = model.reference_frequency_rad_s;
+  std::vector<BranchState<N>> branches = structural_branches<N>(model);
+  FlutterSolution solution = empty_pk_solution(condition, n, speeds.size());
   PkSystem<N> system(model, condition, statistics);
   const double k_floor = options.minimum_reduced_frequency;
   std::vector<Converged<N>> current(static_cast<std::size_t>(n));
   std::vector<Complex> neighbours;
-  const auto same = [](Complex a, Complex c) { return std::abs(a - c) <= kSameRootTolerance * std::abs(a); };
   for (double speed : speeds) {
-    for (int j = 0; j < n; ++j) {
-      // The roots the other branches hold at this speed (or are predicted to): the tracked
-      // Newton iteration must stay nearer its own prediction than to any of them.
-      neighbours.clear();
-      for (int i = 0; i < n; ++i) {
-        if (i < j && current[i].converged) neighbours.push_back(current[i].root.p);
-        if (i > j) neighbours.push_back(branches[i].predicted(speed));
-      }
-      const double slope = branches[j].slope;
-      ++statistics.solutions;
-      current[j] = converge_branch(system, branches[j], speed, b, options, options.newton_tracking, neighbours);
-      if (!current[j].tracked) continue;
-      // The tracked root stands unless it failed, is another branch's root, or has changed
-      // shape more than a branch does from one speed to the next; then the full eigen-solve
-      // path decides, from the same start (slope restored), as with tracking off.
-      int* fallback = nullptr;
-      if (!current[j].converged) {
-        fallback = &statistics.fallback_not_converged;
-      } else if (mac<N>(branches[j].previous.shape, current[j].root.shape) < options.tracking_minimum_mac) {
-        fallback = &statistics.fallback_low_correlation;
-      } else {
-        for (int i = 0; i < j; ++i)
-          if (current[i].converged && same(current[i].root.p, current[j].root.p)) fallback = &statistics.fallback_shared_root;
-      }
-      if (fallback == nullptr) {
-        ++statistics.tracked;
-        continue;
-      }
-      ++*fallback;
-      branches[j].slope = slope;
-      current[j] = converge_branch(system, branches[j], speed, b, options, false, neighbours);
-    }
+    converge_speed(system, branches, current, speed, b, options, neighbours);
     resolve_collapse(system, branches, current, speed, b, options);
     for (int j = 0; j < n; ++j) {
       const Root<N>& r = current[j].root;
-      FlutterPoint pt;
-      pt.speed_mps = speed;
-      pt.frequency_rad_s = r.p.imag();
-      pt.reduced_frequency = r.p.imag() * b / speed;
-      // g = 2 gamma = 2 Re p / Im p; an aperiodic root is measured against the floor frequency.
-      pt.damping_g = 2.0 * r.p.real() / std::max(r.p.imag(), k_floor * speed / b);
-      pt.speed_ratio = speed / (b * w_ref);
-      pt.frequency_ratio = pt.frequency_rad_s / w_ref;
-      pt.mode_shape = normalized_mode_shape(Eigen::VectorXcd(r.shape));
-      pt.converged = current[j].converged;
-      solution.branches[j].points.push_back(std::move(pt));
+      solution.branches[j].points.push_back(
+          pk_point(speed, r.p, Eigen::VectorXcd(r.shape), current[j].converged, b, w_ref, k_floor));
       if (current[j].converged) branches[j].push(speed, r);
     }
   }
