@@ -1,6 +1,7 @@
 #include "core/frequency_domain/impulse_response_transform.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <complex>
 #include <numbers>
 #include <stdexcept>
@@ -12,47 +13,55 @@ namespace aeroresp::response {
 
 using Complex = std::complex<double>;
 
-ImpulseResponseTransform impulsive_response_transform(const dynamics::SecondOrderModel& model,
-                                                      const dynamics::LinearSystem& sys,
-                                                      const aero::GrowthFunctions& growth, aero::Representation rep,
-                                                      const dynamics::GustEntryResponse& impulse,
-                                                      const OutputMap& out, std::span<const double> f) {
-  if (has_accelerations(out)) {
-    auto stacked = impulsive_response_transform(model, sys, growth, rep, impulse, velocity_form(out), f);
-    stacked.response = combine_velocity_form(stacked.response, f);
-    stacked.tail = combine_velocity_form(stacked.tail, f);
-    return stacked;
-  }
+namespace {
+
+// The impulsive growth forces one-sided at both ends of every step inside the forcing (zero
+// after it, and for II, whose impulse is all delta): two columns of `at_ends` per step of
+// `steps`.
+struct StepEndForcing {
+  std::vector<Eigen::Index> steps;
+  Eigen::MatrixXd at_ends;
+};
+
+StepEndForcing step_end_forcing(const aero::GrowthFunctions& growth, aero::Representation rep,
+                                const dynamics::GustEntryResponse& impulse, Eigen::Index inputs) {
   const auto& tr = impulse.trajectory;
   const auto steps = static_cast<Eigen::Index>(tr.time_s.size()) - 1;
-  if (steps < 1) throw std::invalid_argument("impulsive response transform: the record has no steps");
-  const auto m = sys.inputs();
-  const auto p = out.state_rows.rows();
-  const auto nf = static_cast<Eigen::Index>(f.size());
-
-  // One-sided forcing at both ends of every step inside the forcing (zero after it, and for II,
-  // whose impulse is all delta).
   const double end = impulse.forcing_end_s;
   std::vector<double> ends;
-  std::vector<Eigen::Index> forced;
+  StepEndForcing out;
   if (rep != aero::Representation::InstantaneousImmersion) {
     for (Eigen::Index k = 0; k < steps && tr.time_s[k] < end; ++k) {
       const double t0 = tr.time_s[k], t1 = std::min(tr.time_s[k + 1], end);
       const double eps = 1e-12 * std::max(1.0, t1);
       ends.push_back(t0 + eps);
       ends.push_back(t1 - eps);
-      forced.push_back(k);
+      out.steps.push_back(k);
     }
   }
-  Eigen::MatrixXd u_ends = Eigen::MatrixXd::Zero(m, static_cast<Eigen::Index>(ends.size()));
+  out.at_ends = Eigen::MatrixXd::Zero(inputs, static_cast<Eigen::Index>(ends.size()));
   if (!ends.empty()) {
     const auto s = growth.series(rep, aero::WindInput::Impulse, ends);
-    for (Eigen::Index c = 0; c < u_ends.cols(); ++c) {
-      u_ends(0, c) = s.normal_force[c];
-      u_ends(1, c) = s.moment[c];
-      for (std::size_t q = 0; q < s.modal.size(); ++q) u_ends(2 + static_cast<Eigen::Index>(q), c) = s.modal[q][c];
+    for (Eigen::Index c = 0; c < out.at_ends.cols(); ++c) {
+      out.at_ends(0, c) = s.normal_force[c];
+      out.at_ends(1, c) = s.moment[c];
+      for (std::size_t q = 0; q < s.modal.size(); ++q) out.at_ends(2 + static_cast<Eigen::Index>(q), c) = s.modal[q][c];
     }
   }
+  return out;
+}
+
+// int_0^T y(t) exp(-i omega t) dt over the record: on each step y is the cubic Hermite
+// polynomial of y = C x and y' = C (F x + G u) at the step's ends, integrated with 4 Gauss points.
+Eigen::MatrixXcd record_transform(const dynamics::LinearSystem& sys, const OutputMap& out,
+                                  const dynamics::GustEntryResponse& impulse, const StepEndForcing& forcing,
+                                  const std::vector<double>& omega) {
+  const auto& tr = impulse.trajectory;
+  const auto steps = static_cast<Eigen::Index>(tr.time_s.size()) - 1;
+  const auto p = out.state_rows.rows();
+  const auto nf = static_cast<Eigen::Index>(omega.size());
+  const auto& forced = forcing.steps;
+  const Eigen::MatrixXd& u_ends = forcing.at_ends;
 
   // Outputs and their rates at the step ends: y = C x, y' = C (F x + G u).
   const Eigen::MatrixXd y = out.state_rows * tr.states;
@@ -61,8 +70,6 @@ ImpulseResponseTransform impulsive_response_transform(const dynamics::SecondOrde
 
   const auto& rule = numerics::gauss_legendre(4);
   Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(p, nf);
-  std::vector<double> omega(static_cast<std::size_t>(nf));
-  for (Eigen::Index j = 0; j < nf; ++j) omega[j] = 2.0 * std::numbers::pi * f[j];
   std::size_t next_forced = 0;
   for (Eigen::Index k = 0; k < steps; ++k) {
     const double t0 = tr.time_s[k], t1 = tr.time_s[k + 1], hstep = t1 - t0;
@@ -82,19 +89,52 @@ ImpulseResponseTransform impulsive_response_transform(const dynamics::SecondOrde
       for (Eigen::Index j = 0; j < nf; ++j) h.col(j) += (w * value).cast<Complex>() * std::polar(1.0, -omega[j] * t);
     }
   }
+  return h;
+}
 
-  ImpulseResponseTransform result;
-  result.tail = Eigen::MatrixXcd::Zero(p, nf);
+// The free response after the record, exp(-i omega T) C (i omega I - F)^-1 x(T) (the forcing has
+// ended before T), returned; added to `h` with the wind feedthrough d.
+Eigen::MatrixXcd add_free_tail(const dynamics::LinearSystem& sys, const OutputMap& out,
+                               const dynamics::GustEntryResponse& impulse, const std::vector<double>& omega,
+                               Eigen::MatrixXcd& h) {
+  const auto& tr = impulse.trajectory;
+  const auto steps = static_cast<Eigen::Index>(tr.time_s.size()) - 1;
+  const auto p = out.state_rows.rows();
+  const auto nf = static_cast<Eigen::Index>(omega.size());
+  Eigen::MatrixXcd tail = Eigen::MatrixXcd::Zero(p, nf);
   const double tend = tr.time_s.back();
   const Eigen::VectorXcd x_end = tr.states.col(steps).cast<Complex>();
   const Eigen::MatrixXcd fc = sys.F.cast<Complex>(), cc = out.state_rows.cast<Complex>();
   for (Eigen::Index j = 0; j < nf; ++j) {
     Eigen::MatrixXcd a = -fc;
     a.diagonal().array() += Complex(0.0, omega[j]);
-    result.tail.col(j) = std::polar(1.0, -omega[j] * tend) * (cc * a.partialPivLu().solve(x_end));
-    h.col(j) += result.tail.col(j) + out.wind_feedthrough.cast<Complex>();
+    tail.col(j) = std::polar(1.0, -omega[j] * tend) * (cc * a.partialPivLu().solve(x_end));
+    h.col(j) += tail.col(j) + out.wind_feedthrough.cast<Complex>();
   }
-  result.response = std::move(h);
+  return tail;
+}
+
+}  // namespace
+
+ImpulseResponseTransform impulsive_response_transform(const dynamics::SecondOrderModel& model,
+                                                      const dynamics::LinearSystem& sys,
+                                                      const aero::GrowthFunctions& growth, aero::Representation rep,
+                                                      const dynamics::GustEntryResponse& impulse,
+                                                      const OutputMap& out, std::span<const double> f) {
+  if (has_accelerations(out)) {
+    auto stacked = impulsive_response_transform(model, sys, growth, rep, impulse, velocity_form(out), f);
+    stacked.response = combine_velocity_form(stacked.response, f);
+    stacked.tail = combine_velocity_form(stacked.tail, f);
+    return stacked;
+  }
+  const auto steps = static_cast<Eigen::Index>(impulse.trajectory.time_s.size()) - 1;
+  if (steps < 1) throw std::invalid_argument("impulsive response transform: the record has no steps");
+  const StepEndForcing forcing = step_end_forcing(growth, rep, impulse, sys.inputs());
+  std::vector<double> omega(f.size());
+  for (std::size_t j = 0; j < f.size(); ++j) omega[j] = 2.0 * std::numbers::pi * f[j];
+  ImpulseResponseTransform result;
+  result.response = record_transform(sys, out, impulse, forcing, omega);
+  result.tail = add_free_tail(sys, out, impulse, omega, result.response);
   return result;
 }
 
