@@ -29,6 +29,98 @@ void series_into(const aero::GrowthSeries& s, Eigen::MatrixXd& out, double scale
   }
 }
 
+// The kernel's breaks in sigma: 0, the reach, every penetration event and lift-growth onset.
+std::vector<double> kernel_breaks(const aero::GrowthFunctions& growth,
+                                  const std::vector<aero::GrowthFunctions::GrowthOnset>& onsets, double u,
+                                  double reach_m) {
+  std::vector<double> breaks{0.0, reach_m};
+  const auto events = growth.events();
+  for (double t : events.region_entry_s) breaks.push_back(u * t);
+  for (double t : events.region_exit_s) breaks.push_back(u * t);
+  for (const auto& o : onsets) breaks.push_back(u * o.time_s);
+  std::erase_if(breaks, [&](double b) { return b < 0.0 || b > reach_m; });
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return b - a < 1e-9; }), breaks.end());
+  return breaks;
+}
+
+// Nodes: every break exactly, 2 m apart otherwise, a quarter of the local growth scale M R for
+// 40 scales after each onset (where f0 changes fastest).
+std::vector<double> kernel_nodes(const std::vector<double>& breaks,
+                                 const std::vector<aero::GrowthFunctions::GrowthOnset>& onsets, double u) {
+  // 2 m: f0's exponential tail has a scale M R of 2-14 m on the catalog body, which cubic
+  // Hermite follows to a few parts in 1e6 of the force at this spacing.
+  constexpr double kBaseSpacingM = 2.0;
+  std::vector<double> sigma;
+  for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
+    double x = breaks[b];
+    while (x < breaks[b + 1] - 1e-9) {
+      sigma.push_back(x);
+      double h = kBaseSpacingM;
+      for (const auto& o : onsets) {
+        const double at = u * o.time_s, scale = u * o.time_scale_s;
+        if (x >= at - 1e-9 && x < at + 40.0 * scale) h = std::min(h, 0.25 * scale);
+      }
+      x = std::min(x + h, breaks[b + 1]);
+    }
+  }
+  sigma.push_back(breaks.back());
+  return sigma;
+}
+
+// The times tau = sigma / U of the nodes.
+std::vector<double> kernel_node_times(const std::vector<double>& sigma, double u) {
+  std::vector<double> tau(sigma.size());
+  for (std::size_t j = 0; j < sigma.size(); ++j) tau[j] = sigma[j] / u;
+  return tau;
+}
+
+// The times of the Gauss-Legendre nodes of each interval between the kernel's nodes, ascending
+// within each interval (so all of them ascend).
+std::vector<double> kernel_gauss_times(const std::vector<double>& sigma, double u, const numerics::GaussLegendreRule& rule) {
+  std::vector<double> gauss_tau;
+  gauss_tau.reserve(8 * sigma.size());
+  std::vector<double> local;
+  for (std::size_t j = 0; j + 1 < sigma.size(); ++j) {
+    const double a = sigma[j], b = sigma[j + 1];
+    local.clear();
+    for (double node : rule.nodes) local.push_back((0.5 * (a + b) + 0.5 * (b - a) * node) / u);
+    std::sort(local.begin(), local.end());
+    gauss_tau.insert(gauss_tau.end(), local.begin(), local.end());
+  }
+  return gauss_tau;
+}
+
+// The rule's weights in the order the sorted nodes took (the rule is symmetric, so the same
+// multiset; sort the pairs to be exact).
+std::vector<double> weights_of_sorted_nodes(const numerics::GaussLegendreRule& rule) {
+  std::vector<double> sorted_weights(rule.weights.begin(), rule.weights.end());
+  std::vector<std::pair<double, double>> pairs;
+  for (std::size_t q = 0; q < rule.nodes.size(); ++q) pairs.emplace_back(rule.nodes[q], rule.weights[q]);
+  std::sort(pairs.begin(), pairs.end());
+  for (std::size_t q = 0; q < pairs.size(); ++q) sorted_weights[q] = pairs[q].second;
+  return sorted_weights;
+}
+
+// S1 = sigma K1 - int_0^sigma K1 at the nodes, the integral accumulated by 8-point
+// Gauss-Legendre on each interval from K1 at its Gauss nodes (K1 is smooth between nodes:
+// the events are nodes).
+Eigen::MatrixXd step_first_moments(const std::vector<double>& sigma, const Eigen::MatrixXd& k1,
+                                   const Eigen::MatrixXd& at_gauss, const std::vector<double>& sorted_weights) {
+  const auto n = k1.rows();
+  Eigen::MatrixXd s1 = Eigen::MatrixXd::Zero(n, k1.cols());
+  Eigen::VectorXd integral = Eigen::VectorXd::Zero(n);
+  for (std::size_t j = 0; j + 1 < sigma.size(); ++j) {
+    const double half = 0.5 * (sigma[j + 1] - sigma[j]);
+    for (std::size_t q = 0; q < sorted_weights.size(); ++q) {
+      integral += half * sorted_weights[q] * at_gauss.col(static_cast<Eigen::Index>(8 * j + q));
+    }
+    const auto c = static_cast<Eigen::Index>(j + 1);
+    s1.col(c) = sigma[j + 1] * k1.col(c) - integral;
+  }
+  return s1;
+}
+
 }  // namespace
 
 DistanceGrowthKernel::DistanceGrowthKernel(const aero::GrowthFunctions& growth, aero::Representation rep,
@@ -39,81 +131,25 @@ DistanceGrowthKernel::DistanceGrowthKernel(const aero::GrowthFunctions& growth, 
   const double u = growth.flow().velocity_mps;
   reach_m_ = u * growth.settle_time_s(rep, tolerance);
 
-  // Nodes: every penetration event and onset exactly, 2 m apart otherwise, a quarter of the
-  // local growth scale M R for 40 scales after each onset (where f0 changes fastest).
-  std::vector<double> breaks{0.0, reach_m_};
-  const auto events = growth.events();
-  for (double t : events.region_entry_s) breaks.push_back(u * t);
-  for (double t : events.region_exit_s) breaks.push_back(u * t);
   std::vector<aero::GrowthFunctions::GrowthOnset> onsets;
   if (rep == aero::Representation::PenetrationWithLiftGrowth) onsets = growth.growth_onsets();
-  for (const auto& o : onsets) breaks.push_back(u * o.time_s);
-  std::erase_if(breaks, [&](double b) { return b < 0.0 || b > reach_m_; });
-  std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return b - a < 1e-9; }), breaks.end());
-  // 2 m: f0's exponential tail has a scale M R of 2-14 m on the catalog body, which cubic
-  // Hermite follows to a few parts in 1e6 of the force at this spacing.
-  constexpr double kBaseSpacingM = 2.0;
-  for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
-    double x = breaks[b];
-    while (x < breaks[b + 1] - 1e-9) {
-      sigma_.push_back(x);
-      double h = kBaseSpacingM;
-      for (const auto& o : onsets) {
-        const double at = u * o.time_s, scale = u * o.time_scale_s;
-        if (x >= at - 1e-9 && x < at + 40.0 * scale) h = std::min(h, 0.25 * scale);
-      }
-      x = std::min(x + h, breaks[b + 1]);
-    }
-  }
-  sigma_.push_back(breaks.back());
+  sigma_ = kernel_nodes(kernel_breaks(growth, onsets, u, reach_m_), onsets, u);
 
   // K1 = N_s(sigma/U) at the nodes; K = N_i(sigma/U)/U on each side of them; K1 at the
   // 8-point Gauss-Legendre nodes of each interval (for S1 below): one pass of the growth
   // functions over all of them.
-  std::vector<double> tau(sigma_.size());
-  for (std::size_t j = 0; j < sigma_.size(); ++j) tau[j] = sigma_[j] / u;
+  const std::vector<double> tau = kernel_node_times(sigma_, u);
   const auto& rule = numerics::gauss_legendre(8);
-  std::vector<double> gauss_tau;
-  gauss_tau.reserve(8 * sigma_.size());
-  std::vector<double> local;
-  for (std::size_t j = 0; j + 1 < sigma_.size(); ++j) {
-    const double a = sigma_[j], b = sigma_[j + 1];
-    local.clear();
-    for (double node : rule.nodes) local.push_back((0.5 * (a + b) + 0.5 * (b - a) * node) / u);
-    std::sort(local.begin(), local.end());
-    gauss_tau.insert(gauss_tau.end(), local.begin(), local.end());
-  }
+  const std::vector<double> gauss_tau = kernel_gauss_times(sigma_, u, rule);
   const auto tables = growth.kernel_tables(rep, tau, gauss_tau);
   series_into(tables.step_at_nodes, k1_, 1.0);
   series_into(tables.impulse_below, k_left_, 1.0 / u);
   series_into(tables.impulse_above, k_right_, 1.0 / u);
   k_left_.col(0) = k_right_.col(0);
 
-  // S1 = sigma K1 - int_0^sigma K1, the integral by 8-point Gauss-Legendre on each interval
-  // (K1 is smooth between nodes: the events are nodes).
   Eigen::MatrixXd at_gauss;
   series_into(tables.step_at_interior, at_gauss, 1.0);
-  std::vector<double> sorted_weights(rule.weights.begin(), rule.weights.end());
-  {
-    // Weights in the order the sorted nodes took (the rule is symmetric, so the same multiset;
-    // sort the pairs to be exact).
-    std::vector<std::pair<double, double>> pairs;
-    for (std::size_t q = 0; q < rule.nodes.size(); ++q) pairs.emplace_back(rule.nodes[q], rule.weights[q]);
-    std::sort(pairs.begin(), pairs.end());
-    for (std::size_t q = 0; q < pairs.size(); ++q) sorted_weights[q] = pairs[q].second;
-  }
-  const auto n = k1_.rows();
-  s1_ = Eigen::MatrixXd::Zero(n, k1_.cols());
-  Eigen::VectorXd integral = Eigen::VectorXd::Zero(n);
-  for (std::size_t j = 0; j + 1 < sigma_.size(); ++j) {
-    const double half = 0.5 * (sigma_[j + 1] - sigma_[j]);
-    for (std::size_t q = 0; q < sorted_weights.size(); ++q) {
-      integral += half * sorted_weights[q] * at_gauss.col(static_cast<Eigen::Index>(8 * j + q));
-    }
-    const auto c = static_cast<Eigen::Index>(j + 1);
-    s1_.col(c) = sigma_[j + 1] * k1_.col(c) - integral;
-  }
+  s1_ = step_first_moments(sigma_, k1_, at_gauss, weights_of_sorted_nodes(rule));
 }
 
 void DistanceGrowthKernel::antiderivatives(double sigma, double* __restrict k1, double* __restrict s1, std::size_t& hint) const {
