@@ -54,9 +54,9 @@ struct Assembly {
 
 // Slender-body quasi-steady terms (Q = pi/2 D0^2 q; Notation integrals).
 void add_aerodynamics(const vehicle::VehicleBand& band, const geometry::BodyOfRevolution& body,
-                      const CoordinateIndex& x, Assembly& a) {
-  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb;
-  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k;
+                      const CoordinateIndex& index, Assembly& assembly) {
+  const Eigen::Index iy = index.iy, iphi = index.iphi, ieta = index.ieta, nb = index.nb;
+  Eigen::MatrixXd &m = assembly.m, &d = assembly.d, &k = assembly.k;
   const auto ai = aero::slender_body_integrals(body, band.mode_shapes(), band.cg_station_m);
   const double u = band.velocity_mps;
   const double qq = 0.5 * std::numbers::pi * ai.reference_diameter_m * ai.reference_diameter_m * band.dynamic_pressure_pa;
@@ -96,17 +96,17 @@ void add_aerodynamics(const vehicle::VehicleBand& band, const geometry::BodyOfRe
 }
 
 // Structure, thrust, gravity, engine: (I-1)-(I-3).
-void add_structure_and_engine(const vehicle::VehicleBand& band, const CoordinateIndex& x, Assembly& a) {
-  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb, col_be = x.col_be;
-  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k;
+void add_structure_and_engine(const vehicle::VehicleBand& band, const CoordinateIndex& index, Assembly& assembly) {
+  const Eigen::Index iy = index.iy, iphi = index.iphi, ieta = index.ieta, nb = index.nb, col_be = index.col_be;
+  Eigen::MatrixXd &m = assembly.m, &d = assembly.d, &k = assembly.k;
   const double thrust = band.thrust_n, swivel = band.swivel_thrust_fraction * thrust, g = band.gravity_mps2;
   const double xg = band.cg_station_m, xe = band.gimbal_station_m, re = xe - xg;
   const double me = band.engine.mass_kg, se = band.engine.first_moment_kgm, te = band.engine.inertia_kgm2;
   m(iy, iy) += band.mass_kg;
   m(iphi, iphi) += band.pitch_inertia_kgm2;
   k(iy, iphi) -= thrust;
-  const std::vector<double>& ye = a.ye;
-  const std::vector<double>& dye = a.dye;
+  const std::vector<double>& ye = assembly.ye;
+  const std::vector<double>& dye = assembly.dye;
   for (Eigen::Index i = 0; i < nb; ++i) {
     const Eigen::Index r = ieta + i;
     const auto& mode = band.bending_modes[i];
@@ -143,10 +143,10 @@ void add_structure_and_engine(const vehicle::VehicleBand& band, const Coordinate
 }
 
 // Slosh (I-4), (I-5), each row times m_S.
-void add_slosh(const vehicle::VehicleBand& band, const CoordinateIndex& x, Assembly& a) {
-  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, ixi = x.ixi, nb = x.nb, ns = x.ns;
+void add_slosh(const vehicle::VehicleBand& band, const CoordinateIndex& index, Assembly& assembly) {
+  const Eigen::Index iy = index.iy, iphi = index.iphi, ieta = index.ieta, ixi = index.ixi, nb = index.nb, ns = index.ns;
   const double xg = band.cg_station_m, g = band.gravity_mps2;
-  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k;
+  Eigen::MatrixXd &m = assembly.m, &d = assembly.d, &k = assembly.k;
   for (Eigen::Index j = 0; j < ns; ++j) {
     const auto& s = band.slosh_modes[j];
     const Eigen::Index r = ixi + j;
@@ -172,13 +172,13 @@ void add_slosh(const vehicle::VehicleBand& band, const CoordinateIndex& x, Assem
 }
 
 // Compliant swivel engine (I-6).
-void add_compliant_engine(const vehicle::VehicleBand& band, const CoordinateIndex& x, bool control, Assembly& a) {
-  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb, ibe = x.ibe, ibc = x.ibc;
+void add_compliant_engine(const vehicle::VehicleBand& band, const CoordinateIndex& index, bool control, Assembly& assembly) {
+  const Eigen::Index iy = index.iy, iphi = index.iphi, ieta = index.ieta, nb = index.nb, ibe = index.ibe, ibc = index.ibc;
   const double g = band.gravity_mps2, re = band.gimbal_station_m - band.cg_station_m;
   const double se = band.engine.first_moment_kgm, te = band.engine.inertia_kgm2;
-  const std::vector<double>& ye = a.ye;
-  const std::vector<double>& dye = a.dye;
-  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k;
+  const std::vector<double>& ye = assembly.ye;
+  const std::vector<double>& dye = assembly.dye;
+  Eigen::MatrixXd &m = assembly.m, &d = assembly.d, &k = assembly.k;
   const double ke = *band.engine.compliance_stiffness_nm_per_rad, ce = band.engine.compliance_damping_nms_per_rad;
   m(ibe, iy) -= se;
   m(ibe, iphi) += te + se * re;
@@ -201,11 +201,11 @@ void add_compliant_engine(const vehicle::VehicleBand& band, const CoordinateInde
 // puts entries ~ 1/abar6 = 3e9 into F and the matrix exponential of a 0.004 s step loses
 // every digit; scaled, the entries of F are of the order of its roots.
 // Returns T.
-double add_control_law(const vehicle::VehicleBand& band, const CoordinateIndex& x, Assembly& a) {
-  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb, ibc = x.ibc, inn = x.inn, ipp = x.ipp;
+double add_control_law(const vehicle::VehicleBand& band, const CoordinateIndex& index, Assembly& assembly) {
+  const Eigen::Index iy = index.iy, iphi = index.iphi, ieta = index.ieta, nb = index.nb, ibc = index.ibc, inn = index.inn, ipp = index.ipp;
   const auto& ctl = band.control;
   const double u = band.velocity_mps, xg = band.cg_station_m;
-  Eigen::MatrixXd &m = a.m, &d = a.d, &k = a.k, &e = a.e;
+  Eigen::MatrixXd &m = assembly.m, &d = assembly.d, &k = assembly.k, &e = assembly.e;
   const auto& abar = ctl.abar;
   const double tc = std::pow(abar[6] / std::max(abar[0], 1e-300), 1.0 / 6.0);
   const double t2 = tc * tc, t4 = t2 * t2;
@@ -237,9 +237,9 @@ double add_control_law(const vehicle::VehicleBand& band, const CoordinateIndex& 
 
 // Wind forces: N, M, Q_m of the growth functions into the translation, rotation and bending
 // rows (Table VII).
-void add_wind_inputs(const CoordinateIndex& x, Assembly& a) {
-  const Eigen::Index iy = x.iy, iphi = x.iphi, ieta = x.ieta, nb = x.nb;
-  Eigen::MatrixXd& e = a.e;
+void add_wind_inputs(const CoordinateIndex& index, Assembly& assembly) {
+  const Eigen::Index iy = index.iy, iphi = index.iphi, ieta = index.ieta, nb = index.nb;
+  Eigen::MatrixXd& e = assembly.e;
   e(iy, 0) = 1.0;
   e(iphi, 1) = 1.0;
   for (Eigen::Index i = 0; i < nb; ++i) e(ieta + i, 2 + i) = 1.0;
@@ -272,38 +272,38 @@ SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band, 
   model.inputs.push_back("alpha_w");
 
   const auto n = static_cast<Eigen::Index>(model.size());
-  CoordinateIndex x;
-  x.nb = nb;
-  x.ns = ns;
-  x.ixi = 2 + nb;
-  x.ibe = compliant ? x.ixi + ns : -1;
-  x.ibc = control ? x.ixi + ns + (compliant ? 1 : 0) : -1;
-  x.inn = control ? x.ibc + 1 : -1;
-  x.ipp = control ? x.ibc + 2 : -1;
-  x.col_be = compliant ? x.ibe : x.ibc;
-  Assembly a;
-  a.m = Eigen::MatrixXd::Zero(n, n);
-  a.d = a.m;
-  a.k = a.m;
-  a.e = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(model.inputs.size()));
+  CoordinateIndex index;
+  index.nb = nb;
+  index.ns = ns;
+  index.ixi = 2 + nb;
+  index.ibe = compliant ? index.ixi + ns : -1;
+  index.ibc = control ? index.ixi + ns + (compliant ? 1 : 0) : -1;
+  index.inn = control ? index.ibc + 1 : -1;
+  index.ipp = control ? index.ibc + 2 : -1;
+  index.col_be = compliant ? index.ibe : index.ibc;
+  Assembly assembly;
+  assembly.m = Eigen::MatrixXd::Zero(n, n);
+  assembly.d = assembly.m;
+  assembly.k = assembly.m;
+  assembly.e = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(model.inputs.size()));
   const double xe = band.gimbal_station_m;
   for (const auto& mode : band.bending_modes) {
-    a.ye.push_back(mode.shape.value(xe));
-    a.dye.push_back(mode.shape.slope(xe));
+    assembly.ye.push_back(mode.shape.value(xe));
+    assembly.dye.push_back(mode.shape.slope(xe));
   }
 
   // The sections add into the same entries in this order (the sums' rounding is the order's).
-  add_aerodynamics(band, body, x, a);
-  add_structure_and_engine(band, x, a);
-  add_slosh(band, x, a);
-  if (compliant) add_compliant_engine(band, x, control, a);
-  if (control) model.control_time_scale_s = add_control_law(band, x, a);
-  add_wind_inputs(x, a);
+  add_aerodynamics(band, body, index, assembly);
+  add_structure_and_engine(band, index, assembly);
+  add_slosh(band, index, assembly);
+  if (compliant) add_compliant_engine(band, index, control, assembly);
+  if (control) model.control_time_scale_s = add_control_law(band, index, assembly);
+  add_wind_inputs(index, assembly);
 
-  model.mass = std::move(a.m);
-  model.damping = std::move(a.d);
-  model.stiffness = std::move(a.k);
-  model.input = std::move(a.e);
+  model.mass = std::move(assembly.m);
+  model.damping = std::move(assembly.d);
+  model.stiffness = std::move(assembly.k);
+  model.input = std::move(assembly.e);
   return model;
 }
 

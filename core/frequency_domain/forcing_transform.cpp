@@ -24,17 +24,17 @@ struct ForcingQuadrature {
 ForcingQuadrature forcing_quadrature(const dynamics::SecondOrderModel& model, const aero::GrowthFunctions& growth,
                                      aero::Representation rep, double max_frequency_hz,
                                      const ForcingTransformOptions& settings) {
-  ForcingQuadrature q;
+  ForcingQuadrature quadrature;
   const auto rows = static_cast<Eigen::Index>(model.inputs.size()) - 1;
   if (rep == aero::Representation::InstantaneousImmersion) {
-    q.weighted = Eigen::MatrixXd::Zero(rows, 0);
-    return q;  // all delta
+    quadrature.weighted = Eigen::MatrixXd::Zero(rows, 0);
+    return quadrature;  // all delta
   }
   const double settle = growth.settle_time_s(rep, settings.tail_tolerance);
   std::vector<double> breaks{0.0, settle};
-  const auto e = growth.events();
-  for (double t : e.region_entry_s) breaks.push_back(t);
-  for (double t : e.region_exit_s) breaks.push_back(t);
+  const auto events = growth.events();
+  for (double t : events.region_entry_s) breaks.push_back(t);
+  for (double t : events.region_exit_s) breaks.push_back(t);
   if (rep == aero::Representation::PenetrationWithLiftGrowth) {
     // Graded panels after each onset: the growth varies on the scale M R/U there.
     for (const auto& onset : growth.growth_onsets()) {
@@ -55,20 +55,20 @@ ForcingQuadrature forcing_quadrature(const dynamics::SecondOrderModel& model, co
       const double a = lo + (hi - lo) * p / panels, c = lo + (hi - lo) * (p + 1) / panels;
       // Gauss nodes come in descending order; the growth series wants ascending times.
       for (std::size_t k = rule.nodes.size(); k-- > 0;) {
-        q.nodes.push_back(0.5 * (a + c) + 0.5 * (c - a) * rule.nodes[k]);
+        quadrature.nodes.push_back(0.5 * (a + c) + 0.5 * (c - a) * rule.nodes[k]);
         weights.push_back(0.5 * (c - a) * rule.weights[k]);
       }
     }
   }
-  const auto series = growth.series(rep, aero::WindInput::Impulse, q.nodes);
-  q.weighted.resize(rows, static_cast<Eigen::Index>(q.nodes.size()));
-  for (std::size_t j = 0; j < q.nodes.size(); ++j) {
+  const auto series = growth.series(rep, aero::WindInput::Impulse, quadrature.nodes);
+  quadrature.weighted.resize(rows, static_cast<Eigen::Index>(quadrature.nodes.size()));
+  for (std::size_t j = 0; j < quadrature.nodes.size(); ++j) {
     const auto c = static_cast<Eigen::Index>(j);
-    q.weighted(0, c) = weights[j] * series.normal_force[j];
-    q.weighted(1, c) = weights[j] * series.moment[j];
-    for (std::size_t m = 0; m < series.modal.size(); ++m) q.weighted(2 + static_cast<Eigen::Index>(m), c) = weights[j] * series.modal[m][j];
+    quadrature.weighted(0, c) = weights[j] * series.normal_force[j];
+    quadrature.weighted(1, c) = weights[j] * series.moment[j];
+    for (std::size_t m = 0; m < series.modal.size(); ++m) quadrature.weighted(2 + static_cast<Eigen::Index>(m), c) = weights[j] * series.modal[m][j];
   }
-  return q;
+  return quadrature;
 }
 
 Eigen::MatrixXcd with_deltas(const dynamics::SecondOrderModel& model, const aero::GrowthFunctions& growth,

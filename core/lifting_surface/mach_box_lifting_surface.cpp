@@ -16,14 +16,14 @@ using cd = std::complex<double>;
 // The trailing-edge potential from the strip's last wing boxes: linear through the last two
 // centres (exact for the two-dimensional steady phi ~ x), or from the leading edge (phi = 0)
 // through a single centre, its gain capped where the centre sits very near the leading edge.
-Eigen::RowVectorXcd trailing_edge_potential(const MachBoxGrid& g, const MachBoxStrip& s, const Eigen::MatrixXcd& phi,
+Eigen::RowVectorXcd trailing_edge_potential(const MachBoxGrid& grid, const MachBoxStrip& s, const Eigen::MatrixXcd& phi,
                                             int column) {
   if (s.first_row < 0) return Eigen::RowVectorXcd::Zero(phi.cols());
-  const double x_last = g.x_center_m(s.last_row);
-  const Eigen::RowVectorXcd last = phi.row(g.index(s.last_row, column));
+  const double x_last = grid.x_center_m(s.last_row);
+  const Eigen::RowVectorXcd last = phi.row(grid.index(s.last_row, column));
   if (s.last_row > s.first_row) {
-    const Eigen::RowVectorXcd previous = phi.row(g.index(s.last_row - 1, column));
-    return last + ((s.trailing_edge_x_m - x_last) / g.dx_m) * (last - previous);
+    const Eigen::RowVectorXcd previous = phi.row(grid.index(s.last_row - 1, column));
+    return last + ((s.trailing_edge_x_m - x_last) / grid.dx_m) * (last - previous);
   }
   const double gain = std::min(3.0, (s.trailing_edge_x_m - s.leading_edge_x_m) /
                                         std::max(1e-300, x_last - s.leading_edge_x_m));
@@ -94,8 +94,8 @@ namespace {
 using UpwashRows = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Upwash W/U = -(i omega w + dw/dx) on the wing boxes; zero elsewhere until the march solves it.
-UpwashRows wing_upwash(const MachBoxGrid& g, const std::vector<int>& wing_boxes, const SampledModes& modes, cd i_omega) {
-  UpwashRows upwash = UpwashRows::Zero(g.box_count(), modes.count);
+UpwashRows wing_upwash(const MachBoxGrid& grid, const std::vector<int>& wing_boxes, const SampledModes& modes, cd i_omega) {
+  UpwashRows upwash = UpwashRows::Zero(grid.box_count(), modes.count);
   for (std::size_t b = 0; b < wing_boxes.size(); ++b) {
     const auto e = static_cast<Eigen::Index>(b);
     upwash.row(wing_boxes[b]) = -(i_omega * modes.center_w.row(e).cast<cd>() + modes.center_w_x.row(e).cast<cd>());
@@ -115,7 +115,7 @@ struct SourceColumns {
 
 // The influence at box (row, column) of the sources in its forward Mach cone: rows up to this
 // one, |column offset| <= row offset, and the mirrored half's boxes at offset column + source + 1.
-void mach_cone_sum(const MachBoxGrid& g, const Eigen::MatrixXcd& table, const UpwashRows& upwash,
+void mach_cone_sum(const MachBoxGrid& grid, const Eigen::MatrixXcd& table, const UpwashRows& upwash,
                    const SourceColumns& sources, int row, int column, Eigen::RowVectorXcd& sum) {
   const auto n = static_cast<int>(upwash.cols());
   sum.setZero();
@@ -126,7 +126,7 @@ void mach_cone_sum(const MachBoxGrid& g, const Eigen::MatrixXcd& table, const Up
     for (int sc = lo; sc <= hi; ++sc) {
       const int mirrored = column + sc + 1;
       const cd c = table(m, std::abs(column - sc)) + (mirrored <= m ? table(m, mirrored) : cd(0.0));
-      const cd* w = upwash.data() + static_cast<std::ptrdiff_t>(g.index(source_row, sc)) * n;
+      const cd* w = upwash.data() + static_cast<std::ptrdiff_t>(grid.index(source_row, sc)) * n;
       for (int j = 0; j < n; ++j) sum(j) += c * w[j];
     }
   }
@@ -135,24 +135,24 @@ void mach_cone_sum(const MachBoxGrid& g, const Eigen::MatrixXcd& table, const Up
 // Marches the grid row by row: the potential of every wing box from its Mach cone, and off the
 // wing the upwash that gives the prescribed potential (zero on the diaphragm, the trailing
 // edge's carried downstream in the wake). Fills out.potential and out.strip_potential_te.
-void march_potential(const MachBoxGrid& g, const Eigen::MatrixXcd& table, double scale, cd i_omega, UpwashRows& upwash,
+void march_potential(const MachBoxGrid& grid, const Eigen::MatrixXcd& table, double scale, cd i_omega, UpwashRows& upwash,
                      LiftingSurfaceSolution& out) {
-  const int n = static_cast<int>(upwash.cols()), columns = g.columns;
-  out.potential = Eigen::MatrixXcd::Zero(g.box_count(), n);
-  out.strip_potential_te = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(g.strips.size()), n);
-  std::vector<bool> te_known(g.strips.size(), false);
-  SourceColumns sources{std::vector<int>(static_cast<std::size_t>(g.rows), columns),
-                        std::vector<int>(static_cast<std::size_t>(g.rows), -1)};
+  const int n = static_cast<int>(upwash.cols()), columns = grid.columns;
+  out.potential = Eigen::MatrixXcd::Zero(grid.box_count(), n);
+  out.strip_potential_te = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(grid.strips.size()), n);
+  std::vector<bool> te_known(grid.strips.size(), false);
+  SourceColumns sources{std::vector<int>(static_cast<std::size_t>(grid.rows), columns),
+                        std::vector<int>(static_cast<std::size_t>(grid.rows), -1)};
   Eigen::RowVectorXcd sum(n);
   int reach = -1;  // the outermost column a disturbance can have reached (one column per row)
-  for (int row = 0; row < g.rows; ++row) {
+  for (int row = 0; row < grid.rows; ++row) {
     if (row > 0) reach = std::max(reach, sources.last[row - 1]) + 1;
     for (int column = 0; column < columns; ++column) {
-      const int r = g.index(row, column);
-      const BoxRegion region = g.region[r];
+      const int r = grid.index(row, column);
+      const BoxRegion region = grid.region[r];
       if (column > reach && region != BoxRegion::Wing && region != BoxRegion::Wake) continue;
       if (region == BoxRegion::Wing) sources.add(row, column);
-      mach_cone_sum(g, table, upwash, sources, row, column, sum);
+      mach_cone_sum(grid, table, upwash, sources, row, column, sum);
       if (region == BoxRegion::Wing) {
         out.potential.row(r) = scale * sum;
         continue;
@@ -161,45 +161,45 @@ void march_potential(const MachBoxGrid& g, const Eigen::MatrixXcd& table, double
       // (its own contribution is table(0, 0) times it; sum holds it as zero so far).
       Eigen::RowVectorXcd target = Eigen::RowVectorXcd::Zero(n);
       if (region == BoxRegion::Wake) {
-        const MachBoxStrip& s = g.strips[static_cast<std::size_t>(column)];
+        const MachBoxStrip& s = grid.strips[static_cast<std::size_t>(column)];
         if (!te_known[column]) {
-          out.strip_potential_te.row(column) = trailing_edge_potential(g, s, out.potential, column);
+          out.strip_potential_te.row(column) = trailing_edge_potential(grid, s, out.potential, column);
           te_known[column] = true;
         }
-        target = out.strip_potential_te.row(column) * std::exp(-i_omega * (g.x_center_m(row) - s.trailing_edge_x_m));
+        target = out.strip_potential_te.row(column) * std::exp(-i_omega * (grid.x_center_m(row) - s.trailing_edge_x_m));
       }
       upwash.row(r) = (target / scale - sum) / table(0, 0);
       out.potential.row(r) = target;
       if (upwash.row(r).cwiseAbs().maxCoeff() > 0.0) sources.add(row, column);
     }
   }
-  for (std::size_t s = 0; s < g.strips.size(); ++s) {
+  for (std::size_t s = 0; s < grid.strips.size(); ++s) {
     if (!te_known[s]) out.strip_potential_te.row(static_cast<Eigen::Index>(s)) =
-                          trailing_edge_potential(g, g.strips[s], out.potential, static_cast<int>(s));
+                          trailing_edge_potential(grid, grid.strips[s], out.potential, static_cast<int>(s));
   }
 }
 
 // One strip's generalized forces Q_ij: F_i = -2 rho Int [ i omega phi w_i + U phi_x w_i ] dA,
 // by parts along the strip (phi = 0 at the leading edge): Int phi_x w_i dx = phi_te w_i(te) -
 // Int phi w_i,x dx, and the chord integrals by the trapezoidal rule through the nodes `x`.
-Eigen::MatrixXcd strip_generalized_forces(const MachBoxGrid& g, std::size_t s, const std::vector<double>& x,
+Eigen::MatrixXcd strip_generalized_forces(const MachBoxGrid& grid, std::size_t s, const std::vector<double>& x,
                                           const Eigen::MatrixXd& w, const Eigen::MatrixXd& w_x,
                                           const LiftingSurfaceSolution& out, cd i_omega,
                                           const LocalPistonThickness& thickness) {
-  const MachBoxStrip& strip = g.strips[s];
+  const MachBoxStrip& strip = grid.strips[s];
   const auto n = out.potential.cols();
   const auto nodes = static_cast<Eigen::Index>(x.size());
   Eigen::MatrixXcd phi = Eigen::MatrixXcd::Zero(nodes, n);
   if (strip.first_row >= 0) {
     for (int i = strip.first_row; i <= strip.last_row; ++i)
-      phi.row(i - strip.first_row + 1) = out.potential.row(g.index(i, static_cast<int>(s)));
+      phi.row(i - strip.first_row + 1) = out.potential.row(grid.index(i, static_cast<int>(s)));
   }
   phi.row(nodes - 1) = out.strip_potential_te.row(static_cast<Eigen::Index>(s));
   // The local piston factor f(x) = 1 + kappa dz_t/dx of the thickness (1 for the flat plate):
   // Int f (i omega phi + phi_x) w dx = i omega Int f phi w + f_te phi_te w_te - Int f phi w_x
   //   + (f_front - f_aft) phi(x_r) w(x_r), the last term from f's step at the ridge x_r.
   const double chord = strip.trailing_edge_x_m - strip.leading_edge_x_m;
-  const double kappa = 0.5 * (thickness.gamma + 1.0) * g.mach;
+  const double kappa = 0.5 * (thickness.gamma + 1.0) * grid.mach;
   const double r = thickness.ridge_chord_fraction;
   const bool thick = thickness.thickness_ratio > 0.0 && chord > 0.0;
   const double f_front = thick ? 1.0 + kappa * thickness.thickness_ratio / (2.0 * r) : 1.0;
@@ -223,7 +223,7 @@ Eigen::MatrixXcd strip_generalized_forces(const MachBoxGrid& g, std::size_t s, c
     const Eigen::RowVectorXd w_r = (1.0 - t) * w.row(p) + t * w.row(p + 1);
     boundary += (f_front - f_aft) * w_r.transpose().cast<cd>() * phi_r;
   }
-  return (-4.0 * g.dy_m) * (i_omega * with_shape + boundary - with_slope);
+  return (-4.0 * grid.dy_m) * (i_omega * with_shape + boundary - with_slope);
 }
 
 }  // namespace
@@ -233,18 +233,17 @@ LiftingSurfaceSolution MachBoxLiftingSurface::solve(const SampledModes& modes, d
   if (!(omega >= 0.0) || !std::isfinite(omega)) throw std::invalid_argument("lifting surface: omega/U must be >= 0");
   if (modes.center_w.rows() != static_cast<Eigen::Index>(wing_boxes_.size()))
     throw std::invalid_argument("lifting surface: modes were sampled on another grid");
-  const MachBoxGrid& g = grid_;
   const cd i_omega(0.0, omega);
-  const double scaled_frequency = omega * g.mach * g.mach / (g.beta * g.beta) * g.dx_m;
-  const Eigen::MatrixXcd table = mach_box_influence(g.rows, 2 * g.columns, scaled_frequency, g.mach);
-  const double scale = -g.dx_m / (std::numbers::pi * g.beta);
+  const double scaled_frequency = omega * grid_.mach * grid_.mach / (grid_.beta * grid_.beta) * grid_.dx_m;
+  const Eigen::MatrixXcd table = mach_box_influence(grid_.rows, 2 * grid_.columns, scaled_frequency, grid_.mach);
+  const double scale = -grid_.dx_m / (std::numbers::pi * grid_.beta);
 
-  UpwashRows upwash = wing_upwash(g, wing_boxes_, modes, i_omega);
+  UpwashRows upwash = wing_upwash(grid_, wing_boxes_, modes, i_omega);
   LiftingSurfaceSolution out;
-  march_potential(g, table, scale, i_omega, upwash, out);
+  march_potential(grid_, table, scale, i_omega, upwash, out);
   out.Q = Eigen::MatrixXcd::Zero(modes.count, modes.count);
-  for (std::size_t s = 0; s < g.strips.size(); ++s) {
-    Eigen::MatrixXcd q = strip_generalized_forces(g, s, strip_nodes(static_cast<int>(s)), modes.node_w[s],
+  for (std::size_t s = 0; s < grid_.strips.size(); ++s) {
+    Eigen::MatrixXcd q = strip_generalized_forces(grid_, s, strip_nodes(static_cast<int>(s)), modes.node_w[s],
                                                   modes.node_w_x[s], out, i_omega, thickness);
     out.Q += q;
     out.strip_Q.push_back(std::move(q));
@@ -254,20 +253,19 @@ LiftingSurfaceSolution MachBoxLiftingSurface::solve(const SampledModes& modes, d
 
 Eigen::VectorXcd MachBoxLiftingSurface::pressure_jump(const LiftingSurfaceSolution& solution, int motion,
                                                       double omega) const {
-  const MachBoxGrid& g = grid_;
   Eigen::VectorXcd dcp = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(wing_boxes_.size()));
   const cd i_omega(0.0, omega);
-  for (std::size_t s = 0; s < g.strips.size(); ++s) {
-    const MachBoxStrip& strip = g.strips[s];
+  for (std::size_t s = 0; s < grid_.strips.size(); ++s) {
+    const MachBoxStrip& strip = grid_.strips[s];
     if (strip.first_row < 0) continue;
     const std::vector<double> x = strip_nodes(static_cast<int>(s));
     std::vector<cd> phi(x.size(), 0.0);
     for (int i = strip.first_row; i <= strip.last_row; ++i)
-      phi[static_cast<std::size_t>(i - strip.first_row + 1)] = solution.potential(g.index(i, static_cast<int>(s)), motion);
+      phi[static_cast<std::size_t>(i - strip.first_row + 1)] = solution.potential(grid_.index(i, static_cast<int>(s)), motion);
     phi.back() = solution.strip_potential_te(static_cast<Eigen::Index>(s), motion);
     for (std::size_t p = 1; p + 1 < x.size(); ++p) {
       const cd slope = (phi[p + 1] - phi[p - 1]) / (x[p + 1] - x[p - 1]);
-      const int box = g.index(strip.first_row + static_cast<int>(p) - 1, static_cast<int>(s));
+      const int box = grid_.index(strip.first_row + static_cast<int>(p) - 1, static_cast<int>(s));
       dcp(wing_slot_[box]) = 4.0 * (i_omega * phi[p] + slope);
     }
   }

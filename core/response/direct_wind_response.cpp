@@ -27,13 +27,13 @@ struct DirectQuadrature {
 };
 
 DirectQuadrature direct_impulse_quadrature(const aero::GrowthFunctions& growth, aero::Representation rep, double dt) {
-  DirectQuadrature q;
-  if (rep == aero::Representation::InstantaneousImmersion) return q;
+  DirectQuadrature quadrature;
+  if (rep == aero::Representation::InstantaneousImmersion) return quadrature;
   const double settle = growth.settle_time_s(rep);
   std::vector<double> breaks{0.0, settle};
-  const auto e = growth.events();
-  for (double t : e.region_entry_s) breaks.push_back(t);
-  for (double t : e.region_exit_s) breaks.push_back(t);
+  const auto events = growth.events();
+  for (double t : events.region_entry_s) breaks.push_back(t);
+  for (double t : events.region_exit_s) breaks.push_back(t);
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return b - a < 1e-12; }), breaks.end());
   const auto& rule = numerics::gauss_legendre(8);
@@ -43,19 +43,19 @@ DirectQuadrature direct_impulse_quadrature(const aero::GrowthFunctions& growth, 
     for (int p = 0; p < panels; ++p) {
       const double a = lo + (hi - lo) * p / panels, c = lo + (hi - lo) * (p + 1) / panels;
       for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
-        q.nodes.push_back(0.5 * (a + c) + 0.5 * (c - a) * rule.nodes[k]);
-        q.weights.push_back(0.5 * (c - a) * rule.weights[k]);
+        quadrature.nodes.push_back(0.5 * (a + c) + 0.5 * (c - a) * rule.nodes[k]);
+        quadrature.weights.push_back(0.5 * (c - a) * rule.weights[k]);
       }
     }
   }
   // Gauss nodes come in descending order within a panel.
-  std::vector<std::size_t> order(q.nodes.size());
+  std::vector<std::size_t> order(quadrature.nodes.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return q.nodes[a] < q.nodes[b]; });
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return quadrature.nodes[a] < quadrature.nodes[b]; });
   DirectQuadrature sorted;
   for (auto i : order) {
-    sorted.nodes.push_back(q.nodes[i]);
-    sorted.weights.push_back(q.weights[i]);
+    sorted.nodes.push_back(quadrature.nodes[i]);
+    sorted.weights.push_back(quadrature.weights[i]);
   }
   return sorted;
 }

@@ -307,45 +307,45 @@ BandAnalysis analyze_band(const std::vector<double>& altitude_m,
       }
       series.emplace(rep, c->second);
     }
-    CoordinateAnalysis a;
-    a.selection = select_paired_extremes(altitude_m, series, reference, settings);
+    CoordinateAnalysis analysis;
+    analysis.selection = select_paired_extremes(altitude_m, series, reference, settings);
     for (const std::string& rep : representations) {
-      ExtremeSummary s = summarize_extremes(a.selection.points.at(rep), settings.min_fit_excursions);
+      ExtremeSummary summary = summarize_extremes(analysis.selection.points.at(rep), settings.min_fit_excursions);
       double abs_max = 0.0;
       for (const double v : series.at(rep)) abs_max = std::max(abs_max, std::abs(v));
-      s.observed_abs_max = series.at(rep).empty() ? s.observed_abs_max : abs_max;
-      a.summaries.emplace(rep, std::move(s));
+      summary.observed_abs_max = series.at(rep).empty() ? summary.observed_abs_max : abs_max;
+      analysis.summaries.emplace(rep, std::move(summary));
     }
-    const ExtremeSummary& base = a.summaries.at(reference);
+    const ExtremeSummary& base = analysis.summaries.at(reference);
     for (const std::string& rep : representations) {
-      const ExtremeSummary& s = a.summaries.at(rep);
+      const ExtremeSummary& summary = analysis.summaries.at(rep);
       PairedRatioRow row;
       row.flight_time_s = flight_time_s;
       row.coordinate = coordinate;
       row.representation = rep;
       row.is_reference = rep == reference;
-      row.matched_points = s.points.size();
+      row.matched_points = summary.points.size();
       const double f = settings.min_reference_swing_fraction;
-      row.average_ratio = guarded_ratio(s.local_average, base.local_average, base.mean_excursion, f, "local average",
+      row.average_ratio = guarded_ratio(summary.local_average, base.local_average, base.mean_excursion, f, "local average",
                                         row.average_reason);
-      row.observed_max_ratio = guarded_ratio(s.observed_max, base.observed_max, base.mean_excursion, f,
+      row.observed_max_ratio = guarded_ratio(summary.observed_max, base.observed_max, base.mean_excursion, f,
                                              "observed maximum", row.observed_max_reason);
-      row.expected_max_ratio = guarded_ratio(s.expected_max, base.expected_max, base.mean_excursion, f,
+      row.expected_max_ratio = guarded_ratio(summary.expected_max, base.expected_max, base.mean_excursion, f,
                                              "expected maximum", row.expected_max_reason);
       // Say why a statistic is missing rather than only that it is.
       const auto missing = [&](double mine, double theirs, std::string& reason) {
-        if (std::isnan(mine) && !s.reason.empty()) {
-          reason = s.reason;
+        if (std::isnan(mine) && !summary.reason.empty()) {
+          reason = summary.reason;
         } else if (std::isnan(theirs) && !base.reason.empty()) {
           reason = "reference: " + base.reason;
         }
       };
-      missing(s.local_average, base.local_average, row.average_reason);
-      missing(s.observed_max, base.observed_max, row.observed_max_reason);
-      missing(s.expected_max, base.expected_max, row.expected_max_reason);
+      missing(summary.local_average, base.local_average, row.average_reason);
+      missing(summary.observed_max, base.observed_max, row.observed_max_reason);
+      missing(summary.expected_max, base.expected_max, row.expected_max_reason);
       out.rows.push_back(std::move(row));
     }
-    out.coordinates.emplace(coordinate, std::move(a));
+    out.coordinates.emplace(coordinate, std::move(analysis));
   }
   return out;
 }
@@ -355,12 +355,12 @@ BandAnalysis withheld_band_analysis(const std::vector<std::string>& representati
                                     double flight_time_s, const std::string& reason) {
   BandAnalysis out;
   for (const std::string& coordinate : coordinates) {
-    CoordinateAnalysis a;
-    a.selection.reference = reference;
+    CoordinateAnalysis analysis;
+    analysis.selection.reference = reference;
     for (const std::string& rep : representations) {
-      a.selection.points[rep] = {};
-      ExtremeSummary s{{}, {}, 0, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, reason};
-      a.summaries.emplace(rep, std::move(s));
+      analysis.selection.points[rep] = {};
+      ExtremeSummary summary{{}, {}, 0, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, reason};
+      analysis.summaries.emplace(rep, std::move(summary));
       PairedRatioRow row;
       row.flight_time_s = flight_time_s;
       row.coordinate = coordinate;
@@ -370,7 +370,7 @@ BandAnalysis withheld_band_analysis(const std::vector<std::string>& representati
       row.average_reason = row.observed_max_reason = row.expected_max_reason = reason;
       out.rows.push_back(std::move(row));
     }
-    out.coordinates.emplace(coordinate, std::move(a));
+    out.coordinates.emplace(coordinate, std::move(analysis));
   }
   return out;
 }

@@ -24,39 +24,39 @@ void require_finite_field(double value, const std::string& name) {
   if (!std::isfinite(value)) throw ParameterError(path_of(name), name + " must be a finite number");
 }
 
-void validate(const SpectralWindModel& m) {
-  const auto& s = m.spectrum;
-  require_positive_field(s.rms_mps, "spectrum.rms_mps");
-  require_positive_field(s.longest_wavelength_m, "spectrum.longest_wavelength_m");
-  require_positive_field(s.transition_wavelength_m, "spectrum.transition_wavelength_m");
-  require_positive_field(s.shortest_wavelength_m, "spectrum.shortest_wavelength_m");
-  if (!(s.shortest_wavelength_m < s.longest_wavelength_m)) {
+void validate(const SpectralWindModel& model) {
+  const auto& spectrum = model.spectrum;
+  require_positive_field(spectrum.rms_mps, "spectrum.rms_mps");
+  require_positive_field(spectrum.longest_wavelength_m, "spectrum.longest_wavelength_m");
+  require_positive_field(spectrum.transition_wavelength_m, "spectrum.transition_wavelength_m");
+  require_positive_field(spectrum.shortest_wavelength_m, "spectrum.shortest_wavelength_m");
+  if (!(spectrum.shortest_wavelength_m < spectrum.longest_wavelength_m)) {
     throw ParameterError("/shortest_wavelength_m", "spectrum.shortest_wavelength_m must be below spectrum.longest_wavelength_m");
   }
-  if (!(s.shortest_wavelength_m > 2.0 * m.grid.step_m)) {
+  if (!(spectrum.shortest_wavelength_m > 2.0 * model.grid.step_m)) {
     throw ParameterError("/shortest_wavelength_m", "spectrum.shortest_wavelength_m must exceed two grid steps (the table's Nyquist wavelength)");
   }
-  if (!std::isfinite(s.structure_exponent) || s.structure_exponent < 0.0 || !(s.structure_exponent < 1.0)) {
+  if (!std::isfinite(spectrum.structure_exponent) || spectrum.structure_exponent < 0.0 || !(spectrum.structure_exponent < 1.0)) {
     throw ParameterError("/structure_exponent", "spectrum.structure_exponent must be a finite number in [0, 1) (0: the two-range spectrum)");
   }
-  if (!std::isfinite(s.shear_rms_mps) || s.shear_rms_mps < 0.0) {
+  if (!std::isfinite(spectrum.shear_rms_mps) || spectrum.shear_rms_mps < 0.0) {
     throw ParameterError("/shear_rms_mps", "spectrum.shear_rms_mps must be a finite number >= 0 (0: the amplitude is rms_mps)");
   }
-  require_positive_field(s.shear_interval_m, "spectrum.shear_interval_m");
-  if (s.components < 1 || s.components > 100000) {
+  require_positive_field(spectrum.shear_interval_m, "spectrum.shear_interval_m");
+  if (spectrum.components < 1 || spectrum.components > 100000) {
     throw ParameterError("/components", "spectrum.components must be between 1 and 100000");
   }
-  const auto& j = m.jet;
-  require_finite_field(j.peak_mps, "jet.peak_mps");
-  require_finite_field(j.peak_altitude_m, "jet.peak_altitude_m");
-  require_finite_field(j.background_mps, "jet.background_mps");
-  require_positive_field(j.width_below_m, "jet.width_below_m");
-  require_positive_field(j.width_above_m, "jet.width_above_m");
-  if (!(j.peak_mps > j.background_mps)) throw ParameterError("/peak_mps", "jet.peak_mps must exceed jet.background_mps");
-  if (!(j.peak_altitude_m >= m.grid.from_m && j.peak_altitude_m <= m.grid.to_m)) {
+  const auto& jet = model.jet;
+  require_finite_field(jet.peak_mps, "jet.peak_mps");
+  require_finite_field(jet.peak_altitude_m, "jet.peak_altitude_m");
+  require_finite_field(jet.background_mps, "jet.background_mps");
+  require_positive_field(jet.width_below_m, "jet.width_below_m");
+  require_positive_field(jet.width_above_m, "jet.width_above_m");
+  if (!(jet.peak_mps > jet.background_mps)) throw ParameterError("/peak_mps", "jet.peak_mps must exceed jet.background_mps");
+  if (!(jet.peak_altitude_m >= model.grid.from_m && jet.peak_altitude_m <= model.grid.to_m)) {
     throw ParameterError("/peak_altitude_m", "jet.peak_altitude_m must lie within the grid (from_m to to_m)");
   }
-  if (!std::isfinite(m.max_realization_shift_m) || m.max_realization_shift_m < 0.0) {
+  if (!std::isfinite(model.max_realization_shift_m) || model.max_realization_shift_m < 0.0) {
     throw ParameterError("/max_realization_shift_m", "max_realization_shift_m must be a finite number >= 0");
   }
 }
@@ -68,58 +68,59 @@ struct DrawnSpectrum {
   double scale = 1.0;                     // multiplies every variance
 };
 
-DrawnSpectrum draw_spectrum(const SpectralWindModel& m) {
-  const auto& s = m.spectrum;
-  const double k_lo = 1.0 / s.longest_wavelength_m;
-  const double k_hi = 1.0 / s.shortest_wavelength_m;
+DrawnSpectrum draw_spectrum(const SpectralWindModel& model) {
+  const auto& spectrum = model.spectrum;
+  const double k_lo = 1.0 / spectrum.longest_wavelength_m;
+  const double k_hi = 1.0 / spectrum.shortest_wavelength_m;
   const double log_ratio = std::log(k_hi / k_lo);
-  const auto edge = [&](int i) { return k_lo * std::exp(log_ratio * i / s.components); };
+  const auto edge = [&](int i) { return k_lo * std::exp(log_ratio * i / spectrum.components); };
 
-  SplitMix64 rng(m.seed);
-  DrawnSpectrum d;
-  d.k.resize(s.components), d.a.resize(s.components), d.b.resize(s.components), d.variance.resize(s.components);
+  SplitMix64 rng(model.seed);
+  DrawnSpectrum drawn;
+  drawn.k.resize(spectrum.components), drawn.a.resize(spectrum.components), drawn.b.resize(spectrum.components);
+  drawn.variance.resize(spectrum.components);
   double total_variance = 0.0;
-  for (int i = 0; i < s.components; ++i) {
+  for (int i = 0; i < spectrum.components; ++i) {
     const double lo = edge(i);
     const double width = edge(i + 1) - lo;
-    d.k[i] = lo + rng.uniform() * width;  // jitter: no common period among the sinusoids
+    drawn.k[i] = lo + rng.uniform() * width;  // jitter: no common period among the sinusoids
     const NormalPair g = box_muller(rng);
-    d.a[i] = g.first;
-    d.b[i] = g.second;
-    d.variance[i] = s.unscaled_density(d.k[i]) * width;
-    total_variance += d.variance[i];
+    drawn.a[i] = g.first;
+    drawn.b[i] = g.second;
+    drawn.variance[i] = spectrum.unscaled_density(drawn.k[i]) * width;
+    total_variance += drawn.variance[i];
   }
   // Scale the spectrum (not the realization) to the stated amplitude: each term a cos + b sin
   // has ensemble variance sigma_i^2, so the field's is the sum, and its mean-square change over
   // dh is 2 sum sigma_i^2 (1 - cos 2 pi k_i dh).
-  if (s.shear_rms_mps > 0.0) {
+  if (spectrum.shear_rms_mps > 0.0) {
     double structure = 0.0;
-    for (int i = 0; i < s.components; ++i) {
-      structure += 2.0 * d.variance[i] * (1.0 - std::cos(kTwoPiSpectral * d.k[i] * s.shear_interval_m));
+    for (int i = 0; i < spectrum.components; ++i) {
+      structure += 2.0 * drawn.variance[i] * (1.0 - std::cos(kTwoPiSpectral * drawn.k[i] * spectrum.shear_interval_m));
     }
-    d.scale = s.shear_rms_mps * s.shear_rms_mps / structure;
+    drawn.scale = spectrum.shear_rms_mps * spectrum.shear_rms_mps / structure;
   } else {
-    d.scale = s.rms_mps * s.rms_mps / total_variance;
+    drawn.scale = spectrum.rms_mps * spectrum.rms_mps / total_variance;
   }
-  return d;
+  return drawn;
 }
 
 // The random field on x_j = j step (j < count), measured from the grid's base so that phases
 // stay well conditioned.
-std::vector<double> random_field(const SpectralWindModel& m, std::size_t count) {
-  const auto& s = m.spectrum;
-  const DrawnSpectrum d = draw_spectrum(m);
-  const auto& k = d.k;
-  const auto& a = d.a;
-  const auto& b = d.b;
-  const auto& variance = d.variance;
-  const double scale = d.scale;
+std::vector<double> random_field(const SpectralWindModel& model, std::size_t count) {
+  const auto& spectrum = model.spectrum;
+  const DrawnSpectrum drawn = draw_spectrum(model);
+  const auto& k = drawn.k;
+  const auto& a = drawn.a;
+  const auto& b = drawn.b;
+  const auto& variance = drawn.variance;
+  const double scale = drawn.scale;
   std::vector<double> field(count, 0.0);
-  for (int i = 0; i < s.components; ++i) {
+  for (int i = 0; i < spectrum.components; ++i) {
     const double sigma = std::sqrt(variance[i] * scale);
     const double ca = sigma * a[i];
     const double cb = sigma * b[i];
-    const double omega = kTwoPiSpectral * k[i] * m.grid.step_m;
+    const double omega = kTwoPiSpectral * k[i] * model.grid.step_m;
     // cos and sin of omega j by rotation, re-anchored on the exact values every kAnchor points:
     // an ensemble's generator spent three quarters of its time in sincos; the rounding of the
     // rotation stays below 1e-14 between anchors.
