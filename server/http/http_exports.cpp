@@ -16,6 +16,7 @@
 #include "api/outputs/plots/plot_catalog.hpp"
 #include "api/outputs/json_writer.hpp"
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/resources.hpp"
 #include "api/validation/utf8_text.hpp"
 #include "server/http/http_problem.hpp"

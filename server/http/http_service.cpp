@@ -17,6 +17,7 @@
 #include "api/jobs/job_runner.hpp"
 #include "api/outputs/json_writer.hpp"
 #include "api/validation/problem.hpp"
+#include "api/validation/problem_types.hpp"
 #include "api/resources.hpp"
 #include "api/validation/schema_validation.hpp"
 #include "api/inputs/surface_catalog.hpp"
