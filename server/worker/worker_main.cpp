@@ -21,7 +21,6 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <list>
 #include <new>
 #include <string>
 #include <string_view>
@@ -36,6 +35,7 @@
 #include "api/inputs/surface_catalog.hpp"
 #include "api/inputs/vehicle_json.hpp"
 #include "api/inputs/wind_json.hpp"
+#include "server/store/held_cache_entries.hpp"
 #include "server/worker/worker_problems.hpp"
 #include "server/worker/worker_protocol.hpp"
 
@@ -164,73 +164,32 @@ void set_soft_limit(int resource, rlim_t soft) {
   setrlimit(resource, &limit);
 }
 
-// Cache entries this worker was sent, kept across its jobs (most recently used first, at most
-// `limit` bytes), so a hit on an entry it holds costs a lookup but no transfer of its bytes (a
-// band's prepared kernels are megabytes). The supervisor's cache still decides every hit or
-// miss: a lookup names the checksum of the bytes held and is answered "the same" or with other
-// bytes, or a miss (an entry evicted or cleared there), which drops the held one.
-class HeldEntries {
- public:
-  struct Entry {
-    std::string bytes, checksum;
-  };
-  explicit HeldEntries(std::size_t limit) : limit_(limit) {}
-  const Entry* find(const std::string& name) {
-    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-      if (it->first != name) continue;
-      entries_.splice(entries_.begin(), entries_, it);
-      return &entries_.front().second;
-    }
-    return nullptr;
-  }
-  void hold(const std::string& name, std::string bytes, std::string checksum) {
-    drop(name);
-    if (bytes.size() > limit_) return;
-    held_ += bytes.size();
-    entries_.emplace_front(name, Entry{std::move(bytes), std::move(checksum)});
-    while (held_ > limit_) {
-      held_ -= entries_.back().second.bytes.size();
-      entries_.pop_back();
-    }
-  }
-  void drop(const std::string& name) {
-    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-      if (it->first != name) continue;
-      held_ -= it->second.bytes.size();
-      entries_.erase(it);
-      return;
-    }
-  }
-  void clear() {
-    entries_.clear();
-    held_ = 0;
-  }
-
- private:
-  std::size_t limit_, held_ = 0;
-  std::list<std::pair<std::string, Entry>> entries_;  // by kind and key material
-};
-
-// The supervisor's cache, over the socket, with the entries held in front.
+// The supervisor's cache, over the socket, with the entries this worker was sent held in front
+// (kept across its jobs, most recently used first, within a bound), so a hit on an entry it holds
+// costs a lookup but no transfer of its bytes (a band's prepared kernels are megabytes). The
+// supervisor's cache still decides every hit or miss: a lookup names the checksum of the bytes
+// held and is answered "the same" or with other bytes, or a miss (an entry evicted or cleared
+// there), which drops the held one. An entry is held under its kind and key material (its
+// name), with no material of its own: only its bytes count against the bound.
 class ProxyCache final : public api::ResultCache {
  public:
-  ProxyCache(int fd, HeldEntries& held) : fd_(fd), held_(held) {}
+  ProxyCache(int fd, HeldCacheEntries& held) : fd_(fd), held_(held) {}
   std::optional<std::string> find(std::string_view kind, std::string_view key_material) override {
     std::string name = std::string(kind) + '\n';
     name += key_material;
-    const HeldEntries::Entry* held = held_.find(name);
+    const HeldCacheEntry* held = held_.find(name, {});
     std::vector<std::string> fields{std::string(kind), std::string(key_material)};
     if (held != nullptr) fields.push_back(held->checksum);
     send_frame(fd_, {wp::Type::kCacheFind, std::move(fields)});
     wp::Frame answer = wp::read_frame(fd_);
     if (answer.type == wp::Type::kCacheMiss) {
-      held_.drop(name);
+      held_.remove(name);
       return std::nullopt;
     }
     if (answer.type == wp::Type::kCacheHit && answer.fields.empty() && held != nullptr) return held->bytes;
     if (answer.type == wp::Type::kCacheHit && answer.fields.size() == 2) {
       try {
-        held_.hold(name, answer.fields[0], std::move(answer.fields[1]));
+        held_.hold(name, HeldCacheEntry{{}, answer.fields[0], std::move(answer.fields[1]), 0});
       } catch (const std::bad_alloc&) {
         held_.clear();  // holding is only a saving: the job goes on with the bytes it was sent
       }
@@ -244,7 +203,7 @@ class ProxyCache final : public api::ResultCache {
 
  private:
   int fd_;
-  HeldEntries& held_;
+  HeldCacheEntries& held_;
 };
 
 // The test fault whose "match" the request satisfies, if any.
@@ -303,7 +262,7 @@ std::string dump(const json& value) {
 
 // Runs one job and sends its end. True when the worker should exit afterwards.
 bool run_one(const WorkerArgs& args, const std::string& request_text, std::uint64_t memory_limit_set,
-             Heartbeat& heartbeat, HeldEntries& held) {
+             Heartbeat& heartbeat, HeldCacheEntries& held) {
   ProxyCache cache(args.fd, held);
   api::JobContext context(
       [&args](double fraction) {
@@ -439,7 +398,7 @@ int worker_main(int argc, char** argv) {
     if (args.job_memory_mb > 0.0) {
       held_limit = std::min(held_limit, static_cast<std::size_t>(args.job_memory_mb * 1048576.0 / 8.0));
     }
-    HeldEntries held(held_limit);
+    HeldCacheEntries held(static_cast<std::int64_t>(held_limit));
     send_frame(args.fd, {wp::Type::kReady, {std::to_string(getpid())}});
     while (true) {
       const wp::Frame frame = wp::read_frame(args.fd);

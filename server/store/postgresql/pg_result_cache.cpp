@@ -1,6 +1,5 @@
 #include "server/store/postgresql/pg_result_cache.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <exception>
 
@@ -15,16 +14,12 @@ std::int64_t pg_cache_now_ms() {
   return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
 
-// A memory hit tells the shared table at most this often, so the table's LRU order still sees
-// entries that one node keeps using without a round trip per lookup.
-constexpr std::int64_t kTouchEveryMs = 10000;
-
 }  // namespace
 
 PgResultCache::PgResultCache(PgJobStore& store, std::int64_t limit_bytes, std::int64_t memory_bytes)
     : store_(store),
       limit_bytes_(limit_bytes),
-      memory_limit_(memory_bytes >= 0 ? memory_bytes : std::min<std::int64_t>(limit_bytes, 64ll << 20)) {
+      memory_(HeldCacheEntries::bound_for(memory_bytes, limit_bytes)) {
   subscription_ = store_.subscribe([this](const StoreEvent& event) {
     if (event.type == StoreEvent::Type::cache_cleared) forget_all();
   });
@@ -32,48 +27,20 @@ PgResultCache::PgResultCache(PgJobStore& store, std::int64_t limit_bytes, std::i
 
 PgResultCache::~PgResultCache() { store_.unsubscribe(subscription_); }
 
-void PgResultCache::remember(const std::string& key, Cached entry) {
-  const auto size = static_cast<std::int64_t>(entry.bytes.size() + entry.material.size());
-  if (size > memory_limit_) return;
-  if (auto it = memory_.find(key); it != memory_.end()) {
-    memory_total_ -= static_cast<std::int64_t>(it->second.first.bytes.size() + it->second.first.material.size());
-    order_.erase(it->second.second);
-    memory_.erase(it);
-  }
-  order_.push_front(key);
-  memory_.emplace(key, std::make_pair(std::move(entry), order_.begin()));
-  memory_total_ += size;
-  while (memory_total_ > memory_limit_ && !order_.empty()) {
-    const auto victim = memory_.find(order_.back());
-    memory_total_ -= static_cast<std::int64_t>(victim->second.first.bytes.size() + victim->second.first.material.size());
-    memory_.erase(victim);
-    order_.pop_back();
-  }
-}
-
 void PgResultCache::forget_all() {
   std::lock_guard lock(mutex_);
   memory_.clear();
-  order_.clear();
-  memory_total_ = 0;
 }
 
 std::optional<std::string> PgResultCache::find(std::string_view kind, std::string_view key_material) {
   const std::string key = cache_key(kind, key_material);
   const std::int64_t now = pg_cache_now_ms();
-  bool touch = false;
   {
     std::lock_guard lock(mutex_);
-    if (auto it = memory_.find(key); it != memory_.end() && it->second.first.material == key_material) {
-      order_.splice(order_.begin(), order_, it->second.second);
+    if (HeldCacheEntry* in_memory = memory_.find(key, key_material)) {
       ++hits_;
-      ++memory_hits_;
-      std::string bytes = it->second.first.bytes;
-      if (now - it->second.first.touched_ms > kTouchEveryMs) {
-        it->second.first.touched_ms = now;
-        touch = true;
-      }
-      if (!touch) return bytes;
+      std::string bytes = in_memory->bytes;
+      if (!in_memory->tell_table_due(now)) return bytes;
       try {
         // Under the lock only to keep the counters simple; the statement is one quick UPDATE.
         store_.pool().exec("UPDATE cache_entries SET last_used = $2::bigint, hits = hits + 1 WHERE key = $1",
@@ -99,7 +66,7 @@ std::optional<std::string> PgResultCache::find(std::string_view kind, std::strin
       ++misses_;
       return std::nullopt;
     }
-    remember(key, Cached{std::string(key_material), bytes, now});
+    memory_.hold(key, HeldCacheEntry{std::string(key_material), bytes, {}, now});
     ++hits_;
     return bytes;
   } catch (const std::exception&) {
@@ -130,7 +97,7 @@ void PgResultCache::store(std::string_view kind, std::string_view key_material, 
         "(ORDER BY last_used DESC, key) AS running FROM cache_entries) ranked WHERE running > $1::bigint)",
         {limit_bytes_});
     std::lock_guard lock(mutex_);
-    remember(key, Cached{std::string(key_material), std::string(bytes), now});
+    memory_.hold(key, HeldCacheEntry{std::string(key_material), std::string(bytes), {}, now});
     ++stores_;
     evictions_ += evicted.affected();
   } catch (const std::exception&) {
@@ -149,7 +116,7 @@ ResultCacheStats PgResultCache::stats() const {
   s.misses = misses_;
   s.stores = stores_;
   s.evictions = evictions_;
-  s.memory_bytes = memory_total_;
+  s.memory_bytes = memory_.bytes();
   return s;
 }
 
@@ -175,17 +142,17 @@ std::int64_t PgResultCache::clear() {
 
 std::int64_t PgResultCache::memory_entries() const {
   std::lock_guard lock(mutex_);
-  return static_cast<std::int64_t>(memory_.size());
+  return memory_.entries();
 }
 
 std::int64_t PgResultCache::memory_bytes() const {
   std::lock_guard lock(mutex_);
-  return memory_total_;
+  return memory_.bytes();
 }
 
 std::int64_t PgResultCache::memory_hits() const {
   std::lock_guard lock(mutex_);
-  return memory_hits_;
+  return memory_.hits();
 }
 
 }  // namespace aeroresp::server

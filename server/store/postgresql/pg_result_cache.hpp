@@ -8,14 +8,13 @@
 // table and, through NOTIFY, every node's memory.
 
 #include <cstdint>
-#include <list>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
+#include "server/store/held_cache_entries.hpp"
 #include "server/store/result_cache.hpp"
 
 namespace aeroresp::server {
@@ -43,24 +42,15 @@ class PgResultCache final : public CacheStore {
   std::int64_t memory_hits() const;
 
  private:
-  struct Cached {
-    std::string material;
-    std::string bytes;
-    std::int64_t touched_ms = 0;  // when this node last told the table it was used
-  };
-  void remember(const std::string& key, Cached entry);  // under mutex_
   void forget_all();
 
   PgJobStore& store_;
   std::int64_t limit_bytes_;
-  std::int64_t memory_limit_;
   std::size_t subscription_ = 0;
 
   mutable std::mutex mutex_;
-  std::list<std::string> order_;  // most recently used first
-  std::unordered_map<std::string, std::pair<Cached, std::list<std::string>::iterator>> memory_;
-  std::int64_t memory_total_ = 0;
-  std::int64_t hits_ = 0, misses_ = 0, stores_ = 0, evictions_ = 0, memory_hits_ = 0;
+  HeldCacheEntries memory_;  // under mutex_; entries read back and stored, without their checksum
+  std::int64_t hits_ = 0, misses_ = 0, stores_ = 0, evictions_ = 0;
 };
 
 }  // namespace aeroresp::server

@@ -1,6 +1,5 @@
 #include "server/store/sqlite/sqlite_result_cache.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <exception>
 
@@ -15,45 +14,19 @@ std::int64_t sqlite_cache_now_ms() {
   return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
 
-// A hit in memory tells the table at most this often, so its LRU order (eviction) still sees
-// the entries in use without a write per lookup.
-constexpr std::int64_t kSqliteCacheTouchEveryMs = 10000;
-
 }  // namespace
 
 SqliteResultCache::SqliteResultCache(const std::string& database_path, std::int64_t limit_bytes,
                                      std::int64_t memory_bytes)
     : db_(database_path),
       limit_bytes_(limit_bytes),
-      memory_limit_(memory_bytes >= 0 ? memory_bytes : std::min<std::int64_t>(limit_bytes, 64ll << 20)) {
+      memory_(HeldCacheEntries::bound_for(memory_bytes, limit_bytes)) {
   db_.exec("PRAGMA synchronous=NORMAL");
   Statement total(db_, "SELECT COALESCE(SUM(size), 0) FROM cache_entries");
   total.step();
   total_bytes_ = total.column_int64(0);
   if (total_bytes_ > limit_bytes_) evict_to(limit_bytes_ > 0 ? limit_bytes_ : 0);
   db_.keep_prepared_statements();
-}
-
-std::int64_t SqliteResultCache::remembered_size(const Remembered& entry) {
-  return static_cast<std::int64_t>(entry.bytes.size() + entry.material.size());
-}
-
-void SqliteResultCache::forget(const std::string& key) {
-  const auto it = memory_.find(key);
-  if (it == memory_.end()) return;
-  memory_total_ -= remembered_size(it->second.first);
-  order_.erase(it->second.second);
-  memory_.erase(it);
-}
-
-void SqliteResultCache::remember(const std::string& key, Remembered entry) {
-  forget(key);
-  const std::int64_t size = remembered_size(entry);
-  if (size > memory_limit_) return;
-  order_.push_front(key);
-  memory_.emplace(key, std::make_pair(std::move(entry), order_.begin()));
-  memory_total_ += size;
-  while (memory_total_ > memory_limit_) forget(order_.back());
 }
 
 std::optional<std::string> SqliteResultCache::find(std::string_view kind, std::string_view key_material) {
@@ -75,12 +48,9 @@ CacheStore::HeldLookup SqliteResultCache::find_held(std::string_view kind, std::
     return found;
   };
   std::lock_guard lock(mutex_);
-  if (auto it = memory_.find(key); it != memory_.end() && it->second.first.material == key_material) {
-    order_.splice(order_.begin(), order_, it->second.second);
+  if (HeldCacheEntry* in_memory = memory_.find(key, key_material)) {
     ++hits_;
-    ++memory_hits_;
-    if (now - it->second.first.touched_ms > kSqliteCacheTouchEveryMs) {
-      it->second.first.touched_ms = now;
+    if (in_memory->tell_table_due(now)) {
       try {
         Statement touch(db_, "UPDATE cache_entries SET last_used = ?, hits = hits + 1 WHERE key = ?");
         touch.bind(1, now).bind(2, key).run();
@@ -88,7 +58,7 @@ CacheStore::HeldLookup SqliteResultCache::find_held(std::string_view kind, std::
         // The order of eviction is advisory; the bytes in memory are still right.
       }
     }
-    return answer(it->second.first.bytes, it->second.first.checksum);
+    return answer(in_memory->bytes, in_memory->checksum);
   }
   try {
     Statement query(db_, "SELECT material, bytes, checksum FROM cache_entries WHERE key = ?");
@@ -110,7 +80,7 @@ CacheStore::HeldLookup SqliteResultCache::find_held(std::string_view kind, std::
     Statement touch(db_, "UPDATE cache_entries SET last_used = ?, hits = hits + 1 WHERE key = ?");
     touch.bind(1, now).bind(2, key).run();
     ++hits_;
-    remember(key, Remembered{std::string(key_material), bytes, checksum, now});
+    memory_.hold(key, HeldCacheEntry{std::string(key_material), bytes, checksum, now});
     return answer(bytes, std::move(checksum));
   } catch (const std::exception&) {
     ++misses_;  // an unreadable cache is an empty one
@@ -123,7 +93,7 @@ void SqliteResultCache::store(std::string_view kind, std::string_view key_materi
   std::lock_guard lock(mutex_);
   if (size > limit_bytes_) return;
   const std::string key = cache_key(kind, key_material);
-  forget(key);  // replaced: read back (and checked) anew
+  memory_.remove(key);  // replaced: read back (and checked) anew
   try {
     Transaction transaction(db_);
     Statement old(db_, "SELECT size FROM cache_entries WHERE key = ?");
@@ -161,7 +131,7 @@ void SqliteResultCache::evict_to(std::int64_t target_bytes) {
     remove.reset();
   }
   transaction.commit();
-  for (const std::string& key : victims) forget(key);  // what the table no longer holds is not served
+  for (const std::string& key : victims) memory_.remove(key);  // what the table no longer holds is not served
   total_bytes_ = total;
   evictions_ += static_cast<std::int64_t>(victims.size());
 }
@@ -178,7 +148,7 @@ ResultCacheStats SqliteResultCache::stats() const {
   s.misses = misses_;
   s.stores = stores_;
   s.evictions = evictions_;
-  s.memory_bytes = memory_total_;
+  s.memory_bytes = memory_.bytes();
   return s;
 }
 
@@ -205,24 +175,22 @@ std::int64_t SqliteResultCache::clear() {
   db_.exec("DELETE FROM cache_entries");
   total_bytes_ = 0;
   memory_.clear();
-  order_.clear();
-  memory_total_ = 0;
   return n;
 }
 
 std::int64_t SqliteResultCache::memory_entries() const {
   std::lock_guard lock(mutex_);
-  return static_cast<std::int64_t>(memory_.size());
+  return memory_.entries();
 }
 
 std::int64_t SqliteResultCache::memory_bytes() const {
   std::lock_guard lock(mutex_);
-  return memory_total_;
+  return memory_.bytes();
 }
 
 std::int64_t SqliteResultCache::memory_hits() const {
   std::lock_guard lock(mutex_);
-  return memory_hits_;
+  return memory_.hits();
 }
 
 }  // namespace aeroresp::server

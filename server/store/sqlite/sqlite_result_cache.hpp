@@ -12,14 +12,13 @@
 // checks it. An entry the table evicts or replaces, and a clear, leave the memory too.
 
 #include <cstdint>
-#include <list>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
+#include "server/store/held_cache_entries.hpp"
 #include "server/store/result_cache.hpp"
 #include "server/store/sqlite/sqlite_database.hpp"
 
@@ -47,26 +46,14 @@ class SqliteResultCache final : public CacheStore {
   std::int64_t memory_hits() const;
 
  private:
-  struct Remembered {
-    std::string material;
-    std::string bytes;
-    std::string checksum;  // as stored, checked against the bytes when they were read back
-    std::int64_t touched_ms = 0;  // when the table's last_used was last told of a hit
-  };
   void evict_to(std::int64_t target_bytes);
-  void remember(const std::string& key, Remembered entry);  // under mutex_
-  void forget(const std::string& key);                       // under mutex_
-  static std::int64_t remembered_size(const Remembered& entry);
 
   mutable std::mutex mutex_;
   mutable Database db_;
   std::int64_t limit_bytes_;
   std::int64_t total_bytes_ = 0;
   std::int64_t hits_ = 0, misses_ = 0, stores_ = 0, evictions_ = 0;
-  std::int64_t memory_limit_ = 0;
-  std::list<std::string> order_;  // keys, most recently used first
-  std::unordered_map<std::string, std::pair<Remembered, std::list<std::string>::iterator>> memory_;
-  std::int64_t memory_total_ = 0, memory_hits_ = 0;
+  HeldCacheEntries memory_;  // under mutex_; the checksum kept is the one stored with the bytes
 };
 
 }  // namespace aeroresp::server
