@@ -2,7 +2,9 @@
 // and cancellation of running jobs, the queue limit, server-sent events, metrics, the OpenAPI
 // document, CORS and request framing.
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <chrono>
 #include <set>
 #include <sstream>
@@ -270,6 +272,50 @@ TEST_F(HttpFeaturesTest, MetricsCountJobsRequestsAndDurations) {
                            "aeroresp_cache_misses_total 1"}) {
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
   }
+}
+
+// The value of an unlabelled gauge of /metrics (every sample carries only the node label).
+std::int64_t metrics_gauge(httplib::Client& client, const std::string& name) {
+  const auto res = client.Get("/metrics");
+  EXPECT_TRUE(res);
+  if (!res || res->status != 200) return -1;
+  std::istringstream samples(res->body);
+  for (std::string sample; std::getline(samples, sample);) {
+    if (sample.rfind(name + "{", 0) == 0) return std::stoll(sample.substr(sample.rfind(' ') + 1));
+  }
+  ADD_FAILURE() << "no sample " << name << " in\n" << res->body;
+  return -1;
+}
+
+// aeroresp_cache_memory_bytes: the bytes of the cache's entries held in memory in front of its
+// table, each counted as its stored size (bytes and material), within the memory's bound.
+TEST_F(HttpFeaturesTest, MetricsCacheMemoryBytesIsWhatTheMemoryHolds) {
+  const std::int64_t cache_limit = 64 << 20;
+  start(1, {}, {}, cache_limit);
+  const std::int64_t memory_bound = std::min<std::int64_t>(cache_limit, 64 << 20);  // the default bound
+  EXPECT_EQ(metrics_gauge(*client_, "aeroresp_cache_memory_bytes"), 0);  // nothing read back yet
+
+  const json first = result_of(*client_, run_and_wait(*this, kImpulseJob, *client_));
+  ASSERT_EQ(first.at("cache"), (json{{"hits", 0}, {"misses", 1}}));
+  const auto listed = client_->Get("/v1/cache");
+  ASSERT_TRUE(listed);
+  const json recent = json::parse(listed->body).at("recent");
+  ASSERT_EQ(recent.size(), 1u);
+  const std::int64_t stored_size = recent[0].at("bytes").get<std::int64_t>();
+  ASSERT_GT(stored_size, 1000);
+  // SQLite holds an entry once a hit read it back (and checked it); PostgreSQL holds what this
+  // node stored, too.
+  const bool holds_what_it_stores = store_->health().backend == "postgresql";
+  EXPECT_EQ(metrics_gauge(*client_, "aeroresp_cache_memory_bytes"), holds_what_it_stores ? stored_size : 0);
+
+  const json second = result_of(*client_, run_and_wait(*this, kImpulseJob, *client_));
+  ASSERT_EQ(second.at("cache"), (json{{"hits", 1}, {"misses", 0}}));
+  const std::int64_t held = metrics_gauge(*client_, "aeroresp_cache_memory_bytes");
+  EXPECT_EQ(held, stored_size);
+  EXPECT_LE(held, memory_bound);
+  EXPECT_EQ(metrics_gauge(*client_, "aeroresp_cache_bytes"), stored_size);  // the table: the same entry
+  ASSERT_TRUE(client_->Delete("/v1/cache"));
+  EXPECT_EQ(metrics_gauge(*client_, "aeroresp_cache_memory_bytes"), 0);  // a clear empties the memory
 }
 
 TEST(RouteLabel, KeepsTheSeriesBounded) {
