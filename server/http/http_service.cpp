@@ -507,39 +507,48 @@ void HttpService::health(const Request&, Response& res) {
   send_json(res, 200, body);
 }
 
-void HttpService::submit_job(const Request& req, Response& res) {
-  // A job is JSON: a body sent as something else (text/plain, a form) is refused, not guessed at.
-  // No Content-Type at all is read as JSON (RFC 9110 lets the recipient decide).
+// submit_job's steps, in its order: the request's framing (media type, ?wait=, Idempotency-Key),
+// the job read and checked, queued (as shard jobs when it splits), the long poll, the reply.
+namespace {
+
+// A job is JSON: a body sent as something else (text/plain, a form) is refused, not guessed at.
+// No Content-Type at all is read as JSON (RFC 9110 lets the recipient decide).
+void check_job_media_type(const Request& req) {
   if (req.has_header("Content-Type") && !is_json_media_type(req.get_header_value("Content-Type"))) {
     api::throw_problem("unsupported-media-type",
                        "a job is sent as 'Content-Type: application/json'; got '" +
                            api::echo_text(req.get_header_value("Content-Type"), 100) + "'");
   }
-  double wait_s = 0.0;
-  if (req.has_param("wait")) {
-    const std::optional<double> wait = parse_number(req.get_param_value("wait"));
-    if (!wait || *wait < 0.0 || *wait > options_.max_wait_s) {
-      api::throw_problem("bad-request",
-                         "query parameter 'wait' must be a number of seconds in 0.." +
-                             std::to_string(static_cast<int>(options_.max_wait_s)));
-    }
-    wait_s = *wait;
-  }
-  std::optional<std::string> key;
-  if (req.has_header("Idempotency-Key")) {
-    key = req.get_header_value("Idempotency-Key");
-    if (key->empty() || key->size() > kMaxIdempotencyKeyLength) {
-      api::throw_problem("bad-request",
-                         "the Idempotency-Key header must have 1 to " +
-                             std::to_string(kMaxIdempotencyKeyLength) + " characters");
-    }
-  }
+}
 
-  const json job = api::parse_job_text(req.body);
-  // The job is read once here: the estimate's reading also says into how many units it splits.
-  const api::JobEstimate estimate = server::validate_job(job, options_.job_limits);
+// ?wait=S in seconds, 0..max_wait_s; 0 when absent.
+double wait_seconds(const Request& req, double max_wait_s) {
+  if (!req.has_param("wait")) return 0.0;
+  const std::optional<double> wait = parse_number(req.get_param_value("wait"));
+  if (!wait || *wait < 0.0 || *wait > max_wait_s) {
+    api::throw_problem("bad-request",
+                       "query parameter 'wait' must be a number of seconds in 0.." +
+                           std::to_string(static_cast<int>(max_wait_s)));
+  }
+  return *wait;
+}
+
+std::optional<std::string> idempotency_key_of(const Request& req) {
+  if (!req.has_header("Idempotency-Key")) return std::nullopt;
+  std::string key = req.get_header_value("Idempotency-Key");
+  if (key.empty() || key.size() > kMaxIdempotencyKeyLength) {
+    api::throw_problem("bad-request",
+                       "the Idempotency-Key header must have 1 to " +
+                           std::to_string(kMaxIdempotencyKeyLength) + " characters");
+  }
+  return key;
+}
+
+}  // namespace
+
+JobStore::SubmitOutcome HttpService::queue_job(const json& job, const api::JobEstimate& estimate,
+                                               const std::optional<std::string>& key, Response& res) {
   const std::string kind = job.at("kind").get<std::string>();
-
   // The queue limit is checked in the insert's transaction: 16 clients racing for the last
   // places cannot take the queue past it (a burst once got 52 admitted under --max-queue 50).
   const std::vector<json> shards = api::shard_jobs(job, estimate.shard_units, options_.shard_units);
@@ -568,25 +577,39 @@ void HttpService::submit_job(const Request& req, Response& res) {
                            outcome.job.id + ")");
   }
   if (outcome.created) pool_.notify();
+  return outcome;
+}
+
+void HttpService::long_poll(JobRecord& record, double wait_s) {
+  // A long poll holds this thread: a bounded number wait, the rest answer now (as wait=0).
+  if (wait_s <= 0.0 || is_finished_status(record.status)) return;
+  if (open_waits_.fetch_add(1) >= options_.max_waits) {
+    open_waits_.fetch_sub(1);
+    return;
+  }
+  struct WaitSlot {
+    std::atomic<int>& count;
+    ~WaitSlot() { count.fetch_sub(1); }
+  } slot{open_waits_};
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(wait_s));
+  std::optional<JobRecord> latest = pool_.wait_for_end(record.id, deadline);
+  if (latest) record = std::move(*latest);
+}
+
+void HttpService::submit_job(const Request& req, Response& res) {
+  check_job_media_type(req);
+  const double wait_s = wait_seconds(req, options_.max_wait_s);
+  const std::optional<std::string> key = idempotency_key_of(req);
+
+  const json job = api::parse_job_text(req.body);
+  // The job is read once here: the estimate's reading also says into how many units it splits.
+  const api::JobEstimate estimate = server::validate_job(job, options_.job_limits);
+  JobStore::SubmitOutcome outcome = queue_job(job, estimate, key, res);
 
   JobRecord record = std::move(outcome.job);
-  // A long poll holds this thread: a bounded number wait, the rest answer now (as wait=0).
-  if (wait_s > 0.0 && !is_finished_status(record.status)) {
-    if (open_waits_.fetch_add(1) < options_.max_waits) {
-      struct WaitSlot {
-        std::atomic<int>& count;
-        ~WaitSlot() { count.fetch_sub(1); }
-      } slot{open_waits_};
-      const auto deadline =
-          std::chrono::steady_clock::now() +
-          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-              std::chrono::duration<double>(wait_s));
-      std::optional<JobRecord> latest = pool_.wait_for_end(record.id, deadline);
-      if (latest) record = std::move(*latest);
-    } else {
-      open_waits_.fetch_sub(1);
-    }
-  }
+  long_poll(record, wait_s);
   // Acknowledged only once on disk; a job that ended meanwhile was flushed with its end, so the
   // submit of a ?wait= round trip usually costs no flush of its own (group commit).
   store_.make_durable(outcome.commit_position);

@@ -81,6 +81,11 @@ class HttpService {
   void install_request_log(HttpServer& server);
   void install_job_routes(HttpServer& server);
   void submit_job(const httplib::Request& req, httplib::Response& res);
+  // submit_job's steps: the job queued (as shard jobs when it splits; 422, 429 and 409 refusals),
+  // and the ?wait= long poll until it ends, within the bound on waits open at once.
+  JobStore::SubmitOutcome queue_job(const nlohmann::json& job, const api::JobEstimate& estimate,
+                                    const std::optional<std::string>& key, httplib::Response& res);
+  void long_poll(JobRecord& record, double wait_s);
   void get_job(const httplib::Request& req, httplib::Response& res);
   void get_result(const httplib::Request& req, httplib::Response& res);
   void cancel_job(const httplib::Request& req, httplib::Response& res);

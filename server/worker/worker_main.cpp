@@ -323,14 +323,11 @@ bool run_one(const WorkerArgs& args, const std::string& request_text, std::uint6
   return retire;
 }
 
-}  // namespace
+// worker_main's steps, in its order.
 
-bool is_worker_command_line(int argc, char** argv) {
-  return argc > 1 && std::string_view(argv[1]) == "--worker";
-}
-
-int worker_main(int argc, char** argv) {
-  WorkerArgs args;
+// Reads the supervisor's flags into `args`; false (with the reason on stderr) for a command line
+// the server did not write.
+bool parse_worker_args(int argc, char** argv, WorkerArgs& args) {
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string_view flag = argv[i], value = argv[i + 1];
     double number = 0.0;
@@ -349,20 +346,28 @@ int worker_main(int argc, char** argv) {
       if (!args.faults.is_array()) args.faults = json::array();
     } else {
       std::cerr << "aeroresp-server --worker: bad argument " << flag << "\n";
-      return 2;
+      return false;
     }
   }
   // The supervisor may be PID 1 (the server as a container's entrypoint): only 0 and below are
   // not a parent.
   if (args.fd < 3 || args.parent < 1) {
     std::cerr << "aeroresp-server --worker: needs --fd N (N >= 3) and --parent PID; it is started by the server\n";
-    return 2;
+    return false;
   }
-  // Die with the supervisor (a kill -9 of the server must not leave jobs running), and stop at
-  // once if it is already gone.
+  return true;
+}
+
+// Die with the supervisor (a kill -9 of the server must not leave jobs running); false when it
+// is already gone, and the worker stops at once.
+bool die_with_parent(const WorkerArgs& args) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (getppid() != args.parent) return 0;
-  // Nothing but stdio and the socket: not the listening socket, not the database.
+  return getppid() == args.parent;
+}
+
+// Nothing but stdio and the socket (not the listening socket, not the database), no core dumps,
+// and the signals that stop a job left to the supervisor.
+void isolate_worker_process(const WorkerArgs& args) {
   close_range(static_cast<unsigned>(args.fd) + 1, ~0U, 0);
   if (args.fd > 3) close_range(3, static_cast<unsigned>(args.fd) - 1, 0);
   rlimit no_core{0, 0};
@@ -373,19 +378,34 @@ int worker_main(int argc, char** argv) {
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
   api::keep_freed_memory_for_reuse();
+}
 
-  // Started before the address space is measured, so its stack is part of the baseline.
-  clockid_t job_thread_clock{};
-  if (pthread_getcpuclockid(pthread_self(), &job_thread_clock) != 0) job_thread_clock = CLOCK_PROCESS_CPUTIME_ID;
-  Heartbeat heartbeat(args.fd, job_thread_clock);
-
+// RLIMIT_AS = the address space now + --job-memory-mb; the limit set, 0 for none (no flag, or an
+// AddressSanitizer build).
+std::uint64_t limit_address_space(const WorkerArgs& args) {
   std::uint64_t memory_limit = 0;
 #ifndef AERORESP_WORKER_ASAN
   if (args.job_memory_mb > 0.0) {
     memory_limit = address_space_bytes() + static_cast<std::uint64_t>(args.job_memory_mb * 1048576.0);
     set_soft_limit(RLIMIT_AS, static_cast<rlim_t>(memory_limit));
   }
+#else
+  (void)args;
 #endif
+  return memory_limit;
+}
+
+// Held cache entries take at most 32 MiB, and an eighth of the job's memory limit.
+std::int64_t held_entries_bound(const WorkerArgs& args) {
+  std::size_t held_limit = std::size_t{32} << 20;
+  if (args.job_memory_mb > 0.0) {
+    held_limit = std::min(held_limit, static_cast<std::size_t>(args.job_memory_mb * 1048576.0 / 8.0));
+  }
+  return static_cast<std::int64_t>(held_limit);
+}
+
+// Says ready, then runs the jobs it is sent until the socket closes; the process's exit code.
+int serve_jobs(const WorkerArgs& args, std::uint64_t memory_limit, Heartbeat& heartbeat) {
   try {
     // The embedded catalogs are parsed once per worker, before it says ready: a job's wall-clock
     // deadline (--job-wall-s) then counts the job's own work, not the parse (about 0.4 s under
@@ -393,12 +413,7 @@ int worker_main(int argc, char** argv) {
     (void)api::catalog_vehicle_names();
     (void)api::catalog_wind_names();
     (void)api::surface_catalog_names();
-    // Held cache entries take at most 32 MiB, and an eighth of the job's memory limit.
-    std::size_t held_limit = std::size_t{32} << 20;
-    if (args.job_memory_mb > 0.0) {
-      held_limit = std::min(held_limit, static_cast<std::size_t>(args.job_memory_mb * 1048576.0 / 8.0));
-    }
-    HeldCacheEntries held(static_cast<std::int64_t>(held_limit));
+    HeldCacheEntries held(held_entries_bound(args));
     send_frame(args.fd, {wp::Type::kReady, {std::to_string(getpid())}});
     while (true) {
       const wp::Frame frame = wp::read_frame(args.fd);
@@ -411,6 +426,25 @@ int worker_main(int argc, char** argv) {
   } catch (const wp::ProtocolError&) {
     return 0;  // the supervisor closed the socket (or is gone): done
   }
+}
+
+}  // namespace
+
+bool is_worker_command_line(int argc, char** argv) {
+  return argc > 1 && std::string_view(argv[1]) == "--worker";
+}
+
+int worker_main(int argc, char** argv) {
+  WorkerArgs args;
+  if (!parse_worker_args(argc, argv, args)) return 2;
+  if (!die_with_parent(args)) return 0;
+  isolate_worker_process(args);
+  // Started before the address space is measured, so its stack is part of the baseline.
+  clockid_t job_thread_clock{};
+  if (pthread_getcpuclockid(pthread_self(), &job_thread_clock) != 0) job_thread_clock = CLOCK_PROCESS_CPUTIME_ID;
+  Heartbeat heartbeat(args.fd, job_thread_clock);
+  const std::uint64_t memory_limit = limit_address_space(args);
+  return serve_jobs(args, memory_limit, heartbeat);
 }
 
 }  // namespace aeroresp::server
