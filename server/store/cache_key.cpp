@@ -34,6 +34,30 @@ CacheStore::HeldLookup held_lookup_of(std::optional<std::string> bytes, std::str
 }
 }  // namespace
 
+std::int64_t CacheWithHeldEntries::memory_entries() const {
+  std::lock_guard lock(mutex_);
+  return memory_.entries();
+}
+
+std::int64_t CacheWithHeldEntries::memory_bytes() const {
+  std::lock_guard lock(mutex_);
+  return memory_.bytes();
+}
+
+std::int64_t CacheWithHeldEntries::memory_hits() const {
+  std::lock_guard lock(mutex_);
+  return memory_.hits();
+}
+
+void CacheWithHeldEntries::fill_process_stats(ResultCacheStats& s) const {
+  s.limit_bytes = limit_bytes_;
+  s.hits = hits_;
+  s.misses = misses_;
+  s.stores = stores_;
+  s.evictions = evictions_;
+  s.memory_bytes = memory_.bytes();
+}
+
 CacheStore::HeldLookup CacheStore::find_held(std::string_view kind, std::string_view key_material,
                                              std::string_view held) {
   return held_lookup_of(find(kind, key_material), held);

@@ -16,6 +16,7 @@
 // cannot overwrite the result of the later attempt. kAnyAttempt (0) writes to whichever attempt
 // is running — for tests and single-process tools.
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -128,6 +129,20 @@ class ResultReader {
   // Copies bytes [offset, offset + n) into out; false past the end or on a read error.
   virtual bool read(std::size_t offset, char* out, std::size_t n) = 0;
 };
+
+// Reads all of `source` into `piece`, piece.size() bytes at a time, calling each(offset, n) after
+// each read (both backends' complete_from); throws, naming job `id`, when the spool cannot be read.
+template <typename Each>
+void read_result_pieces(const std::string& id, ResultReader& source, std::string& piece, Each each) {
+  for (std::size_t offset = 0; offset < source.size();) {
+    const std::size_t n = std::min(piece.size(), source.size() - offset);
+    if (!source.read(offset, piece.data(), n)) {
+      throw std::runtime_error("the result of job '" + id + "' could not be read back from its spool file");
+    }
+    each(offset, n);
+    offset += n;
+  }
+}
 
 // What /v1/health reports about the store.
 struct StoreHealth {

@@ -9,12 +9,14 @@
 // first. A cache that cannot write only costs recomputation: errors never fail a job.
 
 #include <cstdint>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "api/jobs/job_context.hpp"
+#include "server/store/held_cache_entries.hpp"
 
 namespace aeroresp::server {
 
@@ -60,6 +62,29 @@ class CacheStore : public api::ResultCache {
     std::string checksum;  // a hit: stored_checksum of the entry's bytes
   };
   virtual HeldLookup find_held(std::string_view kind, std::string_view key_material, std::string_view held);
+};
+
+// What both backends keep in this process beside their table, under one mutex (which a backend
+// takes for its own state too): the table's size limit, the counts since open, and the entries
+// read back held in memory in front of the table (bounded: HeldCacheEntries::bound_for).
+class CacheWithHeldEntries : public CacheStore {
+ public:
+  // The memory in front: entries and bytes held, lookups answered from it.
+  std::int64_t memory_entries() const;
+  std::int64_t memory_bytes() const;
+  std::int64_t memory_hits() const;
+
+ protected:
+  CacheWithHeldEntries(std::int64_t limit_bytes, std::int64_t memory_bytes)
+      : limit_bytes_(limit_bytes), memory_(HeldCacheEntries::bound_for(memory_bytes, limit_bytes)) {}
+  // The limit, the counts and the memory's bytes into `s` (the table's own figures are the
+  // backend's); under mutex_.
+  void fill_process_stats(ResultCacheStats& s) const;
+
+  mutable std::mutex mutex_;
+  std::int64_t limit_bytes_;
+  HeldCacheEntries memory_;  // under mutex_
+  std::int64_t hits_ = 0, misses_ = 0, stores_ = 0, evictions_ = 0;
 };
 
 // find_held on any cache: the CacheStore's own, else find() and the bytes hashed here.

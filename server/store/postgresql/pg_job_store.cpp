@@ -595,19 +595,6 @@ bool PgJobStore::complete_text(const std::string& id, const std::string& result_
 
 namespace {
 
-// Reads all of `source` in pieces into `each`; throws when the spool cannot be read.
-template <typename Each>
-void read_pg_result_source(const std::string& id, ResultReader& source, std::string& piece, Each each) {
-  for (std::size_t offset = 0; offset < source.size();) {
-    const std::size_t n = std::min(piece.size(), source.size() - offset);
-    if (!source.read(offset, piece.data(), n)) {
-      throw std::runtime_error("the result of job '" + id + "' could not be read back from its spool file");
-    }
-    each(n);
-    offset += n;
-  }
-}
-
 // Big-endian bytes of a COPY binary field.
 template <typename T>
 std::string copy_binary_int(T value) {
@@ -632,7 +619,8 @@ bool PgJobStore::complete_from(const std::string& id, ResultReader& source, int 
   }
   std::string piece(std::size_t{256} << 10, '\0');
   StoredChecksum checksum;
-  read_pg_result_source(id, source, piece, [&](std::size_t n) { checksum.update(std::string_view(piece.data(), n)); });
+  read_result_pieces(id, source, piece,
+                     [&](std::size_t, std::size_t n) { checksum.update(std::string_view(piece.data(), n)); });
   bool done = false, sharded = false;
   {
     PgPool::Handle connection = pool_.acquire();
@@ -646,8 +634,9 @@ bool PgJobStore::complete_from(const std::string& id, ResultReader& source, int 
                           send(copy_binary_int<std::int32_t>(0) + copy_binary_int<std::int32_t>(0));  // flags, extension
                           send(copy_binary_int<std::int16_t>(1) +
                                copy_binary_int<std::int32_t>(static_cast<std::int32_t>(source.size())));
-                          read_pg_result_source(id, source, piece,
-                                                [&](std::size_t n) { send(std::string_view(piece.data(), n)); });
+                          read_result_pieces(id, source, piece, [&](std::size_t, std::size_t n) {
+                            send(std::string_view(piece.data(), n));
+                          });
                           send(copy_binary_int<std::int16_t>(-1));
                         });
     const PgResult rows = connection->exec(

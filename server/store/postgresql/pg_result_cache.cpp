@@ -17,9 +17,7 @@ std::int64_t pg_cache_now_ms() {
 }  // namespace
 
 PgResultCache::PgResultCache(PgJobStore& store, std::int64_t limit_bytes, std::int64_t memory_bytes)
-    : store_(store),
-      limit_bytes_(limit_bytes),
-      memory_(HeldCacheEntries::bound_for(memory_bytes, limit_bytes)) {
+    : CacheWithHeldEntries(limit_bytes, memory_bytes), store_(store) {
   subscription_ = store_.subscribe([this](const StoreEvent& event) {
     if (event.type == StoreEvent::Type::cache_cleared) forget_all();
   });
@@ -110,13 +108,8 @@ ResultCacheStats PgResultCache::stats() const {
   ResultCacheStats s;
   s.entries = rows.int64(0, 0);
   s.bytes = rows.int64(0, 1);
-  s.limit_bytes = limit_bytes_;
   std::lock_guard lock(mutex_);
-  s.hits = hits_;
-  s.misses = misses_;
-  s.stores = stores_;
-  s.evictions = evictions_;
-  s.memory_bytes = memory_.bytes();
+  fill_process_stats(s);
   return s;
 }
 
@@ -138,21 +131,6 @@ std::int64_t PgResultCache::clear() {
       {store_.channel()});
   forget_all();
   return rows.int64(0, 0);
-}
-
-std::int64_t PgResultCache::memory_entries() const {
-  std::lock_guard lock(mutex_);
-  return memory_.entries();
-}
-
-std::int64_t PgResultCache::memory_bytes() const {
-  std::lock_guard lock(mutex_);
-  return memory_.bytes();
-}
-
-std::int64_t PgResultCache::memory_hits() const {
-  std::lock_guard lock(mutex_);
-  return memory_.hits();
 }
 
 }  // namespace aeroresp::server

@@ -8,20 +8,18 @@
 // table and, through NOTIFY, every node's memory.
 
 #include <cstdint>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "server/store/held_cache_entries.hpp"
 #include "server/store/result_cache.hpp"
 
 namespace aeroresp::server {
 
 class PgJobStore;
 
-class PgResultCache final : public CacheStore {
+class PgResultCache final : public CacheWithHeldEntries {
  public:
   // limit_bytes bounds the shared table (every node should be given the same); the memory
   // in front holds at most memory_bytes (default: the smaller of the limit and 64 MiB).
@@ -36,21 +34,12 @@ class PgResultCache final : public CacheStore {
   std::vector<ResultCacheEntry> entries(int limit = 100) const override;
   std::int64_t clear() override;
 
-  // This node's memory: entries and bytes held, lookups answered from it.
-  std::int64_t memory_entries() const;
-  std::int64_t memory_bytes() const;
-  std::int64_t memory_hits() const;
-
  private:
   void forget_all();
 
   PgJobStore& store_;
-  std::int64_t limit_bytes_;
   std::size_t subscription_ = 0;
-
-  mutable std::mutex mutex_;
-  HeldCacheEntries memory_;  // under mutex_; entries read back and stored, without their checksum
-  std::int64_t hits_ = 0, misses_ = 0, stores_ = 0, evictions_ = 0;
+  // The memory (this node's) holds the entries read back and stored, without their checksum.
 };
 
 }  // namespace aeroresp::server

@@ -580,23 +580,6 @@ bool SqliteJobStore::complete_text(const std::string& id, const std::string& res
   return finish(id, "succeeded", "result", result_json, attempt);
 }
 
-namespace {
-
-// Reads all of `source` in pieces into `each`; throws when the spool cannot be read.
-template <typename Each>
-void read_result_source(const std::string& id, ResultReader& source, std::string& piece, Each each) {
-  for (std::size_t offset = 0; offset < source.size();) {
-    const std::size_t n = std::min(piece.size(), source.size() - offset);
-    if (!source.read(offset, piece.data(), n)) {
-      throw std::runtime_error("the result of job '" + id + "' could not be read back from its spool file");
-    }
-    each(offset, n);
-    offset += n;
-  }
-}
-
-}  // namespace
-
 bool SqliteJobStore::complete_from(const std::string& id, ResultReader& source, int attempt) {
   // The checksum first (one pass over the spool); then, in the transaction that ends the job,
   // the row gets a zeroblob of the result's size and the bytes are written into it through a
@@ -606,7 +589,7 @@ bool SqliteJobStore::complete_from(const std::string& id, ResultReader& source, 
   // re-run), never half-stored.
   std::string piece(std::size_t{256} << 10, '\0');
   StoredChecksum checksum;
-  read_result_source(id, source, piece,
+  read_result_pieces(id, source, piece,
                      [&](std::size_t, std::size_t n) { checksum.update(std::string_view(piece.data(), n)); });
   std::lock_guard lock(mutex_);
   check_identity();
@@ -633,7 +616,7 @@ bool SqliteJobStore::complete_from(const std::string& id, ResultReader& source, 
       db_.throw_error(rc, "open the result for writing");
     }
     try {
-      read_result_source(id, source, piece, [&](std::size_t offset, std::size_t n) {
+      read_result_pieces(id, source, piece, [&](std::size_t offset, std::size_t n) {
         rc = sqlite3_blob_write(blob, piece.data(), static_cast<int>(n), static_cast<int>(offset));
         if (rc != SQLITE_OK) db_.throw_error(rc, "write the result");
       });

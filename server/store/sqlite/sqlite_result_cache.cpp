@@ -18,9 +18,7 @@ std::int64_t sqlite_cache_now_ms() {
 
 SqliteResultCache::SqliteResultCache(const std::string& database_path, std::int64_t limit_bytes,
                                      std::int64_t memory_bytes)
-    : db_(database_path),
-      limit_bytes_(limit_bytes),
-      memory_(HeldCacheEntries::bound_for(memory_bytes, limit_bytes)) {
+    : CacheWithHeldEntries(limit_bytes, memory_bytes), db_(database_path) {
   db_.exec("PRAGMA synchronous=NORMAL");
   Statement total(db_, "SELECT COALESCE(SUM(size), 0) FROM cache_entries");
   total.step();
@@ -143,12 +141,7 @@ ResultCacheStats SqliteResultCache::stats() const {
   ResultCacheStats s;
   s.entries = count.column_int64(0);
   s.bytes = count.column_int64(1);
-  s.limit_bytes = limit_bytes_;
-  s.hits = hits_;
-  s.misses = misses_;
-  s.stores = stores_;
-  s.evictions = evictions_;
-  s.memory_bytes = memory_.bytes();
+  fill_process_stats(s);
   return s;
 }
 
@@ -176,21 +169,6 @@ std::int64_t SqliteResultCache::clear() {
   total_bytes_ = 0;
   memory_.clear();
   return n;
-}
-
-std::int64_t SqliteResultCache::memory_entries() const {
-  std::lock_guard lock(mutex_);
-  return memory_.entries();
-}
-
-std::int64_t SqliteResultCache::memory_bytes() const {
-  std::lock_guard lock(mutex_);
-  return memory_.bytes();
-}
-
-std::int64_t SqliteResultCache::memory_hits() const {
-  std::lock_guard lock(mutex_);
-  return memory_.hits();
 }
 
 }  // namespace aeroresp::server

@@ -12,19 +12,17 @@
 // checks it. An entry the table evicts or replaces, and a clear, leave the memory too.
 
 #include <cstdint>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "server/store/held_cache_entries.hpp"
 #include "server/store/result_cache.hpp"
 #include "server/store/sqlite/sqlite_database.hpp"
 
 namespace aeroresp::server {
 
-class SqliteResultCache final : public CacheStore {
+class SqliteResultCache final : public CacheWithHeldEntries {
  public:
   // The database must already hold the cache_entries table (open a SqliteJobStore on it first).
   // limit_bytes <= 0 disables storing (every lookup misses). The memory in front holds at most
@@ -40,20 +38,11 @@ class SqliteResultCache final : public CacheStore {
   std::vector<ResultCacheEntry> entries(int limit = 100) const override;
   std::int64_t clear() override;
 
-  // The memory in front: entries and bytes held, lookups answered from it.
-  std::int64_t memory_entries() const;
-  std::int64_t memory_bytes() const;
-  std::int64_t memory_hits() const;
-
  private:
   void evict_to(std::int64_t target_bytes);
 
-  mutable std::mutex mutex_;
-  mutable Database db_;
-  std::int64_t limit_bytes_;
+  mutable Database db_;  // under mutex_, as the memory (which keeps the checksum stored with the bytes)
   std::int64_t total_bytes_ = 0;
-  std::int64_t hits_ = 0, misses_ = 0, stores_ = 0, evictions_ = 0;
-  HeldCacheEntries memory_;  // under mutex_; the checksum kept is the one stored with the bytes
 };
 
 }  // namespace aeroresp::server
