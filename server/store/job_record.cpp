@@ -40,6 +40,15 @@ bool is_job_status(const std::string& status) {
   return std::find(statuses.begin(), statuses.end(), status) != statuses.end();
 }
 
+void check_list_arguments(int limit, const std::optional<std::string>& status) {
+  if (limit < 1 || limit > 1000) {
+    throw std::invalid_argument("limit must be between 1 and 1000, got " + std::to_string(limit));
+  }
+  if (status && !is_job_status(*status)) {
+    throw std::invalid_argument("unknown job status '" + *status + "'");
+  }
+}
+
 std::string random_job_id() {
   // 128 bits from the kernel's CSPRNG (getrandom, which blocks only until the pool is first
   // seeded at boot): an id cannot be guessed from others a client has seen.

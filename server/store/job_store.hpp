@@ -329,5 +329,7 @@ std::string utc_now_rfc3339();
 // The five job statuses, and whether `status` is one of them.
 const std::vector<std::string>& job_statuses();
 bool is_job_status(const std::string& status);
+// The checks of both backends' list(): limit in 1..1000, a known status; std::invalid_argument.
+void check_list_arguments(int limit, const std::optional<std::string>& status);
 
 }  // namespace aeroresp::server

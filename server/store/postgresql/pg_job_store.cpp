@@ -486,12 +486,7 @@ std::unique_ptr<ResultReader> PgJobStore::open_result(const std::string& id) con
 std::vector<JobRecord> PgJobStore::list(std::optional<std::string> status, std::optional<std::string> kind,
                                         int limit, std::optional<std::string> parent,
                                         std::optional<std::string> before) const {
-  if (limit < 1 || limit > 1000) {
-    throw std::invalid_argument("limit must be between 1 and 1000, got " + std::to_string(limit));
-  }
-  if (status && !is_job_status(*status)) {
-    throw std::invalid_argument("unknown job status '" + *status + "'");
-  }
+  check_list_arguments(limit, status);
   // The shown status: a parent whose shards have started is running, not queued.
   std::string status_sql = "($1::text IS NULL OR status = $1)";
   if (status == "running") {

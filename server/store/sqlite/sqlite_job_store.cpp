@@ -446,12 +446,7 @@ std::optional<std::string> SqliteJobStore::result_text(const std::string& id) co
 std::vector<JobRecord> SqliteJobStore::list(std::optional<std::string> status, std::optional<std::string> kind,
                                             int limit, std::optional<std::string> parent,
                                             std::optional<std::string> before) const {
-  if (limit < 1 || limit > 1000) {
-    throw std::invalid_argument("limit must be between 1 and 1000, got " + std::to_string(limit));
-  }
-  if (status && !is_job_status(*status)) {
-    throw std::invalid_argument("unknown job status '" + *status + "'");
-  }
+  check_list_arguments(limit, status);
   // The shown status: a parent whose shards have started is running, not queued.
   std::string status_sql = "(?1 IS NULL OR status = ?1)";
   if (status == "running") status_sql = std::string("(status = 'running' OR (status = 'queued' AND ") + kParentStartedSql + "))";
