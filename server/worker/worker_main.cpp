@@ -21,7 +21,6 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <list>
 #include <new>
 #include <string>
 #include <string_view>
@@ -36,6 +35,7 @@
 #include "api/inputs/surface_catalog.hpp"
 #include "api/inputs/vehicle_json.hpp"
 #include "api/inputs/wind_json.hpp"
+#include "server/store/held_cache_entries.hpp"
 #include "server/worker/worker_problems.hpp"
 #include "server/worker/worker_protocol.hpp"
 
@@ -164,73 +164,32 @@ void set_soft_limit(int resource, rlim_t soft) {
   setrlimit(resource, &limit);
 }
 
-// Cache entries this worker was sent, kept across its jobs (most recently used first, at most
-// `limit` bytes), so a hit on an entry it holds costs a lookup but no transfer of its bytes (a
-// band's prepared kernels are megabytes). The supervisor's cache still decides every hit or
-// miss: a lookup names the checksum of the bytes held and is answered "the same" or with other
-// bytes, or a miss (an entry evicted or cleared there), which drops the held one.
-class HeldEntries {
- public:
-  struct Entry {
-    std::string bytes, checksum;
-  };
-  explicit HeldEntries(std::size_t limit) : limit_(limit) {}
-  const Entry* find(const std::string& name) {
-    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-      if (it->first != name) continue;
-      entries_.splice(entries_.begin(), entries_, it);
-      return &entries_.front().second;
-    }
-    return nullptr;
-  }
-  void hold(const std::string& name, std::string bytes, std::string checksum) {
-    drop(name);
-    if (bytes.size() > limit_) return;
-    held_ += bytes.size();
-    entries_.emplace_front(name, Entry{std::move(bytes), std::move(checksum)});
-    while (held_ > limit_) {
-      held_ -= entries_.back().second.bytes.size();
-      entries_.pop_back();
-    }
-  }
-  void drop(const std::string& name) {
-    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-      if (it->first != name) continue;
-      held_ -= it->second.bytes.size();
-      entries_.erase(it);
-      return;
-    }
-  }
-  void clear() {
-    entries_.clear();
-    held_ = 0;
-  }
-
- private:
-  std::size_t limit_, held_ = 0;
-  std::list<std::pair<std::string, Entry>> entries_;  // by kind and key material
-};
-
-// The supervisor's cache, over the socket, with the entries held in front.
+// The supervisor's cache, over the socket, with the entries this worker was sent held in front
+// (kept across its jobs, most recently used first, within a bound), so a hit on an entry it holds
+// costs a lookup but no transfer of its bytes (a band's prepared kernels are megabytes). The
+// supervisor's cache still decides every hit or miss: a lookup names the checksum of the bytes
+// held and is answered "the same" or with other bytes, or a miss (an entry evicted or cleared
+// there), which drops the held one. An entry is held under its kind and key material (its
+// name), with no material of its own: only its bytes count against the bound.
 class ProxyCache final : public api::ResultCache {
  public:
-  ProxyCache(int fd, HeldEntries& held) : fd_(fd), held_(held) {}
+  ProxyCache(int fd, HeldCacheEntries& held) : fd_(fd), held_(held) {}
   std::optional<std::string> find(std::string_view kind, std::string_view key_material) override {
     std::string name = std::string(kind) + '\n';
     name += key_material;
-    const HeldEntries::Entry* held = held_.find(name);
+    const HeldCacheEntry* held = held_.find(name, {});
     std::vector<std::string> fields{std::string(kind), std::string(key_material)};
     if (held != nullptr) fields.push_back(held->checksum);
     send_frame(fd_, {wp::Type::kCacheFind, std::move(fields)});
     wp::Frame answer = wp::read_frame(fd_);
     if (answer.type == wp::Type::kCacheMiss) {
-      held_.drop(name);
+      held_.remove(name);
       return std::nullopt;
     }
     if (answer.type == wp::Type::kCacheHit && answer.fields.empty() && held != nullptr) return held->bytes;
     if (answer.type == wp::Type::kCacheHit && answer.fields.size() == 2) {
       try {
-        held_.hold(name, answer.fields[0], std::move(answer.fields[1]));
+        held_.hold(name, HeldCacheEntry{{}, answer.fields[0], std::move(answer.fields[1]), 0});
       } catch (const std::bad_alloc&) {
         held_.clear();  // holding is only a saving: the job goes on with the bytes it was sent
       }
@@ -244,7 +203,7 @@ class ProxyCache final : public api::ResultCache {
 
  private:
   int fd_;
-  HeldEntries& held_;
+  HeldCacheEntries& held_;
 };
 
 // The test fault whose "match" the request satisfies, if any.
@@ -303,7 +262,7 @@ std::string dump(const json& value) {
 
 // Runs one job and sends its end. True when the worker should exit afterwards.
 bool run_one(const WorkerArgs& args, const std::string& request_text, std::uint64_t memory_limit_set,
-             Heartbeat& heartbeat, HeldEntries& held) {
+             Heartbeat& heartbeat, HeldCacheEntries& held) {
   ProxyCache cache(args.fd, held);
   api::JobContext context(
       [&args](double fraction) {
@@ -364,14 +323,11 @@ bool run_one(const WorkerArgs& args, const std::string& request_text, std::uint6
   return retire;
 }
 
-}  // namespace
+// worker_main's steps, in its order.
 
-bool is_worker_command_line(int argc, char** argv) {
-  return argc > 1 && std::string_view(argv[1]) == "--worker";
-}
-
-int worker_main(int argc, char** argv) {
-  WorkerArgs args;
+// Reads the supervisor's flags into `args`; false (with the reason on stderr) for a command line
+// the server did not write.
+bool parse_worker_args(int argc, char** argv, WorkerArgs& args) {
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string_view flag = argv[i], value = argv[i + 1];
     double number = 0.0;
@@ -390,20 +346,28 @@ int worker_main(int argc, char** argv) {
       if (!args.faults.is_array()) args.faults = json::array();
     } else {
       std::cerr << "aeroresp-server --worker: bad argument " << flag << "\n";
-      return 2;
+      return false;
     }
   }
   // The supervisor may be PID 1 (the server as a container's entrypoint): only 0 and below are
   // not a parent.
   if (args.fd < 3 || args.parent < 1) {
     std::cerr << "aeroresp-server --worker: needs --fd N (N >= 3) and --parent PID; it is started by the server\n";
-    return 2;
+    return false;
   }
-  // Die with the supervisor (a kill -9 of the server must not leave jobs running), and stop at
-  // once if it is already gone.
+  return true;
+}
+
+// Die with the supervisor (a kill -9 of the server must not leave jobs running); false when it
+// is already gone, and the worker stops at once.
+bool die_with_parent(const WorkerArgs& args) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (getppid() != args.parent) return 0;
-  // Nothing but stdio and the socket: not the listening socket, not the database.
+  return getppid() == args.parent;
+}
+
+// Nothing but stdio and the socket (not the listening socket, not the database), no core dumps,
+// and the signals that stop a job left to the supervisor.
+void isolate_worker_process(const WorkerArgs& args) {
   close_range(static_cast<unsigned>(args.fd) + 1, ~0U, 0);
   if (args.fd > 3) close_range(3, static_cast<unsigned>(args.fd) - 1, 0);
   rlimit no_core{0, 0};
@@ -414,19 +378,34 @@ int worker_main(int argc, char** argv) {
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
   api::keep_freed_memory_for_reuse();
+}
 
-  // Started before the address space is measured, so its stack is part of the baseline.
-  clockid_t job_thread_clock{};
-  if (pthread_getcpuclockid(pthread_self(), &job_thread_clock) != 0) job_thread_clock = CLOCK_PROCESS_CPUTIME_ID;
-  Heartbeat heartbeat(args.fd, job_thread_clock);
-
+// RLIMIT_AS = the address space now + --job-memory-mb; the limit set, 0 for none (no flag, or an
+// AddressSanitizer build).
+std::uint64_t limit_address_space(const WorkerArgs& args) {
   std::uint64_t memory_limit = 0;
 #ifndef AERORESP_WORKER_ASAN
   if (args.job_memory_mb > 0.0) {
     memory_limit = address_space_bytes() + static_cast<std::uint64_t>(args.job_memory_mb * 1048576.0);
     set_soft_limit(RLIMIT_AS, static_cast<rlim_t>(memory_limit));
   }
+#else
+  (void)args;
 #endif
+  return memory_limit;
+}
+
+// Held cache entries take at most 32 MiB, and an eighth of the job's memory limit.
+std::int64_t held_entries_bound(const WorkerArgs& args) {
+  std::size_t held_limit = std::size_t{32} << 20;
+  if (args.job_memory_mb > 0.0) {
+    held_limit = std::min(held_limit, static_cast<std::size_t>(args.job_memory_mb * 1048576.0 / 8.0));
+  }
+  return static_cast<std::int64_t>(held_limit);
+}
+
+// Says ready, then runs the jobs it is sent until the socket closes; the process's exit code.
+int serve_jobs(const WorkerArgs& args, std::uint64_t memory_limit, Heartbeat& heartbeat) {
   try {
     // The embedded catalogs are parsed once per worker, before it says ready: a job's wall-clock
     // deadline (--job-wall-s) then counts the job's own work, not the parse (about 0.4 s under
@@ -434,12 +413,7 @@ int worker_main(int argc, char** argv) {
     (void)api::catalog_vehicle_names();
     (void)api::catalog_wind_names();
     (void)api::surface_catalog_names();
-    // Held cache entries take at most 32 MiB, and an eighth of the job's memory limit.
-    std::size_t held_limit = std::size_t{32} << 20;
-    if (args.job_memory_mb > 0.0) {
-      held_limit = std::min(held_limit, static_cast<std::size_t>(args.job_memory_mb * 1048576.0 / 8.0));
-    }
-    HeldEntries held(held_limit);
+    HeldCacheEntries held(held_entries_bound(args));
     send_frame(args.fd, {wp::Type::kReady, {std::to_string(getpid())}});
     while (true) {
       const wp::Frame frame = wp::read_frame(args.fd);
@@ -452,6 +426,25 @@ int worker_main(int argc, char** argv) {
   } catch (const wp::ProtocolError&) {
     return 0;  // the supervisor closed the socket (or is gone): done
   }
+}
+
+}  // namespace
+
+bool is_worker_command_line(int argc, char** argv) {
+  return argc > 1 && std::string_view(argv[1]) == "--worker";
+}
+
+int worker_main(int argc, char** argv) {
+  WorkerArgs args;
+  if (!parse_worker_args(argc, argv, args)) return 2;
+  if (!die_with_parent(args)) return 0;
+  isolate_worker_process(args);
+  // Started before the address space is measured, so its stack is part of the baseline.
+  clockid_t job_thread_clock{};
+  if (pthread_getcpuclockid(pthread_self(), &job_thread_clock) != 0) job_thread_clock = CLOCK_PROCESS_CPUTIME_ID;
+  Heartbeat heartbeat(args.fd, job_thread_clock);
+  const std::uint64_t memory_limit = limit_address_space(args);
+  return serve_jobs(args, memory_limit, heartbeat);
 }
 
 }  // namespace aeroresp::server

@@ -486,12 +486,7 @@ std::unique_ptr<ResultReader> PgJobStore::open_result(const std::string& id) con
 std::vector<JobRecord> PgJobStore::list(std::optional<std::string> status, std::optional<std::string> kind,
                                         int limit, std::optional<std::string> parent,
                                         std::optional<std::string> before) const {
-  if (limit < 1 || limit > 1000) {
-    throw std::invalid_argument("limit must be between 1 and 1000, got " + std::to_string(limit));
-  }
-  if (status && !is_job_status(*status)) {
-    throw std::invalid_argument("unknown job status '" + *status + "'");
-  }
+  check_list_arguments(limit, status);
   // The shown status: a parent whose shards have started is running, not queued.
   std::string status_sql = "($1::text IS NULL OR status = $1)";
   if (status == "running") {
@@ -595,19 +590,6 @@ bool PgJobStore::complete_text(const std::string& id, const std::string& result_
 
 namespace {
 
-// Reads all of `source` in pieces into `each`; throws when the spool cannot be read.
-template <typename Each>
-void read_pg_result_source(const std::string& id, ResultReader& source, std::string& piece, Each each) {
-  for (std::size_t offset = 0; offset < source.size();) {
-    const std::size_t n = std::min(piece.size(), source.size() - offset);
-    if (!source.read(offset, piece.data(), n)) {
-      throw std::runtime_error("the result of job '" + id + "' could not be read back from its spool file");
-    }
-    each(n);
-    offset += n;
-  }
-}
-
 // Big-endian bytes of a COPY binary field.
 template <typename T>
 std::string copy_binary_int(T value) {
@@ -632,7 +614,8 @@ bool PgJobStore::complete_from(const std::string& id, ResultReader& source, int 
   }
   std::string piece(std::size_t{256} << 10, '\0');
   StoredChecksum checksum;
-  read_pg_result_source(id, source, piece, [&](std::size_t n) { checksum.update(std::string_view(piece.data(), n)); });
+  read_result_pieces(id, source, piece,
+                     [&](std::size_t, std::size_t n) { checksum.update(std::string_view(piece.data(), n)); });
   bool done = false, sharded = false;
   {
     PgPool::Handle connection = pool_.acquire();
@@ -646,8 +629,9 @@ bool PgJobStore::complete_from(const std::string& id, ResultReader& source, int 
                           send(copy_binary_int<std::int32_t>(0) + copy_binary_int<std::int32_t>(0));  // flags, extension
                           send(copy_binary_int<std::int16_t>(1) +
                                copy_binary_int<std::int32_t>(static_cast<std::int32_t>(source.size())));
-                          read_pg_result_source(id, source, piece,
-                                                [&](std::size_t n) { send(std::string_view(piece.data(), n)); });
+                          read_result_pieces(id, source, piece, [&](std::size_t, std::size_t n) {
+                            send(std::string_view(piece.data(), n));
+                          });
                           send(copy_binary_int<std::int16_t>(-1));
                         });
     const PgResult rows = connection->exec(

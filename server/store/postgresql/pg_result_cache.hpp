@@ -8,12 +8,9 @@
 // table and, through NOTIFY, every node's memory.
 
 #include <cstdint>
-#include <list>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "server/store/result_cache.hpp"
@@ -22,7 +19,7 @@ namespace aeroresp::server {
 
 class PgJobStore;
 
-class PgResultCache final : public CacheStore {
+class PgResultCache final : public CacheWithHeldEntries {
  public:
   // limit_bytes bounds the shared table (every node should be given the same); the memory
   // in front holds at most memory_bytes (default: the smaller of the limit and 64 MiB).
@@ -37,30 +34,12 @@ class PgResultCache final : public CacheStore {
   std::vector<ResultCacheEntry> entries(int limit = 100) const override;
   std::int64_t clear() override;
 
-  // This node's memory: entries and bytes held, lookups answered from it.
-  std::int64_t memory_entries() const;
-  std::int64_t memory_bytes() const;
-  std::int64_t memory_hits() const;
-
  private:
-  struct Cached {
-    std::string material;
-    std::string bytes;
-    std::int64_t touched_ms = 0;  // when this node last told the table it was used
-  };
-  void remember(const std::string& key, Cached entry);  // under mutex_
   void forget_all();
 
   PgJobStore& store_;
-  std::int64_t limit_bytes_;
-  std::int64_t memory_limit_;
   std::size_t subscription_ = 0;
-
-  mutable std::mutex mutex_;
-  std::list<std::string> order_;  // most recently used first
-  std::unordered_map<std::string, std::pair<Cached, std::list<std::string>::iterator>> memory_;
-  std::int64_t memory_total_ = 0;
-  std::int64_t hits_ = 0, misses_ = 0, stores_ = 0, evictions_ = 0, memory_hits_ = 0;
+  // The memory (this node's) holds the entries read back and stored, without their checksum.
 };
 
 }  // namespace aeroresp::server
