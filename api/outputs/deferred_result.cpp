@@ -96,61 +96,23 @@ class ResultTextIterator {
 
 bool is_json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-// Where an array of numbers and nulls only ends (the offset of its ']') and how many elements
-// it has, scanned from `after_open` (just after its '['): the piece in memory first, then the
-// store. Nothing for an array holding anything else (a string, an object, an array, true or
-// false) or a text that ends first; nlohmann's parser then reads it as any other. The scan only
-// tells the characters of numbers from the rest: the elements are read as numbers (and checked)
-// when a figure or a table reads the array back.
+// An array found by a scan of its characters: the offset of its ']' and its element count.
 struct NumberArrayExtent {
   std::size_t close = 0;
   std::size_t count = 0;
 };
 
-std::optional<NumberArrayExtent> scan_number_array(const ResultTextPieces& pieces, const ResultBytes& bytes,
-                                                   std::size_t size, std::size_t after_open) {
-  std::size_t count = 0;
-  bool in_element = false;
-  std::string spill;
-  std::size_t offset = after_open;
-  std::string_view chunk = pieces.buffered_from(offset);
-  for (;;) {
-    if (chunk.empty()) {
-      if (offset >= size) return std::nullopt;
-      spill.resize(std::min(std::size_t{64} << 10, size - offset));
-      if (!bytes(offset, spill.data(), spill.size())) {
-        throw std::runtime_error("the stored result could not be read at byte " + std::to_string(offset));
-      }
-      chunk = spill;
-    }
-    for (std::size_t i = 0; i < chunk.size(); ++i) {
-      const char c = chunk[i];
-      if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E' || c == 'n' ||
-          c == 'u' || c == 'l') {
-        if (!in_element) ++count;
-        in_element = true;
-      } else if (c == ',' || is_json_space(c)) {
-        in_element = false;
-      } else if (c == ']') {
-        return NumberArrayExtent{offset + i, count};
-      } else {
-        return std::nullopt;
-      }
-    }
-    offset += chunk.size();
-    chunk = {};
-  }
-}
+// What a scan of an array's characters makes of one character: go on, the array's ']' (the
+// extent is complete), or a character the array may not hold.
+enum class ScanStep { more, closed, refused };
 
-// Where an array of objects ends (the offset of its ']') and how many elements it has from
-// `from` on (a point between two of its elements, or just after its '['), scanned as
-// scan_number_array does: only strings, braces and brackets are told apart, so that the
-// elements are found, not read; nothing when an element is anything but an object or the text
-// ends first. The elements are parsed (and checked) when a figure or a table reads them.
-std::optional<NumberArrayExtent> scan_object_array(const ResultTextPieces& pieces, const ResultBytes& bytes,
-                                                   std::size_t size, std::size_t from) {
-  std::size_t count = 0, depth = 0;
-  bool in_string = false, escaped = false;
+// Feeds the stored text from `from` on to `step(c)`, one character at a time, the parse's
+// buffered piece first and then 64 KiB reads, until it answers closed (the array's extent: the
+// offset of that ']' and `count`) or refused, or the text ends (nothing).
+template <class Step>
+std::optional<NumberArrayExtent> scan_array_text(const ResultTextPieces& pieces, const ResultBytes& bytes,
+                                                 std::size_t size, std::size_t from, const std::size_t& count,
+                                                 Step&& step) {
   std::string spill;
   std::size_t offset = from;
   std::string_view chunk = pieces.buffered_from(offset);
@@ -164,27 +126,68 @@ std::optional<NumberArrayExtent> scan_object_array(const ResultTextPieces& piece
       chunk = spill;
     }
     for (std::size_t i = 0; i < chunk.size(); ++i) {
-      const char c = chunk[i];
-      if (in_string) {
-        if (escaped) escaped = false;
-        else if (c == '\\') escaped = true;
-        else if (c == '"') in_string = false;
-      } else if (depth > 0) {
-        if (c == '"') in_string = true;
-        else if (c == '{' || c == '[') ++depth;
-        else if (c == '}' || c == ']') --depth;
-      } else if (c == '{') {
-        ++count;
-        depth = 1;
-      } else if (c == ']') {
-        return NumberArrayExtent{offset + i, count};
-      } else if (c != ',' && !is_json_space(c)) {
-        return std::nullopt;
-      }
+      const ScanStep answer = step(chunk[i]);
+      if (answer == ScanStep::closed) return NumberArrayExtent{offset + i, count};
+      if (answer == ScanStep::refused) return std::nullopt;
     }
     offset += chunk.size();
     chunk = {};
   }
+}
+
+// Where an array of numbers and nulls only ends (the offset of its ']') and how many elements
+// it has, scanned from `after_open` (just after its '['): the piece in memory first, then the
+// store. Nothing for an array holding anything else (a string, an object, an array, true or
+// false) or a text that ends first; nlohmann's parser then reads it as any other. The scan only
+// tells the characters of numbers from the rest: the elements are read as numbers (and checked)
+// when a figure or a table reads the array back.
+std::optional<NumberArrayExtent> scan_number_array(const ResultTextPieces& pieces, const ResultBytes& bytes,
+                                                   std::size_t size, std::size_t after_open) {
+  std::size_t count = 0;
+  bool in_element = false;
+  return scan_array_text(pieces, bytes, size, after_open, count, [&](char c) {
+    if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E' || c == 'n' || c == 'u' ||
+        c == 'l') {
+      if (!in_element) ++count;
+      in_element = true;
+      return ScanStep::more;
+    }
+    if (c == ',' || is_json_space(c)) {
+      in_element = false;
+      return ScanStep::more;
+    }
+    return c == ']' ? ScanStep::closed : ScanStep::refused;
+  });
+}
+
+// Where an array of objects ends (the offset of its ']') and how many elements it has from
+// `from` on (a point between two of its elements, or just after its '['), scanned as
+// scan_number_array does: only strings, braces and brackets are told apart, so that the
+// elements are found, not read; nothing when an element is anything but an object or the text
+// ends first. The elements are parsed (and checked) when a figure or a table reads them.
+std::optional<NumberArrayExtent> scan_object_array(const ResultTextPieces& pieces, const ResultBytes& bytes,
+                                                   std::size_t size, std::size_t from) {
+  std::size_t count = 0, depth = 0;
+  bool in_string = false, escaped = false;
+  return scan_array_text(pieces, bytes, size, from, count, [&](char c) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (depth > 0) {
+      if (c == '"') in_string = true;
+      else if (c == '{' || c == '[') ++depth;
+      else if (c == '}' || c == ']') --depth;
+    } else if (c == '{') {
+      ++count;
+      depth = 1;
+    } else if (c == ']') {
+      return ScanStep::closed;
+    } else if (c != ',' && !is_json_space(c)) {
+      return ScanStep::refused;
+    }
+    return ScanStep::more;
+  });
 }
 
 // One step from a container to a member: a key of an object or an index of an array.
