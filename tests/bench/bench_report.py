@@ -157,7 +157,7 @@ def run_wrk(workdir, table, results):
     if shutil.which("wrk") is None:
         table.add("GET /v1/jobs/{id} (wrk)", "wrk not installed", ">= 5000/s, 0 errors", False)
         return
-    server = Server(workdir, workers=2, name="wrk-server").start()
+    server = Server(workdir, workers=2, name="wrk-server", db=os.path.join(workdir, "wrk-server.db")).start()
     try:
         job = {"kind": "growth_functions", "vehicle": "saturn-c5-like", "flight_time_s": 70, "aero": ["PWLG"],
                "input": "step", "t_end_s": 0.1, "dt_s": 0.001}
@@ -185,7 +185,7 @@ def run_wrk(workdir, table, results):
 
 def run_cached_wind_response(workdir, table, results, repeats=50):
     extra = ["--cache-mb", "64"] if server_supports("--cache-mb") else []
-    server = Server(workdir, workers=2, extra_args=extra, name="latency-server").start()
+    server = Server(workdir, workers=2, extra_args=extra, name="latency-server", db=os.path.join(workdir, "latency-server.db")).start()
     job = {"kind": "wind_response", "vehicle": "saturn-c5-like", "flight_times_s": [70],
            "aero": ["II", "PP", "PWLG"], "wind": "profile-1-like"}
     times = []
@@ -224,7 +224,7 @@ def run_export_routes(workdir, table, results, repeats=21):
     fetched `repeats` times on one connection, for a small result (a single-band wind_response,
     kept parsed between requests) and a larger one (a 105 s impulse_response at a 10 ms output step,
     about 5 MB, parsed from the store for every request)."""
-    server = Server(workdir, workers=1, extra_args=["--cache-mb", "64"], name="export-server").start()
+    server = Server(workdir, workers=1, extra_args=["--cache-mb", "64"], name="export-server", db=os.path.join(workdir, "export-server.db")).start()
     jobs = {"small": {"kind": "wind_response", "vehicle": "saturn-c5-like", "flight_times_s": [70],
                       "aero": ["II", "PP", "PWLG"], "wind": "profile-1-like"},
             "large": {"kind": "impulse_response", "vehicle": "saturn-c5-like", "flight_time_s": 70,
@@ -266,7 +266,7 @@ def run_export_routes(workdir, table, results, repeats=21):
 
 
 def run_queued_memory(workdir, table, results, count=10000, threads=4):
-    server = Server(workdir, workers=0, name="queue-server").start()
+    server = Server(workdir, workers=0, name="queue-server", db=os.path.join(workdir, "queue-server.db")).start()
     errors = []
     try:
         rss_idle = server.rss_kb()
@@ -327,7 +327,7 @@ def run_ensemble_through_server(workdir, table, results, count=1000):
     with open(os.path.join(ROOT, "api", "examples", "wind_ensemble.json"), encoding="utf-8") as f:
         job = json.load(f)
     job["winds"]["generator"]["count"] = count
-    server = Server(workdir, workers=2, name="ensemble-server").start()
+    server = Server(workdir, workers=2, name="ensemble-server", db=os.path.join(workdir, "ensemble-server.db")).start()
     peak_kb = [0]
 
     def sample_rss():
@@ -380,7 +380,7 @@ def run_trajectory_ensemble_through_server(workdir, table, results, count=1000):
     with open(os.path.join(ROOT, "api", "examples", "wind_ensemble_trajectory.json"), encoding="utf-8") as f:
         job = json.load(f)
     job["winds"]["generator"]["count"] = count
-    server = Server(workdir, workers=2, name="trajectory-ensemble-server").start()
+    server = Server(workdir, workers=2, name="trajectory-ensemble-server", db=os.path.join(workdir, "trajectory-ensemble-server.db")).start()
     peak_kb = [0]
 
     def sample_rss():
