@@ -121,6 +121,34 @@ Eigen::MatrixXd step_first_moments(const std::vector<double>& sigma, const Eigen
   return s1;
 }
 
+// K2 = sigma K1 - S1 on each node interval, with K1 and S1 the cubic Hermite interpolants of
+// their node values and slopes (K and sigma K): a quartic in t = (sigma - a) / (b - a), laid
+// out as DistanceGrowthKernel::ramp_ describes. With sigma = a + h t and the Hermite cubics
+// K1 = sum c_k t^k, S1 = sum d_k t^k, K2's coefficients are a c_k + h c_k-1 - d_k.
+std::vector<double> ramp_coefficients(const std::vector<double>& sigma, const Eigen::MatrixXd& k1,
+                                      const Eigen::MatrixXd& s1, const Eigen::MatrixXd& k_right,
+                                      const Eigen::MatrixXd& k_left) {
+  const auto nf = static_cast<std::size_t>(k1.rows());
+  std::vector<double> ramp(5 * nf * (sigma.size() - 1));
+  for (std::size_t j = 0; j + 1 < sigma.size(); ++j) {
+    const auto ja = static_cast<Eigen::Index>(j), jb = ja + 1;
+    const double a = sigma[j], b = sigma[j + 1], h = b - a;
+    for (std::size_t f = 0; f < nf; ++f) {
+      const auto r = static_cast<Eigen::Index>(f);
+      const double k1a = k1(r, ja), k1b = k1(r, jb), ka = h * k_right(r, ja), kb = h * k_left(r, jb);
+      const double s1a = s1(r, ja), s1b = s1(r, jb), sa = a * ka, sb = b * kb;
+      // Cubic Hermite in t: p(t) = pa + pa' t + (3 (pb - pa) - 2 pa' - pb') t^2 + (2 (pa - pb) + pa' + pb') t^3.
+      const double c[4] = {k1a, ka, 3.0 * (k1b - k1a) - 2.0 * ka - kb, 2.0 * (k1a - k1b) + ka + kb};
+      const double d[4] = {s1a, sa, 3.0 * (s1b - s1a) - 2.0 * sa - sb, 2.0 * (s1a - s1b) + sa + sb};
+      double* out = &ramp[5 * nf * j + f];
+      out[0] = a * c[0] - d[0];
+      for (std::size_t k = 1; k < 4; ++k) out[k * nf] = a * c[k] + h * c[k - 1] - d[k];
+      out[4 * nf] = h * c[3];
+    }
+  }
+  return ramp;
+}
+
 }  // namespace
 
 DistanceGrowthKernel::DistanceGrowthKernel(const aero::GrowthFunctions& growth, aero::Representation rep,
@@ -149,25 +177,13 @@ DistanceGrowthKernel::DistanceGrowthKernel(const aero::GrowthFunctions& growth, 
 
   Eigen::MatrixXd at_gauss;
   series_into(tables.step_at_interior, at_gauss, 1.0);
-  s1_ = step_first_moments(sigma_, k1_, at_gauss, weights_of_sorted_nodes(rule));
+  const Eigen::MatrixXd s1 = step_first_moments(sigma_, k1_, at_gauss, weights_of_sorted_nodes(rule));
+  ramp_ = ramp_coefficients(sigma_, k1_, s1, k_right_, k_left_);
+  k1_end_ = k1_.col(k1_.cols() - 1);
+  s1_end_ = s1.col(s1.cols() - 1);
 }
 
-void DistanceGrowthKernel::antiderivatives(double sigma, double* __restrict k1, double* __restrict s1, std::size_t& hint) const {
-  const auto nf = k1_.rows();
-  if (sigma <= 0.0) {
-    for (Eigen::Index f = 0; f < nf; ++f) k1[f] = s1[f] = 0.0;
-    return;
-  }
-  if (sigma >= sigma_.back()) {
-    const auto last = static_cast<Eigen::Index>(sigma_.size() - 1);
-    for (Eigen::Index f = 0; f < nf; ++f) {
-      k1[f] = k1_(f, last);
-      s1[f] = s1_(f, last);
-    }
-    return;
-  }
-  // The interval [sigma_j, sigma_j+1) holding sigma (0 < sigma < the last node): walked to from
-  // the hint, or found by bisection without one.
+std::size_t DistanceGrowthKernel::interval_of(double sigma, std::size_t& hint) const {
   std::size_t lower;
   if (hint + 1 < sigma_.size()) {
     lower = hint;
@@ -177,21 +193,44 @@ void DistanceGrowthKernel::antiderivatives(double sigma, double* __restrict k1, 
     lower = static_cast<std::size_t>(std::upper_bound(sigma_.begin(), sigma_.end(), sigma) - sigma_.begin()) - 1;
   }
   hint = lower;
+  return lower;
+}
+
+void DistanceGrowthKernel::step_at(double sigma, double* __restrict k1, std::size_t& hint) const {
+  const auto nf = k1_.rows();
+  if (sigma <= 0.0) {
+    for (Eigen::Index f = 0; f < nf; ++f) k1[f] = 0.0;
+    return;
+  }
+  if (sigma >= sigma_.back()) {
+    for (Eigen::Index f = 0; f < nf; ++f) k1[f] = k1_end_[f];
+    return;
+  }
+  const std::size_t lower = interval_of(sigma, hint);
   const auto j0 = static_cast<Eigen::Index>(lower);
   const auto j1 = j0 + 1;
-  const double a = sigma_[lower], b = sigma_[lower + 1];
-  const double h = b - a, t = (sigma - a) / h, t2 = t * t, t3 = t2 * t;
+  const double a = sigma_[lower], h = sigma_[lower + 1] - a;
+  const double t = (sigma - a) / h, t2 = t * t, t3 = t2 * t;
   const double h00 = 2.0 * t3 - 3.0 * t2 + 1.0, h10 = (t3 - 2.0 * t2 + t) * h, h01 = 3.0 * t2 - 2.0 * t3,
                h11 = (t3 - t2) * h;
-  const double* k1a = &k1_.coeffRef(0, j0);
-  const double* k1b = &k1_.coeffRef(0, j1);
-  const double* s1a = &s1_.coeffRef(0, j0);
-  const double* s1b = &s1_.coeffRef(0, j1);
-  const double* ka = &k_right_.coeffRef(0, j0);
-  const double* kb = &k_left_.coeffRef(0, j1);
   for (Eigen::Index f = 0; f < nf; ++f) {
-    k1[f] = h00 * k1a[f] + h10 * ka[f] + h01 * k1b[f] + h11 * kb[f];
-    s1[f] = h00 * s1a[f] + (h10 * a) * ka[f] + h01 * s1b[f] + (h11 * b) * kb[f];
+    k1[f] = h00 * k1_(f, j0) + h10 * k_right_(f, j0) + h01 * k1_(f, j1) + h11 * k_left_(f, j1);
+  }
+}
+
+void DistanceGrowthKernel::add_ramp_at(double sigma, double weight, double* __restrict sum, std::size_t& hint) const {
+  const auto nf = static_cast<std::size_t>(k1_.rows());
+  if (sigma <= 0.0) return;
+  if (sigma >= sigma_.back()) {
+    for (std::size_t f = 0; f < nf; ++f) sum[f] += weight * (sigma * k1_end_[static_cast<Eigen::Index>(f)] - s1_end_[static_cast<Eigen::Index>(f)]);
+    return;
+  }
+  const std::size_t lower = interval_of(sigma, hint);
+  const double a = sigma_[lower];
+  const double t = (sigma - a) / (sigma_[lower + 1] - a);
+  const double* __restrict c = &ramp_[5 * nf * lower];
+  for (std::size_t f = 0; f < nf; ++f) {
+    sum[f] += weight * ((((c[4 * nf + f] * t + c[3 * nf + f]) * t + c[2 * nf + f]) * t + c[nf + f]) * t + c[f]);
   }
 }
 
@@ -213,30 +252,35 @@ void DistanceGrowthKernel::forces(const wind::WindProfile& wind, double start_m,
   const auto nf = k1_.rows();
   constexpr Eigen::Index kMaxForces = 64;
   if (nf > kMaxForces) throw std::invalid_argument("distance growth kernel: more than 62 modes");
-  double k1_hi[kMaxForces], s1_hi[kMaxForces], k1_lo[kMaxForces], s1_lo[kMaxForces];
   double* result = out.data();
   std::size_t i = static_cast<std::size_t>(std::upper_bound(alt.begin(), alt.end(), lowest) - alt.begin());
   i = i == 0 ? 0 : i - 1;
-  double ya = lowest;
+  if (i + 1 >= alt.size() || !(lowest < s)) return;  // nothing of the table within reach below s
   // Without hints, one walking hint: the nodes are met at decreasing sigma.
   std::size_t walking = sigma_.size();
   if (hints != nullptr && hints->interval.size() != alt.size() + 1) hints->interval.assign(alt.size() + 1, sigma_.size());
   const auto hint_of = [&](std::size_t slot) -> std::size_t& { return hints != nullptr ? hints->interval[slot] : walking; };
-  antiderivatives(s - ya, k1_hi, s1_hi, hint_of(alt.size()));
-  while (ya < s && i + 1 < alt.size()) {
-    const double yb = std::min(alt[i + 1], s);
-    if (yb > ya) {
-      const double g = (w[i + 1] - w[i]) / (alt[i + 1] - alt[i]);
-      const double c0 = w[i] + g * (s - alt[i]);
-      antiderivatives(s - yb, k1_lo, s1_lo, hint_of(i + 1));
-      for (Eigen::Index f = 0; f < nf; ++f) {
-        result[f] += c0 * (k1_hi[f] - k1_lo[f]) - g * (s1_hi[f] - s1_lo[f]);
-        k1_hi[f] = k1_lo[f];
-        s1_hi[f] = s1_lo[f];
-      }
-      ya = yb;
+  const auto slope = [&](std::size_t k) { return (w[k + 1] - w[k]) / (alt[k + 1] - alt[k]); };
+  // The wind's value and slope at the lowest altitude reached: a step and a ramp from there.
+  double g = slope(i);
+  double k1[kMaxForces];
+  step_at(s - lowest, k1, hint_of(alt.size()));
+  const double w_lowest = w[i] + g * (lowest - alt[i]);
+  for (Eigen::Index f = 0; f < nf; ++f) result[f] = w_lowest * k1[f];
+  add_ramp_at(s - lowest, g, result, hint_of(alt.size()));
+  // A ramp from every node above it and below s with the change of slope there; the wind ends
+  // at the table's top (s may lie above it by rounding): there it steps down to zero.
+  for (std::size_t node = i + 1; node < alt.size() && alt[node] < s; ++node) {
+    std::size_t& hint = hint_of(node);
+    if (node + 1 < alt.size()) {
+      const double g_above = slope(node);
+      add_ramp_at(s - alt[node], g_above - g, result, hint);
+      g = g_above;
+    } else {
+      step_at(s - alt[node], k1, hint);
+      for (Eigen::Index f = 0; f < nf; ++f) result[f] -= w[node] * k1[f];
+      add_ramp_at(s - alt[node], -g, result, hint);
     }
-    ++i;
   }
 }
 

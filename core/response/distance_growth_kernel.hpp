@@ -8,14 +8,21 @@
 //     u(s) = int_0^inf K(sigma) W(s - sigma) d sigma,   K(sigma) = N_i(sigma / U) / U,
 //
 // N_i the impulsive growth functions of the flight condition (Mach, U, q, modes). The step
-// growth functions are K's integral, K1(sigma) = N_s(sigma / U), so for a wind that is linear
-// between the table's altitudes each table interval contributes exactly
-//     (W_a + g (s - a)) [K1] - g [S1],    S1(sigma) = int_0^sigma sigma' K(sigma') d sigma',
-// over its sigma range: no quadrature of the wind, so the forces are as accurate as K1 and S1,
-// which are tabulated once on nodes at every penetration event and lift-growth onset and
-// interpolated by cubic Hermite (their derivatives K and sigma K are known on both sides of
-// each node). The wind is zero below `start_m` (the record starts there: a wind switched on at
-// the start, as a band's record starts at its table's lowest altitude).
+// growth functions are K's integral, K1(sigma) = N_s(sigma / U), and the ramp's are K1's,
+// K2(sigma) = int_0^sigma K1 = sigma K1 - S1 with S1 = int_0^sigma sigma' K(sigma') d sigma'.
+// A wind that is linear between the table's altitudes (slope g_i above altitude a_i) is, from
+// the lowest altitude the kernel reaches, a value and a slope there plus a ramp starting at
+// every table node with the change of slope; so, exactly for that wind,
+//
+//     u(s) = W(b) K1(s - b) + g(b) K2(s - b) + sum_{b < a_i < s} (g_i - g_{i-1}) K2(s - a_i),
+//
+// b = max(record start, s - reach): no quadrature of the wind, and one kernel evaluation per
+// table node within the kernel's reach. K1 and S1 are tabulated once, on nodes at every
+// penetration event and lift-growth onset, and interpolated by cubic Hermite (their
+// derivatives K and sigma K are known on both sides of each node); K2 = sigma K1 - S1 is
+// then a quartic on each node interval, kept as its coefficients. The wind is zero below
+// `start_m` (the record starts there: a wind switched on at the start, as a band's record
+// starts at its table's lowest altitude).
 //
 // II (instantaneous immersion) has no penetration: u(s) = N_inf W(s) (CR-326 II-69 to II-71).
 
@@ -53,14 +60,22 @@ class DistanceGrowthKernel {
   std::size_t nodes() const { return sigma_.size(); }
 
  private:
-  // K1 and S1 at sigma (>= 0), into k1 and s1; `hint` is a node interval near sigma's (the
-  // search walks from it; none: a binary search), set to the interval found.
-  void antiderivatives(double sigma, double* __restrict k1, double* __restrict s1, std::size_t& hint) const;
+  // The node interval [sigma_j, sigma_j+1) holding sigma (0 < sigma < the last node), walked
+  // to from `hint` (a node interval near sigma's; none: a binary search), which is set to it.
+  std::size_t interval_of(double sigma, std::size_t& hint) const;
+  // K1 at sigma (>= 0) into k1.
+  void step_at(double sigma, double* __restrict k1, std::size_t& hint) const;
+  // K2 at sigma (>= 0), times `weight`, added to `sum`.
+  void add_ramp_at(double sigma, double weight, double* __restrict sum, std::size_t& hint) const;
 
   bool immersion_ = false;
   Eigen::VectorXd steady_;
   std::vector<double> sigma_;
-  Eigen::MatrixXd k1_, s1_, k_right_, k_left_;  // forces x nodes
+  Eigen::MatrixXd k1_, k_right_, k_left_;  // forces x nodes
+  // K2 on node interval j as sum_k c_k t^k, t = (sigma - sigma_j) / (sigma_j+1 - sigma_j):
+  // c_k of force f at [(5 j + k) forces + f]; beyond the last node K2 = sigma K1 - S1 there.
+  std::vector<double> ramp_;
+  Eigen::VectorXd k1_end_, s1_end_;
   double reach_m_ = 0.0;
 };
 
