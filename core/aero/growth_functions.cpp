@@ -207,6 +207,11 @@ GeneralizedForces GrowthFunctions::at(Representation rep, WindInput input, doubl
 }
 
 GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::span<const double> times) const {
+  return series(rep, input, times, IncrementPattern{});
+}
+
+GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::span<const double> times,
+                                     IncrementPattern pattern) const {
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (!(times[i] >= 0.0) || (i > 0 && times[i] < times[i - 1])) {
       throw std::invalid_argument("growth-function times must be >= 0 and ascending");
@@ -249,8 +254,8 @@ GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::s
   const double u = flow_.velocity_mps;
   std::vector<RunningGrowthIntegrals> start, front;
   for (const auto& r : regions_) {
-    start.emplace_back(*r.integrals);
-    front.emplace_back(*r.integrals);
+    start.emplace_back(*r.integrals, pattern);
+    front.emplace_back(*r.integrals, pattern);
   }
   for (double t : times) {
     for (std::size_t n = 0; n < regions_.size(); ++n) {
@@ -388,7 +393,8 @@ RegionImpulseIntegrals region_impulse_integrals_next_to(const geometry::ConicSeg
 }  // namespace
 
 GrowthFunctions::KernelTables GrowthFunctions::kernel_tables(Representation rep, std::span<const double> nodes,
-                                                             std::span<const double> interior) const {
+                                                             std::span<const double> interior,
+                                                             std::size_t interior_per_interval) const {
   std::vector<double> below, above;
   kernel_table_one_sided_times(nodes, below, above);
   if (method_ == GrowthMethod::Quadrature || rep != Representation::PenetrationWithLiftGrowth) {
@@ -404,15 +410,17 @@ GrowthFunctions::KernelTables GrowthFunctions::kernel_tables(Representation rep,
   // peak with the path (docs/performance.md); the impulse above a node agrees with its own
   // path's to 1e-14 of the kernel's peak.
   KernelTables out;
-  out.impulse_below = series(rep, WindInput::Impulse, below);
-  out.step_at_interior = series(rep, WindInput::Step, interior);
+  // Node to node the increments are full panels; between a quadrature's nodes, short ones.
+  const IncrementPattern along_nodes{1, true}, along_interior{std::max<std::size_t>(1, interior_per_interval), true};
+  out.impulse_below = series(rep, WindInput::Impulse, below, along_nodes);
+  out.step_at_interior = series(rep, WindInput::Step, interior, along_interior);
   reserve_kernel_series(out.step_at_nodes, modes_.size(), nodes.size());
   reserve_kernel_series(out.impulse_above, modes_.size(), nodes.size());
   const double u = flow_.velocity_mps, mach = flow_.mach;
   std::vector<RunningGrowthIntegrals> start, front;
   for (const auto& r : regions_) {
-    start.emplace_back(*r.integrals);
-    front.emplace_back(*r.integrals);
+    start.emplace_back(*r.integrals, along_nodes);
+    front.emplace_back(*r.integrals, along_nodes);
   }
   // Per region at the present node: G, H, I at the fore end's and the front's arguments.
   std::vector<RegionEndIntegrals> now(regions_.size());

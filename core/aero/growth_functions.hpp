@@ -71,6 +71,10 @@ class GrowthFunctions {
   // Forces at ascending times tau >= 0. For II with impulse input the forces at tau > 0 are
   // zero: the whole impulse is the delta of immersion_impulse_weights().
   GrowthSeries series(Representation representation, WindInput input, std::span<const double> times_s) const;
+  // The same, with the lift-growth integrals carried along the times as `pattern` says their
+  // increments repeat (lift_growth_integrals.hpp); the same values to rounding.
+  GrowthSeries series(Representation representation, WindInput input, std::span<const double> times_s,
+                      IncrementPattern pattern) const;
   GeneralizedForces at(Representation representation, WindInput input, double tau_s) const;
 
   // The tables of a penetration kernel (core/response/distance_growth_kernel.hpp): the step
@@ -79,13 +83,15 @@ class GrowthFunctions {
   // 0): the one-sided limits at the penetration events. series() at those times, but for PWLG's
   // closed form the impulse above each node, which comes from the step's pass over the nodes
   // (G, H, I there and one evaluation of their integrands and slopes, expanded to first order
-  // in eps; the second order is far below rounding) instead of a pass of its own. Throws
-  // std::invalid_argument as series() does.
+  // in eps; the second order is far below rounding) instead of a pass of its own.
+  // `interior_per_interval`: how many interior times each node interval holds (a quadrature's
+  // nodes), so that the passes carry f0 from interval to interval (IncrementPattern) where the
+  // nodes are evenly spaced. Throws std::invalid_argument as series() does.
   struct KernelTables {
     GrowthSeries step_at_nodes, impulse_below, impulse_above, step_at_interior;
   };
   KernelTables kernel_tables(Representation representation, std::span<const double> nodes,
-                             std::span<const double> interior) const;
+                             std::span<const double> interior, std::size_t interior_per_interval) const;
 
   // Weights of delta(tau) in the II impulse forces, (II-69)-(II-71); equal to the steady state.
   GeneralizedForces immersion_impulse_weights() const { return steady_state(); }

@@ -78,29 +78,42 @@ GrowthIntegralValues LiftGrowthIntegrals::between(double from, double to) const 
   return sum;
 }
 
-GrowthIntegralValues RunningGrowthIntegrals::shifted_increment(double to) {
-  const auto& rule = numerics::gauss_legendre(kShortNodes);
-  const double width = to - gamma_;
-  const double half = 0.5 * width, mid = gamma_ + half;
-  const bool same_width = last_width_ > 0.0 && std::abs(width - last_width_) <= 1e-9 * width;
+RunningGrowthIntegrals::RunningGrowthIntegrals(const LiftGrowthIntegrals& integrals, IncrementPattern pattern)
+    : integrals_(&integrals), pattern_(pattern), phases_(std::max<std::size_t>(1, pattern.period)) {}
+
+GrowthIntegralValues RunningGrowthIntegrals::single_panel_increment(double from, double to, std::size_t node_count) {
+  const auto& rule = numerics::gauss_legendre(node_count);
+  const double width = to - from;
+  const double half = 0.5 * width, mid = from + half;
+  Phase& phase = phases_[increments_ % phases_.size()];
+  const bool same_shape = phase.width > 0.0 && phase.node_count == node_count && std::abs(width - phase.width) <= 1e-9 * width;
+  const double shift = from - phase.from;
+  // A progression costs two direct evaluations to set up, so it is set up only once an
+  // increment repeats its phase's previous one, seeded where that one's nodes were: the same
+  // state (and values) as if it had been seeded there, without paying for it on series whose
+  // increments keep changing (a kernel's uneven nodes). Its argument must stay on the node:
+  // widths equal to 1e-9 need not be equal shifts, and a progression stepping by a shift a
+  // part in 1e10 off would walk away from the nodes, so one that has strayed by more than
+  // its rounding is seeded again where the node is.
+  const bool carried = same_shape && shift > 0.0;
   GrowthIntegralValues sum;
-  for (std::size_t k = 0; k < kShortNodes; ++k) {
-    // A progression costs two direct evaluations to set up, so it is set up only once an
-    // increment repeats the previous one's width, seeded where the previous node was: the
-    // same state (and values) as if it had been seeded there, without paying for it on
-    // series whose widths keep changing (Gauss nodes, a kernel's uneven nodes).
-    double y = 0.0, f0 = 0.0;
-    if (same_width) {
-      if (!progressions_seeded_) nodes_[k] = IndicialLiftProgression(last_node_[k], last_width_);
-      nodes_[k].advance();
-      // The progression's own argument drifts from mid + half*node by rounding only.
-      y = nodes_[k].argument();
-      f0 = nodes_[k].value();
+  for (std::size_t k = 0; k < node_count; ++k) {
+    const double y = mid + half * rule.nodes[k];
+    double f0 = 0.0;
+    if (carried) {
+      IndicialLiftProgression& progression = phase.progression[k];
+      if (phase.seeded) {
+        progression.advance();
+        if (std::abs(progression.argument() - y) > 1e-13 * std::max(1.0, y)) progression = IndicialLiftProgression(y, shift);
+      } else {
+        progression = IndicialLiftProgression(phase.node[k], shift);
+        progression.advance();
+      }
+      f0 = progression.value();
     } else {
-      y = mid + half * rule.nodes[k];
       f0 = indicial_lift(y);  // = a progression's value at its seed
     }
-    last_node_[k] = y;
+    phase.node[k] = y;
     const double one_minus_f0 = 1.0 - f0;
     const double w = 1.0 / (1.0 + integrals_->alpha_ * y);
     const double w3 = w * w * w;
@@ -109,8 +122,10 @@ GrowthIntegralValues RunningGrowthIntegrals::shifted_increment(double to) {
     sum.h += weight * one_minus_f0 * w3 * w;
     sum.i += weight * one_minus_f0 * w3 * w * w;
   }
-  progressions_seeded_ = same_width;
-  last_width_ = width;
+  phase.seeded = carried;
+  phase.width = width;
+  phase.from = from;
+  phase.node_count = node_count;
   return sum;
 }
 
@@ -118,12 +133,15 @@ const GrowthIntegralValues& RunningGrowthIntegrals::advance_to(double gamma) {
   if (gamma < gamma_) throw std::logic_error("running growth integrals must advance monotonically");
   const double from = std::min(gamma_, LiftGrowthIntegrals::kSettledArgument);
   const double to = std::min(gamma, LiftGrowthIntegrals::kSettledArgument);
-  if (to > from && integrals_->is_short_panel(from, to) && from == gamma_) {
-    value_ += shifted_increment(to);
+  if (to > from && from == gamma_ && integrals_->is_short_panel(from, to)) {
+    value_ += single_panel_increment(from, to, kShortNodes);
+  } else if (to > from && from == gamma_ && pattern_.full_panels && to - from <= integrals_->panel_width(from)) {
+    value_ += single_panel_increment(from, to, kNodes);  // what between() takes for it
   } else {
     value_ += integrals_->between(gamma_, gamma);
-    last_width_ = -1.0;
+    phases_[increments_ % phases_.size()].width = -1.0;
   }
+  ++increments_;
   gamma_ = gamma;
   return value_;
 }

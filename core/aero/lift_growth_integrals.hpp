@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <vector>
 
 #include "core/aero/indicial_lift.hpp"
 // The lift-growth integrals of CR-326 App. II:
@@ -55,25 +57,46 @@ class LiftGrowthIntegrals {
   GrowthIntegralValues at_infinity_;
 };
 
+// How the increments of a RunningGrowthIntegrals repeat, so that it can carry f0 at their
+// Gauss nodes from one increment to the next of the same shape (IndicialLiftProgression)
+// instead of evaluating it: a series on a uniform grid repeats its increment every step
+// (period 1); the Gauss nodes of equal intervals, taken in order, repeat after as many
+// increments as an interval has nodes.
+struct IncrementPattern {
+  std::size_t period = 1;
+  // Also carry increments a full six-node panel wide (besides the short three-node ones):
+  // node-to-node increments of a kernel's tables. Off, a full panel is integrated directly.
+  bool full_panels = false;
+};
+
 // Accumulates G, H, I along a nondecreasing sequence of arguments, one increment at a time:
 // the cost of a growth-function series is then one short panel per time step.
 class RunningGrowthIntegrals {
  public:
-  explicit RunningGrowthIntegrals(const LiftGrowthIntegrals& integrals) : integrals_(&integrals) {}
+  explicit RunningGrowthIntegrals(const LiftGrowthIntegrals& integrals, IncrementPattern pattern = {});
   // Value at gamma; gamma must not decrease between calls (throws std::logic_error otherwise).
-  // A series on a uniform time grid advances by equal short increments; those reuse the
-  // previous increment's Gauss nodes, shifted, through IndicialLiftProgression.
+  // An increment of the same width as the one `period` increments before, shifted by the same
+  // amount as that one was from its own predecessor, reuses that one's Gauss nodes, shifted.
   const GrowthIntegralValues& advance_to(double gamma);
 
  private:
-  GrowthIntegralValues shifted_increment(double to);
+  static constexpr std::size_t kMaxPanelNodes = 6;
+  // One phase of the pattern: the last increment taken in it, and f0 carried along its nodes.
+  struct Phase {
+    double width = -1.0;  // none yet, or not a single panel
+    double from = 0.0;
+    std::size_t node_count = 0;
+    std::array<double, kMaxPanelNodes> node{};  // the node arguments
+    std::array<IndicialLiftProgression, kMaxPanelNodes> progression;
+    bool seeded = false;  // `progression` holds f0 at `node`
+  };
+  GrowthIntegralValues single_panel_increment(double from, double to, std::size_t node_count);
   const LiftGrowthIntegrals* integrals_;
+  IncrementPattern pattern_;
   double gamma_ = 0.0;
   GrowthIntegralValues value_;
-  double last_width_ = -1.0;
-  std::array<IndicialLiftProgression, 3> nodes_;
-  std::array<double, 3> last_node_{};  // the previous increment's node arguments
-  bool progressions_seeded_ = false;   // nodes_ hold the previous increment's nodes
+  std::size_t increments_ = 0;
+  std::vector<Phase> phases_;
 };
 
 }  // namespace aeroresp::aero

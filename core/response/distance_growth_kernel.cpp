@@ -169,7 +169,7 @@ DistanceGrowthKernel::DistanceGrowthKernel(const aero::GrowthFunctions& growth, 
   const std::vector<double> tau = kernel_node_times(sigma_, u);
   const auto& rule = numerics::gauss_legendre(8);
   const std::vector<double> gauss_tau = kernel_gauss_times(sigma_, u, rule);
-  const auto tables = growth.kernel_tables(rep, tau, gauss_tau);
+  const auto tables = growth.kernel_tables(rep, tau, gauss_tau, rule.nodes.size());
   series_into(tables.step_at_nodes, k1_, 1.0);
   series_into(tables.impulse_below, k_left_, 1.0 / u);
   series_into(tables.impulse_above, k_right_, 1.0 / u);
@@ -183,7 +183,7 @@ DistanceGrowthKernel::DistanceGrowthKernel(const aero::GrowthFunctions& growth, 
   s1_end_ = s1.col(s1.cols() - 1);
 }
 
-std::size_t DistanceGrowthKernel::interval_of(double sigma, std::size_t& hint) const {
+inline std::size_t DistanceGrowthKernel::interval_of(double sigma, std::size_t& hint) const {
   std::size_t lower;
   if (hint + 1 < sigma_.size()) {
     lower = hint;
@@ -218,7 +218,7 @@ void DistanceGrowthKernel::step_at(double sigma, double* __restrict k1, std::siz
   }
 }
 
-void DistanceGrowthKernel::add_ramp_at(double sigma, double weight, double* __restrict sum, std::size_t& hint) const {
+inline void DistanceGrowthKernel::add_ramp_at(double sigma, double weight, double* __restrict sum, std::size_t& hint) const {
   const auto nf = static_cast<std::size_t>(k1_.rows());
   if (sigma <= 0.0) return;
   if (sigma >= sigma_.back()) {

@@ -229,7 +229,10 @@ TEST(GrowthFunctions, ImpulsiveForcesJumpAtRegionEntries) {
 
 TEST(GrowthFunctions, KernelTablesAreTheSeriesAtTheirTimes) {
   // The tables a penetration kernel interpolates: the step at the nodes and interior times and
-  // the impulse below each node are series() at those times, bit for bit; the impulse above a
+  // the impulse below each node are series() at those times, bit for bit, with f0 carried
+  // along the passes as their increments repeat (IncrementPattern: node to node, and every 4
+  // interior times); carried or not, they agree to 1e-10 of the peak (the running sums'
+  // rounding, a few 1e-11 after 700 increments). The impulse above a
   // node, expanded from the node's pass (first order in eps = 1e-12 tau), agrees with series()
   // at tau + eps to 1e-10 of the peak (the closed form's moments cancel at long times, where
   // each path's rounding shows at ~1e-11). Nodes every 2 m and at the region ends (events).
@@ -253,22 +256,33 @@ TEST(GrowthFunctions, KernelTablesAreTheSeriesAtTheirTimes) {
     for (std::size_t j = 0; j + 1 < nodes.size(); ++j) {
       for (double f : {0.1, 0.4, 0.7, 0.95}) interior.push_back(nodes[j] + f * (nodes[j + 1] - nodes[j]));
     }
-    const auto tables = g.kernel_tables(rep, nodes, interior);
+    const auto tables = g.kernel_tables(rep, nodes, interior, 4);
     const auto same = [](const GrowthSeries& a, const GrowthSeries& b) {
       return a.normal_force == b.normal_force && a.moment == b.moment && a.modal == b.modal;
     };
-    EXPECT_TRUE(same(tables.step_at_nodes, g.series(rep, WindInput::Step, nodes))) << representation_code(rep);
-    EXPECT_TRUE(same(tables.step_at_interior, g.series(rep, WindInput::Step, interior))) << representation_code(rep);
-    EXPECT_TRUE(same(tables.impulse_below, g.series(rep, WindInput::Impulse, below))) << representation_code(rep);
+    const IncrementPattern along_nodes{1, true}, along_interior{4, true};
+    EXPECT_TRUE(same(tables.step_at_nodes, g.series(rep, WindInput::Step, nodes, along_nodes))) << representation_code(rep);
+    EXPECT_TRUE(same(tables.step_at_interior, g.series(rep, WindInput::Step, interior, along_interior)))
+        << representation_code(rep);
+    EXPECT_TRUE(same(tables.impulse_below, g.series(rep, WindInput::Impulse, below, along_nodes))) << representation_code(rep);
     const auto direct = g.series(rep, WindInput::Impulse, above);
-    const auto close = [&](const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+    const auto close_to = [&](const std::vector<double>& a, const std::vector<double>& b, const char* what, double tolerance) {
       ASSERT_EQ(a.size(), b.size());
       const double peak = max_abs(b);
       ASSERT_GT(peak, 0.0) << what;
       for (std::size_t i = 0; i < a.size(); ++i) {
-        EXPECT_NEAR(a[i], b[i], 1e-10 * peak) << representation_code(rep) << " " << what << " at tau " << nodes[i];
+        EXPECT_NEAR(a[i], b[i], tolerance * peak) << representation_code(rep) << " " << what << " at " << i;
       }
     };
+    const auto close = [&](const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+      close_to(a, b, what, 1e-10);
+    };
+    const auto plain_interior = g.series(rep, WindInput::Step, interior);
+    close_to(tables.step_at_interior.normal_force, plain_interior.normal_force, "interior N", 1e-10);
+    close_to(tables.step_at_interior.modal[0], plain_interior.modal[0], "interior Q1", 1e-10);
+    const auto plain_below = g.series(rep, WindInput::Impulse, below);
+    close_to(tables.impulse_below.normal_force, plain_below.normal_force, "below N", 1e-10);
+    close_to(tables.impulse_below.modal[0], plain_below.modal[0], "below Q1", 1e-10);
     close(tables.impulse_above.normal_force, direct.normal_force, "N");
     close(tables.impulse_above.moment, direct.moment, "M");
     for (std::size_t m = 0; m < direct.modal.size(); ++m) close(tables.impulse_above.modal[m], direct.modal[m], "Q");

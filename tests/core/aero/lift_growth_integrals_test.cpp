@@ -1,6 +1,10 @@
 #include "core/aero/lift_growth_integrals.hpp"
+#include "core/numerics/gauss_legendre.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
 
 #include <cmath>
 
@@ -68,6 +72,56 @@ TEST(LiftGrowthIntegrals, UniformShortIncrementsMatchDirectIntegral) {
         ASSERT_NEAR(last.i, direct.i, 1e-12);
       }
     }
+  }
+}
+
+TEST(LiftGrowthIntegrals, GaussNodesOfEqualIntervalsCarriedByPhaseMatchDirectIntegral) {
+  // A kernel's interior times: the 8 Gauss-Legendre nodes of each of a run of equal intervals,
+  // then narrower ones (a refined stretch), then equal again; f0 carried per phase (period 8)
+  // and along full panels.
+  const auto& rule = numerics::gauss_legendre(8);
+  std::vector<double> unit(rule.nodes.begin(), rule.nodes.end());
+  std::sort(unit.begin(), unit.end());
+  std::vector<double> gamma;
+  double a = 0.0;
+  for (int j = 0; j < 900; ++j) {
+    const double h = j >= 300 && j < 400 ? 0.061 : 0.29;
+    for (double x : unit) gamma.push_back(a + 0.5 * h * (1.0 + x));
+    a += h;
+  }
+  for (double alpha : {0.2, 1.5}) {
+    const LiftGrowthIntegrals k(alpha);
+    RunningGrowthIntegrals running(k, IncrementPattern{8, true});
+    for (std::size_t i = 0; i < gamma.size(); ++i) {
+      const auto value = running.advance_to(gamma[i]);
+      if (i % 397 == 0 || i + 1 == gamma.size()) {
+        const auto direct = k.at(gamma[i]);
+        ASSERT_NEAR(value.g, direct.g, 1e-12) << alpha << " " << i;
+        ASSERT_NEAR(value.h, direct.h, 1e-12);
+        ASSERT_NEAR(value.i, direct.i, 1e-12);
+      }
+    }
+  }
+}
+
+TEST(LiftGrowthIntegrals, IncrementsOfNearlyEqualWidthKeepTheirNodesWhereTheyAre) {
+  // The first increment a part in 1e9 wider than the rest (a grid whose first step is taken
+  // from a different sum): widths that compare equal, shifts that do not. A progression
+  // stepping by the first width would walk a part in 1e9 per step off the nodes; the nodes
+  // stay where they are, so the sum stays the direct integral's (a walking progression misses it
+  // by 1.6e-10 here).
+  const LiftGrowthIntegrals k(0.43);
+  for (const IncrementPattern pattern : {IncrementPattern{}, IncrementPattern{1, true}}) {
+    const double w = pattern.full_panels ? 0.21 : 0.0123;
+    RunningGrowthIntegrals running(k, pattern);
+    GrowthIntegralValues last;
+    const double first = w * (1.0 + 9e-10);
+    for (int i = 0; i <= 3000; ++i) last = running.advance_to(i == 0 ? 0.0 : first + w * (i - 1));
+    const auto direct = k.at(first + w * 2999);
+    // 3000 increments against the direct integral's own panels: rounding of a few 1e-12.
+    EXPECT_NEAR(last.g, direct.g, 5e-12) << pattern.full_panels;
+    EXPECT_NEAR(last.h, direct.h, 5e-12);
+    EXPECT_NEAR(last.i, direct.i, 5e-12);
   }
 }
 
