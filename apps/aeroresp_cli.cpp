@@ -200,8 +200,13 @@ int dispatch(const std::vector<std::string>& args) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// Before the program's other static objects allocate, so that the heap they start is one.
+__attribute__((constructor(101))) void prepare_the_heap() {
   aeroresp::api::keep_freed_memory_for_reuse();
+  aeroresp::api::back_the_heap_with_huge_pages();
+}
+
+int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
     return dispatch(args);
