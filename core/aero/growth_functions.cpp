@@ -207,7 +207,7 @@ GeneralizedForces GrowthFunctions::at(Representation rep, WindInput input, doubl
 }
 
 GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::span<const double> times) const {
-  return series(rep, input, times, IncrementPattern{});
+  return series(rep, input, times, IncrementPattern{1, true});
 }
 
 GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::span<const double> times,

@@ -70,9 +70,12 @@ class GrowthFunctions {
 
   // Forces at ascending times tau >= 0. For II with impulse input the forces at tau > 0 are
   // zero: the whole impulse is the delta of immersion_impulse_weights().
+  // PWLG's lift-growth integrals are carried along the times (RunningGrowthIntegrals), with f0
+  // carried from one increment to the next where they repeat (a uniform grid): IncrementPattern
+  // {1, true}.
   GrowthSeries series(Representation representation, WindInput input, std::span<const double> times_s) const;
-  // The same, with the lift-growth integrals carried along the times as `pattern` says their
-  // increments repeat (lift_growth_integrals.hpp); the same values to rounding.
+  // The same, with the increments repeating as `pattern` says (lift_growth_integrals.hpp); the
+  // same values to rounding.
   GrowthSeries series(Representation representation, WindInput input, std::span<const double> times_s,
                       IncrementPattern pattern) const;
   GeneralizedForces at(Representation representation, WindInput input, double tau_s) const;
