@@ -20,15 +20,21 @@ void back_the_heap_with_huge_pages() {
   mallopt(M_TOP_PAD, static_cast<int>(kHeap));
   // An allocation larger than the heap's free top grows it, by the pad beyond; the grown range
   // is then marked, and the kernel backs its first touches with 2 MiB pages where it has them
-  // (transparent huge pages in "madvise" mode), one fault for what would be 512. Freed, the
-  // block stays in the heap (the trim threshold is above it) for the allocations to come.
-  const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
-  void* probe = std::malloc(kHugePage);
+  // (transparent huge pages in "madvise" mode), one fault for what would be 512. The probe is
+  // as large as the pad so that the one word malloc writes past it, before the mark, lies in
+  // the heap's far end (a 2 MiB block touched before the mark stays in 4 KiB pages).
+  void* probe = std::malloc(kHeap - kHugePage);
   if (probe == nullptr) return;
-  const auto low = (before + kHugePage - 1) & ~(kHugePage - 1);
+  const auto start = reinterpret_cast<std::uintptr_t>(probe);
+  const auto low = (start + kHugePage - 1) & ~(kHugePage - 1);
   const auto high = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHugePage - 1);
   if (high > low) madvise(reinterpret_cast<void*>(low), high - low, MADV_HUGEPAGE);
   std::free(probe);
+  // The heap below the first 2 MiB boundary cannot be a huge page: it is taken by a block kept
+  // for the process's life (never touched beyond its header), so that the allocations to come
+  // start on the boundary instead of faulting their way up to it.
+  static void* below_the_boundary = nullptr;
+  if (low - start > 64) below_the_boundary = std::malloc(low - start - 32);
 }
 
 }  // namespace aeroresp::api
