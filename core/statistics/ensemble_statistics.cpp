@@ -110,16 +110,34 @@ SampleSummary summarize_sample(const std::vector<double>& values, double confide
   s.p95 = sample_quantile(sorted, 0.95);
   s.min = sorted.front();
   s.max = sorted.back();
-  wind::SplitMix64 rng(seed);
   const std::size_t n = values.size();
   std::vector<double> means(resamples);
-  for (std::size_t b = 0; b < resamples; ++b) {
-    double sum = 0.0;
+  // Resample b takes draws b n .. b n + n - 1 of one splitmix64 sequence. Each resample's sum
+  // is a chain of dependent additions, so kLanes resamples are drawn side by side, each from
+  // its own place in the sequence (SplitMix64::discard) and summed in its own order: the same
+  // means, bit for bit, as one resample after another.
+  constexpr std::size_t kLanes = 4;
+  const auto index_of = [n](wind::SplitMix64& rng) {
+    // Top bits of the draw times n: an index in [0, n) without modulo bias worth noting (n << 2^53).
+    const auto j = static_cast<std::size_t>(rng.uniform() * static_cast<double>(n));
+    return std::min(j, n - 1);
+  };
+  std::size_t b = 0;
+  for (; b + kLanes <= resamples; b += kLanes) {
+    wind::SplitMix64 lane[kLanes] = {wind::SplitMix64(seed), wind::SplitMix64(seed), wind::SplitMix64(seed),
+                                     wind::SplitMix64(seed)};
+    double sum[kLanes] = {0.0, 0.0, 0.0, 0.0};
+    for (std::size_t l = 0; l < kLanes; ++l) lane[l].discard(static_cast<std::uint64_t>((b + l) * n));
     for (std::size_t i = 0; i < n; ++i) {
-      // Top bits of the draw times n: an index in [0, n) without modulo bias worth noting (n << 2^53).
-      const auto j = static_cast<std::size_t>(rng.uniform() * static_cast<double>(n));
-      sum += values[std::min(j, n - 1)];
+      for (std::size_t l = 0; l < kLanes; ++l) sum[l] += values[index_of(lane[l])];
     }
+    for (std::size_t l = 0; l < kLanes; ++l) means[b + l] = sum[l] / static_cast<double>(n);
+  }
+  for (; b < resamples; ++b) {
+    wind::SplitMix64 rng(seed);
+    rng.discard(static_cast<std::uint64_t>(b * n));
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += values[index_of(rng)];
     means[b] = sum / static_cast<double>(n);
   }
   std::sort(means.begin(), means.end());

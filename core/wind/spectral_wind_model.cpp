@@ -116,24 +116,52 @@ std::vector<double> random_field(const SpectralWindModel& model, std::size_t cou
   const auto& variance = drawn.variance;
   const double scale = drawn.scale;
   std::vector<double> field(count, 0.0);
-  for (int i = 0; i < spectrum.components; ++i) {
-    const double sigma = std::sqrt(variance[i] * scale);
-    const double ca = sigma * a[i];
-    const double cb = sigma * b[i];
-    const double omega = kTwoPiSpectral * k[i] * model.grid.step_m;
-    // cos and sin of omega j by rotation, re-anchored on the exact values every kAnchor points:
-    // an ensemble's generator spent three quarters of its time in sincos; the rounding of the
-    // rotation stays below 1e-14 between anchors.
-    constexpr std::size_t kAnchor = 64;
-    const double cos_step = std::cos(omega), sin_step = std::sin(omega);
+  // cos and sin of omega j by rotation, re-anchored on the exact values every kAnchor points:
+  // an ensemble's generator spent three quarters of its time in sincos; the rounding of the
+  // rotation stays below 1e-14 between anchors. A rotation is a chain of dependent products,
+  // so kGroup components turn side by side (independent chains), each point still summing
+  // the components in their order: the same field, bit for bit, as one component at a time.
+  constexpr std::size_t kAnchor = 64;
+  constexpr int kGroup = 4;
+  for (int first = 0; first < spectrum.components; first += kGroup) {
+    const int group = std::min(kGroup, spectrum.components - first);
+    double ca[kGroup] = {}, cb[kGroup] = {}, omega[kGroup] = {}, cos_step[kGroup] = {}, sin_step[kGroup] = {};
+    for (int g = 0; g < group; ++g) {
+      const int i = first + g;
+      const double sigma = std::sqrt(variance[i] * scale);
+      ca[g] = sigma * a[i];
+      cb[g] = sigma * b[i];
+      omega[g] = kTwoPiSpectral * k[i] * model.grid.step_m;
+      cos_step[g] = std::cos(omega[g]);
+      sin_step[g] = std::sin(omega[g]);
+    }
     for (std::size_t start = 0; start < count; start += kAnchor) {
-      double c = std::cos(omega * static_cast<double>(start)), sn = std::sin(omega * static_cast<double>(start));
+      double c[kGroup] = {}, sn[kGroup] = {};
+      for (int g = 0; g < group; ++g) {
+        c[g] = std::cos(omega[g] * static_cast<double>(start));
+        sn[g] = std::sin(omega[g] * static_cast<double>(start));
+      }
       const std::size_t end = std::min(count, start + kAnchor);
-      for (std::size_t j = start; j < end; ++j) {
-        field[j] += ca * c + cb * sn;
-        const double next_c = c * cos_step - sn * sin_step;
-        sn = sn * cos_step + c * sin_step;
-        c = next_c;
+      if (group == kGroup) {
+        for (std::size_t j = start; j < end; ++j) {
+          double sum = field[j];
+          for (int g = 0; g < kGroup; ++g) {
+            sum += ca[g] * c[g] + cb[g] * sn[g];
+            const double next_c = c[g] * cos_step[g] - sn[g] * sin_step[g];
+            sn[g] = sn[g] * cos_step[g] + c[g] * sin_step[g];
+            c[g] = next_c;
+          }
+          field[j] = sum;
+        }
+      } else {
+        for (int g = 0; g < group; ++g) {
+          for (std::size_t j = start; j < end; ++j) {
+            field[j] += ca[g] * c[g] + cb[g] * sn[g];
+            const double next_c = c[g] * cos_step[g] - sn[g] * sin_step[g];
+            sn[g] = sn[g] * cos_step[g] + c[g] * sin_step[g];
+            c[g] = next_c;
+          }
+        }
       }
     }
   }
@@ -150,7 +178,7 @@ double jet_shape(const JetStreamShape& jet, double h) {
 
 std::uint64_t SplitMix64::next() {
   // Steele, Lea & Flood, "Fast splittable pseudorandom number generators" (OOPSLA 2014).
-  std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+  std::uint64_t z = (state_ += kGoldenGamma);
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);

@@ -99,6 +99,9 @@ class SplitMix64 {
   explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
   std::uint64_t next();
   double uniform();  // in [0, 1), 53 random bits
+  // Skips `draws` draws: the state is a counter, so this is where `draws` next() calls leave it.
+  void discard(std::uint64_t draws) { state_ += draws * kGoldenGamma; }
+  static constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ULL;
  private:
   std::uint64_t state_;
 };
