@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "core/parameter_error.hpp"
 
 namespace aeroresp::wind {
@@ -143,15 +145,17 @@ std::vector<double> random_field(const SpectralWindModel& model, std::size_t cou
       }
       const std::size_t end = std::min(count, start + kAnchor);
       if (group == kGroup) {
+        // The four rotations element by element in packed arithmetic; the sum in order.
+        using Lanes = Eigen::Array<double, kGroup, 1>;
+        const Lanes lane_ca = Eigen::Map<const Lanes>(ca), lane_cb = Eigen::Map<const Lanes>(cb);
+        const Lanes lane_cos = Eigen::Map<const Lanes>(cos_step), lane_sin = Eigen::Map<const Lanes>(sin_step);
+        Lanes lane_c = Eigen::Map<const Lanes>(c), lane_sn = Eigen::Map<const Lanes>(sn);
         for (std::size_t j = start; j < end; ++j) {
-          double sum = field[j];
-          for (int g = 0; g < kGroup; ++g) {
-            sum += ca[g] * c[g] + cb[g] * sn[g];
-            const double next_c = c[g] * cos_step[g] - sn[g] * sin_step[g];
-            sn[g] = sn[g] * cos_step[g] + c[g] * sin_step[g];
-            c[g] = next_c;
-          }
-          field[j] = sum;
+          const Lanes term = lane_ca * lane_c + lane_cb * lane_sn;
+          field[j] = (((field[j] + term[0]) + term[1]) + term[2]) + term[3];
+          const Lanes next_c = lane_c * lane_cos - lane_sn * lane_sin;
+          lane_sn = lane_sn * lane_cos + lane_c * lane_sin;
+          lane_c = next_c;
         }
       } else {
         for (int g = 0; g < group; ++g) {
@@ -175,16 +179,6 @@ double jet_shape(const JetStreamShape& jet, double h) {
 }
 
 }  // namespace
-
-std::uint64_t SplitMix64::next() {
-  // Steele, Lea & Flood, "Fast splittable pseudorandom number generators" (OOPSLA 2014).
-  std::uint64_t z = (state_ += kGoldenGamma);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-double SplitMix64::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 NormalPair box_muller(SplitMix64& rng) {
   const double u1 = 1.0 - rng.uniform();  // (0, 1]: the logarithm stays finite

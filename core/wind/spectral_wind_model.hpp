@@ -97,8 +97,14 @@ double spectral_shear_rms_mps(const SpectralWindModel& model, double dh_m);
 class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next();
-  double uniform();  // in [0, 1), 53 random bits
+  // Steele, Lea & Flood, "Fast splittable pseudorandom number generators" (OOPSLA 2014).
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += kGoldenGamma);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // in [0, 1), 53 random bits
   // Skips `draws` draws: the state is a counter, so this is where `draws` next() calls leave it.
   void discard(std::uint64_t draws) { state_ += draws * kGoldenGamma; }
   static constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ULL;
