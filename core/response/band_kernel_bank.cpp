@@ -154,11 +154,13 @@ BandWindResponse BandKernelBank::respond(const wind::WindProfile& wind) {
     altitudes_[k] = std::min(grid_.map.altitude_m(static_cast<double>(k) * dt), wind.max_altitude_m());
   }
   wind.at_each(altitudes_, wind_);
-  wind_spectra(weighted_wind(wind_, dt), wind_re_, wind_im_);
+  weighted_wind_into(wind_, dt, weighted_);
+  wind_spectra(weighted_, wind_re_, wind_im_);
   std::vector<double> rate;
   if (accelerations_) {  // accelerations by parts, against the wind's rate (output_kernel.hpp)
     rate = wind_rate(wind_, dt);
-    wind_spectra(weighted_wind(rate, dt), rate_re_, rate_im_);
+    weighted_wind_into(rate, dt, weighted_);
+    wind_spectra(weighted_, rate_re_, rate_im_);
   }
 
   BandWindResponse out = shape_;
@@ -188,8 +190,9 @@ void BandKernelBank::kernel_spectra(const std::vector<double>& h, std::vector<do
   im.resize(phases_ * bins_);
   for (std::size_t r = 0; r < phases_; ++r) {
     double* padded = fft_.sequence();
-    std::fill(padded, padded + size_, 0.0);
-    for (std::size_t q = 0; q * phases_ + r < grid_.samples; ++q) padded[q] = h[q * phases_ + r];
+    std::size_t q = 0;
+    for (; q * phases_ + r < grid_.samples; ++q) padded[q] = h[q * phases_ + r];
+    std::fill(padded + q, padded + size_, 0.0);
     split_transform(r, re, im);
   }
 }
@@ -199,8 +202,12 @@ void BandKernelBank::wind_spectra(const std::vector<double>& w, std::vector<doub
   im.resize(phases_ * bins_);
   for (std::size_t r = 0; r < phases_; ++r) {
     double* padded = fft_.sequence();
-    std::fill(padded, padded + size_, 0.0);
-    for (std::size_t p = r == 0 ? 0 : 1; p * phases_ - r < grid_.samples; ++p) padded[p] = w[p * phases_ - r];
+    // The phase's samples, then zeros to the transform's length (the buffer holds the last
+    // inverse transform's output, so everything not written is cleared).
+    padded[0] = 0.0;
+    std::size_t p = r == 0 ? 0 : 1;
+    for (; p * phases_ - r < grid_.samples; ++p) padded[p] = w[p * phases_ - r];
+    std::fill(padded + std::max<std::size_t>(p, 1), padded + size_, 0.0);
     split_transform(r, re, im);
   }
 }

@@ -83,7 +83,7 @@ class BandKernelBank {
   std::vector<PreparedKernel> kernels_;
   std::vector<std::size_t> decimated_window_;  // window_samples_ / phases_
   std::vector<double> wind_, altitudes_, sum_re_, sum_im_;
-  std::vector<double> wind_re_, wind_im_, rate_re_, rate_im_, sums_;  // respond()'s scratch
+  std::vector<double> wind_re_, wind_im_, rate_re_, rate_im_, sums_, weighted_;  // respond()'s scratch
   bool accelerations_ = false;
 };
 

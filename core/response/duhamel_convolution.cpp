@@ -20,9 +20,14 @@ void check_convolution_inputs(std::span<const double> kernel, std::span<const do
 // weight 1/3 at tau = t multiplies R_i(0) = 0. The interior pattern depends only on the parity
 // of j, so the sum is one convolution of R_i with w v plus the end correction at j = 0, whose
 // weight is 1/3 rather than the pattern's 2/3.
+void weighted_wind_into(std::span<const double> wind, double dt, std::vector<double>& out) {
+  out.resize(wind.size());
+  for (std::size_t j = 0; j < wind.size(); ++j) out[j] = dt * (j % 2 == 1 ? 4.0 / 3.0 : 2.0 / 3.0) * wind[j];
+}
+
 std::vector<double> weighted_wind(std::span<const double> wind, double dt) {
-  std::vector<double> w(wind.size());
-  for (std::size_t j = 0; j < wind.size(); ++j) w[j] = dt * (j % 2 == 1 ? 4.0 / 3.0 : 2.0 / 3.0) * wind[j];
+  std::vector<double> w;
+  weighted_wind_into(wind, dt, w);
   return w;
 }
 

@@ -29,6 +29,8 @@ std::vector<double> duhamel(std::span<const double> kernel, std::span<const doub
 // The wind times the interior Simpson weights in tau, dt (2/3, 4/3, 2/3, ...): convolved with a
 // kernel it gives the sum up to the j = 0 end correction, - kernel[k] dt/3 wind[0].
 std::vector<double> weighted_wind(std::span<const double> wind, double dt);
+// The same into `out` (resized to the wind's length), for a caller that keeps the buffer.
+void weighted_wind_into(std::span<const double> wind, double dt, std::vector<double>& out);
 
 // Below this many samples the direct sum is faster than three FFTs.
 inline constexpr std::size_t kDirectConvolutionLimit = 600;
