@@ -560,7 +560,7 @@ JobStore::SubmitOutcome HttpService::queue_job(const json& job, const api::JobEs
                        "the Idempotency-Key was already used for a different job (" +
                            outcome.job.id + ")");
   }
-  if (outcome.created) pool_.notify();
+  if (outcome.created) pool_.notify(shards.empty() ? 1 : shards.size());
   return outcome;
 }
 

@@ -30,6 +30,7 @@
 
 #include "api/process/freed_memory_reuse.hpp"
 #include "api/jobs/job_context.hpp"
+#include "api/inputs/embedded_json.hpp"
 #include "api/jobs/job_runner.hpp"
 #include "api/validation/problem.hpp"
 #include "api/inputs/surface_catalog.hpp"
@@ -284,7 +285,11 @@ bool run_one(const WorkerArgs& args, const std::string& request_text, std::uint6
   bool retire = false;
   wp::Frame end;
   try {
-    const json request = json::parse(request_text);
+    // The request is the server's own text (the client's part was read and checked when it
+    // was submitted; a parent's shard results are workers' results): the trusted reader, several
+    // times nlohmann's speed, builds the same tree (a parent's request carries every shard's
+    // result, megabytes of numbers).
+    const json request = api::read_embedded_json(request_text);
     const std::string fault = args.faults.empty() ? std::string() : fault_for(args.faults, request);
     if (!fault.empty() && fault != "non-finite-result") run_fault(fault);
     json result = api::run_job(request, context);

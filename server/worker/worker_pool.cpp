@@ -97,12 +97,18 @@ void WorkerPool::run_keeper() {
 
 WorkerPool::~WorkerPool() { stop(); }
 
-void WorkerPool::notify() {
+void WorkerPool::notify(std::size_t jobs) {
+  if (jobs == 0) return;
   {
     std::lock_guard lock(mutex_);
-    ++pending_notifications_;
+    // More wake-ups than workers would only send idle workers round the claim loop again.
+    pending_notifications_ += std::min<std::size_t>(jobs, static_cast<std::size_t>(std::max(1, options_.workers)));
   }
-  work_cv_.notify_one();
+  if (jobs == 1) {
+    work_cv_.notify_one();
+  } else {
+    work_cv_.notify_all();
+  }
 }
 
 void WorkerPool::stop() {
@@ -464,8 +470,9 @@ class WorkerPool::ProcessRun {
  public:
   using clock = std::chrono::steady_clock;
 
-  ProcessRun(WorkerPool& pool, const JobRecord& job, ProgressState& state, std::unique_ptr<WorkerProcess>& worker)
-      : pool_(pool), job_(job), state_(state), worker_(worker), started_(clock::now()) {
+  ProcessRun(WorkerPool& pool, const JobRecord& job, const std::string& request_text, ProgressState& state,
+             std::unique_ptr<WorkerProcess>& worker)
+      : pool_(pool), job_(job), request_text_(request_text), state_(state), worker_(worker), started_(clock::now()) {
     wall_deadline_ = pool_.options_.job_wall_s > 0.0
                          ? started_ + std::chrono::duration_cast<clock::duration>(
                                           std::chrono::duration<double>(pool_.options_.job_wall_s))
@@ -485,7 +492,7 @@ class WorkerPool::ProcessRun {
   Outcome run() {
     namespace wp = worker_protocol;
     try {
-      worker_->send({wp::Type::kJob, {job_.request.dump()}});
+      worker_->send({wp::Type::kJob, {request_text_}});
       while (true) {
         const auto now = clock::now();
         if (auto ended = past_a_deadline(now)) return std::move(*ended);
@@ -704,6 +711,7 @@ class WorkerPool::ProcessRun {
 
   WorkerPool& pool_;
   const JobRecord& job_;
+  const std::string& request_text_;
   ProgressState& state_;
   std::unique_ptr<WorkerProcess>& worker_;
   const clock::time_point started_;
@@ -715,9 +723,9 @@ class WorkerPool::ProcessRun {
   std::uint64_t cpu_ns_ = 0;
 };
 
-WorkerPool::Outcome WorkerPool::run_in_process(const JobRecord& job, ProgressState& state,
+WorkerPool::Outcome WorkerPool::run_in_process(const JobRecord& job, const std::string& request_text, ProgressState& state,
                                                std::unique_ptr<WorkerProcess>& worker) {
-  return ProcessRun(*this, job, state, worker).run();
+  return ProcessRun(*this, job, request_text, state, worker).run();
 }
 
 std::string WorkerPool::refused_write(const JobRecord& job, std::string& detail) {
@@ -754,6 +762,28 @@ JobRecord WorkerPool::with_shard_results(const JobRecord& job) const {
   }
   parent.request["shard_results"] = std::move(parts);
   return parent;
+}
+
+std::string WorkerPool::request_text_with_shard_results(const JobRecord& job) const {
+  const std::vector<std::string> texts = store_.shard_results(job.id);
+  if (static_cast<int>(texts.size()) != job.shards_total) {
+    throw std::runtime_error("the results of " + std::to_string(job.shards_total) + " shards were expected, " +
+                             std::to_string(texts.size()) + " found");
+  }
+  nlohmann::json request = job.request;
+  request.erase("shard_results");
+  std::string text = request.dump();  // an object: ends in '}'
+  std::size_t bytes = text.size() + 20;
+  for (const std::string& part : texts) bytes += part.size() + 1;
+  text.pop_back();
+  text.reserve(bytes);
+  text += text.size() > 1 ? ",\"shard_results\":[" : "\"shard_results\":[";
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    if (i > 0) text += ',';
+    text += texts[i];
+  }
+  text += "]}";
+  return text;
 }
 
 WorkerPool::JobEnd WorkerPool::record_stopped(const JobRecord& job, const ProgressState& state) {
@@ -866,11 +896,11 @@ void WorkerPool::run_one(const JobRecord& job, std::unique_ptr<WorkerProcess>& w
     } else {
       ProgressState state;
       // A sharded parent runs once its shards have all succeeded, on their results in shard order.
-      const std::optional<JobRecord> parent =
-          job.shards_total > 0 ? std::optional<JobRecord>(with_shard_results(job)) : std::nullopt;
-      const JobRecord& run = parent ? *parent : job;
+      const bool parent = job.shards_total > 0;
       const Outcome outcome =
-          options_.processes ? run_in_process(run, state, worker) : run_in_thread(run, state);
+          options_.processes
+              ? run_in_process(job, parent ? request_text_with_shard_results(job) : job.request.dump(), state, worker)
+              : run_in_thread(parent ? with_shard_results(job) : job, state);
       end = record_outcome(job, outcome, state);
     }
   } catch (const std::exception& e) {

@@ -105,8 +105,9 @@ class WorkerPool {
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  // A job was queued: wakes one idle worker.
-  void notify();
+  // `jobs` jobs were queued (a sharded ensemble queues its shards at once): wakes as many idle
+  // workers, so that none waits for its idle poll while a shard it could run is queued.
+  void notify(std::size_t jobs = 1);
 
   // Asks every worker to stop after its current job and joins them. Idempotent. Jobs still
   // queued stay queued; the store re-queues at next open any job left running.
@@ -182,7 +183,9 @@ class WorkerPool {
   // One job in a worker process, its steps (deadlines, stop requests, silence, each message) in
   // ProcessRun (worker_pool.cpp).
   class ProcessRun;
-  Outcome run_in_process(const JobRecord& job, ProgressState& state, std::unique_ptr<WorkerProcess>& worker);
+  // `request_text`: the job's request as the worker reads it (a parent's with its shards' results).
+  Outcome run_in_process(const JobRecord& job, const std::string& request_text, ProgressState& state,
+                         std::unique_ptr<WorkerProcess>& worker);
   bool ensure_worker(std::unique_ptr<WorkerProcess>& worker);
   void log_worker(const std::string& line) const;
 
@@ -202,6 +205,9 @@ class WorkerPool {
   bool mark_started(const JobRecord& job);
   // A sharded parent's request with its shards' results, in shard order.
   JobRecord with_shard_results(const JobRecord& job) const;
+  // The same request as text, the shards' stored texts spliced in as they are: no parse of
+  // megabytes of results only to write them out again for the worker.
+  std::string request_text_with_shard_results(const JobRecord& job) const;
   JobEnd record_outcome(const JobRecord& job, const Outcome& outcome, const ProgressState& state);
   JobEnd record_stopped(const JobRecord& job, const ProgressState& state);  // given back, cancelled or refused
   JobEnd record_result(const JobRecord& job, const Outcome& outcome);       // or re-queued for a full disk

@@ -270,6 +270,25 @@ TEST_F(WorkerPoolProcessTest, DeleteEndsAJobThatNeverReportsProgressWithinASecon
   EXPECT_EQ(wait_end(submit(kGrowthJob)).status, "succeeded");
 }
 
+// Jobs queued together (an ensemble's shards) wake as many idle workers: with an idle poll of an
+// hour, two jobs that never end are both running, which one woken worker could never make so
+// (it would hold the first for good and the second would wait out the poll).
+TEST_F(WorkerPoolProcessTest, JobsQueuedTogetherWakeAsManyIdleWorkers) {
+  WorkerPoolOptions options = process_options(2);
+  options.idle_poll = std::chrono::hours(1);
+  start(options);
+  std::this_thread::sleep_for(200ms);  // both workers past their first look at the empty queue
+  const std::string first = store_->submit("growth_functions", marked_job(kSpinMark)).job.id;
+  const std::string second = store_->submit("growth_functions", marked_job(kSpinMark)).job.id;
+  pool_->notify(2);
+  EXPECT_EQ(wait_running(first).status, "running");
+  EXPECT_EQ(wait_running(second).status, "running");
+  ASSERT_TRUE(store_->cancel(first));
+  ASSERT_TRUE(store_->cancel(second));
+  EXPECT_EQ(wait_end(first, 10s).status, "cancelled");
+  EXPECT_EQ(wait_end(second, 10s).status, "cancelled");
+}
+
 TEST_F(WorkerPoolProcessTest, DeleteStopsACooperativeJobAtItsNextProgressReportWithoutAKill) {
   start(process_options());
   const json long_wind = json::parse(
