@@ -124,7 +124,7 @@ std::vector<double> random_field(const SpectralWindModel& model, std::size_t cou
   // so kGroup components turn side by side (independent chains), each point still summing
   // the components in their order: the same field, bit for bit, as one component at a time.
   constexpr std::size_t kAnchor = 64;
-  constexpr int kGroup = 4;
+  constexpr int kGroup = 8;
   for (int first = 0; first < spectrum.components; first += kGroup) {
     const int group = std::min(kGroup, spectrum.components - first);
     double ca[kGroup] = {}, cb[kGroup] = {}, omega[kGroup] = {}, cos_step[kGroup] = {}, sin_step[kGroup] = {};
@@ -145,14 +145,16 @@ std::vector<double> random_field(const SpectralWindModel& model, std::size_t cou
       }
       const std::size_t end = std::min(count, start + kAnchor);
       if (group == kGroup) {
-        // The four rotations element by element in packed arithmetic; the sum in order.
+        // The group's rotations element by element in packed arithmetic; the sum in order.
         using Lanes = Eigen::Array<double, kGroup, 1>;
         const Lanes lane_ca = Eigen::Map<const Lanes>(ca), lane_cb = Eigen::Map<const Lanes>(cb);
         const Lanes lane_cos = Eigen::Map<const Lanes>(cos_step), lane_sin = Eigen::Map<const Lanes>(sin_step);
         Lanes lane_c = Eigen::Map<const Lanes>(c), lane_sn = Eigen::Map<const Lanes>(sn);
         for (std::size_t j = start; j < end; ++j) {
           const Lanes term = lane_ca * lane_c + lane_cb * lane_sn;
-          field[j] = (((field[j] + term[0]) + term[1]) + term[2]) + term[3];
+          double sum = field[j];
+          for (int g = 0; g < kGroup; ++g) sum += term[g];
+          field[j] = sum;
           const Lanes next_c = lane_c * lane_cos - lane_sn * lane_sin;
           lane_sn = lane_sn * lane_cos + lane_c * lane_sin;
           lane_c = next_c;
