@@ -8,6 +8,9 @@
 #include <cstdlib>
 
 namespace aeroresp::api {
+namespace {
+void* below_the_boundary = nullptr;  // back_the_heap_with_huge_pages()'s block, kept
+}  // namespace
 
 void keep_freed_memory_for_reuse() {
   mallopt(M_MMAP_THRESHOLD, 64 * 1024 * 1024);
@@ -33,7 +36,6 @@ void back_the_heap_with_huge_pages() {
   // The heap below the first 2 MiB boundary cannot be a huge page: it is taken by a block kept
   // for the process's life (never touched beyond its header), so that the allocations to come
   // start on the boundary instead of faulting their way up to it.
-  static void* below_the_boundary = nullptr;
   if (low - start > 64) below_the_boundary = std::malloc(low - start - 32);
 }
 
