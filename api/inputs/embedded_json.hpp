@@ -1,6 +1,9 @@
 #pragma once
-// The reader of the service's own JSON documents compiled into the programs (api/resources.hpp:
-// the catalog's entries, the schemas). They are trusted and well formed, so this reader skips
+// The reader of the service's own JSON documents: those compiled into the programs
+// (api/resources.hpp: the catalog's entries, the schemas) and the request text the server sends
+// a worker (written by the server from a request it had read and checked at submission, with a
+// parent's shard results as its workers wrote them). They are trusted and well formed, so this
+// reader skips
 // what read_json does for a client's text (limits, duplicate keys, UTF-8 checks, messages) and
 // reads numbers with std::from_chars: several times nlohmann::json::parse's speed, which matters
 // because every process that names a catalog vehicle reads its 133 kB document first.

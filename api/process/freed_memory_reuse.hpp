@@ -11,7 +11,7 @@ void keep_freed_memory_for_reuse();
 // A one-shot process (the CLI) touches its heap once: at about 14 us per 4 KiB page fault on
 // these machines, the faults cost more than the computation (the reference band's run: 2,750
 // faults, 41 ms of CPU). Grows the heap by 64 MiB up front and asks for it to be backed by
-// transparent huge pages; a no-op where the kernel has none. Call after
+// transparent huge pages; where the kernel has none, only the address space grows. Call after
 // keep_freed_memory_for_reuse().
 void back_the_heap_with_huge_pages();
 

@@ -64,8 +64,9 @@ class LiftGrowthIntegrals {
 // increments as an interval has nodes.
 struct IncrementPattern {
   std::size_t period = 1;
-  // Also carry increments a full six-node panel wide (besides the short three-node ones):
-  // node-to-node increments of a kernel's tables. Off, a full panel is integrated directly.
+  // Also carry increments a full six-node panel wide (besides the short three-node ones): a
+  // band's forcing grid in reduced time, a kernel's node-to-node increments (what
+  // GrowthFunctions::series takes). Off, a full panel is integrated directly.
   bool full_panels = false;
 };
 

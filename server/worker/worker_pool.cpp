@@ -752,24 +752,25 @@ bool WorkerPool::mark_started(const JobRecord& job) {
   return true;
 }
 
+std::vector<std::string> WorkerPool::every_shard_result(const JobRecord& job) const {
+  std::vector<std::string> texts = store_.shard_results(job.id);
+  if (static_cast<int>(texts.size()) != job.shards_total) {
+    throw std::runtime_error("the results of " + std::to_string(job.shards_total) + " shards were expected, " +
+                             std::to_string(texts.size()) + " found");
+  }
+  return texts;
+}
+
 JobRecord WorkerPool::with_shard_results(const JobRecord& job) const {
   JobRecord parent = job;
   nlohmann::json parts = nlohmann::json::array();
-  for (const std::string& text : store_.shard_results(job.id)) parts.push_back(nlohmann::json::parse(text));
-  if (static_cast<int>(parts.size()) != job.shards_total) {
-    throw std::runtime_error("the results of " + std::to_string(job.shards_total) + " shards were expected, " +
-                             std::to_string(parts.size()) + " found");
-  }
+  for (const std::string& text : every_shard_result(job)) parts.push_back(nlohmann::json::parse(text));
   parent.request["shard_results"] = std::move(parts);
   return parent;
 }
 
 std::string WorkerPool::request_text_with_shard_results(const JobRecord& job) const {
-  const std::vector<std::string> texts = store_.shard_results(job.id);
-  if (static_cast<int>(texts.size()) != job.shards_total) {
-    throw std::runtime_error("the results of " + std::to_string(job.shards_total) + " shards were expected, " +
-                             std::to_string(texts.size()) + " found");
-  }
+  const std::vector<std::string> texts = every_shard_result(job);
   nlohmann::json request = job.request;
   request.erase("shard_results");
   std::string text = request.dump();  // an object: ends in '}'

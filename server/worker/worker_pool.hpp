@@ -203,6 +203,8 @@ class WorkerPool {
   // Progress 0 written, fenced: false when the job was cancelled before it started or the claim
   // was lost.
   bool mark_started(const JobRecord& job);
+  // A sharded parent's shards' stored results, in shard order; throws unless there is one per shard.
+  std::vector<std::string> every_shard_result(const JobRecord& job) const;
   // A sharded parent's request with its shards' results, in shard order.
   JobRecord with_shard_results(const JobRecord& job) const;
   // The same request as text, the shards' stored texts spliced in as they are: no parse of

@@ -115,13 +115,18 @@ def read_streamed(server, path, headers=None):
         conn.close()
 
 
+def warm_up(server):
+    """One quick job, so that the worker and the store are warm before memory is measured."""
+    r = server.submit(quick_job(), wait=30)
+    expect(r.status == 200, "warm-up job: %r" % r)
+
+
 @test()
 def a_result_near_max_result_mb_is_stored_and_served_within_200_mb_of_idle(workdir):
     skip_under_sanitizers()
     server = Server(workdir, workers=1, extra_args=["--max-result-mb", "64", "--cache-mb", "0"]).start()
     try:
-        r = server.submit(quick_job(), wait=30)  # the worker and the store warmed up
-        expect(r.status == 200, "warm-up job: %r" % r)
+        warm_up(server)
         # About 50 MB of JSON (estimated at 62 MB, under the 64 MB limit): three representations
         # over 105 s at a 1 ms output step.
         # Stored on its own first: the worker's frame (and its cache entry's bytes) is spooled to a
@@ -240,8 +245,7 @@ def a_result_of_arrays_of_objects_is_served_as_csv_and_a_figure_under_16_mb(work
     skip_under_sanitizers()
     server = Server(workdir, workers=1, extra_args=["--max-result-mb", "64", "--cache-mb", "0"]).start()
     try:
-        r = server.submit(quick_job(), wait=30)  # the worker and the store warmed up
-        expect(r.status == 200, "warm-up job: %r" % r)
+        warm_up(server)
         # 30 MB of flutter points (250,000 objects in 50 branches; computed in 2 s by the CLI here)
         # and 6 MB of gust sweep rows (20,000 objects; 29 s by the CLI on the loaded machine):
         # each waited for ten times as long.
