@@ -90,31 +90,44 @@ Trajectory concatenate(const std::vector<Trajectory>& parts) {
   return all;
 }
 
-// Steps of a free response advanced per product of the stacked powers of Phi.
+// Steps of a free response per block: the first block from the stacked powers of Phi, each
+// further one from the columns before it by a power of Phi (one matrix-matrix product a block).
 constexpr Eigen::Index kFreeResponseBlock = 32;
+constexpr Eigen::Index kLargestFreeBlock = 512;
 
 // Columns start..stop of `states` (column start given) under the quadratic hold: the forced
 // steps x_{k+1} = Phi x_k + Gamma [u_k; u_mid; u_{k+1}], u the interval's half-step inputs.
+// Within each run of one step length the forcing's part Gamma [...] of every step is one
+// matrix-matrix product (the windows [u_k; u_mid; u_{k+1}] overlap by one input: a stride of
+// 2m over the 3m rows), written into the states' columns; the recurrence then adds Phi x_k.
 void advance_forced(QuadraticHoldSteps& steps, const std::vector<double>& grid, std::size_t start, std::size_t stop,
                     const Eigen::MatrixXd& u, Eigen::MatrixXd& states) {
   const Eigen::Index m = u.rows();
-  const QuadraticHoldDiscretization* d = nullptr;
-  for (std::size_t k = start; k < stop; ++k) {
+  std::size_t k = start;
+  while (k < stop) {
     const double h = grid[k + 1] - grid[k];
-    const double t_max = std::max(std::abs(grid[k]), std::abs(grid[k + 1]));
-    if (d == nullptr || !same_step_length(d->step_length(), h, t_max)) d = &steps.at(h, t_max);
-    auto next = states.col(static_cast<Eigen::Index>(k) + 1);
-    next.noalias() = d->phi() * states.col(static_cast<Eigen::Index>(k));
+    double t_max = std::max(std::abs(grid[k]), std::abs(grid[k + 1]));
+    std::size_t end = k + 1;  // the run's last column
+    while (end < stop && same_step_length(h, grid[end + 1] - grid[end], std::abs(grid[end + 1]))) ++end;
+    t_max = std::max(t_max, std::abs(grid[end]));
+    const QuadraticHoldDiscretization& d = steps.at(h, t_max);
+    const auto col = static_cast<Eigen::Index>(k), run = static_cast<Eigen::Index>(end - k);
+    auto next = states.middleCols(col + 1, run);
     if (m > 0) {
-      const Eigen::Map<const Eigen::VectorXd> uk(u.data() + 2 * static_cast<Eigen::Index>(k - start) * m, 3 * m);
-      next.noalias() += d->gamma() * uk;
+      const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> windows(
+          u.data() + 2 * static_cast<Eigen::Index>(k - start) * m, 3 * m, run, Eigen::OuterStride<>(2 * m));
+      next.noalias() = d.gamma() * windows;
+    } else {
+      next.setZero();
     }
+    for (Eigen::Index j = 0; j < run; ++j) states.col(col + j + 1).noalias() += d.phi() * states.col(col + j);
+    k = end;
   }
 }
 
 // The same without forcing (an impulse's response after the forces have settled): each run of
-// equal steps in blocks, x_{k+1..k+B} = [Phi; ...; Phi^B] x_k, one product per block rather than
-// one per step (the columns of a block are contiguous).
+// equal steps in blocks, x_{k+1..k+B} = [Phi; ...; Phi^B] x_k for the first and
+// x_{j+B} = Phi^B x_j for each block after it (the columns of a block are contiguous).
 void advance_free(QuadraticHoldSteps& steps, const std::vector<double>& grid, std::size_t start, std::size_t stop,
                   Eigen::MatrixXd& states) {
   const Eigen::Index n = states.rows();
@@ -132,13 +145,24 @@ void advance_free(QuadraticHoldSteps& steps, const std::vector<double>& grid, st
       continue;
     }
     const Eigen::MatrixXd& powers = steps.stacked_powers(h, t_max, kFreeResponseBlock);
-    while (k < end) {
-      const Eigen::Index block = std::min<Eigen::Index>(kFreeResponseBlock, static_cast<Eigen::Index>(end - k));
-      const auto col = static_cast<Eigen::Index>(k);
-      Eigen::Map<Eigen::VectorXd> ahead(states.col(col + 1).data(), n * block);
-      ahead.noalias() = powers.topRows(n * block) * states.col(col);
-      k += static_cast<std::size_t>(block);
+    const auto col = static_cast<Eigen::Index>(k);
+    Eigen::Map<Eigen::VectorXd> first(states.col(col + 1).data(), n * kFreeResponseBlock);
+    first.noalias() = powers * states.col(col);
+    // Then block after block, x_{j+B} = Phi^B x_j; B doubles (Phi^2B = Phi^B Phi^B) once 2B
+    // columns lie behind, up to kLargestFreeBlock, so most of a long run is a few wide products.
+    Eigen::MatrixXd power = powers.bottomRows(n), squared(n, n);
+    Eigen::Index block = kFreeResponseBlock;
+    for (Eigen::Index j = col + 1 + block; j <= static_cast<Eigen::Index>(end);) {
+      const Eigen::Index cols = std::min<Eigen::Index>(block, static_cast<Eigen::Index>(end) + 1 - j);
+      states.middleCols(j, cols).noalias() = power * states.middleCols(j - block, cols);
+      j += cols;
+      if (cols == block && block < kLargestFreeBlock) {
+        squared.noalias() = power * power;
+        power.swap(squared);
+        block *= 2;
+      }
     }
+    k = end;
   }
 }
 
@@ -152,39 +176,19 @@ bool is_second_order(const LinearSystem& sys) {
 }
 
 // Columns col..col+cols-1 of the rates F x + G u of a second-order system: the upper half is
-// the velocities themselves, the lower half A x + B u. Each lower entry is summed over the
-// states in order, then the inputs' sum added, as the full product F x, then G u, sums them, so
-// the values are those of the full products, bit for bit, at half their multiplications (the
-// upper half's are products with 0 and 1). `u` (m x cols, column stride `u_stride`) or none.
+// the velocities themselves, the lower half A x + B u, two matrix-matrix products over the
+// columns (the upper half's products would be with 0 and 1). `u` (m x cols, column stride
+// `u_stride`) or none.
 void second_order_rates(const LinearSystem& sys, const Eigen::MatrixXd& states, Eigen::Index col, Eigen::Index cols,
                         const double* u, Eigen::Index u_stride, Eigen::MatrixXd& rates) {
   const Eigen::Index n = sys.F.rows(), h = n / 2, m = sys.G.cols();
-  constexpr Eigen::Index kMaxHalf = 256;
-  if (h > kMaxHalf) throw std::invalid_argument("second_order_rates: too many states");
-  double acc[kMaxHalf], acc_u[kMaxHalf];
-  const double* f = sys.F.data();  // column-major: F(h + i, k) at f[k n + h + i]
-  const double* g = sys.G.data();
-  for (Eigen::Index j = col; j < col + cols; ++j) {
-    const double* x = states.data() + j * n;
-    double* r = rates.data() + j * n;
-    for (Eigen::Index i = 0; i < h; ++i) acc[i] = 0.0;
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const double xk = x[k];
-      const double* fk = f + k * n + h;
-      for (Eigen::Index i = 0; i < h; ++i) acc[i] += fk[i] * xk;
-    }
-    if (u != nullptr) {
-      const double* uj = u + (j - col) * u_stride;
-      for (Eigen::Index i = 0; i < h; ++i) acc_u[i] = 0.0;
-      for (Eigen::Index k = 0; k < m; ++k) {
-        const double uk = uj[k];
-        const double* gk = g + k * n + h;
-        for (Eigen::Index i = 0; i < h; ++i) acc_u[i] += gk[i] * uk;
-      }
-      for (Eigen::Index i = 0; i < h; ++i) acc[i] += acc_u[i];
-    }
-    for (Eigen::Index i = 0; i < h; ++i) r[i] = x[h + i];
-    for (Eigen::Index i = 0; i < h; ++i) r[h + i] = acc[i];
+  const auto x = states.middleCols(col, cols);
+  auto r = rates.middleCols(col, cols);
+  r.topRows(h) = x.bottomRows(h);
+  r.bottomRows(h).noalias() = sys.F.bottomRows(h) * x;
+  if (u != nullptr && m > 0) {
+    const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> inputs(u, m, cols, Eigen::OuterStride<>(u_stride));
+    r.bottomRows(h).noalias() += sys.G.bottomRows(h) * inputs;
   }
 }
 
