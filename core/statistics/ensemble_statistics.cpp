@@ -15,6 +15,44 @@ void check_p(double p, const char* what) {
   if (!(p > 0.0 && p < 1.0)) throw std::invalid_argument(std::string(what) + " must lie in (0, 1)");
 }
 
+// A bootstrap draw's index in [0, n) from a splitmix64 output: its top 53 bits as a uniform in
+// [0, 1), times n, truncated (no modulo bias worth noting, n << 2^53). The 53 bits convert
+// exactly through a signed integer, which every x86-64 vector unit converts.
+inline std::size_t draw_index(std::uint64_t z, std::size_t n) {
+  const double u = static_cast<double>(static_cast<std::int64_t>(z >> 11)) * 0x1.0p-53;
+  const auto j = static_cast<std::int64_t>(u * static_cast<double>(n));
+  const auto last = static_cast<std::int64_t>(n) - 1;
+  return static_cast<std::size_t>(j < last ? j : last);
+}
+
+constexpr std::size_t kResampleLanes = 8;
+
+// The sums of kResampleLanes resamples of n draws each, lane l drawing from the splitmix64
+// state state[l] and adding in draw order. Cloned for AVX-512 where the processor has it: the
+// lanes' integer steps, conversions, gathers and additions in vector registers, the same
+// operations in the same order per lane as the plain clone, so both give the same bits.
+#if defined(__x86_64__) && defined(__has_attribute)
+#if __has_attribute(target_clones)
+__attribute__((target_clones("arch=x86-64-v4", "default")))
+#endif
+#endif
+void resample_sums(const double* __restrict values, std::size_t n, const std::uint64_t* __restrict state,
+                   double* __restrict sum) {
+  std::uint64_t s[kResampleLanes];
+  double acc[kResampleLanes];
+  for (std::size_t l = 0; l < kResampleLanes; ++l) {
+    s[l] = state[l];
+    acc[l] = 0.0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t l = 0; l < kResampleLanes; ++l) {
+      s[l] += wind::SplitMix64::kGoldenGamma;
+      acc[l] += values[draw_index(wind::SplitMix64::mix(s[l]), n)];
+    }
+  }
+  for (std::size_t l = 0; l < kResampleLanes; ++l) sum[l] = acc[l];
+}
+
 }  // namespace
 
 double sample_quantile(const std::vector<double>& sorted, double p) {
@@ -113,31 +151,26 @@ SampleSummary summarize_sample(const std::vector<double>& values, double confide
   const std::size_t n = values.size();
   std::vector<double> means(resamples);
   // Resample b takes draws b n .. b n + n - 1 of one splitmix64 sequence. Each resample's sum
-  // is a chain of dependent additions, so kLanes resamples are drawn side by side, each from
-  // its own place in the sequence (SplitMix64::discard) and summed in its own order: the same
-  // means, bit for bit, as one resample after another.
-  constexpr std::size_t kLanes = 4;
-  const auto index_of = [n](wind::SplitMix64& rng) {
-    // Top bits of the draw times n: an index in [0, n) without modulo bias worth noting (n << 2^53).
-    const auto j = static_cast<std::size_t>(rng.uniform() * static_cast<double>(n));
-    return std::min(j, n - 1);
-  };
+  // is a chain of dependent additions, so kResampleLanes resamples are drawn side by side, each
+  // from its own place in the sequence (SplitMix64::discard) and summed in its own order: the
+  // same means, bit for bit, as one resample after another.
   std::size_t b = 0;
-  for (; b + kLanes <= resamples; b += kLanes) {
-    wind::SplitMix64 lane[kLanes] = {wind::SplitMix64(seed), wind::SplitMix64(seed), wind::SplitMix64(seed),
-                                     wind::SplitMix64(seed)};
-    double sum[kLanes] = {0.0, 0.0, 0.0, 0.0};
-    for (std::size_t l = 0; l < kLanes; ++l) lane[l].discard(static_cast<std::uint64_t>((b + l) * n));
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t l = 0; l < kLanes; ++l) sum[l] += values[index_of(lane[l])];
+  for (; b + kResampleLanes <= resamples; b += kResampleLanes) {
+    std::uint64_t state[kResampleLanes];
+    double sum[kResampleLanes];
+    for (std::size_t l = 0; l < kResampleLanes; ++l) {
+      wind::SplitMix64 lane(seed);
+      lane.discard(static_cast<std::uint64_t>((b + l) * n));
+      state[l] = lane.state();
     }
-    for (std::size_t l = 0; l < kLanes; ++l) means[b + l] = sum[l] / static_cast<double>(n);
+    resample_sums(values.data(), n, state, sum);
+    for (std::size_t l = 0; l < kResampleLanes; ++l) means[b + l] = sum[l] / static_cast<double>(n);
   }
   for (; b < resamples; ++b) {
     wind::SplitMix64 rng(seed);
     rng.discard(static_cast<std::uint64_t>(b * n));
     double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += values[index_of(rng)];
+    for (std::size_t i = 0; i < n; ++i) sum += values[draw_index(rng.next(), n)];
     means[b] = sum / static_cast<double>(n);
   }
   std::sort(means.begin(), means.end());

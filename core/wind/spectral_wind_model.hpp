@@ -98,12 +98,14 @@ class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
   // Steele, Lea & Flood, "Fast splittable pseudorandom number generators" (OOPSLA 2014).
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += kGoldenGamma);
+  std::uint64_t next() { return mix(state_ += kGoldenGamma); }
+  // The output function of a state: what next() returns once the state has been advanced.
+  static std::uint64_t mix(std::uint64_t z) {
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
   }
+  std::uint64_t state() const { return state_; }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // in [0, 1), 53 random bits
   // Skips `draws` draws: the state is a counter, so this is where `draws` next() calls leave it.
   void discard(std::uint64_t draws) { state_ += draws * kGoldenGamma; }

@@ -1,7 +1,9 @@
 // Google Benchmark: the wind_ensemble job in-process: generated profile-1-like
 // profiles x 5 bands (50-90 s) x 3 representations x 4 coordinates, impulsive responses cached
 // (a warm in-memory cache), single-threaded; and its parts: generating a profile, and one
-// profile's five bands through the kernel banks with the paired statistics.
+// profile's five bands through the kernel banks with the paired statistics; and one statistic's
+// summary over 1,000 profiles with its 1,000-resample bootstrap (a 1,000-profile ensemble of
+// this job summarizes 150 of them).
 // Run: build/tests/bench/wind_ensemble_bench [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
@@ -13,6 +15,8 @@
 #include "api/jobs/wind_ensemble/ensemble_winds.hpp"
 #include "api/inputs/vehicle_json.hpp"
 #include "core/response/band_kernel_bank.hpp"
+#include "core/statistics/ensemble_statistics.hpp"
+#include "core/wind/spectral_wind_model.hpp"
 #include "core/statistics/paired_extremes.hpp"
 
 namespace {
@@ -100,5 +104,13 @@ void BM_ProfileFiveBandsThroughBanks(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ProfileFiveBandsThroughBanks)->Unit(benchmark::kMillisecond);
+
+void BM_SummarizeSampleBootstrap(benchmark::State& state) {
+  std::vector<double> values(1000);
+  wind::SplitMix64 rng(3);
+  for (double& v : values) v = 1.0 + 0.1 * rng.uniform();
+  for (auto _ : state) benchmark::DoNotOptimize(statistics::summarize_sample(values, 0.95, 1000, 11).ci_lower);
+}
+BENCHMARK(BM_SummarizeSampleBootstrap)->Unit(benchmark::kMillisecond);
 
 }  // namespace

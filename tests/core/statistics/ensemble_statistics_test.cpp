@@ -95,6 +95,34 @@ TEST(EnsembleStatistics, BootstrapIntervalOfTheMeanIsSeededAndSized) {
   EXPECT_THROW(summarize_sample({1.0, NAN}, 0.95, 10, 1), std::invalid_argument);
 }
 
+// The resamples drawn side by side (and, where the processor has it, in vector registers) give
+// the interval of the plain definition bit for bit: resample b the draws b n .. b n + n - 1 of
+// one splitmix64 sequence, each an index floor(u n), its mean summed in draw order. Resample
+// counts that do and do not fill the lanes evenly.
+TEST(EnsembleStatistics, BootstrapIntervalIsThatOfOneResampleAfterAnother) {
+  wind::SplitMix64 rng(29);
+  std::vector<double> x(1000);
+  for (double& v : x) v = 1.0 + 0.2 * wind::box_muller(rng).first;
+  for (const std::size_t resamples : {1000u, 13u, 1u}) {
+    std::vector<double> means;
+    wind::SplitMix64 draws(7);
+    for (std::size_t b = 0; b < resamples; ++b) {
+      double sum = 0.0;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto j = static_cast<std::size_t>(draws.uniform() * static_cast<double>(x.size()));
+        sum += x[std::min(j, x.size() - 1)];
+      }
+      means.push_back(sum / static_cast<double>(x.size()));
+    }
+    std::sort(means.begin(), means.end());
+    const auto s = summarize_sample(x, 0.9, resamples, 7);
+    const double lower = resamples > 1 ? sample_quantile(means, 0.05) : means.front();
+    const double upper = resamples > 1 ? sample_quantile(means, 0.95) : means.front();
+    EXPECT_EQ(s.ci_lower, lower) << resamples;
+    EXPECT_EQ(s.ci_upper, upper) << resamples;
+  }
+}
+
 TEST(EnsembleStatistics, StatisticSeedsDifferByName) {
   EXPECT_NE(statistic_seed(1, "0/eta1/II/average_ratio"), statistic_seed(1, "0/eta1/II/observed_max_ratio"));
   EXPECT_EQ(statistic_seed(1, "x"), statistic_seed(1, "x"));
