@@ -31,8 +31,30 @@ std::vector<double> hermite_resample(const std::vector<double>& times, const Eig
 
 void hermite_resample_uniform(const std::vector<double>& times, const Eigen::RowVectorXd& value,
                               const Eigen::RowVectorXd& rate, double dt, std::vector<double>& out) {
+  UniformHermiteSampling(times, dt, out.size()).sample(value.data(), rate.data(), out.data());
+}
+
+UniformHermiteSampling::UniformHermiteSampling(const std::vector<double>& times, double dt, std::size_t count)
+    : interval_(count), h00_(count), h10_(count), h01_(count), h11_(count) {
   std::size_t k = 0;
-  for (std::size_t j = 0; j < out.size(); ++j) out[j] = hermite_at(times, value, rate, static_cast<double>(j) * dt, k);
+  for (std::size_t j = 0; j < count; ++j) {
+    const double t = static_cast<double>(j) * dt;
+    while (k + 2 < times.size() && times[k + 1] < t) ++k;
+    const double h = times[k + 1] - times[k];
+    const double u = std::clamp((t - times[k]) / h, 0.0, 1.0);
+    interval_[j] = k;
+    h00_[j] = (1 + 2 * u) * (1 - u) * (1 - u);
+    h10_[j] = u * (1 - u) * (1 - u) * h;  // the product hermite_at forms, in its order
+    h01_[j] = u * u * (3 - 2 * u);
+    h11_[j] = u * u * (u - 1) * h;
+  }
+}
+
+void UniformHermiteSampling::sample(const double* value, const double* rate, double* out) const {
+  for (std::size_t j = 0; j < interval_.size(); ++j) {
+    const std::size_t c0 = interval_[j], c1 = c0 + 1;
+    out[j] = h00_[j] * value[c0] + h10_[j] * rate[c0] + h01_[j] * value[c1] + h11_[j] * rate[c1];
+  }
 }
 
 }  // namespace aeroresp::dynamics

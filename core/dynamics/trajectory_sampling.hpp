@@ -18,4 +18,20 @@ std::vector<double> hermite_resample(const std::vector<double>& times, const Eig
 void hermite_resample_uniform(const std::vector<double>& times, const Eigen::RowVectorXd& value,
                               const Eigen::RowVectorXd& rate, double dt, std::vector<double>& out);
 
+// The same sampling for many rows on the same times: each sample's interval and Hermite weights
+// found once, then applied to every row. Each row's samples are those of
+// hermite_resample_uniform, bit for bit.
+class UniformHermiteSampling {
+ public:
+  // Samples at j dt for j < count.
+  UniformHermiteSampling(const std::vector<double>& times, double dt, std::size_t count);
+  std::size_t count() const { return interval_.size(); }
+  // out[j] for j < count() of the row whose values and rates at the times are `value`, `rate`.
+  void sample(const double* value, const double* rate, double* out) const;
+
+ private:
+  std::vector<std::size_t> interval_;
+  std::vector<double> h00_, h10_, h01_, h11_;  // h10_, h11_ times the interval's length
+};
+
 }  // namespace aeroresp::dynamics

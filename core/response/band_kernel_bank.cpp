@@ -95,7 +95,7 @@ BandKernelBank::BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::V
     outputs.push_back(std::move(*output));
   }
   const double needed_s = static_cast<double>(n - 1) * dt;
-  SampledKernel sampled{std::vector<double>(n), {}, 0.0};
+  std::vector<SampledKernel> sampled(coordinates.size(), SampledKernel{std::vector<double>(n), {}, 0.0});
   for (const auto rep : reps) {
     const std::string code(aero::representation_code(rep));
     const auto found = kernels.find(rep);
@@ -103,19 +103,20 @@ BandKernelBank::BandKernelBank(const vehicle::Vehicle& vehicle, const vehicle::V
       throw std::invalid_argument("cached impulsive responses missing or shorter than the " + std::to_string(needed_s) +
                                   " s record for " + code);
     }
+    sample_output_kernels(found->second, outputs, dt, sampled);
     for (std::size_t c = 0; c < coordinates.size(); ++c) {
-      sample_output_kernel(found->second, outputs[c], dt, sampled);
+      const SampledKernel& kernel = sampled[c];
       PreparedKernel k;
       k.representation = code;
       k.coordinate = coordinates[c];
-      k.settle_time_s = settle_time_s(sampled, dt, settings.settle_fraction);
-      k.instantaneous = instantaneous_weight(sampled, dt);
-      for (std::size_t s : window_samples_) k.at_window.push_back(sampled.samples[s]);
-      kernel_spectra(sampled.samples, k.re, k.im);
-      if (!sampled.rate_samples.empty()) {
-        k.rate_first = sampled.rate_samples.front();
-        for (std::size_t s : window_samples_) k.rate_at_window.push_back(sampled.rate_samples[s]);
-        kernel_spectra(sampled.rate_samples, k.rate_re, k.rate_im);
+      k.settle_time_s = settle_time_s(kernel, dt, settings.settle_fraction);
+      k.instantaneous = instantaneous_weight(kernel, dt);
+      for (std::size_t s : window_samples_) k.at_window.push_back(kernel.samples[s]);
+      kernel_spectra(kernel.samples, k.re, k.im);
+      if (!kernel.rate_samples.empty()) {
+        k.rate_first = kernel.rate_samples.front();
+        for (std::size_t s : window_samples_) k.rate_at_window.push_back(kernel.rate_samples[s]);
+        kernel_spectra(kernel.rate_samples, k.rate_re, k.rate_im);
       }
       kernels_.push_back(std::move(k));
     }

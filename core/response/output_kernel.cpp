@@ -46,6 +46,61 @@ void sample_output_kernel(const dynamics::GustEntryResponse& impulse, const Outp
   }
 }
 
+void sample_output_kernels(const dynamics::GustEntryResponse& impulse, const std::vector<OutputCoordinate>& coordinates,
+                           double dt, std::vector<SampledKernel>& kernels) {
+  const auto& tr = impulse.trajectory;
+  const Eigen::Index states = tr.states.rows(), n = states / 2;
+  const auto rows = static_cast<Eigen::Index>(coordinates.size());
+  if (kernels.size() != coordinates.size() || kernels.empty()) {
+    throw std::invalid_argument("output kernels: one kernel for each coordinate");
+  }
+  const std::size_t count = kernels.front().samples.size();
+  // The products column-major (the trajectory's long side is the products' columns), then
+  // stored by rows for the sampling.
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::MatrixXd c(rows, states);
+  std::vector<Eigen::Index> accelerating;
+  bool velocity_part = false;
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const OutputCoordinate& coordinate = coordinates[static_cast<std::size_t>(i)];
+    if (coordinate.state_row.size() != states) throw std::invalid_argument("output kernel: the row does not match the model");
+    if (kernels[static_cast<std::size_t>(i)].samples.size() != count) {
+      throw std::invalid_argument("output kernels: the kernels' sizes differ");
+    }
+    c.row(i) = coordinate.state_row;
+    const bool own_velocity = !coordinate.state_row.tail(n).isZero(0.0);
+    if (own_velocity || coordinate.has_acceleration()) require_rates(tr, coordinate);
+    velocity_part = velocity_part || own_velocity;
+    if (coordinate.has_acceleration()) accelerating.push_back(i);
+  }
+  // h = c x and its slope c_z z' + c_v z'' (output_slope) for every coordinate at once.
+  const RowMajor value = c * tr.states;
+  RowMajor slope = c.leftCols(n) * tr.states.bottomRows(n);
+  if (velocity_part) slope.noalias() += c.rightCols(n) * tr.rates.bottomRows(n);
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(accelerating.size()), n);
+  for (std::size_t r = 0; r < accelerating.size(); ++r) {
+    a.row(static_cast<Eigen::Index>(r)) = coordinates[static_cast<std::size_t>(accelerating[r])].acceleration_row;
+  }
+  RowMajor rate_value, rate_slope;
+  if (!accelerating.empty()) {
+    rate_value = a * tr.states.bottomRows(n);
+    rate_slope = a * tr.rates.bottomRows(n);
+  }
+  const dynamics::UniformHermiteSampling grid(tr.time_s, dt, count);
+  std::size_t next_acceleration = 0;
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    SampledKernel& kernel = kernels[static_cast<std::size_t>(i)];
+    grid.sample(value.row(i).data(), slope.row(i).data(), kernel.samples.data());
+    kernel.feedthrough = coordinates[static_cast<std::size_t>(i)].wind_feedthrough;
+    kernel.rate_samples.clear();
+    if (next_acceleration < accelerating.size() && accelerating[next_acceleration] == i) {
+      const auto r = static_cast<Eigen::Index>(next_acceleration++);
+      kernel.rate_samples.resize(count);
+      grid.sample(rate_value.row(r).data(), rate_slope.row(r).data(), kernel.rate_samples.data());
+    }
+  }
+}
+
 OutputKernelTable output_kernel_table(const dynamics::GustEntryResponse& impulse, const OutputCoordinate& coordinate) {
   const auto& tr = impulse.trajectory;
   const Eigen::Index n = tr.states.rows() / 2;

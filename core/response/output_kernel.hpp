@@ -31,6 +31,14 @@ struct SampledKernel {
 void sample_output_kernel(const dynamics::GustEntryResponse& impulse, const OutputCoordinate& coordinate, double dt,
                           SampledKernel& kernel);
 
+// The kernels of several coordinates of one impulsive response (kernels[c] of coordinates[c],
+// each kernel's samples sized first, all alike): the coordinates' rows projected together, one
+// matrix product per kind of row, and every row sampled on one Hermite grid. A row's samples
+// can differ from sample_output_kernel's in the last bits (the products order their sums
+// otherwise). Throws as sample_output_kernel does.
+void sample_output_kernels(const dynamics::GustEntryResponse& impulse, const std::vector<OutputCoordinate>& coordinates,
+                           double dt, std::vector<SampledKernel>& kernels);
+
 // The same kernels tabulated once at the trajectory's times: the values and slopes that
 // sample_output_kernel interpolates, without the trajectory. A job that samples one coordinate's
 // kernel at many steps (the coupled gust sweep: one step per wavelength) projects the band's

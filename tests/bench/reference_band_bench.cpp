@@ -8,8 +8,8 @@
 // file $AERORESP_REFERENCE_WIND ({"altitude_m": [...], "wind_mps": [...]}, which the reference
 // script writes); without it, a table on the same altitudes (the cost depends on the grid, not
 // the values). More benchmarks split the time: kernels only, convolution with cached kernels
-// (their trajectories), one more profile of an ensemble, and a cached band (the prepared
-// kernels from the cache's bytes).
+// (their trajectories), one more profile of an ensemble, the bank made of computed kernels, and
+// a cached band (the prepared kernels from the cache's bytes).
 // Run: build/tests/bench/reference_band_bench
 
 #include <benchmark/benchmark.h>
@@ -114,6 +114,21 @@ void BM_ReferenceBandEnsembleProfile(benchmark::State& state) {
   }
 }
 
+// The bank made of computed kernels: their projection onto the coordinates, their sampling on
+// the convolution grid and their spectra (what a job with cold kernels does once per band).
+void BM_ReferenceBandBankFromKernels(benchmark::State& state) {
+  api::keep_freed_memory_for_reuse();
+  const auto& v = *api::catalog_vehicle("saturn-c5-like");
+  const auto& band = *v.band_at(kFlightTime);
+  const auto wind = reference_wind();
+  const response::WindResponseOptions settings;
+  const auto kernels = reference_kernels(v, band, wind, settings);
+  for (auto _ : state) {
+    response::BandKernelBank bank(v, band, kReps, kCoordinates, settings, kernels, wind.min_altitude_m());
+    benchmark::DoNotOptimize(&bank);
+  }
+}
+
 // A cached band: what a wind_response job of this band does on a cache hit, in process — the
 // prepared kernels' bytes as the impulse-response cache returns them (api/jobs/cached_kernels.hpp)
 // decoded, the bank made of them (its FFT plan included) and the wind convolved.
@@ -138,6 +153,7 @@ BENCHMARK(BM_ReferenceBandKernelsComputed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceBandKernelsOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceBandConvolutionCachedKernels)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceBandEnsembleProfile)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReferenceBandBankFromKernels)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReferenceBandCachedBand)->Unit(benchmark::kMillisecond);
 
 }  // namespace
