@@ -40,6 +40,7 @@ struct Run {
 
 std::vector<Run> runs_of(const std::vector<double>& values) {
   std::vector<Run> runs;
+  runs.reserve(values.size());  // a run per sample where no two neighbours are equal
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!runs.empty() && values[i] == runs.back().value) {
       runs.back().last = i;

@@ -66,6 +66,18 @@ void PairingOptions::validate() const {
 
 namespace {
 
+// max |a_i - b_i| over equally long records, and whether every a_i is finite (a leaf, so the
+// running maximum stays in a register).
+std::pair<double, bool> max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  bool finite = true;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    finite = finite && std::isfinite(a[i]);
+    d = std::max(d, std::abs(a[i] - b[i]));
+  }
+  return {d, finite};
+}
+
 // Row k of a paired selection: the reference's point and each representation's match (or why
 // there is none).
 struct PairedRow {
@@ -209,12 +221,11 @@ PairedSelection select_paired_extremes(const std::vector<double>& altitude_m,
   const std::vector<ExtremePoint> envelope = filter_envelope_extremes(candidates, settings.selection);
   for (const auto& [rep, values] : series) {
     // local_extremes has checked altitudes and the reference's values; the others here.
-    double d = 0.0;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (!std::isfinite(values[i])) {
-        throw std::invalid_argument("value of sample " + std::to_string(i) + " of '" + rep + "' is not finite");
-      }
-      d = std::max(d, std::abs(values[i] - reference_values[i]));
+    const auto [d, finite] = max_abs_difference(values, reference_values);
+    if (!finite) {
+      const auto bad = std::find_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); });
+      throw std::invalid_argument("value of sample " + std::to_string(bad - values.begin()) + " of '" + rep +
+                                  "' is not finite");
     }
     out.max_difference[rep] = d;
   }
