@@ -13,6 +13,7 @@
 #include <pthread.h>
 #include <thread>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -54,6 +55,8 @@ namespace wp = worker_protocol;
 using json = nlohmann::json;
 
 namespace {
+
+constexpr std::chrono::milliseconds kProgressReportInterval{20};
 
 struct WorkerArgs {
   int fd = -1;
@@ -265,8 +268,16 @@ std::string dump(const json& value) {
 bool run_one(const WorkerArgs& args, const std::string& request_text, std::uint64_t memory_limit_set,
              Heartbeat& heartbeat, HeldCacheEntries& held) {
   ProxyCache cache(args.fd, held);
+  // A report is a round trip to the supervisor (which records it, or looks for a cancel), so
+  // reports closer together than kProgressReportInterval are not sent: a job calling progress
+  // for every profile of an ensemble shard (some 0.002 s apart) waited on a hundred of them.
+  // The first report and the last are always sent; a cancel is seen within the interval.
   api::JobContext context(
-      [&args](double fraction) {
+      [&args, last = std::chrono::steady_clock::time_point{}, sent = false](double fraction) mutable {
+        const auto now = std::chrono::steady_clock::now();
+        if (sent && fraction < 1.0 && now - last < kProgressReportInterval) return true;
+        sent = true;
+        last = now;
         wp::Frame progress{wp::Type::kProgress, {std::string(sizeof fraction, '\0')}};
         std::memcpy(progress.fields[0].data(), &fraction, sizeof fraction);
         send_frame(args.fd, progress);
