@@ -85,15 +85,24 @@ response::ImpulseResponses reference_kernels(const vehicle::Vehicle& v, const ve
   return response::band_impulse_responses(v, band, kReps, response::record_duration_s(band, wind) + 1e-9, settings);
 }
 
-void BM_ReferenceBandConvolutionCachedKernels(benchmark::State& state) {
-  const auto& v = *api::catalog_vehicle("saturn-c5-like");
-  const auto& band = *v.band_at(kFlightTime);
-  const auto wind = reference_wind();
+// The reference band, its wind and its kernels, computed outside the timed loops.
+struct ReferenceBandWithKernels {
+  const vehicle::Vehicle& vehicle = *api::catalog_vehicle("saturn-c5-like");
+  const vehicle::VehicleBand& band = *vehicle.band_at(kFlightTime);
+  const wind::WindProfile wind = reference_wind();
   const response::WindResponseOptions settings;
-  const auto kernels = reference_kernels(v, band, wind, settings);
+  const response::ImpulseResponses kernels = reference_kernels(vehicle, band, wind, settings);
+
+  response::BandKernelBank bank() const {
+    return {vehicle, band, kReps, kCoordinates, settings, kernels, wind.min_altitude_m()};
+  }
+};
+
+void BM_ReferenceBandConvolutionCachedKernels(benchmark::State& state) {
+  const ReferenceBandWithKernels r;
   for (auto _ : state) {
-    const auto r = response::band_wind_response(v, band, wind, kReps, kCoordinates, settings, &kernels);
-    benchmark::DoNotOptimize(r.responses.size());
+    const auto out = response::band_wind_response(r.vehicle, r.band, r.wind, kReps, kCoordinates, r.settings, &r.kernels);
+    benchmark::DoNotOptimize(out.responses.size());
   }
 }
 
@@ -102,15 +111,11 @@ void BM_ReferenceBandConvolutionCachedKernels(benchmark::State& state) {
 // same 21 convolutions at the window's samples. The reference's --ensemble route times the same.
 void BM_ReferenceBandEnsembleProfile(benchmark::State& state) {
   api::keep_freed_memory_for_reuse();
-  const auto& v = *api::catalog_vehicle("saturn-c5-like");
-  const auto& band = *v.band_at(kFlightTime);
-  const auto wind = reference_wind();
-  const response::WindResponseOptions settings;
-  const auto kernels = reference_kernels(v, band, wind, settings);
-  response::BandKernelBank bank(v, band, kReps, kCoordinates, settings, kernels, wind.min_altitude_m());
+  const ReferenceBandWithKernels r;
+  response::BandKernelBank bank = r.bank();
   for (auto _ : state) {
-    const auto r = bank.respond(wind);
-    benchmark::DoNotOptimize(r.responses.size());
+    const auto out = bank.respond(r.wind);
+    benchmark::DoNotOptimize(out.responses.size());
   }
 }
 
@@ -118,13 +123,9 @@ void BM_ReferenceBandEnsembleProfile(benchmark::State& state) {
 // the convolution grid and their spectra (what a job with cold kernels does once per band).
 void BM_ReferenceBandBankFromKernels(benchmark::State& state) {
   api::keep_freed_memory_for_reuse();
-  const auto& v = *api::catalog_vehicle("saturn-c5-like");
-  const auto& band = *v.band_at(kFlightTime);
-  const auto wind = reference_wind();
-  const response::WindResponseOptions settings;
-  const auto kernels = reference_kernels(v, band, wind, settings);
+  const ReferenceBandWithKernels r;
   for (auto _ : state) {
-    response::BandKernelBank bank(v, band, kReps, kCoordinates, settings, kernels, wind.min_altitude_m());
+    response::BandKernelBank bank = r.bank();
     benchmark::DoNotOptimize(&bank);
   }
 }
@@ -134,18 +135,13 @@ void BM_ReferenceBandBankFromKernels(benchmark::State& state) {
 // decoded, the bank made of them (its FFT plan included) and the wind convolved.
 void BM_ReferenceBandCachedBand(benchmark::State& state) {
   api::keep_freed_memory_for_reuse();
-  const auto& v = *api::catalog_vehicle("saturn-c5-like");
-  const auto& band = *v.band_at(kFlightTime);
-  const auto wind = reference_wind();
-  const response::WindResponseOptions settings;
-  const auto kernels = reference_kernels(v, band, wind, settings);
-  const std::string bytes = api::encode_prepared_kernels(
-      response::BandKernelBank(v, band, kReps, kCoordinates, settings, kernels, wind.min_altitude_m()).prepared());
+  const ReferenceBandWithKernels r;
+  const std::string bytes = api::encode_prepared_kernels(r.bank().prepared());
   state.counters["entry_bytes"] = static_cast<double>(bytes.size());
   for (auto _ : state) {
-    response::BandKernelBank bank(band, settings, wind.min_altitude_m(), *api::decode_prepared_kernels(bytes));
-    const auto r = bank.respond(wind);
-    benchmark::DoNotOptimize(r.responses.size());
+    response::BandKernelBank bank(r.band, r.settings, r.wind.min_altitude_m(), *api::decode_prepared_kernels(bytes));
+    const auto out = bank.respond(r.wind);
+    benchmark::DoNotOptimize(out.responses.size());
   }
 }
 
