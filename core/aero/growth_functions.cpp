@@ -253,23 +253,40 @@ GrowthSeries GrowthFunctions::series(Representation rep, WindInput input, std::s
   // series instead of integrating from zero at every time.
   const double u = flow_.velocity_mps;
   std::vector<RunningGrowthIntegrals> start, front;
+  // An impulse's moments also take the integrands at the region's ends (region_moments' rates),
+  // carried along the series the same way, at region_moments' own arguments.
+  std::vector<RunningGrowthIntegrand> start_rate, front_rate;
   for (const auto& r : regions_) {
     start.emplace_back(*r.integrals, pattern);
     front.emplace_back(*r.integrals, pattern);
+    start_rate.emplace_back(*r.integrals);
+    front_rate.emplace_back(*r.integrals);
   }
   for (double t : times) {
     for (std::size_t n = 0; n < regions_.size(); ++n) {
       const auto& r = regions_[n];
-      GrowthIntegralValues k_start, k_front;
-      if (u * t >= r.segment.x_start_m) {
-        k_start = r.segment.radius_start_m > 0.0
-                      ? start[n].advance_to((t - r.segment.x_start_m / u) * u / (flow_.mach * r.segment.radius_start_m))
-                      : r.integrals->at_infinity();
-        if (u * t >= r.segment.x_end_m) {
-          k_front = front[n].advance_to((t - r.segment.x_end_m / u) * u / (flow_.mach * r.segment.radius_end_m));
+      const auto& s = r.segment;
+      GrowthIntegralValues k_start, k_front, rate_start, rate_front;
+      const GrowthIntegralValues* given_start = nullptr;
+      const GrowthIntegralValues* given_front = nullptr;
+      if (u * t >= s.x_start_m) {
+        k_start = s.radius_start_m > 0.0 ? start[n].advance_to((t - s.x_start_m / u) * u / (flow_.mach * s.radius_start_m))
+                                         : r.integrals->at_infinity();
+        if (u * t >= s.x_end_m) {
+          k_front = front[n].advance_to((t - s.x_end_m / u) * u / (flow_.mach * s.radius_end_m));
+        }
+        if (input == WindInput::Impulse) {
+          if (s.radius_start_m > 0.0) {
+            rate_start = start_rate[n].at((t - s.x_start_m / u) / (flow_.mach * s.radius_start_m / u));
+            given_start = &rate_start;
+          }
+          if (u * t >= s.x_end_m) {
+            rate_front = front_rate[n].at((t - s.x_end_m / u) / (flow_.mach * s.radius_end_m / u));
+            given_front = &rate_front;
+          }
         }
       }
-      moments[n] = region_moments(r, rep, input, t, &k_start, &k_front);
+      moments[n] = region_moments(r, rep, input, t, &k_start, &k_front, given_start, given_front);
     }
     append_assembled(moments, modal, out);
   }

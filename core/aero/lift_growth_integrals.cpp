@@ -24,8 +24,10 @@ LiftGrowthIntegrals::LiftGrowthIntegrals(double alpha) : alpha_(alpha) {
   at_infinity_ = between(0.0, kSettledArgument);
 }
 
-GrowthIntegralValues LiftGrowthIntegrals::integrand(double y) const {
-  const double one_minus_f0 = 1.0 - indicial_lift(y);
+GrowthIntegralValues LiftGrowthIntegrals::integrand(double y) const { return integrand(y, indicial_lift(y)); }
+
+GrowthIntegralValues LiftGrowthIntegrals::integrand(double y, double f0) const {
+  const double one_minus_f0 = 1.0 - f0;
   const double w = 1.0 / (1.0 + alpha_ * y);
   const double w3 = w * w * w;
   return {one_minus_f0 * w3, one_minus_f0 * w3 * w, one_minus_f0 * w3 * w * w};
@@ -144,6 +146,31 @@ const GrowthIntegralValues& RunningGrowthIntegrals::advance_to(double gamma) {
   ++increments_;
   gamma_ = gamma;
   return value_;
+}
+
+GrowthIntegralValues RunningGrowthIntegrand::at(double y) {
+  if (has_last_ && y < last_) throw std::logic_error("a running growth integrand must advance monotonically");
+  const double step = has_last_ ? y - last_ : 0.0;
+  const bool repeats = has_last_ && step > 0.0 && std::abs(step - step_) <= 1e-9 * step;
+  double f0 = 0.0;
+  if (repeats && last_ >= 0.0 && y <= 400.0) {  // beyond 400, f0 = 1 costs nothing (indicial_lift)
+    if (carried_) {
+      progression_.advance();
+      if (std::abs(progression_.argument() - y) > 1e-13 * std::max(1.0, y)) progression_ = IndicialLiftProgression(y, step);
+    } else {
+      progression_ = IndicialLiftProgression(last_, step);
+      progression_.advance();
+      carried_ = true;
+    }
+    f0 = progression_.value();
+  } else {
+    f0 = indicial_lift(y);
+    carried_ = false;
+  }
+  step_ = step;
+  last_ = y;
+  has_last_ = true;
+  return integrals_->integrand(y, f0);
 }
 
 }  // namespace aeroresp::aero

@@ -37,6 +37,8 @@ class LiftGrowthIntegrals {
   double alpha() const { return alpha_; }
   // Integrands G', H', I' (II-44)-(II-46).
   GrowthIntegralValues integrand(double y) const;
+  // The same from f0(y) already known.
+  GrowthIntegralValues integrand(double y, double f0) const;
   // The same and their slopes d/dy (from f0 and f0' of one evaluation), for y > 0.
   void integrand_and_slope(double y, GrowthIntegralValues& value, GrowthIntegralValues& slope) const;
   // Integral from `from` to `to` (to >= from >= 0).
@@ -98,6 +100,24 @@ class RunningGrowthIntegrals {
   GrowthIntegralValues value_;
   std::size_t increments_ = 0;
   std::vector<Phase> phases_;
+};
+
+// The integrands G', H', I' at a nondecreasing sequence of arguments, f0 carried from one to
+// the next along equal increments (IndicialLiftProgression) rather than evaluated: what a
+// growth-function series of an impulse needs at each time besides the integrals (the rates of
+// the regions' moments). As for RunningGrowthIntegrals' nodes, a progression is set up only
+// once an increment repeats the one before (widths within 1e-9), and one whose argument strays
+// from the one asked for by more than its rounding is seeded again there.
+class RunningGrowthIntegrand {
+ public:
+  explicit RunningGrowthIntegrand(const LiftGrowthIntegrals& integrals) : integrals_(&integrals) {}
+  GrowthIntegralValues at(double y);
+
+ private:
+  const LiftGrowthIntegrals* integrals_;
+  IndicialLiftProgression progression_;
+  double last_ = 0.0, step_ = 0.0;
+  bool has_last_ = false, carried_ = false;
 };
 
 }  // namespace aeroresp::aero

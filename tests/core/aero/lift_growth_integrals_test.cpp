@@ -125,6 +125,35 @@ TEST(LiftGrowthIntegrals, IncrementsOfNearlyEqualWidthKeepTheirNodesWhereTheyAre
   }
 }
 
+// The integrands at the ends of a series' increments, f0 carried: equal to the direct
+// evaluation to rounding on a uniform series, on one whose steps change (each change evaluated
+// directly, then carried again), and on one whose increments are equal only to a part in 1e9
+// (the carried argument would walk away from the one asked for; it is seeded again instead).
+TEST(RunningGrowthIntegrand, CarriedIntegrandsAreTheDirectOnes) {
+  const LiftGrowthIntegrals k(0.43);
+  const auto expect_direct = [&](const std::vector<double>& ys) {
+    RunningGrowthIntegrand running(k);
+    for (std::size_t j = 0; j < ys.size(); ++j) {
+      const auto value = running.at(ys[j]);
+      const auto direct = k.integrand(ys[j]);
+      ASSERT_NEAR(value.g, direct.g, 1e-13) << j;
+      ASSERT_NEAR(value.h, direct.h, 1e-13) << j;
+      ASSERT_NEAR(value.i, direct.i, 1e-13) << j;
+    }
+  };
+  std::vector<double> uniform, changing, nearly;
+  for (int j = 0; j < 3000; ++j) uniform.push_back(0.017 * j);
+  double y = 0.0;
+  for (int j = 0; j < 3000; ++j, y += (j / 100) % 2 == 0 ? 0.011 : 0.029) changing.push_back(y);
+  for (int j = 0; j < 3000; ++j) nearly.push_back(j == 0 ? 0.0 : 0.021 * (1.0 + 9e-10) + 0.021 * (j - 1));
+  expect_direct(uniform);
+  expect_direct(changing);
+  expect_direct(nearly);
+  RunningGrowthIntegrand backwards(k);
+  backwards.at(1.0);
+  EXPECT_THROW(backwards.at(0.5), std::logic_error);
+}
+
 TEST(IndicialLiftProgression, FollowsTheDirectFormula) {
   IndicialLiftProgression p(0.05, 0.037);
   for (int i = 0; i < 3000; ++i) {
