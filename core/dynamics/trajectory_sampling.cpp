@@ -6,16 +6,25 @@ namespace aeroresp::dynamics {
 namespace {
 
 // The interval of `times` holding t, found by walking on from `k` (the samples ascend), and the
-// Hermite cubic there; h00 ... h11 are the basis functions in the interval's unit coordinate.
-double hermite_at(const std::vector<double>& times, const Eigen::RowVectorXd& value, const Eigen::RowVectorXd& rate,
-                  double t, std::size_t& k) {
+// Hermite cubic's weights there; h00 ... h11 are the basis functions in the interval's unit
+// coordinate, h10 and h11 carrying the interval's length (the products formed in this order).
+struct HermiteWeights {
+  std::size_t interval;
+  double h00, h10, h01, h11;
+};
+
+HermiteWeights hermite_weights(const std::vector<double>& times, double t, std::size_t& k) {
   while (k + 2 < times.size() && times[k + 1] < t) ++k;
   const double h = times[k + 1] - times[k];
   const double u = std::clamp((t - times[k]) / h, 0.0, 1.0);
-  const auto c0 = static_cast<Eigen::Index>(k), c1 = c0 + 1;
-  const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u);
-  const double h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
-  return h00 * value[c0] + h10 * h * rate[c0] + h01 * value[c1] + h11 * h * rate[c1];
+  return {k, (1 + 2 * u) * (1 - u) * (1 - u), u * (1 - u) * (1 - u) * h, u * u * (3 - 2 * u), u * u * (u - 1) * h};
+}
+
+double hermite_at(const std::vector<double>& times, const Eigen::RowVectorXd& value, const Eigen::RowVectorXd& rate,
+                  double t, std::size_t& k) {
+  const HermiteWeights w = hermite_weights(times, t, k);
+  const auto c0 = static_cast<Eigen::Index>(w.interval), c1 = c0 + 1;
+  return w.h00 * value[c0] + w.h10 * rate[c0] + w.h01 * value[c1] + w.h11 * rate[c1];
 }
 
 }  // namespace
@@ -38,15 +47,12 @@ UniformHermiteSampling::UniformHermiteSampling(const std::vector<double>& times,
     : interval_(count), h00_(count), h10_(count), h01_(count), h11_(count) {
   std::size_t k = 0;
   for (std::size_t j = 0; j < count; ++j) {
-    const double t = static_cast<double>(j) * dt;
-    while (k + 2 < times.size() && times[k + 1] < t) ++k;
-    const double h = times[k + 1] - times[k];
-    const double u = std::clamp((t - times[k]) / h, 0.0, 1.0);
-    interval_[j] = k;
-    h00_[j] = (1 + 2 * u) * (1 - u) * (1 - u);
-    h10_[j] = u * (1 - u) * (1 - u) * h;  // the product hermite_at forms, in its order
-    h01_[j] = u * u * (3 - 2 * u);
-    h11_[j] = u * u * (u - 1) * h;
+    const HermiteWeights w = hermite_weights(times, static_cast<double>(j) * dt, k);
+    interval_[j] = w.interval;
+    h00_[j] = w.h00;
+    h10_[j] = w.h10;
+    h01_[j] = w.h01;
+    h11_[j] = w.h11;
   }
 }
 

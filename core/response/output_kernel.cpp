@@ -51,9 +51,8 @@ void sample_output_kernels(const dynamics::GustEntryResponse& impulse, const std
   const auto& tr = impulse.trajectory;
   const Eigen::Index states = tr.states.rows(), n = states / 2;
   const auto rows = static_cast<Eigen::Index>(coordinates.size());
-  if (kernels.size() != coordinates.size() || kernels.empty()) {
-    throw std::invalid_argument("output kernels: one kernel for each coordinate");
-  }
+  if (kernels.size() != coordinates.size()) throw std::invalid_argument("output kernels: one kernel for each coordinate");
+  if (kernels.empty()) return;
   const std::size_t count = kernels.front().samples.size();
   // The products column-major (the trajectory's long side is the products' columns), then
   // stored by rows for the sampling.

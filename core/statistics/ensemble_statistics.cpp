@@ -29,8 +29,9 @@ constexpr std::size_t kResampleLanes = 8;
 
 // The sums of kResampleLanes resamples of n draws each, lane l drawing from the splitmix64
 // state state[l] and adding in draw order. Cloned for AVX-512 where the processor has it: the
-// lanes' integer steps, conversions, gathers and additions in vector registers, the same
-// operations in the same order per lane as the plain clone, so both give the same bits.
+// lanes' integer steps, conversions and additions in vector registers (the values loaded one by
+// one), the same operations in the same order per lane as the plain clone, so both give the
+// same bits.
 #if defined(__x86_64__) && defined(__has_attribute)
 #if __has_attribute(target_clones)
 __attribute__((target_clones("arch=x86-64-v4", "default")))
