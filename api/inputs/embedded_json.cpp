@@ -1,5 +1,6 @@
 #include "api/inputs/embedded_json.hpp"
 
+#include <array>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -234,8 +235,152 @@ class EmbeddedJsonReader {
   const char* begin_;
 };
 
+// The bytes a skim stops at: quotes and brackets inside a value, quotes and backslashes in a
+// string, the ends of a scalar; everything else (digits above all) is stepped over by one
+// table lookup.
+constexpr std::array<bool, 256> byte_table(std::string_view stops) {
+  std::array<bool, 256> t{};
+  for (const char c : stops) t[static_cast<unsigned char>(c)] = true;
+  return t;
+}
+constexpr std::array<bool, 256> kInValue = byte_table("\"{}[]");
+constexpr std::array<bool, 256> kInString = byte_table("\"\\");
+constexpr std::array<bool, 256> kAfterScalar = byte_table(",}] \n\r\t");
+
+// Steps over values by their brackets and quotes alone: nothing is converted or stored.
+class EmbeddedJsonSkimmer {
+ public:
+  explicit EmbeddedJsonSkimmer(std::string_view text) : at_(text.data()), end_(text.data() + text.size()), begin_(at_) {}
+
+  // Every member, or (with `wanted`) the members up to the first of that name.
+  std::vector<EmbeddedMember> members(std::optional<std::string_view> wanted = std::nullopt) {
+    std::vector<EmbeddedMember> out;
+    open('{');
+    if (close('}')) return finish(out);
+    for (;;) {
+      skip_space();
+      if (at_ == end_ || *at_ != '"') fail("expected a member's name");
+      const char* name = at_ + 1;
+      skip_string();
+      const std::string_view name_text(name, static_cast<std::size_t>(at_ - 1 - name));
+      skip_space();
+      if (at_ == end_ || *at_ != ':') fail("expected ':'");
+      ++at_;
+      out.push_back({name_text, value()});
+      if (wanted && name_text == *wanted) return out;
+      if (!next('}')) return finish(out);
+    }
+  }
+
+  std::vector<std::string_view> elements() {
+    std::vector<std::string_view> out;
+    open('[');
+    if (close(']')) return finish(out);
+    for (;;) {
+      out.push_back(value());
+      if (!next(']')) return finish(out);
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const char* what) const {
+    throw std::invalid_argument("embedded JSON: " + std::string(what) + " at byte " + std::to_string(at_ - begin_ + 1));
+  }
+  void skip_space() {
+    while (at_ != end_ && (*at_ == ' ' || *at_ == '\n' || *at_ == '\r' || *at_ == '\t')) ++at_;
+  }
+  void open(char bracket) {
+    skip_space();
+    if (at_ == end_ || *at_ != bracket) fail(bracket == '{' ? "not an object" : "not an array");
+    ++at_;
+  }
+  bool close(char bracket) {
+    skip_space();
+    if (at_ == end_ || *at_ != bracket) return false;
+    ++at_;
+    return true;
+  }
+  // After a member or an element: true at ',' (another follows), false at the closing bracket.
+  bool next(char bracket) {
+    skip_space();
+    if (at_ != end_ && *at_ == ',') {
+      ++at_;
+      return true;
+    }
+    if (at_ == end_ || *at_ != bracket) fail(bracket == '}' ? "expected ',' or '}'" : "expected ',' or ']'");
+    ++at_;
+    return false;
+  }
+  template <typename List>
+  List& finish(List& out) {
+    skip_space();
+    if (at_ != end_) fail("text after the document");
+    return out;
+  }
+  void skip_string() {  // at the opening quote, to just past the closing one
+    for (++at_; at_ != end_; ++at_) {
+      while (at_ != end_ && !kInString[static_cast<unsigned char>(*at_)]) ++at_;
+      if (at_ == end_) break;
+      if (*at_ == '"') {
+        ++at_;
+        return;
+      }
+      if (++at_ == end_) break;  // the escaped byte
+    }
+    fail("unterminated string");
+  }
+  std::string_view value() {
+    skip_space();
+    const char* start = at_;
+    if (at_ == end_) fail("end of text where a value belongs");
+    if (*at_ == '"') {
+      skip_string();
+    } else if (*at_ == '{' || *at_ == '[') {
+      int depth = 0;
+      while (at_ != end_) {
+        while (at_ != end_ && !kInValue[static_cast<unsigned char>(*at_)]) ++at_;
+        if (at_ == end_) break;
+        const char c = *at_;
+        if (c == '"') {
+          skip_string();
+          continue;
+        }
+        ++at_;
+        if (c == '{' || c == '[') {
+          ++depth;
+        } else if (--depth == 0) {
+          break;
+        }
+      }
+      if (depth != 0) fail("unterminated value");
+    } else {
+      while (at_ != end_ && !kAfterScalar[static_cast<unsigned char>(*at_)]) ++at_;
+    }
+    if (at_ == start) fail("end of text where a value belongs");
+    return {start, static_cast<std::size_t>(at_ - start)};
+  }
+
+  const char* at_;
+  const char* end_;
+  const char* begin_;
+};
+
 }  // namespace
 
 json read_embedded_json(std::string_view text) { return EmbeddedJsonReader(text).document(); }
+
+std::vector<EmbeddedMember> embedded_object_members(std::string_view object_text) {
+  return EmbeddedJsonSkimmer(object_text).members();
+}
+
+std::optional<std::string_view> embedded_object_member(std::string_view object_text, std::string_view name) {
+  const std::vector<EmbeddedMember> members = EmbeddedJsonSkimmer(object_text).members(name);
+  if (members.empty() || members.back().name != name) return std::nullopt;
+  return members.back().value;
+}
+
+std::vector<std::string_view> embedded_array_elements(std::string_view array_text) {
+  return EmbeddedJsonSkimmer(array_text).elements();
+}
 
 }  // namespace aeroresp::api

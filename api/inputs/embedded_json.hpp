@@ -13,7 +13,9 @@
 // and a double when it does not fit; a duplicate key keeps its last value;
 // EmbeddedJson.EveryEmbeddedDocumentReadsAsNlohmannReadsIt).
 
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,5 +23,19 @@ namespace aeroresp::api {
 
 // Throws std::invalid_argument at the first byte that is not JSON (a defect of the build).
 nlohmann::json read_embedded_json(std::string_view text);
+
+// Skimming without building the tree, so that a process reads of a large document only the
+// parts it uses (a catalog vehicle's one band of eight). A member's name is the text between its
+// quotes as written (the service's own documents have no escapes in names); a value is its
+// text, spaces trimmed, ready for read_embedded_json. Both throw std::invalid_argument when the
+// text is not an object or an array of well-formed values.
+struct EmbeddedMember {
+  std::string_view name;
+  std::string_view value;
+};
+std::vector<EmbeddedMember> embedded_object_members(std::string_view object_text);
+// The value of the object's first member called `name`, skimming no further; nullopt if none.
+std::optional<std::string_view> embedded_object_member(std::string_view object_text, std::string_view name);
+std::vector<std::string_view> embedded_array_elements(std::string_view array_text);
 
 }  // namespace aeroresp::api

@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -256,30 +259,8 @@ vehicle::VehicleBand parse_band(const json& j, const std::string& p, const geome
   return b;
 }
 
-struct CatalogEntry {
-  json document;
-  std::shared_ptr<const vehicle::Vehicle> vehicle;
-};
-
-constexpr std::string_view kVehicleCatalogPrefix = "api/catalog/vehicles/";
-
-std::pair<std::string, CatalogEntry> read_catalog_vehicle(std::string_view resource_name) {
-  auto doc = read_embedded_json(*resource(resource_name));
-  auto v = std::make_shared<vehicle::Vehicle>(parse_vehicle(doc, ""));
-  std::string name = v->name;
-  return {std::move(name), CatalogEntry{std::move(doc), std::move(v)}};
-}
-
-LazyCatalog<CatalogEntry>& catalog() {
-  // Made on first use and never destroyed: freeing the parsed vehicles at exit would only cost
-  // the process time (and no thread can find it gone while it ends).
-  static LazyCatalog<CatalogEntry>* const entries = new LazyCatalog<CatalogEntry>(kVehicleCatalogPrefix, &read_catalog_vehicle);
-  return *entries;
-}
-
-}  // namespace
-
-vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
+// The vehicle without its bands: name, description, body and named stations.
+vehicle::Vehicle parse_vehicle_head(const json& j, const std::string& p) {
   if (!j.is_object()) invalid_value(p, "a vehicle is a catalog name or an object");
   check_known_fields(j, p, {"name", "description", "sources", "body", "bands", "notes", "stations"});
   vehicle::Vehicle v;
@@ -295,12 +276,6 @@ vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
   auto radii = numbers(body, body_p, "radii_m");
   require_increasing(stations, append_json_pointer(body_p, "stations_m"), "the body's stations");
   v.body = with_pointer(body_p, [&] { return geometry::BodyOfRevolution(stations, radii); });
-  const std::string bands_p = append_json_pointer(p, "bands");
-  const auto& bands = member(j, p, "bands");
-  if (!bands.is_array() || bands.empty()) invalid_value(bands_p, "'bands' must be a non-empty array");
-  for (std::size_t i = 0; i < bands.size(); ++i) {
-    v.bands.push_back(parse_band(bands[i], append_json_pointer(bands_p, std::to_string(i)), v.body));
-  }
   // Named load stations: coordinates lateral_acceleration@<name>, bending_moment@<name>.
   const std::string st_p = append_json_pointer(p, "stations");
   const json& named = optional_array_member(j, st_p, "stations");
@@ -317,22 +292,168 @@ vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
   return v;
 }
 
+// A catalog vehicle read as the jobs ask for it. Its 133 kB document is skimmed first (the
+// name, each band's text and flight time); a job that runs named bands gets a vehicle of those
+// bands alone, each band parsed once from its own text (a process that runs one band of eight
+// reads an eighth of the numbers). The whole vehicle and the document are read when asked
+// for. A band parses to the same values from its own text as from the document's, and carries
+// its document pointer ("/bands/<i>") for errors. Thread-safe.
+class CatalogVehicle {
+ public:
+  explicit CatalogVehicle(std::string_view text) : text_(text) {
+    for (const EmbeddedMember& m : embedded_object_members(text_)) {
+      if (m.name == "name") name_ = read_embedded_json(m.value).get<std::string>();
+      if (m.name != "bands") continue;
+      bands_text_ = m.value;
+      for (const std::string_view band : embedded_array_elements(m.value)) {
+        band_text_.push_back(band);
+        double t = kNaN;
+        if (const auto time = embedded_object_member(band, "flight_time_s")) {
+          const json value = read_embedded_json(*time);
+          if (value.is_number()) t = value.get<double>();
+        }
+        band_time_.push_back(t);
+      }
+    }
+    bands_.resize(band_text_.size());
+  }
+
+  const std::string& name() const { return name_; }
+
+  std::shared_ptr<const vehicle::Vehicle> whole() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!whole_) {
+      // Parsed from the document itself, as an inline vehicle would be.
+      whole_ = std::make_shared<vehicle::Vehicle>(parse_vehicle(document_locked(), ""));
+    }
+    return whole_;
+  }
+
+  // The vehicle with the bands at these flight times, in the document's order; the whole
+  // vehicle when a time is no band's (so that its problem lists every band).
+  std::shared_ptr<const vehicle::Vehicle> with_bands(const std::vector<double>& flight_times_s) {
+    std::vector<bool> used(band_text_.size(), false);
+    for (const double t : flight_times_s) {
+      std::size_t i = 0;
+      while (i < band_time_.size() && !(std::abs(band_time_[i] - t) < 1e-9)) ++i;  // as Vehicle::band_at
+      if (i == band_time_.size()) return whole();
+      used[i] = true;
+    }
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (whole_) return whole_;
+    auto v = std::make_shared<vehicle::Vehicle>(head_locked());
+    for (std::size_t i = 0; i < used.size(); ++i) {
+      if (!used[i]) continue;
+      if (!bands_[i]) {
+        bands_[i] = parse_band(read_embedded_json(band_text_[i]), "/bands/" + std::to_string(i), v->body);
+      }
+      v->bands.push_back(*bands_[i]);
+    }
+    return v;
+  }
+
+  const json& document() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return document_locked();
+  }
+
+ private:
+  const json& document_locked() {
+    if (!document_) document_ = read_embedded_json(text_);
+    return *document_;
+  }
+  // The vehicle without bands: the document's text with its bands left out.
+  const vehicle::Vehicle& head_locked() {
+    if (!head_) {
+      const auto from = static_cast<std::size_t>(bands_text_.data() - text_.data());
+      const std::string without_bands =
+          std::string(text_.substr(0, from)) + "[]" + std::string(text_.substr(from + bands_text_.size()));
+      head_ = parse_vehicle_head(read_embedded_json(without_bands), "");
+    }
+    return *head_;
+  }
+
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const std::string_view text_;
+  std::string name_;
+  std::string_view bands_text_;
+  std::vector<std::string_view> band_text_;
+  std::vector<double> band_time_;
+  std::mutex mutex_;
+  std::optional<json> document_;
+  std::optional<vehicle::Vehicle> head_;
+  std::vector<std::optional<vehicle::VehicleBand>> bands_;
+  std::shared_ptr<const vehicle::Vehicle> whole_;
+};
+
+struct CatalogEntry {
+  std::unique_ptr<CatalogVehicle> vehicle;  // a mutex inside: the catalog's map node holds it in place
+};
+
+constexpr std::string_view kVehicleCatalogPrefix = "api/catalog/vehicles/";
+
+std::pair<std::string, CatalogEntry> read_catalog_vehicle(std::string_view resource_name) {
+  auto v = std::make_unique<CatalogVehicle>(*resource(resource_name));
+  std::string name = v->name();
+  return {std::move(name), CatalogEntry{std::move(v)}};
+}
+
+LazyCatalog<CatalogEntry>& catalog() {
+  // Made on first use and never destroyed: freeing the parsed vehicles at exit would only cost
+  // the process time (and no thread can find it gone while it ends).
+  static LazyCatalog<CatalogEntry>* const entries = new LazyCatalog<CatalogEntry>(kVehicleCatalogPrefix, &read_catalog_vehicle);
+  return *entries;
+}
+
+// The flight times job[field] names: one number, or an array of numbers; none otherwise.
+std::optional<std::vector<double>> named_flight_times(const json& job, std::string_view field) {
+  if (field.empty()) return std::nullopt;
+  const auto it = job.find(field);
+  if (it == job.end()) return std::nullopt;
+  if (it->is_number()) return std::vector<double>{it->get<double>()};
+  if (!it->is_array() || it->empty()) return std::nullopt;
+  std::vector<double> times;
+  for (const json& t : *it) {
+    if (!t.is_number()) return std::nullopt;
+    times.push_back(t.get<double>());
+  }
+  return times;
+}
+
+}  // namespace
+
+vehicle::Vehicle parse_vehicle(const json& j, const std::string& p) {
+  vehicle::Vehicle v = parse_vehicle_head(j, p);
+  const std::string bands_p = append_json_pointer(p, "bands");
+  const auto& bands = member(j, p, "bands");
+  if (!bands.is_array() || bands.empty()) invalid_value(bands_p, "'bands' must be a non-empty array");
+  for (std::size_t i = 0; i < bands.size(); ++i) {
+    v.bands.push_back(parse_band(bands[i], append_json_pointer(bands_p, std::to_string(i)), v.body));
+  }
+  return v;
+}
+
 std::vector<std::string> catalog_vehicle_names() { return catalog().names(); }
 
 std::shared_ptr<const vehicle::Vehicle> catalog_vehicle(std::string_view name) {
   const CatalogEntry* entry = catalog().find(name);
-  return entry == nullptr ? nullptr : entry->vehicle;
+  return entry == nullptr ? nullptr : entry->vehicle->whole();
 }
 
 const json* catalog_vehicle_document(std::string_view name) {
   const CatalogEntry* entry = catalog().find(name);
-  return entry == nullptr ? nullptr : &entry->document;
+  return entry == nullptr ? nullptr : &entry->vehicle->document();
 }
 
-std::shared_ptr<const vehicle::Vehicle> resolve_job_vehicle(const json& job) {
+std::shared_ptr<const vehicle::Vehicle> resolve_job_vehicle(const json& job, std::string_view band_field) {
   const auto& v = job.at("vehicle");
   if (v.is_string()) {
-    auto found = catalog_vehicle(v.get<std::string>());
+    const CatalogEntry* entry = catalog().find(v.get<std::string>());
+    std::shared_ptr<const vehicle::Vehicle> found;
+    if (entry != nullptr) {
+      const auto times = named_flight_times(job, band_field);
+      found = times ? entry->vehicle->with_bands(*times) : entry->vehicle->whole();
+    }
     if (!found) {
       std::ostringstream names;
       for (const auto& n : catalog_vehicle_names()) names << (names.tellp() > 0 ? ", " : "") << n;

@@ -23,8 +23,11 @@ std::shared_ptr<const vehicle::Vehicle> catalog_vehicle(std::string_view name); 
 const nlohmann::json* catalog_vehicle_document(std::string_view name);            // nullptr if unknown
 
 // The vehicle a job names at job["vehicle"] (catalog name or inline object): 404
-// "unknown-vehicle" for an unknown name.
-std::shared_ptr<const vehicle::Vehicle> resolve_job_vehicle(const nlohmann::json& job);
+// "unknown-vehicle" for an unknown name. A job that runs only the bands at job[band_field]
+// (a flight time or an array of them) names that field: of a catalog vehicle it then gets
+// those bands alone (every band when a time is no band's, for the problem that lists them).
+std::shared_ptr<const vehicle::Vehicle> resolve_job_vehicle(const nlohmann::json& job,
+                                                            std::string_view band_field = {});
 // The band at job[field] (a flight time): 422 "unknown-band" listing the available times.
 const vehicle::VehicleBand& resolve_band(const vehicle::Vehicle& v, const nlohmann::json& job,
                                          std::string_view field = "flight_time_s");

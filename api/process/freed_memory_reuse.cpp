@@ -9,7 +9,9 @@
 
 namespace aeroresp::api {
 namespace {
-void* below_the_boundary = nullptr;  // back_the_heap_with_huge_pages()'s block, kept
+// back_the_heap_with_huge_pages()'s block, kept. Volatile: a block that is never read would
+// otherwise be freed of its malloc by the optimizer, and the heap would start below the boundary.
+void* volatile below_the_boundary = nullptr;
 }  // namespace
 
 void keep_freed_memory_for_reuse() {

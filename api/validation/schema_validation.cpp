@@ -22,6 +22,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
@@ -63,6 +64,25 @@ std::string resource_for_reference(const std::string& uri) {
   return std::string(kSchemaDirectory) + name;
 }
 
+// valijson's parser, its document URIs resolved without its URN test: the test is a regular
+// expression compiled on first use, a tenth of what a one-job process spends validating. A
+// reference that begins "urn:" (or "URN:") is taken as-is, as valijson takes a URN; the
+// service's own schemas name files beside them.
+class ServiceSchemaParser : public valijson::SchemaParser {
+ public:
+  using valijson::SchemaParser::SchemaParser;
+
+ protected:
+  std::optional<std::string> resolveDocumentUri(const std::optional<std::string>& scope,
+                                                const std::optional<std::string>& uri) override {
+    if (!uri) return scope;
+    if (!scope || valijson::internal::uri::isUriAbsolute(*uri) || uri->rfind("urn:", 0) == 0 || uri->rfind("URN:", 0) == 0) {
+      return uri;
+    }
+    return valijson::internal::uri::resolveRelativeUri(*scope, *uri);
+  }
+};
+
 std::unique_ptr<valijson::Schema> load_schema(std::string_view resource_name) {
   const nlohmann::json document = parse_embedded_json(resource_name);
   auto schema = std::make_unique<valijson::Schema>();
@@ -74,7 +94,7 @@ std::unique_ptr<valijson::Schema> load_schema(std::string_view resource_name) {
   };
   const auto release = [](const nlohmann::json* fetched) { delete fetched; };
   try {
-    valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
+    ServiceSchemaParser parser(valijson::SchemaParser::kDraft7);
     parser.populateSchema(valijson::adapters::NlohmannJsonAdapter(document), *schema, fetch,
                           release);
   } catch (const std::exception& e) {
@@ -1010,14 +1030,16 @@ std::optional<std::string> nearest_name(std::string_view name, const std::vector
 
 void validate_against_schema(const nlohmann::json& document, std::string_view schema_resource) {
   const valijson::Schema& schema = schema_cache().get(schema_resource);
-  valijson::Validator validator;  // per call: it owns a regex cache and is not thread-safe
+  // What valijson::Validator does, with its cache of compiled patterns kept per thread (a
+  // std::regex is read-only while it matches): compiled once a thread, not once a request.
+  thread_local std::unordered_map<std::string, std::regex> patterns;
   valijson::ValidationResults results;
   std::optional<nlohmann::json> saturated;
   if (has_huge_unsigned(document)) saturate_huge_unsigned(saturated.emplace(document));
-  if (validator.validate(schema, valijson::adapters::NlohmannJsonAdapter(saturated ? *saturated : document),
-                         &results)) {
-    return;
-  }
+  const valijson::adapters::NlohmannJsonAdapter target(saturated ? *saturated : document);
+  valijson::ValidationVisitor<valijson::adapters::NlohmannJsonAdapter> visitor(
+      target, std::vector<std::string>(1, "<root>"), /*strictTypes=*/true, &results, patterns);
+  if (visitor.validateSchema(schema)) return;
 
   // The explainer's findings when it has any; valijson's own errors if it finds none (a rule the
   // explainer reads differently) or cannot read the schema.

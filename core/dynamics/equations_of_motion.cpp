@@ -247,26 +247,31 @@ void add_wind_inputs(const CoordinateIndex& index, Assembly& assembly) {
 
 }  // namespace
 
+std::vector<std::string> model_coordinates(const vehicle::VehicleBand& band) {
+  band.validate_model();  // ParameterError at the band's field
+  const auto& ctl = band.control;
+  std::vector<std::string> coordinates = {"y0", "phi"};
+  for (std::size_t i = 0; i < band.bending_modes.size(); ++i) coordinates.push_back("eta" + std::to_string(i + 1));
+  for (std::size_t j = 0; j < band.slosh_modes.size(); ++j) coordinates.push_back("xi" + std::to_string(j + 1));
+  if (band.engine.compliance_stiffness_nm_per_rad.has_value()) coordinates.push_back("beta_e");
+  if (std::any_of(ctl.abar.begin(), ctl.abar.end(), [](double a) { return a != 0.0; })) {
+    coordinates.push_back("beta_c");
+    coordinates.push_back("beta_c_dd");  // T^2 d2(beta_c)/dt2 (I-18), T = control_time_scale_s
+    coordinates.push_back("beta_c_4d");  // T^4 d4(beta_c)/dt4 (I-19)
+  }
+  return coordinates;
+}
+
 SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band, const geometry::BodyOfRevolution& body) {
   const auto nb = static_cast<Eigen::Index>(band.bending_modes.size());
   const auto ns = static_cast<Eigen::Index>(band.slosh_modes.size());
   const auto& ctl = band.control;
   const bool control = std::any_of(ctl.abar.begin(), ctl.abar.end(), [](double a) { return a != 0.0; });
   const bool compliant = band.engine.compliance_stiffness_nm_per_rad.has_value();
-  band.validate_model();  // ParameterError at the band's field
-
   SecondOrderModel model;
   model.has_control = control;
   model.has_engine_compliance = compliant;
-  model.coordinates = {"y0", "phi"};
-  for (Eigen::Index i = 0; i < nb; ++i) model.coordinates.push_back("eta" + std::to_string(i + 1));
-  for (Eigen::Index j = 0; j < ns; ++j) model.coordinates.push_back("xi" + std::to_string(j + 1));
-  if (compliant) model.coordinates.push_back("beta_e");
-  if (control) {
-    model.coordinates.push_back("beta_c");
-    model.coordinates.push_back("beta_c_dd");  // T^2 d2(beta_c)/dt2 (I-18), T = control_time_scale_s
-    model.coordinates.push_back("beta_c_4d");  // T^4 d4(beta_c)/dt4 (I-19)
-  }
+  model.coordinates = model_coordinates(band);
   model.inputs = {"N", "M"};
   for (Eigen::Index i = 0; i < nb; ++i) model.inputs.push_back("Q" + std::to_string(i + 1));
   model.inputs.push_back("alpha_w");

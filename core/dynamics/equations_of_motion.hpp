@@ -55,4 +55,8 @@ struct SecondOrderModel {
 SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band,
                                               const geometry::BodyOfRevolution& body);
 
+// The generalized coordinates of the band's model, in assemble_equations_of_motion's order,
+// without its matrices (what a job's estimate needs of the model: its size). The same checks.
+std::vector<std::string> model_coordinates(const vehicle::VehicleBand& band);
+
 }  // namespace aeroresp::dynamics

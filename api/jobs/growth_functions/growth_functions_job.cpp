@@ -45,7 +45,7 @@ struct GrowthSetup {
 
 GrowthSetup setup_growth_functions(const json& job) {
   GrowthSetup setup;
-  setup.vehicle = resolve_job_vehicle(job);
+  setup.vehicle = resolve_job_vehicle(job, "flight_time_s");
   const auto& vehicle = setup.vehicle;
   setup.band = &resolve_band(*vehicle, job);
   const double t_end = setup.t_end = job.at("t_end_s").get<double>();

@@ -300,7 +300,7 @@ void read_reported_coordinates(const json& job, GustSweepSetup& setup) {
 
 GustSweepSetup setup_gust_sweep(const json& job) {
   GustSweepSetup setup;
-  setup.vehicle = resolve_job_vehicle(job);
+  setup.vehicle = resolve_job_vehicle(job, "flight_time_s");
   setup.band = &resolve_band(*setup.vehicle, job);
   read_mode_and_method(job, setup);
   build_single_mode_model(job, setup);

@@ -57,7 +57,7 @@ struct ImpulseSetup {
 
 ImpulseSetup setup_impulse_response(const json& job) {
   ImpulseSetup setup;
-  setup.vehicle = resolve_job_vehicle(job);
+  setup.vehicle = resolve_job_vehicle(job, "flight_time_s");
   setup.band = &resolve_band(*setup.vehicle, job);
   const auto& band = *setup.band;
   setup.impulse = job.at("input").get<std::string>() == "impulse";

@@ -79,7 +79,7 @@ json check_json(JobContext& context, const vehicle::Vehicle& vehicle, const vehi
 
 TurbulenceSetup setup_turbulence_response(const json& job) {
   TurbulenceSetup setup;
-  setup.vehicle = resolve_job_vehicle(job);
+  setup.vehicle = resolve_job_vehicle(job, "flight_times_s");
   setup.inline_vehicle = job.at("vehicle").is_object();
   const JobRepresentations representations = read_job_representations_and_reference(job);
   setup.reps = representations.reps;

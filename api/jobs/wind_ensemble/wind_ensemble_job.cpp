@@ -59,7 +59,7 @@ double number_or_nan(const json& x) { return x.is_number() ? x.get<double>() : k
 
 BandEnsemblePlan make_band_plan(const json& job) {
   BandEnsemblePlan plan;
-  read_plan_vehicle_and_representations(job, plan);
+  read_plan_vehicle_and_representations(job, plan, "flight_times_s");
   for (const char* field : {"flight_time_s", "coefficients", "output_dt_s"}) {
     if (job.contains(field)) {
       invalid_value(std::string("/") + field, std::string(field) + " belongs to \"dynamics\": \"trajectory\"; the bands' ensemble runs flight_times_s");

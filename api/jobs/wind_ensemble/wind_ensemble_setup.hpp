@@ -26,10 +26,11 @@
 namespace aeroresp::api {
 
 // The vehicle and the representations (their codes and the reference) a plan of either dynamics
-// starts from: BandEnsemblePlan's and EnvelopePlan's first members.
+// starts from: BandEnsemblePlan's and EnvelopePlan's first members (`band_field` as
+// resolve_job_vehicle's: the bands' plan names its flight_times_s, the flight every band).
 template <typename Plan>
-void read_plan_vehicle_and_representations(const nlohmann::json& job, Plan& plan) {
-  plan.vehicle = resolve_job_vehicle(job);
+void read_plan_vehicle_and_representations(const nlohmann::json& job, Plan& plan, std::string_view band_field = {}) {
+  plan.vehicle = resolve_job_vehicle(job, band_field);
   JobRepresentations representations = read_job_representations_and_reference(job);
   plan.reps = std::move(representations.reps);
   plan.codes = std::move(representations.codes);

@@ -56,7 +56,7 @@ struct WindResponseRequest {
 // `generate` false: a spectral model wind is checked, not generated (the estimate's outline).
 WindResponseRequest read_wind_response_request(const json& job, bool generate = true) {
   WindResponseRequest r;
-  r.vehicle = resolve_job_vehicle(job);
+  r.vehicle = resolve_job_vehicle(job, "flight_times_s");
   if (generate) r.wind = resolve_wind(job.at("wind"), "/wind");
   const JobRepresentations representations = read_job_representations_and_reference(job);
   r.reps = representations.reps;

@@ -14,12 +14,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/jobs/cached_kernels.hpp"
 #include "api/jobs/job_runner.hpp"
 #include "api/validation/problem.hpp"
 #include "tests/api/problem_testing.hpp"
 #include "api/inputs/vehicle_json.hpp"
 #include "core/aero/growth_functions.hpp"
 #include "core/atmosphere/us_standard_atmosphere_1976.hpp"
+#include "core/dynamics/equations_of_motion.hpp"
 #include "core/numerics/cubic_spline.hpp"
 #include "core/vehicle/vehicle.hpp"
 
@@ -261,6 +263,54 @@ TEST(CatalogVehicle, InlineCatalogDocumentGivesTheSameResultAsTheName) {
   b.erase("vehicle");
   EXPECT_EQ(a, b) << json::diff(a, b).dump(1).substr(0, 2000);
   EXPECT_EQ(a.at("series").at("PWLG").at("N").size(), 101u);
+}
+
+// A job that names its bands gets a vehicle of those bands alone, read from their own text:
+// band for band what the whole vehicle holds (every field a kernel's cache key covers, the
+// model's matrices bit for bit), in the catalog's order; a time that is no band's gets the
+// whole vehicle, whose problem lists every band.
+TEST(CatalogVehicle, AJobOfNamedBandsGetsThoseBandsAsTheWholeVehicleHasThem) {
+  const json job = {{"vehicle", kName}, {"flight_times_s", {70.0, 40.0}}, {"flight_time_s", 90.0}};
+  const auto two = resolve_job_vehicle(job, "flight_times_s");
+  ASSERT_EQ(two->bands.size(), 2u);
+  EXPECT_EQ(two->bands[0].flight_time_s, 40.0);
+  EXPECT_EQ(two->bands[1].flight_time_s, 70.0);
+  const auto one = resolve_job_vehicle(job, "flight_time_s");
+  ASSERT_EQ(one->bands.size(), 1u);
+  EXPECT_EQ(one->bands[0].flight_time_s, 90.0);
+  for (const auto& subset : {two, one}) {
+    EXPECT_EQ(subset->name, c5().name);
+    EXPECT_EQ(subset->description, c5().description);
+    EXPECT_EQ(subset->body.stations_m(), c5().body.stations_m());
+    EXPECT_EQ(subset->body.radii_m(), c5().body.radii_m());
+    ASSERT_EQ(subset->stations.size(), c5().stations.size());
+    for (std::size_t i = 0; i < subset->stations.size(); ++i) {
+      EXPECT_EQ(subset->stations[i].name, c5().stations[i].name);
+      EXPECT_EQ(subset->stations[i].station_m, c5().stations[i].station_m);
+    }
+    for (const auto& b : subset->bands) {
+      const auto& whole = band(b.flight_time_s);
+      EXPECT_EQ(band_key_material(*subset, b), band_key_material(c5(), whole)) << b.flight_time_s;
+      const auto sys = dynamics::assemble_equations_of_motion(b, subset->body).state_space();
+      const auto expected = dynamics::assemble_equations_of_motion(whole, c5().body).state_space();
+      EXPECT_TRUE(sys.F == expected.F && sys.G == expected.G) << b.flight_time_s;
+      for (std::size_t m = 0; m < b.bending_modes.size(); ++m) {
+        for (double x = 0.0; x <= c5().body.length_m(); x += 3.7) {
+          EXPECT_EQ(b.bending_modes[m].shape.value(x), whole.bending_modes[m].shape.value(x));
+          EXPECT_EQ(b.bending_modes[m].shape.slope(x), whole.bending_modes[m].shape.slope(x));
+        }
+      }
+    }
+  }
+  // The whole vehicle: no field named, a time that is no band's, a field that is not times.
+  EXPECT_EQ(resolve_job_vehicle(job)->bands.size(), kBandTimes.size());
+  EXPECT_EQ(resolve_job_vehicle(job, "coordinates")->bands.size(), kBandTimes.size());
+  const json stray = {{"vehicle", kName}, {"flight_times_s", {70.0, 75.0}}};
+  const auto all = resolve_job_vehicle(stray, "flight_times_s");
+  EXPECT_EQ(all->bands.size(), kBandTimes.size());
+  const auto p = problem_from([&] { (void)resolve_band_at(*all, 75.0, "/flight_times_s/1"); });
+  EXPECT_EQ(p.pointer, "/flight_times_s/1");
+  EXPECT_NE(p.detail.find("30, 40, 50, 60, 70, 80, 90, 100"), std::string::npos) << p.detail;
 }
 
 TEST(CatalogVehicle, InlineVehicleWithNegativeBandMassIs422AtTheField) {

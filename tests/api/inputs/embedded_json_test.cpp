@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -88,6 +89,74 @@ TEST(EmbeddedJson, TextThatIsNotJsonIsRefusedWithItsByte) {
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("byte 8"), std::string::npos) << e.what();
+  }
+}
+
+// The skim's spans read as the tree's members and elements, for every embedded object and
+// array at the top of a document and one level down (a catalog vehicle's bands).
+TEST(EmbeddedJsonSkim, MembersAndElementsAreTheTreesOwn) {
+  std::size_t objects = 0, arrays = 0;
+  const auto check_object = [&](std::string_view text, const json& tree, const std::string& at) {
+    const auto members = embedded_object_members(text);
+    ASSERT_EQ(members.size(), tree.size()) << at;
+    std::size_t i = 0;
+    for (auto it = tree.begin(); it != tree.end(); ++it, ++i) {
+      // The tree orders its members by name; the skim keeps the text's order.
+      const auto found = std::find_if(members.begin(), members.end(), [&](const EmbeddedMember& m) { return m.name == it.key(); });
+      ASSERT_NE(found, members.end()) << at << "/" << it.key();
+      EXPECT_TRUE(same_tree(read_embedded_json(found->value), it.value())) << at << "/" << it.key();
+      const auto first = embedded_object_member(text, it.key());
+      ASSERT_TRUE(first.has_value()) << at << "/" << it.key();
+      EXPECT_EQ(*first, found->value) << at << "/" << it.key();
+    }
+    EXPECT_FALSE(embedded_object_member(text, "no such member").has_value()) << at;
+    ++objects;
+  };
+  for (const std::string_view name : resource_names("")) {
+    if (name.size() < 5 || name.substr(name.size() - 5) != ".json") continue;
+    const std::string_view text = *resource(name);
+    const json tree = json::parse(text);
+    if (tree.is_object()) {
+      check_object(text, tree, std::string(name));
+      for (const EmbeddedMember& m : embedded_object_members(text)) {
+        const json value = json::parse(m.value);
+        if (value.is_object()) check_object(m.value, value, std::string(name) + "/" + std::string(m.name));
+        if (!value.is_array()) continue;
+        const auto elements = embedded_array_elements(m.value);
+        ASSERT_EQ(elements.size(), value.size()) << name << "/" << m.name;
+        for (std::size_t k = 0; k < elements.size(); ++k) {
+          EXPECT_TRUE(same_tree(read_embedded_json(elements[k]), value[k])) << name << "/" << m.name << "/" << k;
+          if (value[k].is_object()) check_object(elements[k], value[k], std::string(name) + "/" + std::string(m.name));
+        }
+        ++arrays;
+      }
+    }
+  }
+  EXPECT_GT(objects, 100u);
+  EXPECT_GT(arrays, 20u);
+}
+
+TEST(EmbeddedJsonSkim, CornersAndRefusals) {
+  const std::string text = R"( { "a" : [1, {"b": "x}]\"y"}] , "c":-2.5e3,"d" :"q,\\" ,"e":{}, "f": [] } )";
+  const auto members = embedded_object_members(text);
+  ASSERT_EQ(members.size(), 5u);
+  EXPECT_EQ(members[0].name, "a");
+  EXPECT_EQ(members[0].value, R"([1, {"b": "x}]\"y"}])");
+  EXPECT_EQ(members[1].value, "-2.5e3");
+  EXPECT_EQ(members[2].value, R"("q,\\")");
+  EXPECT_EQ(members[3].value, "{}");
+  EXPECT_EQ(members[4].value, "[]");
+  EXPECT_TRUE(embedded_array_elements(" [ ] ").empty());
+  EXPECT_TRUE(embedded_object_members("{}").empty());
+  const auto elements = embedded_array_elements(R"([true, null, "]", [[]], {"k": [1]}])");
+  ASSERT_EQ(elements.size(), 5u);
+  EXPECT_EQ(elements[2], R"("]")");
+  EXPECT_EQ(elements[4], R"({"k": [1]})");
+  for (const char* bad : {"", "[1]", "{\"a\" 1}", "{\"a\": [1}", "{\"a\": \"open}", "{\"a\": 1,}", "{\"a\": 1} x", "{\"a\":}"}) {
+    EXPECT_THROW(embedded_object_members(bad), std::invalid_argument) << bad;
+  }
+  for (const char* bad : {"{}", "[1, [2]", "[1,]", "[1] 2"}) {
+    EXPECT_THROW(embedded_array_elements(bad), std::invalid_argument) << bad;
   }
 }
 
