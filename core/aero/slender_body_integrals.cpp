@@ -46,9 +46,10 @@ SlenderBodyIntegrals slender_body_integrals(const geometry::BodyOfRevolution& bo
       const double l2 = lambda * lambda;
       const double r = x - cg_station_m;
       for (Eigen::Index m = 0; m < n; ++m) {
-        y[m] = modes[m].value(x);
-        dy[m] = modes[m].slope(x);
-        d2y[m] = modes[m].curvature(x);
+        const auto shape = modes[static_cast<std::size_t>(m)].jet(x);
+        y[m] = shape.value;
+        dy[m] = shape.derivative;
+        d2y[m] = shape.second_derivative;
       }
       for (int j = 0; j < 3; ++j) {
         const double rj = j == 0 ? 1.0 : (j == 1 ? r : r * r);

@@ -19,6 +19,7 @@ class ModeShape {
   double value(double x) const { return spline_.value(x); }
   double slope(double x) const { return spline_.derivative(x); }
   double curvature(double x) const { return spline_.second_derivative(x); }
+  numerics::CubicSpline::Jet jet(double x) const { return spline_.jet(x); }  // Y, Y', Y''
   const std::vector<double>& stations_m() const { return spline_.knots(); }
   const std::vector<double>& deflections() const { return spline_.values(); }
   bool empty() const { return spline_.knots().empty(); }

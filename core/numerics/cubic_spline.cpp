@@ -128,4 +128,13 @@ double CubicSpline::second_derivative(double x) const {
   return a * m_[i] + b * m_[i + 1];
 }
 
+CubicSpline::Jet CubicSpline::jet(double x) const {
+  const std::size_t i = interval(x);
+  const double h = x_[i + 1] - x_[i];
+  const double a = (x_[i + 1] - x) / h, b = (x - x_[i]) / h;
+  return {a * y_[i] + b * y_[i + 1] + ((a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1]) * h * h / 6.0,
+          (y_[i + 1] - y_[i]) / h + (-(3.0 * a * a - 1.0) * m_[i] + (3.0 * b * b - 1.0) * m_[i + 1]) * h / 6.0,
+          a * m_[i] + b * m_[i + 1]};
+}
+
 }  // namespace aeroresp::numerics

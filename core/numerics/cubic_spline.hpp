@@ -16,6 +16,11 @@ class CubicSpline {
   double value(double x) const;
   double derivative(double x) const;
   double second_derivative(double x) const;
+  // The three at once, the interval found once: each the very expression of its own function.
+  struct Jet {
+    double value, derivative, second_derivative;
+  };
+  Jet jet(double x) const;
   const std::vector<double>& knots() const { return x_; }
   const std::vector<double>& values() const { return y_; }
 

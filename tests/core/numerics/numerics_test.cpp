@@ -42,6 +42,30 @@ TEST(CubicSpline, ReproducesCubicsExactlyWithNotAKnotEnds) {
   }
 }
 
+TEST(CubicSpline, JetIsTheThreeEvaluationsBitForBit) {
+  // A cubic is reproduced: the jet is its value, slope and curvature, and each of them the very
+  // number of the one-at-a-time evaluation, inside, at the knots and beyond the ends.
+  std::vector<double> x, y;
+  for (double s : {0.0, 0.7, 1.5, 3.0, 3.2, 5.0}) {
+    x.push_back(s);
+    y.push_back(1.0 - 2.0 * s + 0.5 * s * s - 0.1 * s * s * s);
+  }
+  const CubicSpline spline(x, y);
+  std::vector<double> at = x;
+  for (double s = -0.5; s < 5.5; s += 0.137) at.push_back(s);
+  for (const double s : at) {
+    const CubicSpline::Jet jet = spline.jet(s);
+    EXPECT_EQ(jet.value, spline.value(s)) << s;
+    EXPECT_EQ(jet.derivative, spline.derivative(s)) << s;
+    EXPECT_EQ(jet.second_derivative, spline.second_derivative(s)) << s;
+    EXPECT_NEAR(jet.second_derivative, 1.0 - 0.6 * s, 1e-10);
+  }
+  const CubicSpline line({0.0, 2.0}, {1.0, 5.0});
+  EXPECT_EQ(line.jet(0.5).value, 2.0);
+  EXPECT_EQ(line.jet(0.5).derivative, 2.0);
+  EXPECT_EQ(line.jet(0.5).second_derivative, 0.0);
+}
+
 TEST(CubicSpline, ConvergesAtFourthOrderOnSmoothData) {
   auto error = [](int n) {
     std::vector<double> x, y;
