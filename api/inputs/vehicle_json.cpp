@@ -295,9 +295,10 @@ vehicle::Vehicle parse_vehicle_head(const json& j, const std::string& p) {
 // A catalog vehicle read as the jobs ask for it. Its 133 kB document is skimmed first (the
 // name, each band's text and flight time); a job that runs named bands gets a vehicle of those
 // bands alone, each band parsed once from its own text (a process that runs one band of eight
-// reads an eighth of the numbers). The whole vehicle and the document are read when asked
-// for. A band parses to the same values from its own text as from the document's, and carries
-// its document pointer ("/bands/<i>") for errors. Thread-safe.
+// reads an eighth of the numbers), or copied from the whole vehicle once that has been read (a
+// server's worker reads it before its first job). The whole vehicle and the document are read
+// when asked for. A band parses to the same values from its own text as from the document's,
+// and carries its document pointer ("/bands/<i>") for errors. Thread-safe.
 class CatalogVehicle {
  public:
   explicit CatalogVehicle(std::string_view text) : text_(text) {
@@ -340,10 +341,13 @@ class CatalogVehicle {
       used[i] = true;
     }
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (whole_) return whole_;
     auto v = std::make_shared<vehicle::Vehicle>(head_locked());
     for (std::size_t i = 0; i < used.size(); ++i) {
       if (!used[i]) continue;
+      if (whole_) {  // the same numbers, already parsed
+        v->bands.push_back(whole_->bands[i]);
+        continue;
+      }
       if (!bands_[i]) {
         bands_[i] = parse_band(read_embedded_json(band_text_[i]), "/bands/" + std::to_string(i), v->body);
       }

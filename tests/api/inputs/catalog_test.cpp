@@ -267,8 +267,8 @@ TEST(CatalogVehicle, InlineCatalogDocumentGivesTheSameResultAsTheName) {
 
 // A job that names its bands gets a vehicle of those bands alone, read from their own text:
 // band for band what the whole vehicle holds (every field a kernel's cache key covers, the
-// model's matrices bit for bit), in the catalog's order; a time that is no band's gets the
-// whole vehicle, whose problem lists every band.
+// model's matrices bit for bit), in the catalog's order, whether or not the whole vehicle has
+// been read; a time that is no band's gets the whole vehicle, whose problem lists every band.
 TEST(CatalogVehicle, AJobOfNamedBandsGetsThoseBandsAsTheWholeVehicleHasThem) {
   const json job = {{"vehicle", kName}, {"flight_times_s", {70.0, 40.0}}, {"flight_time_s", 90.0}};
   const auto two = resolve_job_vehicle(job, "flight_times_s");
@@ -301,6 +301,12 @@ TEST(CatalogVehicle, AJobOfNamedBandsGetsThoseBandsAsTheWholeVehicleHasThem) {
         }
       }
     }
+  }
+  // Once the whole vehicle is read (c5() above), the bands are its own, the same numbers.
+  const auto again = resolve_job_vehicle(job, "flight_times_s");
+  ASSERT_EQ(again->bands.size(), 2u);
+  for (std::size_t b = 0; b < 2; ++b) {
+    EXPECT_EQ(band_key_material(*again, again->bands[b]), band_key_material(*two, two->bands[b]));
   }
   // The whole vehicle: no field named, a time that is no band's, a field that is not times.
   EXPECT_EQ(resolve_job_vehicle(job)->bands.size(), kBandTimes.size());
