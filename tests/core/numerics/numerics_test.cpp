@@ -28,13 +28,16 @@ TEST(AdaptiveQuadrature, IntegratesSmoothAndPeakedFunctions) {
               2.0 * std::atan(1.0 / 1e-2) / 1e-2, 1e-8);
 }
 
+// The spline of 1 - 2s + s^2/2 - s^3/10 on uneven knots, which not-a-knot ends reproduce.
+const std::vector<double> kCubicKnots = {0.0, 0.7, 1.5, 3.0, 3.2, 5.0};
+CubicSpline cubic_spline() {
+  std::vector<double> y;
+  for (double s : kCubicKnots) y.push_back(1.0 - 2.0 * s + 0.5 * s * s - 0.1 * s * s * s);
+  return CubicSpline(kCubicKnots, y);
+}
+
 TEST(CubicSpline, ReproducesCubicsExactlyWithNotAKnotEnds) {
-  std::vector<double> x, y;
-  for (double s : {0.0, 0.7, 1.5, 3.0, 3.2, 5.0}) {
-    x.push_back(s);
-    y.push_back(1.0 - 2.0 * s + 0.5 * s * s - 0.1 * s * s * s);
-  }
-  const CubicSpline spline(x, y);
+  const CubicSpline spline = cubic_spline();
   for (double s = -0.5; s < 5.5; s += 0.137) {
     EXPECT_NEAR(spline.value(s), 1.0 - 2.0 * s + 0.5 * s * s - 0.1 * s * s * s, 1e-12);
     EXPECT_NEAR(spline.derivative(s), -2.0 + s - 0.3 * s * s, 1e-11);
@@ -45,13 +48,8 @@ TEST(CubicSpline, ReproducesCubicsExactlyWithNotAKnotEnds) {
 TEST(CubicSpline, JetIsTheThreeEvaluationsBitForBit) {
   // A cubic is reproduced: the jet is its value, slope and curvature, and each of them the very
   // number of the one-at-a-time evaluation, inside, at the knots and beyond the ends.
-  std::vector<double> x, y;
-  for (double s : {0.0, 0.7, 1.5, 3.0, 3.2, 5.0}) {
-    x.push_back(s);
-    y.push_back(1.0 - 2.0 * s + 0.5 * s * s - 0.1 * s * s * s);
-  }
-  const CubicSpline spline(x, y);
-  std::vector<double> at = x;
+  const CubicSpline spline = cubic_spline();
+  std::vector<double> at = kCubicKnots;
   for (double s = -0.5; s < 5.5; s += 0.137) at.push_back(s);
   for (const double s : at) {
     const CubicSpline::Jet jet = spline.jet(s);
