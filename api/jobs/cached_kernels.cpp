@@ -267,7 +267,7 @@ dynamics::GustEntryResponse cached_gust_entry_response(JobContext& context, cons
 
 BandKernelSize band_kernel_size(const vehicle::Vehicle& vehicle, const vehicle::VehicleBand& band,
                                 const dynamics::GustEntryOptions& settings) {
-  const double states = 2.0 * static_cast<double>(dynamics::model_coordinates(band).size());
+  const double states = 2.0 * static_cast<double>(dynamics::model_outline(band).size());
   double segments = 0.0;
   for (const auto& seg : vehicle.body.segments()) segments += seg.carries_wind_force() ? 1.0 : 0.0;
   double stations = 0.0;

@@ -247,34 +247,33 @@ void add_wind_inputs(const CoordinateIndex& index, Assembly& assembly) {
 
 }  // namespace
 
-std::vector<std::string> model_coordinates(const vehicle::VehicleBand& band) {
+SecondOrderModel model_outline(const vehicle::VehicleBand& band) {
   band.validate_model();  // ParameterError at the band's field
   const auto& ctl = band.control;
-  std::vector<std::string> coordinates = {"y0", "phi"};
-  for (std::size_t i = 0; i < band.bending_modes.size(); ++i) coordinates.push_back("eta" + std::to_string(i + 1));
-  for (std::size_t j = 0; j < band.slosh_modes.size(); ++j) coordinates.push_back("xi" + std::to_string(j + 1));
-  if (band.engine.compliance_stiffness_nm_per_rad.has_value()) coordinates.push_back("beta_e");
-  if (std::any_of(ctl.abar.begin(), ctl.abar.end(), [](double a) { return a != 0.0; })) {
-    coordinates.push_back("beta_c");
-    coordinates.push_back("beta_c_dd");  // T^2 d2(beta_c)/dt2 (I-18), T = control_time_scale_s
-    coordinates.push_back("beta_c_4d");  // T^4 d4(beta_c)/dt4 (I-19)
+  SecondOrderModel model;
+  model.has_control = std::any_of(ctl.abar.begin(), ctl.abar.end(), [](double a) { return a != 0.0; });
+  model.has_engine_compliance = band.engine.compliance_stiffness_nm_per_rad.has_value();
+  model.coordinates = {"y0", "phi"};
+  for (std::size_t i = 0; i < band.bending_modes.size(); ++i) model.coordinates.push_back("eta" + std::to_string(i + 1));
+  for (std::size_t j = 0; j < band.slosh_modes.size(); ++j) model.coordinates.push_back("xi" + std::to_string(j + 1));
+  if (model.has_engine_compliance) model.coordinates.push_back("beta_e");
+  if (model.has_control) {
+    model.coordinates.push_back("beta_c");
+    model.coordinates.push_back("beta_c_dd");  // T^2 d2(beta_c)/dt2 (I-18), T = control_time_scale_s
+    model.coordinates.push_back("beta_c_4d");  // T^4 d4(beta_c)/dt4 (I-19)
   }
-  return coordinates;
+  model.inputs = {"N", "M"};
+  for (std::size_t i = 0; i < band.bending_modes.size(); ++i) model.inputs.push_back("Q" + std::to_string(i + 1));
+  model.inputs.push_back("alpha_w");
+  return model;
 }
 
 SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band, const geometry::BodyOfRevolution& body) {
   const auto nb = static_cast<Eigen::Index>(band.bending_modes.size());
   const auto ns = static_cast<Eigen::Index>(band.slosh_modes.size());
-  const auto& ctl = band.control;
-  const bool control = std::any_of(ctl.abar.begin(), ctl.abar.end(), [](double a) { return a != 0.0; });
-  const bool compliant = band.engine.compliance_stiffness_nm_per_rad.has_value();
-  SecondOrderModel model;
-  model.has_control = control;
-  model.has_engine_compliance = compliant;
-  model.coordinates = model_coordinates(band);
-  model.inputs = {"N", "M"};
-  for (Eigen::Index i = 0; i < nb; ++i) model.inputs.push_back("Q" + std::to_string(i + 1));
-  model.inputs.push_back("alpha_w");
+  SecondOrderModel model = model_outline(band);
+  const bool control = model.has_control;
+  const bool compliant = model.has_engine_compliance;
 
   const auto n = static_cast<Eigen::Index>(model.size());
   CoordinateIndex index;

@@ -55,8 +55,10 @@ struct SecondOrderModel {
 SecondOrderModel assemble_equations_of_motion(const vehicle::VehicleBand& band,
                                               const geometry::BodyOfRevolution& body);
 
-// The generalized coordinates of the band's model, in assemble_equations_of_motion's order,
-// without its matrices (what a job's estimate needs of the model: its size). The same checks.
-std::vector<std::string> model_coordinates(const vehicle::VehicleBand& band);
+// The band's model without its matrices: its coordinates (in assemble_equations_of_motion's
+// order), inputs and flags, after the same checks. What naming an output needs
+// (response::output_coordinate reads no matrix) and what a job's estimate needs (the size),
+// without the slender-body integrals. control_time_scale_s is the assembled model's alone.
+SecondOrderModel model_outline(const vehicle::VehicleBand& band);
 
 }  // namespace aeroresp::dynamics

@@ -92,7 +92,7 @@ void require_band_wind_inputs(const vehicle::Vehicle& vehicle, const vehicle::Ve
         << band.flight_time_s << " s needs " << w.from_m << "-" << w.to_m << " m";
     throw ParameterError("/wind", msg.str());
   }
-  const auto model = dynamics::assemble_equations_of_motion(band, vehicle.body);
+  const auto model = dynamics::model_outline(band);  // naming an output reads no matrix
   for (std::size_t c = 0; c < coordinates.size(); ++c) {
     if (const auto problem = coordinate_problem(model, band, vehicle.stations, coordinates[c])) {
       throw ParameterError("/coordinates/" + std::to_string(c), *problem);

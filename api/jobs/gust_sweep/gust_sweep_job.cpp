@@ -278,7 +278,7 @@ void read_coupled_record(const json& job, GustSweepSetup& setup) {
 void read_reported_coordinates(const json& job, GustSweepSetup& setup) {
   const auto& vehicle = *setup.vehicle;
   const auto& band = *setup.band;
-  const auto model_eom = dynamics::assemble_equations_of_motion(band, vehicle.body);
+  const auto model_eom = dynamics::model_outline(band);  // naming an output reads no matrix
   if (job.contains("coordinates")) {
     const auto& list = job.at("coordinates");
     if (!list.is_array() || list.empty()) invalid_value("/coordinates", "'coordinates' must be a non-empty array of names");

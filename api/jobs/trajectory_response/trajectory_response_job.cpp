@@ -75,7 +75,7 @@ TrajectoryRequest read_trajectory_request(const json& job) {
     for (std::size_t i = 0; i < band.slosh_modes.size(); ++i) request.coordinates.push_back("xi" + std::to_string(i + 1));
     request.coordinates.push_back("beta_c");
   }
-  const auto model = dynamics::assemble_equations_of_motion(band, request.vehicle->body);
+  const auto model = dynamics::model_outline(band);  // naming an output reads no matrix
   for (std::size_t c = 0; c < request.coordinates.size(); ++c) {
     if (const auto problem = response::coordinate_problem(model, band, request.vehicle->stations, request.coordinates[c])) {
       invalid_value("/coordinates/" + std::to_string(c), *problem);
@@ -165,7 +165,7 @@ namespace {
 // (some tens of wind intervals over the kernel's reach, two bands).
 double trajectory_step_work(const vehicle::Vehicle& vehicle, std::size_t representations) {
   const auto& band = earliest_band(vehicle);
-  const double states = 2.0 * static_cast<double>(dynamics::assemble_equations_of_motion(band, vehicle.body).size());
+  const double states = 2.0 * static_cast<double>(dynamics::model_outline(band).size());
   return static_cast<double>(representations) * (states * states * 4.0 / 1000.0 + 3.0);
 }
 }  // namespace

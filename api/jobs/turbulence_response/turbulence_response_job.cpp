@@ -108,7 +108,7 @@ TurbulenceSetup setup_turbulence_response(const json& job) {
     TurbulenceBand tb;
     tb.band = &resolve_band_at(*setup.vehicle, times[b].get<double>(), "/flight_times_s/" + std::to_string(b));
     tb.coordinates = setup.asked_coordinates ? *setup.asked_coordinates : default_coordinates(*tb.band);
-    const auto model = dynamics::assemble_equations_of_motion(*tb.band, setup.vehicle->body);
+    const auto model = dynamics::model_outline(*tb.band);  // naming an output reads no matrix
     tb.states = 2 * static_cast<std::size_t>(model.size());
     // Each coordinate on its own, so a missing one is named by its index, not found in a message.
     for (std::size_t i = 0; i < tb.coordinates.size(); ++i) {

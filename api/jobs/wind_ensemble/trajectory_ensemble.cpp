@@ -50,7 +50,7 @@ EnvelopePlan make_envelope_plan(const json& job) {
     invalid_value("/keep_histories", "a trajectory ensemble keeps no histories: run trajectory_response with the profile's wind");
   }
   const auto& band = earliest_band(*plan.vehicle);
-  const auto model = dynamics::assemble_equations_of_motion(band, plan.vehicle->body);
+  const auto model = dynamics::model_outline(band);  // naming an output reads no matrix
   const json asked = job.value("coordinates", json::array());
   for (std::size_t c = 0; c < asked.size(); ++c) {
     const std::string name = asked[c].get<std::string>();

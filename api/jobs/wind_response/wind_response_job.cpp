@@ -84,7 +84,7 @@ JobEstimate estimate_wind_response_job(const json& job) {
   for (std::size_t b = 0; b < times.size(); ++b) {
     const std::string band_pointer = "/flight_times_s/" + std::to_string(b);
     const auto* band = &resolve_band_at(*vehicle, times[b].get<double>(), band_pointer);
-    const auto model = dynamics::assemble_equations_of_motion(*band, vehicle->body);
+    const auto model = dynamics::model_outline(*band);  // naming an output reads no matrix
     double coordinates = 0.0;
     if (job.contains("coordinates")) {
       const auto& list = job.at("coordinates");

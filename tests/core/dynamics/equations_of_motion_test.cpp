@@ -159,26 +159,40 @@ TEST(EquationsOfMotion, RejectsIllPosedBands) {
   auto band = bare_band(body);
   band.control.abar = {1, 0.1, 0.01, 0, 0, 0, 0};
   EXPECT_THROW(assemble_equations_of_motion(band, body), std::invalid_argument);
-  EXPECT_THROW(model_coordinates(band), std::invalid_argument);
+  EXPECT_THROW(model_outline(band), std::invalid_argument);
   band.control.abar = {};
   band.engine.compliance_stiffness_nm_per_rad = 1e6;
   EXPECT_THROW(assemble_equations_of_motion(band, body), std::invalid_argument);
-  EXPECT_THROW(model_coordinates(band), std::invalid_argument);
+  EXPECT_THROW(model_outline(band), std::invalid_argument);
 }
 
-TEST(EquationsOfMotion, ModelCoordinatesAreTheAssembledModelsWithoutItsMatrices) {
+// The outline is the assembled model less its matrices: coordinates, inputs and flags.
+::testing::AssertionResult is_outline_of(const SecondOrderModel& outline, const SecondOrderModel& model) {
+  if (outline.coordinates != model.coordinates) return ::testing::AssertionFailure() << "coordinates";
+  if (outline.inputs != model.inputs) return ::testing::AssertionFailure() << "inputs";
+  if (outline.has_control != model.has_control) return ::testing::AssertionFailure() << "has_control";
+  if (outline.has_engine_compliance != model.has_engine_compliance) return ::testing::AssertionFailure() << "compliance";
+  if (outline.mass.size() != 0 || outline.stiffness.size() != 0 || outline.input.size() != 0) {
+    return ::testing::AssertionFailure() << "the outline has matrices";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(EquationsOfMotion, ModelOutlineIsTheAssembledModelWithoutItsMatrices) {
   // Every catalog band (modes, slosh, control) and the bare band with and without each part.
   const auto& v = catalog();
   for (const auto& band : v.bands) {
-    EXPECT_EQ(model_coordinates(band), assemble_equations_of_motion(band, v.body).coordinates) << band.flight_time_s;
+    EXPECT_TRUE(is_outline_of(model_outline(band), assemble_equations_of_motion(band, v.body))) << band.flight_time_s;
   }
   const auto body = cone_on_cylinder();
   auto band = bare_band(body);
-  EXPECT_EQ(model_coordinates(band), (std::vector<std::string>{"y0", "phi"}));
+  EXPECT_EQ(model_outline(band).coordinates, (std::vector<std::string>{"y0", "phi"}));
+  EXPECT_TRUE(is_outline_of(model_outline(band), assemble_equations_of_motion(band, body)));
   band.bending_modes.push_back({1.3, 0.02, 5.0e4, half_cosine_mode(body)});
   band.slosh_modes.push_back({2.0e4, band.cg_station_m, 0.5, 0.0});
-  EXPECT_EQ(model_coordinates(band), assemble_equations_of_motion(band, body).coordinates);
-  EXPECT_EQ(model_coordinates(band), (std::vector<std::string>{"y0", "phi", "eta1", "xi1"}));
+  EXPECT_TRUE(is_outline_of(model_outline(band), assemble_equations_of_motion(band, body)));
+  EXPECT_EQ(model_outline(band).coordinates, (std::vector<std::string>{"y0", "phi", "eta1", "xi1"}));
+  EXPECT_EQ(model_outline(band).inputs, (std::vector<std::string>{"N", "M", "Q1", "alpha_w"}));
 }
 
 }  // namespace

@@ -70,6 +70,40 @@ TEST(LoadIndicators, StationsAreNamesOrMetres) {
   EXPECT_FALSE(coordinate_problem(model, band, stations, "lateral_acceleration@instrument_unit"));
 }
 
+// Naming an output reads the model's coordinates and flags alone: the outline (no matrices)
+// gives every output, and every problem, of the assembled model, to the bit.
+TEST(LoadIndicators, AnOutlineOfTheModelNamesEveryOutputAsTheModelDoes) {
+  const auto v = with_moments();
+  std::vector<std::string> names = {"y0", "phi", "eta1", "eta2", "eta3", "eta4", "xi1", "xi2", "xi3", "beta_c", "beta_e",
+                                    "beta_c_dd", "beta_c_4d", "alpha", "q_alpha", "alpha_wind", "alpha_sensor",
+                                    "nonsense", "eta9", "lateral_displacement@nowhere", "lateral_acceleration@12m"};
+  for (const auto& s : v.stations) {
+    for (const char* prefix : {"lateral_displacement@", "lateral_acceleration@", "bending_moment@"}) names.push_back(prefix + s.name);
+  }
+  names.push_back("bending_moment@33.5");
+  std::size_t valid = 0;
+  for (const vehicle::Vehicle& vehicle : {saturn_c5_like(), v}) {
+    for (const auto& band : vehicle.bands) {
+      const auto model = dynamics::assemble_equations_of_motion(band, vehicle.body);
+      const auto outline = dynamics::model_outline(band);
+      for (const auto& name : names) {
+        const auto full = output_coordinate(model, band, name, vehicle.stations);
+        const auto light = output_coordinate(outline, band, name, vehicle.stations);
+        ASSERT_EQ(full.has_value(), light.has_value()) << name;
+        EXPECT_EQ(coordinate_problem(model, band, vehicle.stations, name),
+                  coordinate_problem(outline, band, vehicle.stations, name)) << name;
+        if (!full) continue;
+        ++valid;
+        EXPECT_EQ(full->unit, light->unit) << name;
+        EXPECT_EQ(full->state_row, light->state_row) << name;
+        EXPECT_EQ(full->acceleration_row, light->acceleration_row) << name;
+        EXPECT_EQ(full->wind_feedthrough, light->wind_feedthrough) << name;
+      }
+    }
+  }
+  EXPECT_GT(valid, 200u);
+}
+
 TEST(LoadIndicators, BendingMomentIsTheModeDisplacementSum) {
   const auto v = with_moments();
   const auto& band = *v.band_at(70.0);
