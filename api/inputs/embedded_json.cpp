@@ -252,11 +252,16 @@ class EmbeddedJsonSkimmer {
  public:
   explicit EmbeddedJsonSkimmer(std::string_view text) : at_(text.data()), end_(text.data() + text.size()), begin_(at_) {}
 
-  // Every member, or (with `wanted`) the members up to the first of that name.
-  std::vector<EmbeddedMember> members(std::optional<std::string_view> wanted = std::nullopt) {
+  // Every member, or (with `wanted`) the members up to the first of that name. With
+  // `elements_of`, the elements of the first member of that name that is an array are read in
+  // the same pass into `elements`.
+  std::vector<EmbeddedMember> members(std::optional<std::string_view> wanted = std::nullopt,
+                                      std::optional<std::string_view> elements_of = std::nullopt,
+                                      std::vector<std::string_view>* elements = nullptr) {
     std::vector<EmbeddedMember> out;
     open('{');
     if (close('}')) return finish(out);
+    bool elements_read = false;
     for (;;) {
       skip_space();
       if (at_ == end_ || *at_ != '"') fail("expected a member's name");
@@ -266,21 +271,38 @@ class EmbeddedJsonSkimmer {
       skip_space();
       if (at_ == end_ || *at_ != ':') fail("expected ':'");
       ++at_;
-      out.push_back({name_text, value()});
+      skip_space();
+      if (!elements_read && elements_of && name_text == *elements_of && at_ != end_ && *at_ == '[') {
+        const char* start = at_;
+        *elements = array_here();
+        out.push_back({name_text, std::string_view(start, static_cast<std::size_t>(at_ - start))});
+        elements_read = true;
+      } else {
+        out.push_back({name_text, value()});
+      }
       if (wanted && name_text == *wanted) return out;
       if (!next('}')) return finish(out);
     }
   }
 
   std::vector<std::string_view> elements() {
+    std::vector<std::string_view> out = array_here();
+    return finish(out);
+  }
+
+ private:
+  // The elements of the array at the cursor, which then stands just past it.
+  std::vector<std::string_view> array_here() {
     std::vector<std::string_view> out;
     open('[');
-    if (close(']')) return finish(out);
+    if (close(']')) return out;
     for (;;) {
       out.push_back(value());
-      if (!next(']')) return finish(out);
+      if (!next(']')) return out;
     }
   }
+
+ public:
 
  private:
   [[noreturn]] void fail(const char* what) const {
@@ -377,6 +399,12 @@ std::optional<std::string_view> embedded_object_member(std::string_view object_t
   const std::vector<EmbeddedMember> members = EmbeddedJsonSkimmer(object_text).members(name);
   if (members.empty() || members.back().name != name) return std::nullopt;
   return members.back().value;
+}
+
+std::vector<EmbeddedMember> embedded_object_members(std::string_view object_text, std::string_view array_name,
+                                                    std::vector<std::string_view>& elements) {
+  elements.clear();
+  return EmbeddedJsonSkimmer(object_text).members(std::nullopt, array_name, &elements);
 }
 
 std::vector<std::string_view> embedded_array_elements(std::string_view array_text) {

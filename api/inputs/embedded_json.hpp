@@ -34,6 +34,10 @@ struct EmbeddedMember {
   std::string_view value;
 };
 std::vector<EmbeddedMember> embedded_object_members(std::string_view object_text);
+// The same, and in the same pass the elements of the first member called `array_name` that is
+// an array (none when there is no such member).
+std::vector<EmbeddedMember> embedded_object_members(std::string_view object_text, std::string_view array_name,
+                                                    std::vector<std::string_view>& elements);
 // The value of the object's first member called `name`, skimming no further; nullopt if none.
 std::optional<std::string_view> embedded_object_member(std::string_view object_text, std::string_view name);
 std::vector<std::string_view> embedded_array_elements(std::string_view array_text);

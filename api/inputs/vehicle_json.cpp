@@ -302,19 +302,17 @@ vehicle::Vehicle parse_vehicle_head(const json& j, const std::string& p) {
 class CatalogVehicle {
  public:
   explicit CatalogVehicle(std::string_view text) : text_(text) {
-    for (const EmbeddedMember& m : embedded_object_members(text_)) {
+    for (const EmbeddedMember& m : embedded_object_members(text_, "bands", band_text_)) {
       if (m.name == "name") name_ = read_embedded_json(m.value).get<std::string>();
-      if (m.name != "bands") continue;
-      bands_text_ = m.value;
-      for (const std::string_view band : embedded_array_elements(m.value)) {
-        band_text_.push_back(band);
-        double t = kNaN;
-        if (const auto time = embedded_object_member(band, "flight_time_s")) {
-          const json value = read_embedded_json(*time);
-          if (value.is_number()) t = value.get<double>();
-        }
-        band_time_.push_back(t);
+      if (m.name == "bands" && bands_text_.empty() && m.value.front() == '[') bands_text_ = m.value;  // the elements' array
+    }
+    for (const std::string_view band : band_text_) {
+      double t = kNaN;
+      if (const auto time = embedded_object_member(band, "flight_time_s")) {
+        const json value = read_embedded_json(*time);
+        if (value.is_number()) t = value.get<double>();
       }
+      band_time_.push_back(t);
     }
     bands_.resize(band_text_.size());
   }

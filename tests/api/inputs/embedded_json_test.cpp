@@ -124,6 +124,16 @@ TEST(EmbeddedJsonSkim, MembersAndElementsAreTheTreesOwn) {
         if (!value.is_array()) continue;
         const auto elements = embedded_array_elements(m.value);
         ASSERT_EQ(elements.size(), value.size()) << name << "/" << m.name;
+        // The same elements, and the same members, in one pass over the document.
+        std::vector<std::string_view> in_passing;
+        const auto members = embedded_object_members(text, m.name, in_passing);
+        EXPECT_EQ(in_passing, elements) << name << "/" << m.name;
+        const auto plain = embedded_object_members(text);
+        ASSERT_EQ(members.size(), plain.size()) << name;
+        for (std::size_t i = 0; i < members.size(); ++i) {
+          EXPECT_EQ(members[i].name, plain[i].name) << name;
+          EXPECT_EQ(members[i].value, plain[i].value) << name << "/" << members[i].name;
+        }
         for (std::size_t k = 0; k < elements.size(); ++k) {
           EXPECT_TRUE(same_tree(read_embedded_json(elements[k]), value[k])) << name << "/" << m.name << "/" << k;
           if (value[k].is_object()) check_object(elements[k], value[k], std::string(name) + "/" + std::string(m.name));
@@ -146,6 +156,12 @@ TEST(EmbeddedJsonSkim, CornersAndRefusals) {
   EXPECT_EQ(members[2].value, R"("q,\\")");
   EXPECT_EQ(members[3].value, "{}");
   EXPECT_EQ(members[4].value, "[]");
+  std::vector<std::string_view> in_passing = {"stale"};
+  EXPECT_EQ(embedded_object_members(text, "c", in_passing).size(), 5u);
+  EXPECT_TRUE(in_passing.empty());  // "c" is no array
+  EXPECT_EQ(embedded_object_members(text, "a", in_passing)[0].value, members[0].value);
+  ASSERT_EQ(in_passing.size(), 2u);
+  EXPECT_EQ(in_passing[1], R"({"b": "x}]\"y"})");
   EXPECT_TRUE(embedded_array_elements(" [ ] ").empty());
   EXPECT_TRUE(embedded_object_members("{}").empty());
   const auto elements = embedded_array_elements(R"([true, null, "]", [[]], {"k": [1]}])");
