@@ -425,8 +425,10 @@ int serve_jobs(const WorkerArgs& args, std::uint64_t memory_limit, Heartbeat& he
   try {
     // The embedded catalogs are parsed once per worker, before it says ready: a job's wall-clock
     // deadline (--job-wall-s) then counts the job's own work, not the parse (about 0.4 s under
-    // AddressSanitizer since the vehicle's modes carry bending-moment tables).
-    (void)api::catalog_vehicle_names();
+    // AddressSanitizer since the vehicle's modes carry bending-moment tables). A vehicle's name
+    // alone is a skim of its document, so each vehicle is read whole here; its jobs' bands are
+    // then copied from it.
+    for (const std::string& name : api::catalog_vehicle_names()) (void)api::catalog_vehicle(name);
     (void)api::catalog_wind_names();
     (void)api::surface_catalog_names();
     HeldCacheEntries held(held_entries_bound(args));
