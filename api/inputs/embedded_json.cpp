@@ -260,7 +260,10 @@ class EmbeddedJsonSkimmer {
                                       std::vector<std::string_view>* elements = nullptr) {
     std::vector<EmbeddedMember> out;
     open('{');
-    if (close('}')) return finish(out);
+    if (close('}')) {
+      finish();
+      return out;
+    }
     bool elements_read = false;
     for (;;) {
       skip_space();
@@ -281,13 +284,17 @@ class EmbeddedJsonSkimmer {
         out.push_back({name_text, value()});
       }
       if (wanted && name_text == *wanted) return out;
-      if (!next('}')) return finish(out);
+      if (!next('}')) {
+        finish();
+        return out;
+      }
     }
   }
 
   std::vector<std::string_view> elements() {
     std::vector<std::string_view> out = array_here();
-    return finish(out);
+    finish();
+    return out;
   }
 
  private:
@@ -301,10 +308,6 @@ class EmbeddedJsonSkimmer {
       if (!next(']')) return out;
     }
   }
-
- public:
-
- private:
   [[noreturn]] void fail(const char* what) const {
     throw std::invalid_argument("embedded JSON: " + std::string(what) + " at byte " + std::to_string(at_ - begin_ + 1));
   }
@@ -333,11 +336,9 @@ class EmbeddedJsonSkimmer {
     ++at_;
     return false;
   }
-  template <typename List>
-  List& finish(List& out) {
+  void finish() {  // nothing but spaces after the document
     skip_space();
     if (at_ != end_) fail("text after the document");
-    return out;
   }
   void skip_string() {  // at the opening quote, to just past the closing one
     for (++at_; at_ != end_; ++at_) {
